@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.16)
+project(ITAO VERSION 1.0.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+include(GNUInstallDirs)
+# ParaView plugins and VTK modules must be shared libraries.
+set(BUILD_SHARED_LIBS ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+option(ITAO_BUILD_PLUGIN "Build the ParaView plugin (needs the ParaView SDK); OFF builds the VTK module alone with find_package(VTK)" ON)
+option(ITAO_BUILD_TESTING "Build the tests" ON)
+
+find_package(Threads REQUIRED)
+
+set(ITAO_VTK_COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc
+  FiltersCore FiltersGeneral
+  IOGeometry IOPLY IOXML IOLegacy)
+
+if (ITAO_BUILD_PLUGIN)
+  find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingServerManager)
+  # ParaView brings its own VTK; the components above come through it.
+  find_package(VTK REQUIRED COMPONENTS ${ITAO_VTK_COMPONENTS} PATHS "${ParaView_DIR}/vtk" NO_DEFAULT_PATH)
+else ()
+  find_package(VTK REQUIRED COMPONENTS ${ITAO_VTK_COMPONENTS})
+endif ()
+
+# Embree 3 (Debian: libembree-dev).
+find_package(embree 3 REQUIRED)
+add_library(ITAO::embree INTERFACE IMPORTED)
+target_link_libraries(ITAO::embree INTERFACE embree)
+
+add_subdirectory(Filters/Core)
+
+if (ITAO_BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(Testing)
+endif ()

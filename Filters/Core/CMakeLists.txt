@@ -1,0 +1,15 @@
+# ITAOCore: the VTK-free part of ITAO (scene/camera types, the two visibility
+# backends and the information-channel maths). Built as a static, position
+# independent library that the VTK module links privately, and that the unit
+# tests, benchmarks and fuzz driver link directly.
+add_library(ITAOCore STATIC
+  itaoTypes.cxx
+  itaoOSMesaBackend.cxx
+  itaoEmbreeBackend.cxx
+  )
+set_target_properties(ITAOCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(ITAOCore PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
+target_link_libraries(ITAOCore
+  PUBLIC Threads::Threads
+  PRIVATE ${CMAKE_DL_LIBS} ITAO::embree)
