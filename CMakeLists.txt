@@ -33,7 +33,19 @@ find_package(embree 3 REQUIRED)
 add_library(ITAO::embree INTERFACE IMPORTED)
 target_link_libraries(ITAO::embree INTERFACE embree)
 
-add_subdirectory(Filters/Core)
+# The VTK module ITAO::Filters (it builds the VTK-free core in Filters/Core).
+vtk_module_scan(
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+  REQUEST_MODULES ITAO::Filters
+  PROVIDES_MODULES itao_modules
+  ENABLE_TESTS OFF)
+vtk_module_build(
+  MODULES ${itao_modules}
+  INSTALL_EXPORT ITAO
+  INSTALL_HEADERS ON
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/ITAO"
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/ITAO"
+  VERSION "${PROJECT_VERSION}")
 
 if (ITAO_BUILD_TESTING)
   enable_testing()

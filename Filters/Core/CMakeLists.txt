@@ -4,6 +4,9 @@
 # tests, benchmarks and fuzz driver link directly.
 add_library(ITAOCore STATIC
   itaoTypes.cxx
+  itaoChannel.cxx
+  itaoEngine.cxx
+  itaoImportance.cxx
   itaoOSMesaBackend.cxx
   itaoEmbreeBackend.cxx
   )

@@ -8,5 +8,6 @@ function(itao_core_test name)
 endfunction()
 
 itao_core_test(TestCamera)
+itao_core_test(TestChannel)
 itao_core_test(TestOSMesaBackend)
 itao_core_test(TestEmbreeBackend)

@@ -1,0 +1,185 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "itaoChannel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace itao
+{
+
+namespace
+{
+// The generalised measures are divided by ln 2 so that, like the Shannon ones,
+// they are in bits and tend to PMI/VMI as q -> 1.
+const double Ln2 = 0.69314718055994530942;
+}
+
+void InformationChannel::Initialize(std::size_t numberOfCells, std::size_t numberOfViews, double q)
+{
+  this->Q = q > 0 ? q : 1.0;
+  this->Weights.assign(numberOfViews, 0.0);
+  this->ViewArea.assign(numberOfViews, 0.0);
+  this->PV.assign(numberOfViews, 0.0);
+  this->S0.assign(numberOfCells, 0.0);
+  this->S1.assign(numberOfCells, 0.0);
+  this->TQ.assign(this->Q == 1.0 ? 0 : numberOfCells, 0.0);
+  this->VisibleArea.assign(numberOfCells, 0.0);
+  this->PO.clear();
+  this->PMI.clear();
+  this->IQ.clear();
+  this->W = this->MI = this->MIQ = 0.0;
+}
+
+void InformationChannel::AddView(std::size_t v, double weight, const ViewHistogram& h)
+{
+  this->ViewArea[v] = h.Total;
+  if (!(h.Total > 0.0))
+  {
+    this->Weights[v] = 0.0;
+    return;
+  }
+  this->Weights[v] = weight > 0.0 ? weight : 0.0;
+  const double w = this->Weights[v];
+  const double inv = 1.0 / h.Total;
+  const bool generalized = !this->TQ.empty();
+  for (std::size_t k = 0; k < h.Cells.size(); ++k)
+  {
+    const uint32_t o = h.Cells[k];
+    const double a = h.Areas[k];
+    this->VisibleArea[o] += a;
+    if (w > 0.0)
+    {
+      const double pov = a * inv;
+      const double qov = w * pov;
+      this->S0[o] += qov;
+      this->S1[o] += qov * std::log2(pov);
+      if (generalized)
+      {
+        this->TQ[o] += w * std::pow(pov, this->Q);
+      }
+    }
+  }
+}
+
+void InformationChannel::FinishCells()
+{
+  const std::size_t nv = this->Weights.size();
+  const std::size_t nc = this->S0.size();
+  this->W = 0.0;
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    this->W += this->Weights[v];
+  }
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    this->PV[v] = this->W > 0.0 ? this->Weights[v] / this->W : 0.0;
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  this->PO.assign(nc, 0.0);
+  this->PMI.assign(nc, nan);
+  this->IQ.assign(nc, nan);
+  this->MI = this->MIQ = 0.0;
+  if (!(this->W > 0.0))
+  {
+    return;
+  }
+  const bool generalized = !this->TQ.empty();
+  for (std::size_t o = 0; o < nc; ++o)
+  {
+    const double s0 = this->S0[o];
+    if (!(s0 > 0.0))
+    {
+      continue;
+    }
+    const double po = s0 / this->W;
+    this->PO[o] = po;
+    // KL divergence: non-negative; clamp the rounding error of the difference.
+    const double pmi = std::max(0.0, this->S1[o] / s0 - std::log2(po));
+    this->PMI[o] = pmi;
+    this->MI += po * pmi;
+    if (generalized)
+    {
+      const double iq = (this->TQ[o] / (this->W * std::pow(po, this->Q)) - 1.0) / ((this->Q - 1.0) * Ln2);
+      this->IQ[o] = iq;
+      this->MIQ += po * iq;
+    }
+    else
+    {
+      this->IQ[o] = pmi;
+    }
+  }
+  if (!generalized)
+  {
+    this->MIQ = this->MI;
+  }
+}
+
+ViewMeasures InformationChannel::ComputeViewMeasures(const ViewHistogram& h) const
+{
+  ViewMeasures m;
+  if (!(h.Total > 0.0) || this->PO.empty())
+  {
+    return m;
+  }
+  const double inv = 1.0 / h.Total;
+  const bool generalized = !this->TQ.empty();
+  double tq = 0.0;
+  for (std::size_t k = 0; k < h.Cells.size(); ++k)
+  {
+    const double po = this->PO[h.Cells[k]];
+    const double pov = h.Areas[k] * inv;
+    const double lpov = std::log2(pov);
+    m.Entropy -= pov * lpov;
+    if (po > 0.0)
+    {
+      m.VMI += pov * (lpov - std::log2(po));
+      if (generalized)
+      {
+        tq += std::pow(pov, this->Q) * std::pow(po, 1.0 - this->Q);
+      }
+    }
+  }
+  m.GeneralizedMI = generalized ? (tq - 1.0) / ((this->Q - 1.0) * Ln2) : m.VMI;
+  return m;
+}
+
+std::vector<float> NormalizeToAmbientOcclusion(
+  const std::vector<double>& pmi, double clipPercent, double minimumRange)
+{
+  std::vector<float> ao(pmi.size(), 0.0f);
+  std::vector<double> finite;
+  finite.reserve(pmi.size());
+  for (double x : pmi)
+  {
+    if (std::isfinite(x))
+    {
+      finite.push_back(x);
+    }
+  }
+  if (finite.empty())
+  {
+    return ao;
+  }
+  clipPercent = std::min(std::max(clipPercent, 0.0), 49.0);
+  auto percentile = [&finite](double pct) {
+    const std::size_t n = finite.size();
+    const std::size_t k = static_cast<std::size_t>(std::floor(pct / 100.0 * (n - 1) + 0.5));
+    std::nth_element(finite.begin(), finite.begin() + k, finite.end());
+    return finite[k];
+  };
+  const double lo = percentile(clipPercent);
+  const double hi = percentile(100.0 - clipPercent);
+  const double range = std::max(hi - lo, minimumRange);
+  for (std::size_t i = 0; i < pmi.size(); ++i)
+  {
+    if (std::isfinite(pmi[i]))
+    {
+      const double t = std::min(std::max((pmi[i] - lo) / range, 0.0), 1.0);
+      ao[i] = static_cast<float>(1.0 - t);
+    }
+  }
+  return ao;
+}
+
+} // namespace itao

@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file itaoChannel.h
+ * @brief The information channel V -> O between viewpoints and polygons, in
+ *        memory that grows with cells + viewpoints (never cells x viewpoints).
+ *
+ * Notation (log base 2, 0 log 0 = 0):
+ * - a(o,v): weighted visible area of cell o from viewpoint v, a(v) = sum_o a(o,v).
+ * - w(v) >= 0: unnormalised viewpoint importance, W = sum_v w(v) over the views
+ *   that see something (a view with a(v) = 0 has p(O|v) undefined and gets
+ *   p(v) = 0 whatever its importance).
+ * - p(v) = w(v)/W, p(o|v) = a(o,v)/a(v), p(o) = sum_v p(v) p(o|v),
+ *   p(v|o) = p(v) p(o|v) / p(o).
+ *
+ * Streaming decomposition used here. With q(o,v) = w(v) p(o|v):
+ *   S0(o) = sum_v q(o,v),  S1(o) = sum_v q(o,v) log2 p(o|v)
+ *   p(o)   = S0(o) / W
+ *   PMI(o) = sum_v p(v|o) log2(p(v|o)/p(v)) = S1(o)/S0(o) - log2 p(o)
+ * and, for the Havrda-Charvat/Tsallis index q != 1 (EntropicIndex),
+ *   Tq(o) = sum_v w(v) p(o|v)^q,
+ *   Iq(o) = (sum_v p(v|o)^q p(v)^(1-q) - 1)/((q-1) ln 2) = (Tq(o)/(W p(o)^q) - 1)/((q-1) ln 2),
+ *   divided by ln 2 so that it is in bits and tends to PMI(o) as q -> 1.
+ * All per-cell sums are updated view by view (pass 1, `AddView`). The
+ * per-view quantities need the final p(o), so they are computed in a second
+ * pass over the views (`ViewMeasures`):
+ *   VMI(v) = sum_o p(o|v) log2(p(o|v)/p(o)),  H(v) = -sum_o p(o|v) log2 p(o|v),
+ *   I(V,O) = sum_v p(v) VMI(v) = sum_o p(o) PMI(o).
+ */
+#ifndef itaoChannel_h
+#define itaoChannel_h
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace itao
+{
+
+/// The visible cells of one viewpoint and their weighted areas a(o,v) > 0.
+struct ViewHistogram
+{
+  std::vector<uint32_t> Cells;
+  std::vector<double> Areas;
+  double Total = 0.0; ///< a(v)
+
+  std::size_t MemoryBytes() const
+  {
+    return this->Cells.capacity() * sizeof(uint32_t) + this->Areas.capacity() * sizeof(double);
+  }
+};
+
+/// The per-view measures of the second pass.
+struct ViewMeasures
+{
+  double VMI = 0.0;          ///< Shannon viewpoint mutual information I(v,O)
+  double Entropy = 0.0;      ///< viewpoint entropy H(v)
+  double GeneralizedMI = 0.0; ///< Iq(v,O) for the channel's entropic index (= VMI when q = 1)
+};
+
+class InformationChannel
+{
+public:
+  /**
+   * Starts a channel over `numberOfCells` polygons and `numberOfViews`
+   * viewpoints. `entropicIndex` q > 0 selects the generalised measure that
+   * `GetGeneralizedPMI` reports (q = 1: Shannon).
+   */
+  void Initialize(std::size_t numberOfCells, std::size_t numberOfViews, double entropicIndex = 1.0);
+
+  /// Pass 1: adds viewpoint `v` with importance `weight` (unnormalised, >= 0).
+  void AddView(std::size_t v, double weight, const ViewHistogram& h);
+
+  /// Ends pass 1: computes W, p(v), p(o), PMI(o) and Iq(o).
+  void FinishCells();
+
+  /// Pass 2 (after FinishCells): the measures of a view from its histogram.
+  ViewMeasures ComputeViewMeasures(const ViewHistogram& h) const;
+
+  std::size_t GetNumberOfCells() const { return this->S0.size(); }
+  std::size_t GetNumberOfViews() const { return this->Weights.size(); }
+  double GetEntropicIndex() const { return this->Q; }
+
+  /// p(v) (0 for views that see nothing). Valid after FinishCells.
+  const std::vector<double>& GetViewProbabilities() const { return this->PV; }
+  /// a(v), the total weighted visible area of each view.
+  const std::vector<double>& GetViewAreas() const { return this->ViewArea; }
+  /// sum_v a(o,v); 0 = never seen.
+  const std::vector<double>& GetVisibleArea() const { return this->VisibleArea; }
+  /// p(o). Valid after FinishCells.
+  const std::vector<double>& GetCellProbabilities() const { return this->PO; }
+  /// PMI(o) in bits; NaN for never-seen cells. Valid after FinishCells.
+  const std::vector<double>& GetPMI() const { return this->PMI; }
+  /// Iq(o); equals PMI when q == 1; NaN for never-seen cells.
+  const std::vector<double>& GetGeneralizedPMI() const { return this->IQ; }
+  /// I(V,O) = sum_o p(o) PMI(o). Valid after FinishCells.
+  double GetMutualInformation() const { return this->MI; }
+  /// sum_o p(o) Iq(o).
+  double GetGeneralizedMutualInformation() const { return this->MIQ; }
+
+private:
+  double Q = 1.0;
+  std::vector<double> Weights, ViewArea, PV;
+  std::vector<double> S0, S1, TQ, VisibleArea;
+  std::vector<double> PO, PMI, IQ;
+  double W = 0.0, MI = 0.0, MIQ = 0.0;
+};
+
+/**
+ * Maps PMI to an ambient-occlusion value in [0, 1] (1 = fully exposed):
+ * AO = 1 - clamp((PMI - lo) / max(hi - lo, minimumRange), 0, 1), where lo and
+ * hi are the `clipPercent` and 100 - `clipPercent` percentiles of the PMI of
+ * the visible (finite PMI) cells. `minimumRange` (bits) keeps a mesh without
+ * occlusion (a sphere: every PMI within a few hundredths of a bit) from being
+ * stretched into false contrast. NaN PMI (never seen) gives 0.
+ */
+std::vector<float> NormalizeToAmbientOcclusion(
+  const std::vector<double>& pmi, double clipPercent, double minimumRange = 1.0);
+
+} // namespace itao
+
+#endif

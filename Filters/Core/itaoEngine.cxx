@@ -1,0 +1,371 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "itaoEngine.h"
+
+#include "itaoImportance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+namespace itao
+{
+
+void BuildHistogram(const uint32_t* image, std::size_t pixels, const std::vector<double>& weights,
+  const std::vector<uint32_t>& triangleCell, std::vector<double>& scratch, ViewHistogram& h)
+{
+  h.Cells.clear();
+  h.Areas.clear();
+  h.Total = 0.0;
+  const std::size_t nt = triangleCell.size();
+  for (std::size_t p = 0; p < pixels; ++p)
+  {
+    const uint32_t id = image[p];
+    if (id == 0 || id > nt)
+    {
+      continue;
+    }
+    const uint32_t cell = triangleCell[id - 1];
+    double& slot = scratch[cell];
+    if (slot == 0.0)
+    {
+      h.Cells.push_back(cell);
+    }
+    slot += weights[p];
+  }
+  // Sorted cell order makes the sums independent of the pixel order.
+  std::sort(h.Cells.begin(), h.Cells.end());
+  h.Areas.resize(h.Cells.size());
+  for (std::size_t k = 0; k < h.Cells.size(); ++k)
+  {
+    double& slot = scratch[h.Cells[k]];
+    h.Areas[k] = slot;
+    h.Total += slot;
+    slot = 0.0;
+  }
+}
+
+namespace
+{
+
+/// One backend's state through the passes.
+struct Track
+{
+  VisibilityBackend* Backend = nullptr;
+  Result* Out = nullptr;
+  std::vector<uint32_t> Image;
+  std::vector<ViewHistogram> Cache;
+  InformationChannel Channel;
+};
+
+double Pearson(const std::vector<double>& a, const std::vector<double>& b)
+{
+  double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+  {
+    if (std::isfinite(a[i]) && std::isfinite(b[i]))
+    {
+      sa += a[i];
+      sb += b[i];
+      saa += a[i] * a[i];
+      sbb += b[i] * b[i];
+      sab += a[i] * b[i];
+      ++n;
+    }
+  }
+  if (n < 2)
+  {
+    return 1.0;
+  }
+  const double cov = sab - sa * sb / n;
+  const double va = saa - sa * sa / n;
+  const double vb = sbb - sb * sb / n;
+  if (va <= 0 || vb <= 0)
+  {
+    return va == vb ? 1.0 : 0.0;
+  }
+  return cov / std::sqrt(va * vb);
+}
+
+} // namespace
+
+bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, VisibilityBackend* primary,
+  VisibilityBackend* secondary, const ProgressCallback& progress, Result& result,
+  Result* secondaryResult, CrossCheckStats* stats, bool& aborted, std::string& error)
+{
+  aborted = false;
+  if (!primary)
+  {
+    error = "no visibility backend";
+    return false;
+  }
+  const int level = std::max(0, std::min(opt.ViewpointSubdivision, 5));
+  const int R = std::max(16, std::min(opt.Resolution, 4096));
+  const std::size_t nc = input.NumberOfCells;
+  const std::size_t pixels = static_cast<std::size_t>(R) * R;
+
+  std::vector<double> dirs;
+  std::vector<uint32_t> sphereTris;
+  MakeIcosphere(level, dirs, sphereTris);
+  const std::size_t nv = dirs.size() / 3;
+
+  if (opt.Importance == ImportanceMode::Custom && opt.CustomWeights.size() != nv)
+  {
+    error = "Custom importance needs " + std::to_string(nv) + " weights (one per viewpoint), got " +
+      std::to_string(opt.CustomWeights.size());
+    return false;
+  }
+
+  std::vector<Track> tracks(secondary ? 2 : 1);
+  tracks[0].Backend = primary;
+  tracks[0].Out = &result;
+  if (secondary)
+  {
+    tracks[1].Backend = secondary;
+    tracks[1].Out = secondaryResult;
+  }
+  for (auto& t : tracks)
+  {
+    if (!t.Backend->SetScene(input.Triangles, opt.CullBackFaces, error))
+    {
+      error = std::string(t.Backend->GetName()) + ": " + error;
+      return false;
+    }
+    t.Image.assign(pixels, 0);
+    t.Cache.assign(nv, ViewHistogram());
+  }
+
+  auto camera = [&](std::size_t v) {
+    return MakeCamera(&dirs[3 * v], opt.DistanceFactor, opt.Proj, R);
+  };
+  const std::vector<double> pixelWeights = PixelWeights(camera(0), opt.SolidAngleWeighting);
+  std::vector<double> scratch(nc, 0.0);
+
+  const bool needsSelection =
+    opt.Importance == ImportanceMode::BestViews || opt.Importance == ImportanceMode::SalientViews;
+  // Work units for progress: pass 1 renders, pass 2 per-view measures (and
+  // two more passes when a view selection reshapes p(V)).
+  const double totalUnits = static_cast<double>(nv) * (needsSelection ? 4 : 2);
+  double doneUnits = 0;
+  auto step = [&]() {
+    doneUnits += 1;
+    if (progress && !progress(std::min(1.0, doneUnits / totalUnits)))
+    {
+      aborted = true;
+      error = "aborted";
+      return false;
+    }
+    return true;
+  };
+
+  std::size_t cacheBytes = 0;
+  bool cached = true;
+  std::size_t agreeing = 0, union_ = 0;
+
+  auto render = [&](Track& t, std::size_t v) {
+    if (!t.Backend->Render(camera(v), t.Image.data(), error))
+    {
+      error = std::string(t.Backend->GetName()) + ": " + error;
+      return false;
+    }
+    return true;
+  };
+
+  // Pass 1: render every view, histogram it, add it to the channel.
+  auto baseWeight = [&](std::size_t v, const ViewHistogram& h) {
+    switch (opt.Importance)
+    {
+      case ImportanceMode::Uniform:
+        return 1.0;
+      case ImportanceMode::Custom:
+        return opt.CustomWeights[v];
+      default:
+        return h.Total; // ProjectedArea, and the first pass of a selection
+    }
+  };
+  for (auto& t : tracks)
+  {
+    t.Channel.Initialize(nc, nv, opt.EntropicIndex);
+  }
+  ViewHistogram h;
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    for (auto& t : tracks)
+    {
+      if (!render(t, v))
+      {
+        return false;
+      }
+    }
+    if (tracks.size() == 2)
+    {
+      const uint32_t* a = tracks[0].Image.data();
+      const uint32_t* b = tracks[1].Image.data();
+      for (std::size_t p = 0; p < pixels; ++p)
+      {
+        if (a[p] | b[p])
+        {
+          ++union_;
+          agreeing += (a[p] == b[p]);
+        }
+      }
+    }
+    for (auto& t : tracks)
+    {
+      BuildHistogram(t.Image.data(), pixels, pixelWeights, input.TriangleCell, scratch, h);
+      t.Channel.AddView(v, baseWeight(v, h), h);
+      if (cached)
+      {
+        cacheBytes += h.Cells.size() * (sizeof(uint32_t) + sizeof(double));
+        if (cacheBytes > opt.CacheLimitBytes)
+        {
+          cached = false;
+          for (auto& u : tracks)
+          {
+            std::vector<ViewHistogram>().swap(u.Cache);
+          }
+        }
+        else
+        {
+          t.Cache[v] = h;
+        }
+      }
+    }
+    if (!step())
+    {
+      return false;
+    }
+  }
+
+  // A histogram for later passes: from the cache, or rendered again.
+  auto fetch = [&](Track& t, std::size_t v, ViewHistogram& out) -> const ViewHistogram* {
+    if (cached)
+    {
+      return &t.Cache[v];
+    }
+    if (!render(t, v))
+    {
+      return nullptr;
+    }
+    BuildHistogram(t.Image.data(), pixels, pixelWeights, input.TriangleCell, scratch, out);
+    return &out;
+  };
+
+  auto viewPass = [&](Track& t) {
+    Result& r = *t.Out;
+    r.VMI.assign(nv, 0.0);
+    r.ViewEntropy.assign(nv, 0.0);
+    r.GeneralizedVMI.assign(nv, 0.0);
+    for (std::size_t v = 0; v < nv; ++v)
+    {
+      const ViewHistogram* hv = fetch(t, v, h);
+      if (!hv)
+      {
+        return false;
+      }
+      const ViewMeasures m = t.Channel.ComputeViewMeasures(*hv);
+      r.VMI[v] = m.VMI;
+      r.ViewEntropy[v] = m.Entropy;
+      r.GeneralizedVMI[v] = m.GeneralizedMI;
+      if (&t == &tracks[0] && !step())
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+
+  for (auto& t : tracks)
+  {
+    t.Channel.FinishCells();
+    if (!viewPass(t))
+    {
+      return false;
+    }
+    t.Out->BestViewRank.assign(nv, 0);
+  }
+
+  if (needsSelection)
+  {
+    for (auto& t : tracks)
+    {
+      Result& r = *t.Out;
+      std::vector<double> weights;
+      auto source = [&](std::size_t v) { return fetch(t, v, h); };
+      if (!SelectViewImportance(opt, t.Channel, r.VMI, source, input, weights, r.BestViewRank,
+            error))
+      {
+        return false;
+      }
+      t.Channel.Initialize(nc, nv, opt.EntropicIndex);
+      for (std::size_t v = 0; v < nv; ++v)
+      {
+        const ViewHistogram* hv = fetch(t, v, h);
+        if (!hv)
+        {
+          return false;
+        }
+        t.Channel.AddView(v, weights[v], *hv);
+        if (&t == &tracks[0] && !step())
+        {
+          return false;
+        }
+      }
+      t.Channel.FinishCells();
+      if (!viewPass(t))
+      {
+        return false;
+      }
+    }
+  }
+
+  for (auto& t : tracks)
+  {
+    Result& r = *t.Out;
+    const InformationChannel& c = t.Channel;
+    r.PMI = c.GetPMI();
+    r.GeneralizedPMI = c.GetGeneralizedPMI();
+    r.VisibleArea = c.GetVisibleArea();
+    r.CellProbability = c.GetCellProbabilities();
+    r.AmbientOcclusion = NormalizeToAmbientOcclusion(r.PMI, opt.NormalizationClip);
+    r.ViewDirections = dirs;
+    r.ViewTriangles = sphereTris;
+    r.ViewProbability = c.GetViewProbabilities();
+    r.ProjectedArea = c.GetViewAreas();
+    r.MutualInformation = c.GetMutualInformation();
+    r.GeneralizedMutualInformation = c.GetGeneralizedMutualInformation();
+    r.HistogramsCached = cached;
+    r.BestViewpoint = -1;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t v = 0; v < nv; ++v)
+    {
+      if (r.ProjectedArea[v] > 0.0 && r.VMI[v] < best)
+      {
+        best = r.VMI[v];
+        r.BestViewpoint = static_cast<int>(v);
+      }
+    }
+  }
+
+  if (secondary && stats)
+  {
+    stats->Pixels = union_;
+    stats->Agreeing = agreeing;
+    stats->PixelAgreement = union_ ? static_cast<double>(agreeing) / union_ : 1.0;
+    double maxDiff = 0.0;
+    for (std::size_t o = 0; o < nc; ++o)
+    {
+      const double a = result.PMI[o], b = secondaryResult->PMI[o];
+      if (std::isfinite(a) && std::isfinite(b))
+      {
+        maxDiff = std::max(maxDiff, std::fabs(a - b));
+      }
+    }
+    stats->MaxPMIDifference = maxDiff;
+    stats->PMICorrelation = Pearson(result.PMI, secondaryResult->PMI);
+  }
+  return true;
+}
+
+} // namespace itao

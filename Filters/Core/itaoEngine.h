@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file itaoEngine.h
+ * @brief The VTK-free driver: viewpoints -> id images -> histograms -> channel.
+ *
+ * `RunAmbientOcclusion` renders every viewpoint of the icosphere with one
+ * backend (or two, for the cross-check), turns each id image into the
+ * per-cell visible areas a(o,v) of that view, streams them through an
+ * InformationChannel (pass 1) and computes the per-view measures (pass 2)
+ * from a bounded cache of the sparse histograms or, past the cache budget, by
+ * rendering the views again.
+ */
+#ifndef itaoEngine_h
+#define itaoEngine_h
+
+#include "itaoChannel.h"
+#include "itaoTypes.h"
+#include "itaoVisibility.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace itao
+{
+
+enum class ImportanceMode
+{
+  ProjectedArea = 0, ///< p(v) = a(v) / sum a
+  Uniform = 1,       ///< equal p(v) for every view that sees something
+  BestViews = 2,
+  SalientViews = 3,
+  Custom = 4 ///< user weights, one per viewpoint
+};
+
+struct Options
+{
+  int ViewpointSubdivision = 3;   ///< 0..5
+  double DistanceFactor = 3.0;    ///< > 1, camera distance in bounding-sphere radii
+  Projection Proj = Projection::Perspective;
+  int Resolution = 512;           ///< 16..4096
+  bool SolidAngleWeighting = true; ///< false: every pixel counts 1
+  bool CullBackFaces = false;
+  ImportanceMode Importance = ImportanceMode::ProjectedArea;
+  std::vector<double> CustomWeights; ///< Custom: one per viewpoint
+  int NumberOfBestViews = 4;
+  double ImportanceFloor = 1e-3;
+  double NormalizationClip = 0.0; ///< percent, 0..49
+  double EntropicIndex = 1.0;
+  std::size_t CacheLimitBytes = std::size_t(512) << 20; ///< pass-2 histogram cache budget
+};
+
+/// Everything the filter outputs, per cell and per viewpoint.
+struct Result
+{
+  // per cell (size = number of cells)
+  std::vector<double> PMI;          ///< NaN where never seen
+  std::vector<double> GeneralizedPMI;
+  std::vector<double> VisibleArea;
+  std::vector<float> AmbientOcclusion;
+  std::vector<double> CellProbability;
+  // per viewpoint (size = number of viewpoints)
+  std::vector<double> ViewDirections; ///< xyz, unit
+  std::vector<uint32_t> ViewTriangles; ///< icosphere connectivity
+  std::vector<double> VMI, ViewProbability, ViewEntropy, ProjectedArea, GeneralizedVMI;
+  std::vector<int> BestViewRank; ///< 1..N for selected views (BestViews/SalientViews), else 0
+  double MutualInformation = 0.0;
+  double GeneralizedMutualInformation = 0.0;
+  int BestViewpoint = -1;
+  bool HistogramsCached = true; ///< false when pass 2 re-rendered
+};
+
+/// Cross-check statistics (two backends).
+struct CrossCheckStats
+{
+  std::size_t Pixels = 0;      ///< pixels non-background in at least one backend
+  std::size_t Agreeing = 0;    ///< of those, pixels with the same id in both
+  double PixelAgreement = 1.0; ///< Agreeing / Pixels
+  double MaxPMIDifference = 0.0;
+  double PMICorrelation = 1.0; ///< Pearson, over cells seen by both
+};
+
+/// The input surface: triangles over normalised points, each mapped to a cell.
+struct SurfaceInput
+{
+  Scene Triangles;
+  std::vector<uint32_t> TriangleCell; ///< size = number of triangles
+  std::size_t NumberOfCells = 0;
+};
+
+/// Progress in [0,1]; return false to abort.
+using ProgressCallback = std::function<bool(double)>;
+
+/**
+ * Runs the whole computation. `primary` is required; `secondary` (may be
+ * null) turns on the cross-check, filling `secondaryResult` and `stats`.
+ * Returns false with `error` set on failure or abort (then `aborted` is true).
+ */
+bool RunAmbientOcclusion(const SurfaceInput& input, const Options& options,
+  VisibilityBackend* primary, VisibilityBackend* secondary, const ProgressCallback& progress,
+  Result& result, Result* secondaryResult, CrossCheckStats* stats, bool& aborted,
+  std::string& error);
+
+/**
+ * Builds the sparse histogram of one id image: a(o,v) = sum of the weights of
+ * the pixels showing a triangle of cell o. `scratch` (size = cells, zeroed)
+ * is left zeroed.
+ */
+void BuildHistogram(const uint32_t* image, std::size_t pixels, const std::vector<double>& weights,
+  const std::vector<uint32_t>& triangleCell, std::vector<double>& scratch, ViewHistogram& h);
+
+} // namespace itao
+
+#endif

@@ -1,0 +1,555 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkInformationAmbientOcclusion.h"
+
+#include "itaoEngine.h"
+#include "itaoVisibility.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolygon.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkInformationAmbientOcclusion);
+
+namespace
+{
+
+/// Triangles of the input in original (double) coordinates, before normalisation.
+struct SurfaceBuilder
+{
+  std::vector<vtkIdType> Tris;      ///< point ids, 3 per triangle
+  std::vector<uint32_t> TriCell;    ///< cell of each triangle
+  std::vector<double> CellArea;     ///< geometric area per cell
+  vtkIdType SkippedCells = 0;       ///< cells with a non-finite coordinate
+  vtkIdType SurfaceCells = 0;       ///< polygonal cells
+};
+
+bool FinitePoint(vtkPoints* pts, vtkIdType id)
+{
+  double x[3];
+  pts->GetPoint(id, x);
+  return std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]);
+}
+
+double TriangleArea(vtkPoints* pts, vtkIdType a, vtkIdType b, vtkIdType c)
+{
+  double p[3], q[3], r[3];
+  pts->GetPoint(a, p);
+  pts->GetPoint(b, q);
+  pts->GetPoint(c, r);
+  const double u[3] = { q[0] - p[0], q[1] - p[1], q[2] - p[2] };
+  const double v[3] = { r[0] - p[0], r[1] - p[1], r[2] - p[2] };
+  const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+    u[0] * v[1] - u[1] * v[0] };
+  return 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+}
+
+/**
+ * Triangulates the polygonal cells of `pd` (polys: triangles, quads,
+ * polygons; strips), recording for each triangle the cell it came from.
+ * Vertices and lines contribute no triangle.
+ */
+void Triangulate(vtkPolyData* pd, SurfaceBuilder& s)
+{
+  const vtkIdType nc = pd->GetNumberOfCells();
+  s.CellArea.assign(nc, 0.0);
+  vtkPoints* pts = pd->GetPoints();
+  if (!pts || nc == 0)
+  {
+    return;
+  }
+  vtkNew<vtkIdList> cellPts;
+  vtkNew<vtkIdList> local;
+  vtkNew<vtkPolygon> polygon;
+  auto addTri = [&](vtkIdType cell, vtkIdType a, vtkIdType b, vtkIdType c) {
+    s.Tris.push_back(a);
+    s.Tris.push_back(b);
+    s.Tris.push_back(c);
+    s.TriCell.push_back(static_cast<uint32_t>(cell));
+    s.CellArea[cell] += TriangleArea(pts, a, b, c);
+  };
+  for (vtkIdType cell = 0; cell < nc; ++cell)
+  {
+    const int type = pd->GetCellType(cell);
+    if (type != VTK_TRIANGLE && type != VTK_QUAD && type != VTK_POLYGON &&
+      type != VTK_TRIANGLE_STRIP && type != VTK_PIXEL)
+    {
+      continue;
+    }
+    pd->GetCellPoints(cell, cellPts);
+    const vtkIdType n = cellPts->GetNumberOfIds();
+    if (n < 3)
+    {
+      continue;
+    }
+    ++s.SurfaceCells;
+    bool finite = true;
+    for (vtkIdType k = 0; k < n && finite; ++k)
+    {
+      finite = FinitePoint(pts, cellPts->GetId(k));
+    }
+    if (!finite)
+    {
+      ++s.SkippedCells;
+      continue;
+    }
+    const vtkIdType* ids = cellPts->GetPointer(0);
+    switch (type)
+    {
+      case VTK_TRIANGLE:
+        addTri(cell, ids[0], ids[1], ids[2]);
+        break;
+      case VTK_QUAD:
+        addTri(cell, ids[0], ids[1], ids[2]);
+        addTri(cell, ids[0], ids[2], ids[3]);
+        break;
+      case VTK_PIXEL: // 0 1 3 2 around
+        addTri(cell, ids[0], ids[1], ids[3]);
+        addTri(cell, ids[0], ids[3], ids[2]);
+        break;
+      case VTK_TRIANGLE_STRIP:
+        for (vtkIdType k = 0; k + 2 < n; ++k)
+        {
+          // Alternate the winding so every triangle keeps the strip's orientation.
+          if (k % 2 == 0)
+          {
+            addTri(cell, ids[k], ids[k + 1], ids[k + 2]);
+          }
+          else
+          {
+            addTri(cell, ids[k + 1], ids[k], ids[k + 2]);
+          }
+        }
+        break;
+      default: // VTK_POLYGON
+        if (n == 3)
+        {
+          addTri(cell, ids[0], ids[1], ids[2]);
+          break;
+        }
+        polygon->Initialize(static_cast<int>(n), ids, pts);
+        local->Reset();
+        if (polygon->Triangulate(local) && local->GetNumberOfIds() == 3 * (n - 2))
+        {
+          for (vtkIdType k = 0; k + 2 < local->GetNumberOfIds(); k += 3)
+          {
+            addTri(cell, ids[local->GetId(k)], ids[local->GetId(k + 1)], ids[local->GetId(k + 2)]);
+          }
+        }
+        else
+        {
+          // Degenerate polygon: a fan covers whatever area it has.
+          for (vtkIdType k = 1; k + 1 < n; ++k)
+          {
+            addTri(cell, ids[0], ids[k], ids[k + 1]);
+          }
+        }
+        break;
+    }
+  }
+}
+
+/// Bounding sphere: centre of the bounding box of the triangles' points, radius to the farthest.
+bool BoundingSphere(vtkPoints* pts, const std::vector<vtkIdType>& tris, double c[3], double& r)
+{
+  double lo[3] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+    std::numeric_limits<double>::max() };
+  double hi[3] = { -lo[0], -lo[1], -lo[2] };
+  double x[3];
+  for (vtkIdType id : tris)
+  {
+    pts->GetPoint(id, x);
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], x[k]);
+      hi[k] = std::max(hi[k], x[k]);
+    }
+  }
+  if (tris.empty())
+  {
+    return false;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    c[k] = 0.5 * (lo[k] + hi[k]);
+  }
+  double r2 = 0.0;
+  for (vtkIdType id : tris)
+  {
+    pts->GetPoint(id, x);
+    r2 = std::max(r2, (x[0] - c[0]) * (x[0] - c[0]) + (x[1] - c[1]) * (x[1] - c[1]) +
+        (x[2] - c[2]) * (x[2] - c[2]));
+  }
+  r = std::sqrt(r2);
+  return r > 0.0 && std::isfinite(r);
+}
+
+template <class ArrayT, class T>
+vtkSmartPointer<ArrayT> MakeArray(const char* name, const std::vector<T>& values)
+{
+  auto a = vtkSmartPointer<ArrayT>::New();
+  a->SetName(name);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    a->SetValue(static_cast<vtkIdType>(i), values[i]);
+  }
+  return a;
+}
+
+template <class ArrayT>
+void AddScalarField(vtkFieldData* fd, const char* name, double value)
+{
+  vtkNew<ArrayT> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
+}
+
+/// Point values: area-weighted average of the adjacent cells with a finite value.
+std::vector<double> CellToPoint(vtkPolyData* pd, const std::vector<double>& cellValues,
+  const std::vector<double>& cellArea)
+{
+  const vtkIdType np = pd->GetNumberOfPoints();
+  std::vector<double> sum(np, 0.0), wsum(np, 0.0);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType cell = 0; cell < pd->GetNumberOfCells(); ++cell)
+  {
+    const double v = cellValues[cell];
+    const double w = cellArea[cell];
+    if (!std::isfinite(v) || !(w > 0.0))
+    {
+      continue;
+    }
+    pd->GetCellPoints(cell, ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      sum[ids->GetId(k)] += w * v;
+      wsum[ids->GetId(k)] += w;
+    }
+  }
+  std::vector<double> out(np, std::numeric_limits<double>::quiet_NaN());
+  for (vtkIdType p = 0; p < np; ++p)
+  {
+    if (wsum[p] > 0.0)
+    {
+      out[p] = sum[p] / wsum[p];
+    }
+  }
+  return out;
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkInformationAmbientOcclusion::vtkInformationAmbientOcclusion()
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(2);
+}
+
+vtkInformationAmbientOcclusion::~vtkInformationAmbientOcclusion() = default;
+
+//------------------------------------------------------------------------------
+const char* vtkInformationAmbientOcclusion::GetBackendName(int backend)
+{
+  switch (backend)
+  {
+    case OSMESA:
+      return "OSMesa";
+    case EMBREE:
+      return "Embree";
+    case CROSS_CHECK:
+      return "CrossCheck";
+    default:
+      return "Unknown";
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkInformationAmbientOcclusion::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    return 1;
+  }
+  return 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkInformationAmbientOcclusion::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* sphere = vtkPolyData::GetData(outputVector, 1);
+  if (!input || !output || !sphere)
+  {
+    vtkErrorMacro("Missing input or output.");
+    return 0;
+  }
+  output->ShallowCopy(input);
+  sphere->Initialize();
+
+  const vtkIdType nc = input->GetNumberOfCells();
+  const vtkIdType np = input->GetNumberOfPoints();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+
+  // Arrays sized to the input, filled as "never seen"; overwritten below.
+  std::vector<double> pmi(nc, nan), gpmi(nc, nan), visibleArea(nc, 0.0);
+  std::vector<float> ao(nc, 0.0f);
+  itao::Result result;
+  bool computed = false;
+
+  SurfaceBuilder surface;
+  Triangulate(input, surface);
+  if (surface.SkippedCells > 0)
+  {
+    vtkWarningMacro(<< surface.SkippedCells
+                    << " cell(s) with a non-finite coordinate were skipped (they get NaN PMI).");
+  }
+  if (nc > 0 && surface.SurfaceCells == 0)
+  {
+    vtkWarningMacro("The input has no polygons: nothing to occlude.");
+  }
+  if (static_cast<unsigned long long>(nc) > 0xFFFFFFFEull)
+  {
+    vtkErrorMacro("More than 2^32 - 2 cells are not supported.");
+    return 1;
+  }
+
+  double centre[3] = { 0, 0, 0 }, radius = 1.0;
+  if (!surface.TriCell.empty() && !BoundingSphere(input->GetPoints(), surface.Tris, centre, radius))
+  {
+    vtkWarningMacro("The polygons have no extent (all points coincide): nothing to occlude.");
+    surface.Tris.clear();
+    surface.TriCell.clear();
+  }
+
+  if (!surface.TriCell.empty())
+  {
+    itao::SurfaceInput in;
+    in.NumberOfCells = static_cast<std::size_t>(nc);
+    in.TriangleCell = surface.TriCell;
+    // Normalise in double (bounding sphere -> unit sphere), then store floats,
+    // so that huge offsets and scales keep full float precision.
+    vtkPoints* pts = input->GetPoints();
+    in.Triangles.Points.resize(3 * static_cast<std::size_t>(np));
+    double x[3];
+    for (vtkIdType p = 0; p < np; ++p)
+    {
+      pts->GetPoint(p, x);
+      for (int k = 0; k < 3; ++k)
+      {
+        const double t = (x[k] - centre[k]) / radius;
+        in.Triangles.Points[3 * p + k] = std::isfinite(t) ? static_cast<float>(t) : 0.0f;
+      }
+    }
+    in.Triangles.Triangles.assign(surface.Tris.begin(), surface.Tris.end());
+
+    itao::Options opt;
+    opt.ViewpointSubdivision = this->ViewpointSubdivision;
+    opt.DistanceFactor = this->DistanceFactor;
+    opt.Proj = this->Projection == ORTHOGRAPHIC ? itao::Projection::Orthographic
+                                                : itao::Projection::Perspective;
+    opt.Resolution = this->Resolution;
+    opt.SolidAngleWeighting = this->PixelWeighting == SOLID_ANGLE;
+    opt.CullBackFaces = this->CullBackFaces;
+    opt.Importance = static_cast<itao::ImportanceMode>(this->ImportanceMode);
+    opt.NumberOfBestViews = this->NumberOfBestViews;
+    opt.ImportanceFloor = this->ImportanceFloor;
+    opt.NormalizationClip = this->NormalizationClip;
+    opt.EntropicIndex = this->EntropicIndex;
+    opt.CacheLimitBytes = static_cast<std::size_t>(this->VisibilityCacheSize) << 20;
+
+    std::string error;
+    std::unique_ptr<itao::VisibilityBackend> gl, rt;
+    if (this->Backend == OSMESA || this->Backend == CROSS_CHECK)
+    {
+      gl = itao::CreateOSMesaBackend(error);
+      if (!gl)
+      {
+        vtkErrorMacro(<< "OSMesa backend unavailable: " << error
+                      << " (the Embree backend works without it: Backend = Embree).");
+      }
+    }
+    if (this->Backend == EMBREE || this->Backend == CROSS_CHECK)
+    {
+      rt = itao::CreateEmbreeBackend(this->NumberOfThreads, error);
+      if (!rt)
+      {
+        vtkErrorMacro(<< "Embree backend unavailable: " << error);
+      }
+    }
+    const bool ready = this->Backend == OSMESA ? bool(gl)
+      : this->Backend == EMBREE                ? bool(rt)
+                                               : (gl && rt);
+    if (!ready)
+    {
+      // The geometry passes through without AO arrays: nothing silently wrong.
+      return 1;
+    }
+    itao::VisibilityBackend* primary = gl ? gl.get() : rt.get();
+    itao::VisibilityBackend* secondary = (gl && rt) ? rt.get() : nullptr;
+    itao::Result second;
+    itao::CrossCheckStats stats;
+    bool aborted = false;
+    auto progress = [this](double p) {
+      this->UpdateProgress(p);
+      return !this->CheckAbort();
+    };
+    if (!itao::RunAmbientOcclusion(in, opt, primary, secondary, progress, result,
+          secondary ? &second : nullptr, secondary ? &stats : nullptr, aborted, error))
+    {
+      if (aborted)
+      {
+        output->Initialize();
+        return 1;
+      }
+      vtkErrorMacro(<< error);
+      return 1;
+    }
+    computed = true;
+    pmi = result.PMI;
+    gpmi = result.GeneralizedPMI;
+    visibleArea = result.VisibleArea;
+    ao = this->EntropicIndex == 1.0
+      ? result.AmbientOcclusion
+      : itao::NormalizeToAmbientOcclusion(result.GeneralizedPMI, this->NormalizationClip);
+
+    vtkFieldData* fd = output->GetFieldData();
+    if (secondary)
+    {
+      AddScalarField<vtkDoubleArray>(fd, "CrossCheckPixelAgreement", stats.PixelAgreement);
+      AddScalarField<vtkDoubleArray>(fd, "CrossCheckMaxPMIDifference", stats.MaxPMIDifference);
+      AddScalarField<vtkDoubleArray>(fd, "CrossCheckPMICorrelation", stats.PMICorrelation);
+      if (stats.PixelAgreement < 0.99)
+      {
+        vtkWarningMacro(<< "OSMesa and Embree agree on only " << 100.0 * stats.PixelAgreement
+                        << "% of the covered pixels (expected >= 99%).");
+      }
+    }
+  }
+
+  // Port 0: cell and point arrays, always sized to the input.
+  vtkCellData* cd = output->GetCellData();
+  cd->AddArray(MakeArray<vtkDoubleArray>("PMI", pmi));
+  cd->AddArray(MakeArray<vtkFloatArray>("InformationAO", ao));
+  cd->AddArray(MakeArray<vtkDoubleArray>("VisibleArea", visibleArea));
+  if (this->EntropicIndex != 1.0)
+  {
+    cd->AddArray(MakeArray<vtkDoubleArray>("GeneralizedPMI", gpmi));
+  }
+  std::vector<double> aoCell(ao.begin(), ao.end());
+  for (std::size_t i = 0; i < aoCell.size(); ++i)
+  {
+    if (!std::isfinite(pmi[i]))
+    {
+      aoCell[i] = nan; // excluded from the point average
+    }
+  }
+  const std::vector<double> pointPMI = CellToPoint(input, pmi, surface.CellArea);
+  std::vector<double> pointAO = CellToPoint(input, aoCell, surface.CellArea);
+  std::vector<float> pointAOf(pointAO.size());
+  for (std::size_t i = 0; i < pointAO.size(); ++i)
+  {
+    pointAOf[i] = std::isfinite(pointAO[i]) ? static_cast<float>(pointAO[i]) : 0.0f;
+  }
+  vtkPointData* pdOut = output->GetPointData();
+  pdOut->AddArray(MakeArray<vtkDoubleArray>("PMI", pointPMI));
+  pdOut->AddArray(MakeArray<vtkFloatArray>("InformationAO", pointAOf));
+  pdOut->SetActiveScalars("InformationAO");
+
+  vtkFieldData* fd = output->GetFieldData();
+  AddScalarField<vtkDoubleArray>(fd, "MutualInformation", computed ? result.MutualInformation : 0.0);
+  AddScalarField<vtkIntArray>(fd, "BestViewpoint", computed ? result.BestViewpoint : -1);
+  if (this->EntropicIndex != 1.0)
+  {
+    AddScalarField<vtkDoubleArray>(
+      fd, "GeneralizedMutualInformation", computed ? result.GeneralizedMutualInformation : 0.0);
+  }
+  vtkNew<vtkStringArray> backendName;
+  backendName->SetName("Backend");
+  backendName->InsertNextValue(GetBackendName(this->Backend));
+  fd->AddArray(backendName);
+
+  // Port 1: the viewpoint sphere at the camera positions.
+  if (computed)
+  {
+    const std::size_t nv = result.ViewDirections.size() / 3;
+    vtkNew<vtkPoints> vp;
+    vp->SetDataTypeToDouble();
+    vp->SetNumberOfPoints(static_cast<vtkIdType>(nv));
+    const double d = this->DistanceFactor * radius;
+    for (std::size_t v = 0; v < nv; ++v)
+    {
+      vp->SetPoint(static_cast<vtkIdType>(v), centre[0] + d * result.ViewDirections[3 * v],
+        centre[1] + d * result.ViewDirections[3 * v + 1],
+        centre[2] + d * result.ViewDirections[3 * v + 2]);
+    }
+    vtkNew<vtkCellArray> tris;
+    for (std::size_t t = 0; t + 2 < result.ViewTriangles.size(); t += 3)
+    {
+      const vtkIdType ids[3] = { result.ViewTriangles[t], result.ViewTriangles[t + 1],
+        result.ViewTriangles[t + 2] };
+      tris->InsertNextCell(3, ids);
+    }
+    sphere->SetPoints(vp);
+    sphere->SetPolys(tris);
+    vtkPointData* spd = sphere->GetPointData();
+    spd->AddArray(MakeArray<vtkDoubleArray>("VMI", result.VMI));
+    spd->AddArray(MakeArray<vtkDoubleArray>("ViewpointProbability", result.ViewProbability));
+    spd->AddArray(MakeArray<vtkDoubleArray>("ViewpointEntropy", result.ViewEntropy));
+    spd->AddArray(MakeArray<vtkDoubleArray>("ProjectedArea", result.ProjectedArea));
+    if (this->EntropicIndex != 1.0)
+    {
+      spd->AddArray(MakeArray<vtkDoubleArray>("GeneralizedVMI", result.GeneralizedVMI));
+    }
+    spd->SetActiveScalars("VMI");
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkInformationAmbientOcclusion::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ViewpointSubdivision: " << this->ViewpointSubdivision << "\n";
+  os << indent << "DistanceFactor: " << this->DistanceFactor << "\n";
+  os << indent << "Projection: " << (this->Projection == ORTHOGRAPHIC ? "Orthographic" : "Perspective")
+     << "\n";
+  os << indent << "Resolution: " << this->Resolution << "\n";
+  os << indent << "PixelWeighting: "
+     << (this->PixelWeighting == PIXEL_COUNT ? "PixelCount" : "SolidAngle") << "\n";
+  os << indent << "CullBackFaces: " << (this->CullBackFaces ? "On" : "Off") << "\n";
+  os << indent << "ImportanceMode: " << this->ImportanceMode << "\n";
+  os << indent << "NumberOfBestViews: " << this->NumberOfBestViews << "\n";
+  os << indent << "ImportanceFloor: " << this->ImportanceFloor << "\n";
+  os << indent << "NormalizationClip: " << this->NormalizationClip << "\n";
+  os << indent << "EntropicIndex: " << this->EntropicIndex << "\n";
+  os << indent << "Backend: " << GetBackendName(this->Backend) << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "VisibilityCacheSize: " << this->VisibilityCacheSize << " MiB\n";
+}

@@ -1,0 +1,241 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkInformationAmbientOcclusion
+ * @brief   Information-theoretic ambient occlusion: polygonal and viewpoint
+ *          mutual information of the channel between viewpoints and polygons.
+ *
+ * The filter renders the mesh from every vertex of an icosphere of viewpoints
+ * around it (642 by default) into images whose pixels hold the id of the
+ * visible cell, and builds the information channel V -> O of González, Sbert
+ * and Feixas, "An Information-Theoretic Ambient Occlusion":
+ * p(o|v) is the normalised visible projected area of cell o seen from v, p(v)
+ * the viewpoint importance, p(o) = sum_v p(v) p(o|v). It outputs
+ *
+ * - port 0: the input mesh (geometry and attributes passed through) with cell
+ *   arrays `PMI` (double, polygonal mutual information
+ *   PMI(o) = sum_v p(v|o) log2(p(v|o)/p(v)) in bits, NaN for never-seen cells),
+ *   `InformationAO` (float in [0, 1], 1 = fully exposed, 0 for never-seen
+ *   cells), `VisibleArea` (double, sum over views of the weighted visible
+ *   area, 0 = never seen); point arrays `InformationAO` and `PMI` (the
+ *   area-weighted average of the adjacent visible cells); field data
+ *   `MutualInformation` I(V,O), `BestViewpoint` (the viewpoint of lowest VMI)
+ *   and `Backend`. With CrossCheck also `CrossCheckPixelAgreement`,
+ *   `CrossCheckMaxPMIDifference` and `CrossCheckPMICorrelation`.
+ * - port 1: the viewpoint sphere (icosphere points at the camera positions and
+ *   its triangles) with point arrays `VMI`, `ViewpointProbability` p(v),
+ *   `ViewpointEntropy` and `ProjectedArea` a(v).
+ *
+ * Polygons, quads and triangle strips are triangulated internally and their
+ * results mapped back to the original cells; vertices and lines get NaN `PMI`,
+ * 0 `InformationAO` and 0 `VisibleArea`. Every array has exactly the input's
+ * number of cells or points. Cells with a non-finite coordinate are skipped
+ * (counted in a warning).
+ *
+ * `InformationAO` = 1 - clamp((PMI - lo) / max(hi - lo, 1 bit)) with lo/hi the
+ * NormalizationClip and 100 - NormalizationClip percentiles of the visible
+ * cells' PMI: plain min-max normalisation when the PMI spans more than one bit
+ * (any real occlusion), while a mesh without occlusion (a sphere) is not
+ * stretched into false contrast.
+ *
+ * Memory grows with cells + viewpoints: the per-cell and per-view sums are
+ * streamed, and the per-view measures, which need the final p(o), come from
+ * a cache of the sparse per-view histograms bounded by VisibilityCacheSize
+ * (past it, the views are rendered a second time).
+ *
+ * Backends: OSMesa (default; software OpenGL 3.3 loaded at run time, on a
+ * thread of its own so that the application's OpenGL is untouched), Embree
+ * (ray casting), CrossCheck (both; the OSMesa result is output).
+ */
+#ifndef vtkInformationAmbientOcclusion_h
+#define vtkInformationAmbientOcclusion_h
+
+#include "ITAOFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class ITAOFILTERS_EXPORT vtkInformationAmbientOcclusion : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkInformationAmbientOcclusion* New();
+  vtkTypeMacro(vtkInformationAmbientOcclusion, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum ProjectionTypes
+  {
+    PERSPECTIVE = 0,
+    ORTHOGRAPHIC = 1
+  };
+  enum PixelWeightingTypes
+  {
+    SOLID_ANGLE = 0,
+    PIXEL_COUNT = 1
+  };
+  enum ImportanceModes
+  {
+    PROJECTED_AREA = 0,
+    UNIFORM = 1,
+    BEST_VIEWS = 2,
+    SALIENT_VIEWS = 3,
+    CUSTOM = 4
+  };
+  enum BackendTypes
+  {
+    OSMESA = 0,
+    EMBREE = 1,
+    CROSS_CHECK = 2
+  };
+
+  ///@{
+  /**
+   * Icosphere subdivision level of the viewpoint sphere: 0..5 gives 12, 42,
+   * 162, 642, 2562, 10242 viewpoints. Default 3 (642, as in the paper).
+   */
+  vtkSetClampMacro(ViewpointSubdivision, int, 0, 5);
+  vtkGetMacro(ViewpointSubdivision, int);
+  ///@}
+
+  ///@{
+  /**
+   * Camera distance from the bounding-sphere centre, in bounding-sphere radii.
+   * Range 1.001..1000, default 3. Every camera looks at the centre with a
+   * frustum that just contains the bounding sphere.
+   */
+  vtkSetClampMacro(DistanceFactor, double, 1.001, 1000.0);
+  vtkGetMacro(DistanceFactor, double);
+  ///@}
+
+  ///@{
+  /** Perspective (default) or Orthographic cameras. */
+  vtkSetClampMacro(Projection, int, PERSPECTIVE, ORTHOGRAPHIC);
+  vtkGetMacro(Projection, int);
+  void SetProjectionToPerspective() { this->SetProjection(PERSPECTIVE); }
+  void SetProjectionToOrthographic() { this->SetProjection(ORTHOGRAPHIC); }
+  ///@}
+
+  ///@{
+  /**
+   * Image side in pixels, 16..4096, default 512. Above the GL renderbuffer
+   * limit the OSMesa backend renders in tiles.
+   */
+  vtkSetClampMacro(Resolution, int, 16, 4096);
+  vtkGetMacro(Resolution, int);
+  ///@}
+
+  ///@{
+  /**
+   * How a pixel counts in the visible area a(o,v): SolidAngle (default, the
+   * pixel's solid angle seen from the viewpoint, i.e. the area on the sphere
+   * of directions; orthographic pixels all weigh the same) or PixelCount
+   * (every pixel 1, as the paper's implementation counted).
+   */
+  vtkSetClampMacro(PixelWeighting, int, SOLID_ANGLE, PIXEL_COUNT);
+  vtkGetMacro(PixelWeighting, int);
+  ///@}
+
+  ///@{
+  /** Back faces are invisible when on (default off: both sides count). */
+  vtkSetMacro(CullBackFaces, bool);
+  vtkGetMacro(CullBackFaces, bool);
+  vtkBooleanMacro(CullBackFaces, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Viewpoint importance p(V): ProjectedArea (default, p(v) proportional to
+   * the projected area of the whole object), Uniform, BestViews,
+   * SalientViews, Custom.
+   */
+  vtkSetClampMacro(ImportanceMode, int, PROJECTED_AREA, CUSTOM);
+  vtkGetMacro(ImportanceMode, int);
+  ///@}
+
+  ///@{
+  /** Views selected by BestViews/SalientViews, 1..64, default 4. */
+  vtkSetClampMacro(NumberOfBestViews, int, 1, 64);
+  vtkGetMacro(NumberOfBestViews, int);
+  ///@}
+
+  ///@{
+  /**
+   * Importance of the views not selected by BestViews/SalientViews, relative
+   * to a selected view's, 0..1, default 1e-3.
+   */
+  vtkSetClampMacro(ImportanceFloor, double, 0.0, 1.0);
+  vtkGetMacro(ImportanceFloor, double);
+  ///@}
+
+  ///@{
+  /**
+   * Percentile clipped at both ends of the visible cells' PMI before it is
+   * normalised to InformationAO, 0..49, default 0 (min-max).
+   */
+  vtkSetClampMacro(NormalizationClip, double, 0.0, 49.0);
+  vtkGetMacro(NormalizationClip, double);
+  ///@}
+
+  ///@{
+  /**
+   * Havrda-Charvat/Tsallis entropic index q, 0.1..3, default 1 (Shannon).
+   * For q != 1 the cell array `GeneralizedPMI`, the viewpoint array
+   * `GeneralizedVMI` and the field `GeneralizedMutualInformation` are added,
+   * and `InformationAO` is computed from the generalised measure.
+   */
+  vtkSetClampMacro(EntropicIndex, double, 0.1, 3.0);
+  vtkGetMacro(EntropicIndex, double);
+  ///@}
+
+  ///@{
+  /** Visibility backend: OSMesa (default), Embree or CrossCheck. */
+  vtkSetClampMacro(Backend, int, OSMESA, CROSS_CHECK);
+  vtkGetMacro(Backend, int);
+  void SetBackendToOSMesa() { this->SetBackend(OSMESA); }
+  void SetBackendToEmbree() { this->SetBackend(EMBREE); }
+  void SetBackendToCrossCheck() { this->SetBackend(CROSS_CHECK); }
+  ///@}
+
+  ///@{
+  /** Threads for the Embree backend, 0 = all hardware threads (default). */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /**
+   * Budget in MiB for the cache of per-view histograms that the second pass
+   * (per-view measures) reads; past it the views are rendered again.
+   * 0..65536, default 512.
+   */
+  vtkSetClampMacro(VisibilityCacheSize, int, 0, 65536);
+  vtkGetMacro(VisibilityCacheSize, int);
+  ///@}
+
+  /** The backend's name for an enum value ("OSMesa", "Embree", "CrossCheck"). */
+  static const char* GetBackendName(int backend);
+
+protected:
+  vtkInformationAmbientOcclusion();
+  ~vtkInformationAmbientOcclusion() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int ViewpointSubdivision = 3;
+  double DistanceFactor = 3.0;
+  int Projection = PERSPECTIVE;
+  int Resolution = 512;
+  int PixelWeighting = SOLID_ANGLE;
+  bool CullBackFaces = false;
+  int ImportanceMode = PROJECTED_AREA;
+  int NumberOfBestViews = 4;
+  double ImportanceFloor = 1e-3;
+  double NormalizationClip = 0.0;
+  double EntropicIndex = 1.0;
+  int Backend = OSMESA;
+  int NumberOfThreads = 0;
+  int VisibilityCacheSize = 512;
+
+private:
+  vtkInformationAmbientOcclusion(const vtkInformationAmbientOcclusion&) = delete;
+  void operator=(const vtkInformationAmbientOcclusion&) = delete;
+};
+
+#endif

@@ -1,0 +1,194 @@
+// The channel maths on hand-made counts, against values worked out by hand.
+#include "itaoChannel.h"
+#include "itaoEngine.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace
+{
+itao::ViewHistogram Hist(std::vector<uint32_t> cells, std::vector<double> areas)
+{
+  itao::ViewHistogram h;
+  h.Cells = std::move(cells);
+  h.Areas = std::move(areas);
+  for (double a : h.Areas)
+  {
+    h.Total += a;
+  }
+  return h;
+}
+
+/*
+ * Two views, four cells (cell 3 never seen), plus a third view that sees nothing.
+ *   view 0: a = (2, 2, 0, 0)  -> p(O|v0) = (1/2, 1/2, 0, 0), a(v0) = 4
+ *   view 1: a = (0, 1, 3, 0)  -> p(O|v1) = (0, 1/4, 3/4, 0), a(v1) = 4
+ *   view 2: a = 0            -> p(v2) = 0
+ * Projected area: p(v) = (1/2, 1/2, 0); p(o) = (1/4, 3/8, 3/8, 0).
+ *   PMI(0) = 1 * log2(1 / (1/2)) = 1            (seen only from v0)
+ *   PMI(1) = 2/3 log2(4/3) + 1/3 log2(2/3)      (p(V|o1) = (2/3, 1/3))
+ *   PMI(2) = 1                                   (seen only from v1)
+ *   PMI(3) = NaN                                 (p(o) = 0)
+ *   VMI(v0) = 1/2 log2(2) + 1/2 log2(4/3)
+ *   VMI(v1) = 1/4 log2(2/3) + 3/4 log2(2)
+ *   H(v0) = 1, H(v1) = 2 - 3/4 log2(3)
+ */
+const std::vector<itao::ViewHistogram> Views = { Hist({ 0, 1 }, { 2, 2 }),
+  Hist({ 1, 2 }, { 1, 3 }), Hist({}, {}) };
+
+itao::InformationChannel Build(const std::vector<double>& weights, double q = 1.0)
+{
+  itao::InformationChannel c;
+  c.Initialize(4, 3, q);
+  for (std::size_t v = 0; v < Views.size(); ++v)
+  {
+    c.AddView(v, weights[v], Views[v]);
+  }
+  c.FinishCells();
+  return c;
+}
+}
+
+TEST(Channel, HandWorkedProjectedArea)
+{
+  const auto c = Build({ 4, 4, 0 });
+  const auto& pv = c.GetViewProbabilities();
+  EXPECT_DOUBLE_EQ(pv[0], 0.5);
+  EXPECT_DOUBLE_EQ(pv[1], 0.5);
+  EXPECT_DOUBLE_EQ(pv[2], 0.0);
+  const auto& po = c.GetCellProbabilities();
+  EXPECT_DOUBLE_EQ(po[0], 0.25);
+  EXPECT_DOUBLE_EQ(po[1], 0.375);
+  EXPECT_DOUBLE_EQ(po[2], 0.375);
+  EXPECT_DOUBLE_EQ(po[3], 0.0);
+  const auto& pmi = c.GetPMI();
+  EXPECT_NEAR(pmi[0], 1.0, 1e-14);
+  EXPECT_NEAR(pmi[1], 2.0 / 3 * std::log2(4.0 / 3) + 1.0 / 3 * std::log2(2.0 / 3), 1e-14);
+  EXPECT_NEAR(pmi[2], 1.0, 1e-14);
+  EXPECT_TRUE(std::isnan(pmi[3]));
+  EXPECT_DOUBLE_EQ(c.GetVisibleArea()[1], 3.0);
+  EXPECT_DOUBLE_EQ(c.GetVisibleArea()[3], 0.0);
+
+  const auto m0 = c.ComputeViewMeasures(Views[0]);
+  const auto m1 = c.ComputeViewMeasures(Views[1]);
+  const auto m2 = c.ComputeViewMeasures(Views[2]);
+  const double vmi0 = 0.5 + 0.5 * std::log2(4.0 / 3);
+  const double vmi1 = 0.25 * std::log2(2.0 / 3) + 0.75;
+  EXPECT_NEAR(m0.VMI, vmi0, 1e-14);
+  EXPECT_NEAR(m1.VMI, vmi1, 1e-14);
+  EXPECT_EQ(m2.VMI, 0.0);
+  EXPECT_NEAR(m0.Entropy, 1.0, 1e-14);
+  EXPECT_NEAR(m1.Entropy, 2.0 - 0.75 * std::log2(3.0), 1e-14);
+  // I(V,O) both ways.
+  EXPECT_NEAR(c.GetMutualInformation(), 0.5 * vmi0 + 0.5 * vmi1, 1e-14);
+  // Hand value: 5/8 + 1/4 log2(4/3) + 1/8 log2(2/3).
+  EXPECT_NEAR(c.GetMutualInformation(),
+    0.625 + 0.25 * std::log2(4.0 / 3) + 0.125 * std::log2(2.0 / 3), 1e-14);
+}
+
+TEST(Channel, UniformIgnoresViewArea)
+{
+  // Uniform importance with view 1's areas doubled: p(O|v) and p(v) are unchanged.
+  itao::InformationChannel c;
+  c.Initialize(4, 3);
+  c.AddView(0, 1.0, Views[0]);
+  c.AddView(1, 1.0, Hist({ 1, 2 }, { 2, 6 }));
+  c.AddView(2, 1.0, Views[2]); // sees nothing: p(v) = 0 despite its weight
+  c.FinishCells();
+  EXPECT_DOUBLE_EQ(c.GetViewProbabilities()[0], 0.5);
+  EXPECT_DOUBLE_EQ(c.GetViewProbabilities()[2], 0.0);
+  EXPECT_NEAR(c.GetPMI()[1], 2.0 / 3 * std::log2(4.0 / 3) + 1.0 / 3 * std::log2(2.0 / 3), 1e-14);
+}
+
+TEST(Channel, UnequalImportance)
+{
+  // p(v) = (1/4, 3/4): p(o) = (1/8, 1/8 + 3/16, 9/16, 0) = (1/8, 5/16, 9/16, 0).
+  // p(V|o1) = (1/8 / (5/16), 3/16 / (5/16)) = (2/5, 3/5).
+  const auto c = Build({ 1, 3, 0 });
+  EXPECT_DOUBLE_EQ(c.GetCellProbabilities()[1], 5.0 / 16);
+  EXPECT_NEAR(c.GetPMI()[1], 0.4 * std::log2(0.4 / 0.25) + 0.6 * std::log2(0.6 / 0.75), 1e-14);
+  EXPECT_NEAR(c.GetPMI()[0], std::log2(4.0), 1e-14);
+  EXPECT_NEAR(c.GetPMI()[2], std::log2(4.0 / 3), 1e-14);
+}
+
+TEST(Channel, GeneralizedTendsToShannonAndMatchesJoint)
+{
+  const auto shannon = Build({ 1, 3, 0 });
+  for (double q : { 1.0 - 1e-6, 1.0 + 1e-6 })
+  {
+    const auto c = Build({ 1, 3, 0 }, q);
+    for (int o = 0; o < 3; ++o)
+    {
+      EXPECT_NEAR(c.GetGeneralizedPMI()[o], shannon.GetPMI()[o], 1e-5);
+    }
+  }
+  // sum_o p(o) Iq(o) = (sum_{v,o} p(v,o)^q (p(v) p(o))^(1-q) - 1) / (q - 1), in bits (/ ln 2).
+  for (double q : { 0.5, 2.0, 3.0 })
+  {
+    const auto c = Build({ 1, 3, 0 }, q);
+    const auto& pv = c.GetViewProbabilities();
+    const auto& po = c.GetCellProbabilities();
+    double s = 0.0;
+    for (std::size_t v = 0; v < Views.size(); ++v)
+    {
+      for (std::size_t k = 0; k < Views[v].Cells.size(); ++k)
+      {
+        const uint32_t o = Views[v].Cells[k];
+        const double pvo = pv[v] * Views[v].Areas[k] / Views[v].Total;
+        s += std::pow(pvo, q) * std::pow(pv[v] * po[o], 1.0 - q);
+      }
+    }
+    EXPECT_NEAR(c.GetGeneralizedMutualInformation(), (s - 1.0) / ((q - 1.0) * std::log(2.0)), 1e-12);
+    double viaViews = 0.0;
+    for (std::size_t v = 0; v < Views.size(); ++v)
+    {
+      viaViews += pv[v] * c.ComputeViewMeasures(Views[v]).GeneralizedMI;
+    }
+    EXPECT_NEAR(viaViews, (s - 1.0) / ((q - 1.0) * std::log(2.0)), 1e-12);
+  }
+}
+
+TEST(Channel, NormalisationToAmbientOcclusion)
+{
+  const double nan = std::nan("");
+  // Range 4 bits > 1 bit floor: min-max.
+  auto ao = itao::NormalizeToAmbientOcclusion({ 1.0, 3.0, 5.0, nan }, 0.0);
+  EXPECT_FLOAT_EQ(ao[0], 1.0f);
+  EXPECT_FLOAT_EQ(ao[1], 0.5f);
+  EXPECT_FLOAT_EQ(ao[2], 0.0f);
+  EXPECT_FLOAT_EQ(ao[3], 0.0f);
+  // Range 0.1 bit < floor: 1 - (PMI - min) / 1.
+  ao = itao::NormalizeToAmbientOcclusion({ 1.0, 1.05, 1.1 }, 0.0);
+  EXPECT_FLOAT_EQ(ao[0], 1.0f);
+  EXPECT_NEAR(ao[2], 0.9f, 1e-6);
+  // Percentile clip: 11 values 0..10 bits, 10% clip -> lo = 1, hi = 9.
+  std::vector<double> v;
+  for (int i = 0; i <= 10; ++i)
+  {
+    v.push_back(i);
+  }
+  ao = itao::NormalizeToAmbientOcclusion(v, 10.0);
+  EXPECT_FLOAT_EQ(ao[0], 1.0f);
+  EXPECT_FLOAT_EQ(ao[1], 1.0f);
+  EXPECT_FLOAT_EQ(ao[5], 0.5f);
+  EXPECT_FLOAT_EQ(ao[10], 0.0f);
+}
+
+TEST(Channel, HistogramOfAnIdImage)
+{
+  // 2x2 image: ids 1 (cell 0), 2 (cell 1), 3 (cell 1), background.
+  const uint32_t image[4] = { 1, 2, 3, 0 };
+  const std::vector<double> w = { 0.5, 0.25, 0.125, 1.0 };
+  const std::vector<uint32_t> triCell = { 0, 1, 1 };
+  std::vector<double> scratch(2, 0.0);
+  itao::ViewHistogram h;
+  itao::BuildHistogram(image, 4, w, triCell, scratch, h);
+  ASSERT_EQ(h.Cells.size(), 2u);
+  EXPECT_EQ(h.Cells[0], 0u);
+  EXPECT_DOUBLE_EQ(h.Areas[0], 0.5);
+  EXPECT_DOUBLE_EQ(h.Areas[1], 0.375);
+  EXPECT_DOUBLE_EQ(h.Total, 0.875);
+  EXPECT_EQ(scratch[0], 0.0);
+  EXPECT_EQ(scratch[1], 0.0);
+}
