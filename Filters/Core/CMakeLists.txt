@@ -7,6 +7,7 @@ add_library(ITAOCore STATIC
   itaoChannel.cxx
   itaoEngine.cxx
   itaoImportance.cxx
+  itaoPicture.cxx
   itaoOSMesaBackend.cxx
   itaoEmbreeBackend.cxx
   )
@@ -15,4 +16,4 @@ target_include_directories(ITAOCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_link_libraries(ITAOCore
   PUBLIC Threads::Threads
-  PRIVATE ${CMAKE_DL_LIBS} ITAO::embree)
+  PRIVATE ${CMAKE_DL_LIBS} ITAO::embree ITAO::opencv)

@@ -11,3 +11,24 @@ itao_core_test(TestCamera)
 itao_core_test(TestChannel)
 itao_core_test(TestOSMesaBackend)
 itao_core_test(TestEmbreeBackend)
+
+# Tests of the VTK filter and the itao program.
+function(itao_filter_test name)
+  cmake_parse_arguments(arg "" "" "LABELS" ${ARGN})
+  add_executable(${name} ${name}.cxx)
+  target_link_libraries(${name} PRIVATE
+    ITAO::Filters ITAOCore GTest::gtest GTest::gtest_main
+    VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral
+    VTK::IOGeometry VTK::IOXML VTK::IOPLY VTK::IOLegacy)
+  target_compile_definitions(${name} PRIVATE
+    "ITAO_DATA_DIR=\"${ITAO_TEST_DATA_DIR}\""
+    "ITAO_EXECUTABLE=\"$<TARGET_FILE:itao>\""
+    "ITAO_TEST_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/output\"")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS "${arg_LABELS}")
+endfunction()
+
+itao_filter_test(TestFilterAnalytic LABELS fast filter)
+itao_filter_test(TestFilterBunny LABELS filter)
+itao_filter_test(TestCLI LABELS fast cli)
+target_link_libraries(TestCLI PRIVATE ITAO::opencv)

@@ -1,0 +1,540 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// itao: information-theoretic ambient occlusion of a mesh, from the command line.
+#include "vtkInformationAmbientOcclusion.h"
+
+#include "itaoPicture.h"
+#include "itaoTypes.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkOBJReader.h"
+#include "vtkPLYReader.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataReader.h"
+#include "vtkPolyDataWriter.h"
+#include "vtkSTLReader.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+#include "vtkTriangleFilter.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLPolyDataWriter.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <vector>
+
+namespace
+{
+
+const char* Usage =
+  "usage: itao INPUT -o OUTPUT [options]\n"
+  "Information-theoretic ambient occlusion of a polygonal mesh.\n"
+  "  INPUT                 .obj .ply .stl .vtp .vtk (polygonal data)\n"
+  "  -o, --output FILE     .vtp or .vtk (all arrays), or .ply (AO as vertex colour and quality)\n"
+  "  --png FILE            picture of the mesh shaded by the point InformationAO, seen from\n"
+  "                        the best viewpoint (lowest VMI); .png or .jpg\n"
+  "  --png-size N          picture side in pixels (default 800)\n"
+  "  --subdivision S       viewpoint icosphere level 0..5 (default 3: 642 viewpoints)\n"
+  "  --resolution R        image side per viewpoint, 16..4096 (default 512)\n"
+  "  --backend B           osmesa (default), embree or crosscheck\n"
+  "  --distance D          camera distance in bounding-sphere radii (default 3)\n"
+  "  --orthographic        orthographic cameras (default perspective)\n"
+  "  --pixel-count         count pixels as 1 instead of their solid angle\n"
+  "  --cull-back-faces     back faces are invisible\n"
+  "  --importance M        projected-area (default), uniform, best-views, salient-views\n"
+  "  --best-views N        views selected by best-views/salient-views (default 4)\n"
+  "  --clip P              percentile clipped at both ends before normalising (default 0)\n"
+  "  --entropic-index Q    Tsallis index 0.1..3 (default 1: Shannon)\n"
+  "  --threads N           threads for the Embree backend (default 0: all)\n"
+  "  -q, --quiet           no progress bar and no summary\n"
+  "  -h, --help            this text\n";
+
+std::string Lower(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+std::string Extension(const std::string& name)
+{
+  const auto dot = name.find_last_of('.');
+  return dot == std::string::npos ? std::string() : Lower(name.substr(dot));
+}
+
+/// Collects the error and warning texts of VTK objects instead of printing them.
+struct MessageTrap
+{
+  std::string First;
+  vtkNew<vtkCallbackCommand> Command;
+  MessageTrap()
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback([](vtkObject*, unsigned long, void* cd, void* data) {
+      auto* self = static_cast<MessageTrap*>(cd);
+      if (self->First.empty() && data)
+      {
+        std::string text = static_cast<const char*>(data);
+        // VTK prefixes the source location; keep the message itself.
+        const auto pos = text.find("): ");
+        if (pos != std::string::npos)
+        {
+          text = text.substr(pos + 3);
+        }
+        while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+        {
+          text.pop_back();
+        }
+        self->First = text;
+      }
+    });
+  }
+  void Watch(vtkObject* o)
+  {
+    o->AddObserver(vtkCommand::ErrorEvent, this->Command);
+  }
+};
+
+int Fail(const std::string& message)
+{
+  std::cerr << "itao: " << message << "\n";
+  return 1;
+}
+
+bool WritePLY(vtkPolyData* pd, const std::string& fileName, std::string& error)
+{
+  vtkDataArray* ao = pd->GetPointData()->GetArray("InformationAO");
+  // Faces: polygons as they are, strips as triangles; vertices and lines dropped.
+  std::vector<std::vector<vtkIdType>> faces;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+  {
+    const int type = pd->GetCellType(c);
+    pd->GetCellPoints(c, ids);
+    const vtkIdType n = ids->GetNumberOfIds();
+    if (type == VTK_TRIANGLE_STRIP)
+    {
+      for (vtkIdType k = 0; k + 2 < n; ++k)
+      {
+        if (k % 2 == 0)
+        {
+          faces.push_back({ ids->GetId(k), ids->GetId(k + 1), ids->GetId(k + 2) });
+        }
+        else
+        {
+          faces.push_back({ ids->GetId(k + 1), ids->GetId(k), ids->GetId(k + 2) });
+        }
+      }
+    }
+    else if (n >= 3 && n <= 255 &&
+      (type == VTK_TRIANGLE || type == VTK_QUAD || type == VTK_POLYGON))
+    {
+      faces.emplace_back(ids->GetPointer(0), ids->GetPointer(0) + n);
+    }
+  }
+  std::ofstream out(fileName, std::ios::binary);
+  if (!out)
+  {
+    error = "cannot write " + fileName;
+    return false;
+  }
+  const vtkIdType np = pd->GetNumberOfPoints();
+  out << "ply\nformat binary_little_endian 1.0\ncomment InformationAO by itao: colour = grey AO, "
+         "quality = AO in [0,1]\n"
+      << "element vertex " << np << "\nproperty float x\nproperty float y\nproperty float z\n"
+      << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty float quality\n"
+      << "element face " << faces.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (vtkIdType p = 0; p < np; ++p)
+  {
+    double x[3];
+    pd->GetPoint(p, x);
+    const float xf[3] = { static_cast<float>(x[0]), static_cast<float>(x[1]),
+      static_cast<float>(x[2]) };
+    const float q = ao ? static_cast<float>(ao->GetComponent(p, 0)) : 0.0f;
+    const unsigned char g =
+      static_cast<unsigned char>(std::lround(std::min(std::max(q, 0.0f), 1.0f) * 255.0f));
+    out.write(reinterpret_cast<const char*>(xf), sizeof(xf));
+    out.put(static_cast<char>(g)).put(static_cast<char>(g)).put(static_cast<char>(g));
+    out.write(reinterpret_cast<const char*>(&q), sizeof(q));
+  }
+  for (const auto& f : faces)
+  {
+    out.put(static_cast<char>(f.size()));
+    for (vtkIdType id : f)
+    {
+      const int32_t i = static_cast<int32_t>(id);
+      out.write(reinterpret_cast<const char*>(&i), sizeof(i));
+    }
+  }
+  if (!out)
+  {
+    error = "failed writing " + fileName;
+    return false;
+  }
+  return true;
+}
+
+/// Renders the output mesh shaded by its point InformationAO from the best viewpoint.
+bool WriteAOPicture(vtkPolyData* mesh, vtkPolyData* viewpoints, int bestView, double distance,
+  int size, const std::string& fileName, std::string& error)
+{
+  vtkDataArray* ao = mesh->GetPointData()->GetArray("InformationAO");
+  if (!ao || !viewpoints || bestView < 0 || bestView >= viewpoints->GetNumberOfPoints())
+  {
+    error = "no result to picture";
+    return false;
+  }
+  // The viewpoints sit at centre + distance * radius * direction on an
+  // icosphere, whose directions average to zero.
+  const vtkIdType nv = viewpoints->GetNumberOfPoints();
+  double c[3] = { 0, 0, 0 }, x[3];
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    viewpoints->GetPoint(v, x);
+    for (int k = 0; k < 3; ++k)
+    {
+      c[k] += x[k] / nv;
+    }
+  }
+  viewpoints->GetPoint(bestView, x);
+  const double dir[3] = { x[0] - c[0], x[1] - c[1], x[2] - c[2] };
+  const double radius =
+    std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]) / distance;
+
+  vtkNew<vtkTriangleFilter> tri;
+  tri->SetInputData(mesh);
+  tri->PassVertsOff();
+  tri->PassLinesOff();
+  tri->Update();
+  vtkPolyData* t = tri->GetOutput();
+  itao::Scene scene;
+  const vtkIdType np = t->GetNumberOfPoints();
+  scene.Points.resize(3 * np);
+  std::vector<float> rgb(3 * np);
+  vtkDataArray* tao = t->GetPointData()->GetArray("InformationAO");
+  for (vtkIdType p = 0; p < np; ++p)
+  {
+    t->GetPoint(p, x);
+    for (int k = 0; k < 3; ++k)
+    {
+      const double v = (x[k] - c[k]) / radius;
+      scene.Points[3 * p + k] = std::isfinite(v) ? static_cast<float>(v) : 0.0f;
+      rgb[3 * p + k] = tao ? static_cast<float>(tao->GetComponent(p, 0)) : 0.0f;
+    }
+  }
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType cell = 0; cell < t->GetNumberOfCells(); ++cell)
+  {
+    t->GetCellPoints(cell, ids);
+    if (ids->GetNumberOfIds() == 3)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        scene.Triangles.push_back(static_cast<uint32_t>(ids->GetId(k)));
+      }
+    }
+  }
+  const itao::Camera cam = itao::MakeCamera(dir, distance, itao::Projection::Perspective, size);
+  std::vector<uint8_t> pixels;
+  return itao::RenderColoredPicture(scene, rgb, cam, pixels, error) &&
+    itao::WritePicture(fileName, pixels, size, size, error);
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  std::string input, output, png;
+  int pngSize = 800;
+  bool quiet = false;
+  vtkNew<vtkInformationAmbientOcclusion> filter;
+
+  auto need = [&](int& i) -> const char* {
+    if (i + 1 >= argc)
+    {
+      std::cerr << "itao: " << argv[i] << " needs a value\n" << Usage;
+      std::exit(2);
+    }
+    return argv[++i];
+  };
+  auto number = [&](int& i) {
+    const char* name = argv[i];
+    const char* s = need(i);
+    char* end = nullptr;
+    const double v = std::strtod(s, &end);
+    if (!end || *end || !std::isfinite(v))
+    {
+      std::cerr << "itao: " << name << " needs a number, got '" << s << "'\n";
+      std::exit(2);
+    }
+    return v;
+  };
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if (a == "-h" || a == "--help")
+    {
+      std::cout << Usage;
+      return 0;
+    }
+    else if (a == "-o" || a == "--output")
+      output = need(i);
+    else if (a == "--png")
+      png = need(i);
+    else if (a == "--png-size")
+      pngSize = std::max(16, std::min(4096, static_cast<int>(number(i))));
+    else if (a == "--subdivision")
+      filter->SetViewpointSubdivision(static_cast<int>(number(i)));
+    else if (a == "--resolution")
+      filter->SetResolution(static_cast<int>(number(i)));
+    else if (a == "--distance")
+      filter->SetDistanceFactor(number(i));
+    else if (a == "--orthographic")
+      filter->SetProjectionToOrthographic();
+    else if (a == "--pixel-count")
+      filter->SetPixelWeighting(vtkInformationAmbientOcclusion::PIXEL_COUNT);
+    else if (a == "--cull-back-faces")
+      filter->CullBackFacesOn();
+    else if (a == "--best-views")
+      filter->SetNumberOfBestViews(static_cast<int>(number(i)));
+    else if (a == "--clip")
+      filter->SetNormalizationClip(number(i));
+    else if (a == "--entropic-index")
+      filter->SetEntropicIndex(number(i));
+    else if (a == "--threads")
+      filter->SetNumberOfThreads(static_cast<int>(number(i)));
+    else if (a == "-q" || a == "--quiet")
+      quiet = true;
+    else if (a == "--backend")
+    {
+      const std::string b = Lower(need(i));
+      if (b == "osmesa")
+        filter->SetBackendToOSMesa();
+      else if (b == "embree")
+        filter->SetBackendToEmbree();
+      else if (b == "crosscheck")
+        filter->SetBackendToCrossCheck();
+      else
+      {
+        std::cerr << "itao: unknown backend '" << b << "' (osmesa, embree, crosscheck)\n";
+        return 2;
+      }
+    }
+    else if (a == "--importance")
+    {
+      const std::string m = Lower(need(i));
+      if (m == "projected-area")
+        filter->SetImportanceMode(vtkInformationAmbientOcclusion::PROJECTED_AREA);
+      else if (m == "uniform")
+        filter->SetImportanceMode(vtkInformationAmbientOcclusion::UNIFORM);
+      else if (m == "best-views")
+        filter->SetImportanceMode(vtkInformationAmbientOcclusion::BEST_VIEWS);
+      else if (m == "salient-views")
+        filter->SetImportanceMode(vtkInformationAmbientOcclusion::SALIENT_VIEWS);
+      else
+      {
+        std::cerr << "itao: unknown importance '" << m
+                  << "' (projected-area, uniform, best-views, salient-views)\n";
+        return 2;
+      }
+    }
+    else if (!a.empty() && a[0] == '-')
+    {
+      std::cerr << "itao: unknown option " << a << "\n" << Usage;
+      return 2;
+    }
+    else if (input.empty())
+      input = a;
+    else
+    {
+      std::cerr << "itao: more than one input (" << input << ", " << a << ")\n";
+      return 2;
+    }
+  }
+  if (input.empty() || output.empty())
+  {
+    std::cerr << Usage;
+    return 2;
+  }
+  const std::string outExt = Extension(output);
+  if (outExt != ".vtp" && outExt != ".vtk" && outExt != ".ply")
+  {
+    return Fail("output must be .vtp, .vtk or .ply: " + output);
+  }
+  if (!png.empty() && Extension(png) != ".png" && Extension(png) != ".jpg" &&
+    Extension(png) != ".jpeg")
+  {
+    return Fail("picture must be .png or .jpg: " + png);
+  }
+
+  struct stat st;
+  if (stat(input.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || access(input.c_str(), R_OK) != 0)
+  {
+    return Fail("cannot read " + input + ": no such file");
+  }
+  if (st.st_size == 0)
+  {
+    return Fail(input + " is empty");
+  }
+
+  // Read.
+  MessageTrap readErrors;
+  vtkSmartPointer<vtkAlgorithm> reader;
+  const std::string inExt = Extension(input);
+  if (inExt == ".obj")
+  {
+    auto r = vtkSmartPointer<vtkOBJReader>::New();
+    r->SetFileName(input.c_str());
+    reader = r;
+  }
+  else if (inExt == ".ply")
+  {
+    auto r = vtkSmartPointer<vtkPLYReader>::New();
+    r->SetFileName(input.c_str());
+    reader = r;
+  }
+  else if (inExt == ".stl")
+  {
+    auto r = vtkSmartPointer<vtkSTLReader>::New();
+    r->SetFileName(input.c_str());
+    reader = r;
+  }
+  else if (inExt == ".vtp")
+  {
+    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    r->SetFileName(input.c_str());
+    reader = r;
+  }
+  else if (inExt == ".vtk")
+  {
+    auto r = vtkSmartPointer<vtkPolyDataReader>::New();
+    r->SetFileName(input.c_str());
+    reader = r;
+  }
+  else
+  {
+    return Fail("unknown input format '" + inExt + "' (.obj .ply .stl .vtp .vtk)");
+  }
+  readErrors.Watch(reader);
+  vtkObject::GlobalWarningDisplayOff();
+  reader->Update();
+  vtkObject::GlobalWarningDisplayOn();
+  vtkPolyData* mesh = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!readErrors.First.empty())
+  {
+    return Fail("cannot read " + input + ": " + readErrors.First);
+  }
+  if (!mesh || mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() == 0)
+  {
+    return Fail(input + " holds no polygons (an empty mesh, or not a mesh file)");
+  }
+
+  // Compute.
+  MessageTrap filterErrors;
+  filterErrors.Watch(filter);
+  vtkNew<vtkCallbackCommand> bar;
+  const bool tty = !quiet && isatty(STDERR_FILENO);
+  bar->SetCallback([](vtkObject*, unsigned long, void*, void* data) {
+    const double p = *static_cast<double*>(data);
+    const int width = 40, filled = static_cast<int>(p * width + 0.5);
+    std::fprintf(stderr, "\r[%.*s%*s] %3d%%", filled, "########################################",
+      width - filled, "", static_cast<int>(p * 100 + 0.5));
+    std::fflush(stderr);
+  });
+  if (tty)
+  {
+    filter->AddObserver(vtkCommand::ProgressEvent, bar);
+  }
+  filter->SetInputData(mesh);
+  const auto t0 = std::chrono::steady_clock::now();
+  vtkObject::GlobalWarningDisplayOff();
+  filter->Update();
+  vtkObject::GlobalWarningDisplayOn();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (tty)
+  {
+    std::fprintf(stderr, "\r%*s\r", 48, "");
+  }
+  vtkPolyData* result = filter->GetOutput(0);
+  if (!filterErrors.First.empty() || !result->GetCellData()->GetArray("PMI") ||
+    !result->GetFieldData()->GetArray("MutualInformation"))
+  {
+    std::string why = filterErrors.First.empty() ? "the filter produced no result" : filterErrors.First;
+    if (why.find("OSMesa") != std::string::npos)
+    {
+      why += "\n  install it with: apt-get install libosmesa6   (or use --backend embree)";
+    }
+    return Fail(why);
+  }
+
+  // Write.
+  std::string error;
+  if (outExt == ".ply")
+  {
+    if (!WritePLY(result, output, error))
+    {
+      return Fail(error);
+    }
+  }
+  else
+  {
+    bool written = false;
+    if (outExt == ".vtp")
+    {
+      vtkNew<vtkXMLPolyDataWriter> w;
+      w->SetInputData(result);
+      w->SetFileName(output.c_str());
+      written = w->Write() != 0;
+    }
+    else
+    {
+      vtkNew<vtkPolyDataWriter> w;
+      w->SetInputData(result);
+      w->SetFileName(output.c_str());
+      w->SetFileTypeToBinary();
+      written = w->Write() != 0;
+    }
+    if (!written)
+    {
+      std::remove(output.c_str());
+      return Fail("cannot write " + output);
+    }
+  }
+  const int best = vtkIntArray::SafeDownCast(result->GetFieldData()->GetArray("BestViewpoint"))
+                     ->GetValue(0);
+  if (!png.empty())
+  {
+    if (!WriteAOPicture(result, filter->GetOutput(1), best, filter->GetDistanceFactor(), pngSize,
+          png, error))
+    {
+      return Fail("picture " + png + ": " + error);
+    }
+  }
+  if (!quiet)
+  {
+    const double mi = result->GetFieldData()->GetArray("MutualInformation")->GetComponent(0, 0);
+    std::printf("itao: %lld cells, %lld views, %s, %.2f s, I(V,O) = %.6f bits\n",
+      static_cast<long long>(result->GetNumberOfCells()),
+      static_cast<long long>(filter->GetOutput(1)->GetNumberOfPoints()),
+      vtkInformationAmbientOcclusion::GetBackendName(filter->GetBackend()), seconds, mi);
+  }
+  return 0;
+}

@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file itaoPicture.h
+ * @brief Pictures of a result: the mesh shaded by per-point colours, rendered
+ *        headless with OSMesa, written with OpenCV.
+ */
+#ifndef itaoPicture_h
+#define itaoPicture_h
+
+#include "itaoTypes.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace itao
+{
+
+/**
+ * Renders `scene` seen by `cam` with per-point colours `pointRGB` (3 floats in
+ * [0,1] per point) interpolated over the triangles (OSMesa, GL 3.3 core, on a
+ * thread of its own), over a white background. `rgb` receives
+ * cam.Resolution^2 * 3 bytes, top row first. Returns false with `error` set.
+ */
+bool RenderColoredPicture(const Scene& scene, const std::vector<float>& pointRGB, const Camera& cam,
+  std::vector<uint8_t>& rgb, std::string& error);
+
+/**
+ * Writes an RGB picture (top row first) with OpenCV; the format follows the
+ * file name's extension (.png, .jpg, ...). Returns false with `error` set.
+ */
+bool WritePicture(const std::string& fileName, const std::vector<uint8_t>& rgb, int width,
+  int height, std::string& error);
+
+} // namespace itao
+
+#endif

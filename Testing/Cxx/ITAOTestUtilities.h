@@ -1,0 +1,160 @@
+// Helpers shared by the filter tests: meshes, reading Data/, running the filter.
+#ifndef ITAOTestUtilities_h
+#define ITAOTestUtilities_h
+
+#include "vtkInformationAmbientOcclusion.h"
+
+#include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkOBJReader.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace itaotest
+{
+
+inline std::string DataFile(const std::string& name)
+{
+  return std::string(ITAO_DATA_DIR) + "/" + name;
+}
+
+inline vtkSmartPointer<vtkPolyData> ReadOBJ(const std::string& name)
+{
+  vtkNew<vtkOBJReader> r;
+  r->SetFileName(DataFile(name).c_str());
+  r->Update();
+  vtkSmartPointer<vtkPolyData> pd = r->GetOutput();
+  return pd;
+}
+
+/// An axis-aligned box [lo, hi]^3 made of n x n quads per face, faces outward.
+inline void AddBoxQuads(vtkPoints* pts, vtkCellArray* polys, const double lo[3],
+  const double hi[3], int n)
+{
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    for (int side = 0; side < 2; ++side)
+    {
+      const vtkIdType base = pts->GetNumberOfPoints();
+      for (int j = 0; j <= n; ++j)
+      {
+        for (int i = 0; i <= n; ++i)
+        {
+          double x[3];
+          x[axis] = side ? hi[axis] : lo[axis];
+          x[u] = lo[u] + (hi[u] - lo[u]) * i / n;
+          x[v] = lo[v] + (hi[v] - lo[v]) * j / n;
+          pts->InsertNextPoint(x);
+        }
+      }
+      for (int j = 0; j < n; ++j)
+      {
+        for (int i = 0; i < n; ++i)
+        {
+          const vtkIdType a = base + j * (n + 1) + i, b = a + 1, c = b + n + 1, d = a + n + 1;
+          // u x v = +axis: (a, b, c, d) faces +axis; reverse it on the low side.
+          const vtkIdType q[4] = { a, b, c, d };
+          const vtkIdType r[4] = { a, d, c, b };
+          polys->InsertNextCell(4, side ? q : r);
+        }
+      }
+    }
+  }
+}
+
+inline vtkSmartPointer<vtkPolyData> Box(const double lo[3], const double hi[3], int n)
+{
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> polys;
+  AddBoxQuads(pts, polys, lo, hi, n);
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(pts);
+  pd->SetPolys(polys);
+  return pd;
+}
+
+inline std::vector<double> CellArray(vtkPolyData* pd, const char* name)
+{
+  std::vector<double> v;
+  vtkDataArray* a = pd->GetCellData()->GetArray(name);
+  if (a)
+  {
+    for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+    {
+      v.push_back(a->GetComponent(i, 0));
+    }
+  }
+  return v;
+}
+
+inline std::vector<double> PointArray(vtkPolyData* pd, const char* name)
+{
+  std::vector<double> v;
+  vtkDataArray* a = pd->GetPointData()->GetArray(name);
+  if (a)
+  {
+    for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+    {
+      v.push_back(a->GetComponent(i, 0));
+    }
+  }
+  return v;
+}
+
+inline double FieldValue(vtkPolyData* pd, const char* name)
+{
+  vtkDataArray* a = vtkDataArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray(name));
+  return a ? a->GetComponent(0, 0) : std::nan("");
+}
+
+inline void CellCentroid(vtkPolyData* pd, vtkIdType cell, double c[3])
+{
+  vtkNew<vtkIdList> ids;
+  pd->GetCellPoints(cell, ids);
+  c[0] = c[1] = c[2] = 0.0;
+  for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+  {
+    double x[3];
+    pd->GetPoint(ids->GetId(k), x);
+    for (int j = 0; j < 3; ++j)
+    {
+      c[j] += x[j] / ids->GetNumberOfIds();
+    }
+  }
+}
+
+inline double Pearson(const std::vector<double>& a, const std::vector<double>& b)
+{
+  double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+  {
+    if (std::isfinite(a[i]) && std::isfinite(b[i]))
+    {
+      sa += a[i];
+      sb += b[i];
+      saa += a[i] * a[i];
+      sbb += b[i] * b[i];
+      sab += a[i] * b[i];
+      ++n;
+    }
+  }
+  const double cov = sab - sa * sb / n, va = saa - sa * sa / n, vb = sbb - sb * sb / n;
+  return cov / std::sqrt(va * vb);
+}
+
+} // namespace itaotest
+
+#endif

@@ -1,0 +1,124 @@
+// Test 8: the itao program: files and exit codes, good and bad input.
+#include "ITAOTestUtilities.h"
+
+#include "vtkXMLPolyDataReader.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+namespace
+{
+const std::string Out = ITAO_TEST_OUTPUT_DIR;
+
+bool Exists(const std::string& f)
+{
+  struct stat st;
+  return stat(f.c_str(), &st) == 0;
+}
+
+/// Runs itao with `args`; returns its exit code and fills `err` with its stderr.
+int Itao(const std::string& args, std::string& err)
+{
+  const std::string errFile = Out + "/stderr.txt";
+  const std::string cmd = std::string(ITAO_EXECUTABLE) + " " + args + " 2>" + errFile;
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(errFile);
+  err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+class CLI : public ::testing::Test
+{
+protected:
+  void SetUp() override { std::system(("mkdir -p " + Out).c_str()); }
+};
+}
+
+TEST_F(CLI, WritesTheResultAndAPicture)
+{
+  const std::string vtp = Out + "/cup.vtp", png = Out + "/cup.png", ply = Out + "/cup.ply";
+  std::remove(vtp.c_str());
+  std::remove(png.c_str());
+  std::string err;
+  ASSERT_EQ(Itao(itaotest::DataFile("cup.obj") + " -o " + vtp + " --png " + png +
+                  " --png-size 200 --subdivision 2 --resolution 128",
+              err),
+    0)
+    << err;
+  vtkNew<vtkXMLPolyDataReader> r;
+  r->SetFileName(vtp.c_str());
+  r->Update();
+  vtkPolyData* pd = r->GetOutput();
+  EXPECT_EQ(pd->GetNumberOfCells(), 6144);
+  const auto ao = itaotest::CellArray(pd, "InformationAO");
+  ASSERT_EQ(ao.size(), 6144u);
+  EXPECT_EQ(itaotest::PointArray(pd, "InformationAO").size(),
+    static_cast<std::size_t>(pd->GetNumberOfPoints()));
+  EXPECT_GT(itaotest::FieldValue(pd, "MutualInformation"), 0.0);
+
+  // The picture shows the mesh: white background at the corner, shades of grey inside.
+  cv::Mat img = cv::imread(png, cv::IMREAD_COLOR);
+  ASSERT_FALSE(img.empty());
+  EXPECT_EQ(img.cols, 200);
+  EXPECT_EQ(img.at<cv::Vec3b>(0, 0), cv::Vec3b(255, 255, 255));
+  double minV, maxV;
+  cv::Mat grey;
+  cv::extractChannel(img, grey, 1);
+  cv::minMaxLoc(grey, &minV, &maxV);
+  EXPECT_LT(minV, 150) << "no dark (occluded) pixels";
+  const double covered = cv::countNonZero(grey < 250) / double(grey.total());
+  EXPECT_GT(covered, 0.1);
+
+  // PLY: grey per-vertex colour and quality, readable back.
+  ASSERT_EQ(Itao(itaotest::DataFile("cup.obj") + " -o " + ply + " -q --subdivision 1 --resolution 64",
+              err),
+    0)
+    << err;
+  std::ifstream in(ply, std::ios::binary);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "ply");
+  std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(all.find("property float quality"), std::string::npos);
+  EXPECT_NE(all.find("element face 6144"), std::string::npos);
+}
+
+TEST_F(CLI, BadInputExitsNonZeroAndWritesNothing)
+{
+  const std::string vtp = Out + "/bad.vtp";
+  const std::string empty = Out + "/empty.obj", text = Out + "/notamesh.obj",
+                    nopoly = Out + "/points.obj";
+  std::ofstream(empty).close();
+  std::ofstream(text) << "This is a shopping list, not a mesh.\nmilk\neggs\n";
+  std::ofstream(nopoly) << "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  struct Case
+  {
+    std::string input, expect;
+  };
+  const Case cases[] = { { Out + "/missing.obj", "no such file" }, { empty, "empty" },
+    { text, "no polygons" }, { nopoly, "no polygons" } };
+  for (const auto& c : cases)
+  {
+    std::remove(vtp.c_str());
+    std::string err;
+    const int code = Itao(c.input + " -o " + vtp, err);
+    EXPECT_NE(code, 0) << c.input;
+    EXPECT_NE(err.find(c.expect), std::string::npos) << c.input << ": " << err;
+    EXPECT_EQ(err.find('\n'), err.size() - 1) << "one-line reason expected: " << err;
+    EXPECT_FALSE(Exists(vtp)) << c.input;
+  }
+  std::string err;
+  EXPECT_EQ(Itao(itaotest::DataFile("cup.obj") + " -o " + Out + "/x.stl", err), 1);
+  EXPECT_NE(err.find(".vtp, .vtk or .ply"), std::string::npos);
+  EXPECT_EQ(Itao(itaotest::DataFile("cup.obj") + " -o " + vtp + " --backend nonsense", err), 2);
+  EXPECT_FALSE(Exists(vtp));
+}

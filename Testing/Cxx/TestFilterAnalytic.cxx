@@ -1,0 +1,363 @@
+// vtkInformationAmbientOcclusion on meshes whose answer is known: a box hidden
+// in a box, a cup, a sphere, cell types, and the identities of the channel.
+// Every test runs with both visibility backends.
+#include "ITAOTestUtilities.h"
+
+#include "itaoTypes.h"
+
+#include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkPolyData.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+using itaotest::CellArray;
+using itaotest::FieldValue;
+using itaotest::PointArray;
+
+namespace
+{
+
+class Backends : public ::testing::TestWithParam<int>
+{
+protected:
+  vtkSmartPointer<vtkInformationAmbientOcclusion> Make(int subdivision, int resolution)
+  {
+    auto f = vtkSmartPointer<vtkInformationAmbientOcclusion>::New();
+    f->SetBackend(this->GetParam());
+    f->SetViewpointSubdivision(subdivision);
+    f->SetResolution(resolution);
+    return f;
+  }
+  vtkPolyData* Run(vtkInformationAmbientOcclusion* f, vtkPolyData* input)
+  {
+    f->SetInputData(input);
+    f->Update();
+    vtkPolyData* out = f->GetOutput(0);
+    EXPECT_NE(out->GetCellData()->GetArray("PMI"), nullptr) << "the filter computed nothing";
+    return out;
+  }
+};
+
+std::string BackendName(const ::testing::TestParamInfo<int>& info)
+{
+  return vtkInformationAmbientOcclusion::GetBackendName(info.param);
+}
+
+/// The icosphere of the given level as polydata of radius r.
+vtkSmartPointer<vtkPolyData> Sphere(int level, double r)
+{
+  std::vector<double> p;
+  std::vector<uint32_t> t;
+  itao::MakeIcosphere(level, p, t);
+  vtkNew<vtkPoints> pts;
+  for (std::size_t i = 0; i < p.size(); i += 3)
+  {
+    pts->InsertNextPoint(r * p[i], r * p[i + 1], r * p[i + 2]);
+  }
+  vtkNew<vtkCellArray> polys;
+  for (std::size_t i = 0; i < t.size(); i += 3)
+  {
+    const vtkIdType ids[3] = { t[i], t[i + 1], t[i + 2] };
+    polys->InsertNextCell(3, ids);
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(pts);
+  pd->SetPolys(polys);
+  return pd;
+}
+
+} // namespace
+
+// Test 2: sum_v p(v) VMI(v) = sum_o p(o) PMI(o) = I(V,O) to 1e-9 relative, on a real mesh.
+TEST_P(Backends, MutualInformationIdentityOnSpot)
+{
+  auto spot = itaotest::ReadOBJ("spot.obj");
+  ASSERT_GT(spot->GetNumberOfCells(), 5000);
+  auto f = this->Make(3, 256);
+  vtkPolyData* out = this->Run(f, spot);
+  vtkPolyData* views = f->GetOutput(1);
+  const auto pv = PointArray(views, "ViewpointProbability");
+  const auto vmi = PointArray(views, "VMI");
+  const auto pa = PointArray(views, "ProjectedArea");
+  ASSERT_EQ(pv.size(), 642u);
+  double viaViews = 0.0, sumPv = 0.0, sumPa = 0.0;
+  for (std::size_t v = 0; v < pv.size(); ++v)
+  {
+    viaViews += pv[v] * vmi[v];
+    sumPv += pv[v];
+    sumPa += pa[v];
+  }
+  // Projected-area importance: p(v) = a(v) / sum a, and p(o) = VisibleArea(o) / sum a.
+  EXPECT_NEAR(sumPv, 1.0, 1e-12);
+  for (std::size_t v = 0; v < pv.size(); v += 37)
+  {
+    EXPECT_NEAR(pv[v], pa[v] / sumPa, 1e-12);
+  }
+  const auto pmi = CellArray(out, "PMI");
+  const auto va = CellArray(out, "VisibleArea");
+  double viaCells = 0.0;
+  for (std::size_t o = 0; o < pmi.size(); ++o)
+  {
+    if (va[o] > 0)
+    {
+      ASSERT_TRUE(std::isfinite(pmi[o]));
+      viaCells += va[o] / sumPa * pmi[o];
+    }
+    else
+    {
+      ASSERT_TRUE(std::isnan(pmi[o]));
+    }
+  }
+  const double mi = FieldValue(out, "MutualInformation");
+  EXPECT_GT(mi, 0.5);
+  EXPECT_NEAR(viaViews / mi, 1.0, 1e-9);
+  EXPECT_NEAR(viaCells / mi, 1.0, 1e-9);
+  // The best viewpoint is the one of lowest VMI.
+  const int best = static_cast<int>(FieldValue(out, "BestViewpoint"));
+  EXPECT_EQ(best, std::min_element(vmi.begin(), vmi.end()) - vmi.begin());
+}
+
+// Test 3: a closed box inside a closed box: the inner box is never seen.
+TEST_P(Backends, HiddenInnerBox)
+{
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> polys;
+  const double lo[3] = { -1, -1, -1 }, hi[3] = { 1, 1, 1 };
+  const double ilo[3] = { -0.5, -0.4, -0.3 }, ihi[3] = { 0.5, 0.4, 0.3 };
+  itaotest::AddBoxQuads(pts, polys, lo, hi, 4);
+  const vtkIdType outer = polys->GetNumberOfCells();
+  itaotest::AddBoxQuads(pts, polys, ilo, ihi, 3);
+  vtkNew<vtkPolyData> boxes;
+  boxes->SetPoints(pts);
+  boxes->SetPolys(polys);
+  auto f = this->Make(2, 128);
+  vtkPolyData* out = this->Run(f, boxes);
+  const auto va = CellArray(out, "VisibleArea");
+  const auto ao = CellArray(out, "InformationAO");
+  const auto pmi = CellArray(out, "PMI");
+  ASSERT_EQ(va.size(), static_cast<std::size_t>(boxes->GetNumberOfCells()));
+  for (vtkIdType c = 0; c < boxes->GetNumberOfCells(); ++c)
+  {
+    if (c < outer)
+    {
+      EXPECT_GT(va[c], 0.0) << c;
+      EXPECT_GT(ao[c], 0.0) << c;
+    }
+    else
+    {
+      EXPECT_EQ(va[c], 0.0) << c;
+      EXPECT_EQ(ao[c], 0.0f) << c;
+      EXPECT_TRUE(std::isnan(pmi[c])) << c;
+    }
+  }
+  // The points of the inner box touch no visible cell.
+  const auto pao = PointArray(out, "InformationAO");
+  const auto ppmi = PointArray(out, "PMI");
+  ASSERT_EQ(pao.size(), static_cast<std::size_t>(boxes->GetNumberOfPoints()));
+  EXPECT_EQ(pao.back(), 0.0);
+  EXPECT_TRUE(std::isnan(ppmi.back()));
+}
+
+// Test 4: the lathed cup: the inner bottom is more occluded than the outer wall.
+TEST_P(Backends, CupInnerBottomDarkerThanOuterWall)
+{
+  auto cup = itaotest::ReadOBJ("cup.obj");
+  ASSERT_EQ(cup->GetNumberOfCells(), 6144);
+  auto f = this->Make(3, 256);
+  vtkPolyData* out = this->Run(f, cup);
+  const auto ao = CellArray(out, "InformationAO");
+  double bottom = 0, wall = 0;
+  int nb = 0, nw = 0;
+  for (vtkIdType c = 0; c < cup->GetNumberOfCells(); ++c)
+  {
+    double x[3];
+    itaotest::CellCentroid(cup, c, x);
+    const double r = std::hypot(x[0], x[1]);
+    if (std::fabs(x[2] - 0.08) < 1e-6 && r < 0.9)
+    {
+      bottom += ao[c];
+      ++nb;
+    }
+    else if (r > 0.99 && x[2] > 0.0 && x[2] < 1.2)
+    {
+      wall += ao[c];
+      ++nw;
+    }
+  }
+  ASSERT_GT(nb, 100);
+  ASSERT_GT(nw, 500);
+  bottom /= nb;
+  wall /= nw;
+  std::cout << "cup mean InformationAO: inner bottom " << bottom << ", outer wall " << wall << "\n";
+  EXPECT_LT(bottom, wall - 0.2);
+  EXPECT_GT(wall, 0.8);
+}
+
+// Test 5: a finely tessellated sphere has nearly uniform InformationAO.
+// Bound measured: every cell within 0.1 of 1 (the PMI of a convex surface
+// varies by hundredths of a bit, well under the 1-bit normalisation floor).
+TEST_P(Backends, SphereIsUniform)
+{
+  auto sphere = Sphere(5, 2.5); // 20480 triangles
+  auto f = this->Make(3, 512);
+  vtkPolyData* out = this->Run(f, sphere);
+  const auto ao = CellArray(out, "InformationAO");
+  const auto pmi = CellArray(out, "PMI");
+  const auto lo = std::min_element(ao.begin(), ao.end());
+  const double mean = std::accumulate(ao.begin(), ao.end(), 0.0) / ao.size();
+  double var = 0.0;
+  for (double a : ao)
+  {
+    var += (a - mean) * (a - mean) / ao.size();
+  }
+  const auto pmiRange = std::minmax_element(pmi.begin(), pmi.end());
+  std::cout << "sphere: InformationAO min " << *lo << " mean " << mean << " std "
+            << std::sqrt(var) << "; PMI range " << *pmiRange.first << ".." << *pmiRange.second
+            << " bits\n";
+  EXPECT_GT(*lo, 0.9);
+  EXPECT_LT(std::sqrt(var), 0.02);
+  EXPECT_LT(*pmiRange.second - *pmiRange.first, 0.1);
+}
+
+// Test 7: quads, polygons and strips give the per-cell results of their triangles.
+TEST_P(Backends, CellTypesMapBackToCells)
+{
+  // A box of quads with a smaller box of quads standing on its top face.
+  const double lo[3] = { -1, -1, -1 }, hi[3] = { 1, 1, 0 };
+  const double slo[3] = { -0.3, -0.3, 0 }, shi[3] = { 0.3, 0.3, 0.8 };
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> quads;
+  itaotest::AddBoxQuads(pts, quads, lo, hi, 4);
+  itaotest::AddBoxQuads(pts, quads, slo, shi, 2);
+  const vtkIdType nq = quads->GetNumberOfCells();
+
+  // The same surface as triangles (0,1,2), (0,2,3), as 4-point polygons, and as 2-triangle strips.
+  vtkNew<vtkCellArray> tris, strips;
+  std::vector<vtkIdType> cellIds;
+  vtkNew<vtkPolyData> asQuads, asTris, asPolygons, asStrips;
+  asQuads->SetPoints(pts);
+  asQuads->SetPolys(quads);
+  vtkNew<vtkIdList> q;
+  for (vtkIdType c = 0; c < nq; ++c)
+  {
+    asQuads->GetCellPoints(c, q);
+    const vtkIdType a = q->GetId(0), b = q->GetId(1), cc = q->GetId(2), d = q->GetId(3);
+    const vtkIdType t1[3] = { a, b, cc }, t2[3] = { a, cc, d };
+    tris->InsertNextCell(3, t1);
+    tris->InsertNextCell(3, t2);
+    const vtkIdType s[4] = { b, cc, a, d }; // strip b c a d: (b,c,a), (a,c,d)
+    strips->InsertNextCell(4, s);
+  }
+  asTris->SetPoints(pts);
+  asTris->SetPolys(tris);
+  asStrips->SetPoints(pts);
+  asStrips->SetStrips(strips);
+  // Polygons: each quad with the midpoint of its first edge added (5 points,
+  // so VTK types it VTK_POLYGON); the region, hence the pixels, is the quad's.
+  vtkNew<vtkPoints> ppts;
+  ppts->DeepCopy(pts);
+  vtkNew<vtkCellArray> polygons;
+  for (vtkIdType c = 0; c < nq; ++c)
+  {
+    asQuads->GetCellPoints(c, q);
+    double a[3], b[3];
+    ppts->GetPoint(q->GetId(0), a);
+    ppts->GetPoint(q->GetId(1), b);
+    const vtkIdType m = ppts->InsertNextPoint(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]));
+    const vtkIdType poly[5] = { q->GetId(0), m, q->GetId(1), q->GetId(2), q->GetId(3) };
+    polygons->InsertNextCell(5, poly);
+  }
+  asPolygons->SetPoints(ppts);
+  asPolygons->SetPolys(polygons);
+  ASSERT_EQ(asPolygons->GetCellType(0), VTK_POLYGON);
+
+  auto run = [this](vtkPolyData* pd) {
+    auto f = this->Make(2, 192);
+    f->SetInputData(pd);
+    f->Update();
+    vtkSmartPointer<vtkPolyData> out = vtkSmartPointer<vtkPolyData>::New();
+    out->ShallowCopy(f->GetOutput(0));
+    return out;
+  };
+  auto oq = run(asQuads), ot = run(asTris), os = run(asStrips), op = run(asPolygons);
+  const auto vaP = CellArray(op, "VisibleArea"), pmiP = CellArray(op, "PMI");
+  ASSERT_EQ(vaP.size(), static_cast<std::size_t>(nq));
+  const auto vaQ = CellArray(oq, "VisibleArea"), vaT = CellArray(ot, "VisibleArea"),
+             vaS = CellArray(os, "VisibleArea");
+  const auto pmiQ = CellArray(oq, "PMI"), pmiT = CellArray(ot, "PMI"), pmiS = CellArray(os, "PMI");
+  ASSERT_EQ(vaQ.size(), static_cast<std::size_t>(nq));
+  ASSERT_EQ(vaT.size(), static_cast<std::size_t>(2 * nq));
+  ASSERT_EQ(vaS.size(), static_cast<std::size_t>(nq));
+  int occludedSeen = 0;
+  for (vtkIdType c = 0; c < nq; ++c)
+  {
+    const double sum = vaT[2 * c] + vaT[2 * c + 1];
+    EXPECT_NEAR(vaQ[c], sum, 1e-12 * std::max(1.0, sum)) << c;
+    EXPECT_NEAR(vaS[c], vaQ[c], 1e-12 * std::max(1.0, sum)) << c;
+    // A polygon's triangles may split the region differently, but they cover
+    // the same pixels: equal up to the pixels on the region's own edges.
+    EXPECT_NEAR(vaP[c], vaQ[c], 0.02 * sum + 1e-12) << c;
+    if (std::isfinite(pmiQ[c]))
+    {
+      EXPECT_NEAR(pmiS[c], pmiQ[c], 1e-9) << c;
+      EXPECT_NEAR(pmiP[c], pmiQ[c], 0.02) << c;
+      // p(V|quad) mixes p(V|t1) and p(V|t2) with weights p(t)/p(quad) =
+      // VisibleArea(t)/VisibleArea(quad); KL is convex, so PMI(quad) is at most
+      // the weighted mean of the triangles' PMI.
+      double mix = 0.0;
+      for (int k = 0; k < 2; ++k)
+      {
+        if (vaT[2 * c + k] > 0)
+        {
+          mix += vaT[2 * c + k] / sum * pmiT[2 * c + k];
+        }
+      }
+      EXPECT_LE(pmiQ[c], mix + 1e-9) << c;
+      occludedSeen += pmiQ[c] > 1.2;
+    }
+  }
+  EXPECT_GT(occludedSeen, 0) << "the scene should have occluded cells";
+  EXPECT_NEAR(FieldValue(os, "MutualInformation"), FieldValue(oq, "MutualInformation"), 1e-12);
+}
+
+// Vertices and lines get NaN PMI, 0 InformationAO, 0 VisibleArea; arrays sized to the input.
+TEST_P(Backends, VerticesAndLinesAreNotSurface)
+{
+  const double lo[3] = { -1, -1, -1 }, hi[3] = { 1, 1, 1 };
+  auto box = itaotest::Box(lo, hi, 2);
+  vtkNew<vtkCellArray> verts, lines;
+  const vtkIdType v0 = 0;
+  verts->InsertNextCell(1, &v0);
+  const vtkIdType l[2] = { 0, 5 };
+  lines->InsertNextCell(2, l);
+  box->SetVerts(verts);
+  box->SetLines(lines);
+  auto f = this->Make(1, 64);
+  vtkPolyData* out = this->Run(f, box);
+  const auto pmi = CellArray(out, "PMI");
+  const auto ao = CellArray(out, "InformationAO");
+  const auto va = CellArray(out, "VisibleArea");
+  ASSERT_EQ(pmi.size(), static_cast<std::size_t>(box->GetNumberOfCells()));
+  // VTK orders cells verts, lines, polys, strips.
+  for (int c = 0; c < 2; ++c)
+  {
+    EXPECT_TRUE(std::isnan(pmi[c]));
+    EXPECT_EQ(ao[c], 0.0);
+    EXPECT_EQ(va[c], 0.0);
+  }
+  for (std::size_t c = 2; c < pmi.size(); ++c)
+  {
+    EXPECT_TRUE(std::isfinite(pmi[c]));
+    EXPECT_GT(va[c], 0.0);
+  }
+  EXPECT_EQ(PointArray(out, "InformationAO").size(), static_cast<std::size_t>(box->GetNumberOfPoints()));
+}
+
+INSTANTIATE_TEST_SUITE_P(ITAO, Backends,
+  ::testing::Values(vtkInformationAmbientOcclusion::OSMESA, vtkInformationAmbientOcclusion::EMBREE),
+  BackendName);
