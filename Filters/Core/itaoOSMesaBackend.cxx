@@ -377,7 +377,8 @@ public:
   bool Render(const Camera& cam, uint32_t* image, std::string& error) override;
 
 private:
-  // Everything below runs on (or is only touched by) the worker thread.
+  // Everything below runs on, or is only touched by, the worker thread
+  // (Initialize sets OSMesa and MaxTile before the first job is posted).
   bool InitializeGL(std::string& error);
   bool UploadScene(const Scene& scene, bool cullBackFaces, std::string& error);
   bool RenderImage(const Camera& cam, uint32_t* image, std::string& error);
@@ -410,6 +411,12 @@ bool OSMesaBackend::Initialize(std::string& error)
   if (!LoadOSMesa(this->OSMesa, error))
   {
     return false;
+  }
+  // Read here, on the caller's thread, like ITAO_OSMESA_LIBRARY.
+  if (const char* env = std::getenv("ITAO_GL_MAX_TILE"))
+  {
+    const long requested = std::strtol(env, nullptr, 10);
+    this->MaxTile = requested > 0 && requested <= INT_MAX ? static_cast<int>(requested) : 0;
   }
   bool ok = false;
   auto job = [&] { ok = this->InitializeGL(error); };
@@ -465,19 +472,12 @@ bool OSMesaBackend::InitializeGL(std::string& error)
   }
 
   // Tile size: what both the renderbuffers and the viewport can hold, or less
-  // when ITAO_GL_MAX_TILE asks for it (to exercise tiling in tests).
+  // when ITAO_GL_MAX_TILE asked for it (MaxTile already holds that or 0).
   GLint maxRenderbuffer = 0, maxViewport[2] = { 0, 0 };
   this->gl.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRenderbuffer);
   this->gl.GetIntegerv(GL_MAX_VIEWPORT_DIMS, maxViewport);
-  this->MaxTile = std::min({ maxRenderbuffer, maxViewport[0], maxViewport[1] });
-  if (const char* env = std::getenv("ITAO_GL_MAX_TILE"))
-  {
-    const long requested = std::strtol(env, nullptr, 10);
-    if (requested > 0 && requested < this->MaxTile)
-    {
-      this->MaxTile = static_cast<int>(requested);
-    }
-  }
+  const int glMax = std::min({ maxRenderbuffer, maxViewport[0], maxViewport[1] });
+  this->MaxTile = this->MaxTile > 0 ? std::min(this->MaxTile, glMax) : glMax;
   if (this->MaxTile < 1)
   {
     error = "OSMesa backend: the GL context reports no usable renderbuffer/viewport size";
