@@ -33,8 +33,7 @@ void BuildHistogram(const uint32_t* image, std::size_t pixels, const std::vector
     }
     slot += weights[p];
   }
-  // Sorted cell order makes the sums independent of the pixel order.
-  std::sort(h.Cells.begin(), h.Cells.end());
+  // Cells in first-seen pixel order: deterministic for a given image.
   h.Areas.resize(h.Cells.size());
   for (std::size_t k = 0; k < h.Cells.size(); ++k)
   {

@@ -1,12 +1,139 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "itaoPicture.h"
 
+#include "itaoVisibility.h"
+
+#include <algorithm>
+#include <cmath>
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace itao
 {
+
+namespace
+{
+/// ParaView's default background (0.32, 0.34, 0.43), so that white (exposed) surface stands out.
+const cv::Vec3f Background(0.32f, 0.34f, 0.43f);
+
+/// Barycentric coordinates (u, v) of the hit of ray o + t d with triangle (a, b, c).
+bool Barycentric(const double o[3], const double d[3], const float* a, const float* b,
+  const float* c, double& u, double& v)
+{
+  const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double p[3] = { d[1] * e2[2] - d[2] * e2[1], d[2] * e2[0] - d[0] * e2[2],
+    d[0] * e2[1] - d[1] * e2[0] };
+  const double det = e1[0] * p[0] + e1[1] * p[1] + e1[2] * p[2];
+  if (std::fabs(det) < 1e-300)
+  {
+    return false;
+  }
+  const double s[3] = { o[0] - a[0], o[1] - a[1], o[2] - a[2] };
+  u = (s[0] * p[0] + s[1] * p[1] + s[2] * p[2]) / det;
+  const double q[3] = { s[1] * e1[2] - s[2] * e1[1], s[2] * e1[0] - s[0] * e1[2],
+    s[0] * e1[1] - s[1] * e1[0] };
+  v = (d[0] * q[0] + d[1] * q[1] + d[2] * q[2]) / det;
+  // The rasteriser decides coverage; clamp what rounding puts just outside.
+  u = std::min(std::max(u, 0.0), 1.0);
+  v = std::min(std::max(v, 0.0), 1.0 - u);
+  return true;
+}
+} // namespace
+
+bool RenderColoredPicture(const Scene& scene, const std::vector<float>& pointRGB,
+  const Camera& cam, std::vector<uint8_t>& rgb, std::string& error)
+{
+  if (pointRGB.size() != scene.Points.size())
+  {
+    error = "one colour per point expected";
+    return false;
+  }
+  auto backend = CreateOSMesaBackend(error);
+  if (!backend || !backend->SetScene(scene, false, error))
+  {
+    return false;
+  }
+  // The id image says which triangle each pixel shows; the colour is
+  // interpolated at the pixel centre's hit on that triangle. Rendered at twice
+  // the size and averaged down, for smooth silhouettes.
+  const int out = cam.Resolution;
+  const int ss = out <= 2048 ? 2 : 1;
+  Camera big = cam;
+  big.Resolution = out * ss;
+  const int R = big.Resolution;
+  std::vector<uint32_t> ids(static_cast<std::size_t>(R) * R);
+  if (!backend->Render(big, ids.data(), error))
+  {
+    return false;
+  }
+  cv::Mat hi(R, R, CV_32FC3);
+  for (int j = 0; j < R; ++j)
+  {
+    const double y = (2.0 * (j + 0.5) / R - 1.0) * big.HalfExtent;
+    cv::Vec3f* row = hi.ptr<cv::Vec3f>(R - 1 - j); // image rows top first
+    for (int i = 0; i < R; ++i)
+    {
+      const uint32_t id = ids[static_cast<std::size_t>(j) * R + i];
+      if (id == 0)
+      {
+        row[i] = Background;
+        continue;
+      }
+      const double x = (2.0 * (i + 0.5) / R - 1.0) * big.HalfExtent;
+      double o[3], d[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        if (big.Proj == Projection::Perspective)
+        {
+          o[k] = big.Eye[k];
+          d[k] = big.Forward[k] + x * big.Right[k] + y * big.Up[k];
+        }
+        else
+        {
+          o[k] = big.Eye[k] + x * big.Right[k] + y * big.Up[k];
+          d[k] = big.Forward[k];
+        }
+      }
+      const uint32_t* t = &scene.Triangles[3 * static_cast<std::size_t>(id - 1)];
+      double u = 0, v = 0;
+      Barycentric(o, d, &scene.Points[3 * t[0]], &scene.Points[3 * t[1]], &scene.Points[3 * t[2]], u, v);
+      cv::Vec3f c;
+      for (int k = 0; k < 3; ++k)
+      {
+        c[k] = static_cast<float>((1.0 - u - v) * pointRGB[3 * t[0] + k] +
+          u * pointRGB[3 * t[1] + k] + v * pointRGB[3 * t[2] + k]);
+      }
+      row[i] = c;
+    }
+  }
+  cv::Mat small;
+  if (ss > 1)
+  {
+    cv::resize(hi, small, cv::Size(out, out), 0, 0, cv::INTER_AREA);
+  }
+  else
+  {
+    small = hi;
+  }
+  rgb.resize(static_cast<std::size_t>(out) * out * 3);
+  for (int j = 0; j < out; ++j)
+  {
+    const cv::Vec3f* row = small.ptr<cv::Vec3f>(j);
+    for (int i = 0; i < out; ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const float c = std::min(std::max(row[i][k], 0.0f), 1.0f);
+        rgb[(static_cast<std::size_t>(j) * out + i) * 3 + k] =
+          static_cast<uint8_t>(std::lround(c * 255.0f));
+      }
+    }
+  }
+  return true;
+}
 
 bool WritePicture(const std::string& fileName, const std::vector<uint8_t>& rgb, int width,
   int height, std::string& error)

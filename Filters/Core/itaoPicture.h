@@ -19,7 +19,7 @@ namespace itao
 /**
  * Renders `scene` seen by `cam` with per-point colours `pointRGB` (3 floats in
  * [0,1] per point) interpolated over the triangles (OSMesa, GL 3.3 core, on a
- * thread of its own), over a white background. `rgb` receives
+ * thread of its own), over ParaView's default background (0.32, 0.34, 0.43). `rgb` receives
  * cam.Resolution^2 * 3 bytes, top row first. Returns false with `error` set.
  */
 bool RenderColoredPicture(const Scene& scene, const std::vector<float>& pointRGB, const Camera& cam,

@@ -65,17 +65,22 @@ TEST_F(CLI, WritesTheResultAndAPicture)
     static_cast<std::size_t>(pd->GetNumberOfPoints()));
   EXPECT_GT(itaotest::FieldValue(pd, "MutualInformation"), 0.0);
 
-  // The picture shows the mesh: white background at the corner, shades of grey inside.
+  // The picture shows the mesh: background (ParaView's 0.32, 0.34, 0.43) at the
+  // corner, grey shades (r = g = b) from white to dark inside.
   cv::Mat img = cv::imread(png, cv::IMREAD_COLOR);
   ASSERT_FALSE(img.empty());
   EXPECT_EQ(img.cols, 200);
-  EXPECT_EQ(img.at<cv::Vec3b>(0, 0), cv::Vec3b(255, 255, 255));
+  EXPECT_EQ(img.at<cv::Vec3b>(0, 0), cv::Vec3b(110, 87, 82)); // BGR
   double minV, maxV;
   cv::Mat grey;
   cv::extractChannel(img, grey, 1);
   cv::minMaxLoc(grey, &minV, &maxV);
   EXPECT_LT(minV, 150) << "no dark (occluded) pixels";
-  const double covered = cv::countNonZero(grey < 250) / double(grey.total());
+  EXPECT_GT(maxV, 240) << "no bright (exposed) pixels";
+  cv::Mat channels[3];
+  cv::split(img, channels);
+  const cv::Mat mesh = (channels[0] == channels[1]) & (channels[1] == channels[2]);
+  const double covered = cv::countNonZero(mesh) / double(mesh.total());
   EXPECT_GT(covered, 0.1);
 
   // PLY: grey per-vertex colour and quality, readable back.
