@@ -16,12 +16,13 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR
 
 option(ITAO_BUILD_PLUGIN "Build the ParaView plugin (needs the ParaView SDK); OFF builds the VTK module alone with find_package(VTK)" ON)
 option(ITAO_BUILD_TESTING "Build the tests" ON)
+option(ITAO_BUILD_BENCHMARKS "Build the on-demand benchmarks of Testing/Benchmarks" OFF)
 
 find_package(Threads REQUIRED)
 
 set(ITAO_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc
-  FiltersCore FiltersGeneral
+  FiltersCore FiltersGeneral FiltersModeling
   IOGeometry IOPLY IOXML IOLegacy)
 
 if (ITAO_BUILD_PLUGIN)
@@ -67,4 +68,7 @@ if (ITAO_BUILD_TESTING)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(Testing)
+endif ()
+if (ITAO_BUILD_BENCHMARKS)
+  add_subdirectory(Testing/Benchmarks)
 endif ()

@@ -23,6 +23,7 @@
 #include "vtkStringArray.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -302,6 +303,18 @@ int vtkInformationAmbientOcclusion::FillInputPortInformation(int port, vtkInform
 int vtkInformationAmbientOcclusion::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  const auto executeStart = std::chrono::steady_clock::now();
+  this->SetupTime = this->VisibilityTime = this->ChannelTime = this->ExecuteTime = 0.0;
+  struct ExecuteTimer
+  {
+    vtkInformationAmbientOcclusion* Self;
+    std::chrono::steady_clock::time_point Start;
+    ~ExecuteTimer()
+    {
+      this->Self->ExecuteTime =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Start).count();
+    }
+  } executeTimer{ this, executeStart };
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* sphere = vtkPolyData::GetData(outputVector, 1);
@@ -432,6 +445,9 @@ int vtkInformationAmbientOcclusion::RequestData(
       return 1;
     }
     computed = true;
+    this->SetupTime = result.SetupSeconds;
+    this->VisibilityTime = result.VisibilitySeconds;
+    this->ChannelTime = result.ChannelSeconds;
     pmi = result.PMI;
     gpmi = result.GeneralizedPMI;
     visibleArea = result.VisibleArea;
@@ -552,4 +568,8 @@ void vtkInformationAmbientOcclusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Backend: " << GetBackendName(this->Backend) << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "VisibilityCacheSize: " << this->VisibilityCacheSize << " MiB\n";
+  os << indent << "SetupTime: " << this->SetupTime << " s\n";
+  os << indent << "VisibilityTime: " << this->VisibilityTime << " s\n";
+  os << indent << "ChannelTime: " << this->ChannelTime << " s\n";
+  os << indent << "ExecuteTime: " << this->ExecuteTime << " s\n";
 }

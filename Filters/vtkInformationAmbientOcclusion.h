@@ -211,6 +211,18 @@ public:
   /** The backend's name for an enum value ("OSMesa", "Embree", "CrossCheck"). */
   static const char* GetBackendName(int backend);
 
+  ///@{
+  /**
+   * Wall-clock seconds of the last execution: the backends' scene setup,
+   * their rendering / ray casting, the histograms and channel maths, and the
+   * whole RequestData (the rest is input conversion and output arrays).
+   */
+  vtkGetMacro(SetupTime, double);
+  vtkGetMacro(VisibilityTime, double);
+  vtkGetMacro(ChannelTime, double);
+  vtkGetMacro(ExecuteTime, double);
+  ///@}
+
 protected:
   vtkInformationAmbientOcclusion();
   ~vtkInformationAmbientOcclusion() override;
@@ -232,6 +244,10 @@ protected:
   int Backend = OSMESA;
   int NumberOfThreads = 0;
   int VisibilityCacheSize = 512;
+  double SetupTime = 0.0;
+  double VisibilityTime = 0.0;
+  double ChannelTime = 0.0;
+  double ExecuteTime = 0.0;
 
 private:
   vtkInformationAmbientOcclusion(const vtkInformationAmbientOcclusion&) = delete;

@@ -4,7 +4,10 @@
 #include "itaoImportance.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <future>
+#include <thread>
 #include <limits>
 #include <memory>
 
@@ -52,7 +55,8 @@ struct Track
 {
   VisibilityBackend* Backend = nullptr;
   Result* Out = nullptr;
-  std::vector<uint32_t> Image;
+  std::vector<uint32_t> Image;   ///< the render target
+  std::vector<uint32_t> Pending; ///< the previous view's image, being histogrammed
   std::vector<ViewHistogram> Cache;
   InformationChannel Channel;
 };
@@ -94,6 +98,12 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   Result* secondaryResult, CrossCheckStats* stats, bool& aborted, std::string& error)
 {
   aborted = false;
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto since = [](Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  double setupSeconds = 0.0, visibilitySeconds = 0.0;
   if (!primary)
   {
     error = "no visibility backend";
@@ -126,12 +136,16 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   }
   for (auto& t : tracks)
   {
-    if (!t.Backend->SetScene(input.Triangles, opt.CullBackFaces, error))
+    const auto t0 = Clock::now();
+    const bool uploaded = t.Backend->SetScene(input.Triangles, opt.CullBackFaces, error);
+    setupSeconds += since(t0);
+    if (!uploaded)
     {
       error = std::string(t.Backend->GetName()) + ": " + error;
       return false;
     }
     t.Image.assign(pixels, 0);
+    t.Pending.assign(pixels, 0);
     t.Cache.assign(nv, ViewHistogram());
   }
 
@@ -163,7 +177,10 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   std::size_t agreeing = 0, union_ = 0;
 
   auto render = [&](Track& t, std::size_t v) {
-    if (!t.Backend->Render(camera(v), t.Image.data(), error))
+    const auto t0 = Clock::now();
+    const bool ok = t.Backend->Render(camera(v), t.Image.data(), error);
+    visibilitySeconds += since(t0);
+    if (!ok)
     {
       error = std::string(t.Backend->GetName()) + ": " + error;
       return false;
@@ -188,19 +205,13 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     t.Channel.Initialize(nc, nv, opt.EntropicIndex);
   }
   ViewHistogram h;
-  for (std::size_t v = 0; v < nv; ++v)
-  {
-    for (auto& t : tracks)
-    {
-      if (!render(t, v))
-      {
-        return false;
-      }
-    }
+  // Histograms and channel sums of view v-1 (on a second thread) overlap the
+  // rendering of view v; only this thread renders and reports progress.
+  auto process = [&](std::size_t v) {
     if (tracks.size() == 2)
     {
-      const uint32_t* a = tracks[0].Image.data();
-      const uint32_t* b = tracks[1].Image.data();
+      const uint32_t* a = tracks[0].Pending.data();
+      const uint32_t* b = tracks[1].Pending.data();
       for (std::size_t p = 0; p < pixels; ++p)
       {
         if (a[p] | b[p])
@@ -212,7 +223,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     }
     for (auto& t : tracks)
     {
-      BuildHistogram(t.Image.data(), pixels, pixelWeights, input.TriangleCell, scratch, h);
+      BuildHistogram(t.Pending.data(), pixels, pixelWeights, input.TriangleCell, scratch, h);
       t.Channel.AddView(v, baseWeight(v, h), h);
       if (cached)
       {
@@ -231,10 +242,40 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
         }
       }
     }
+  };
+  std::future<void> processing;
+  auto finishProcessing = [&processing]() {
+    if (processing.valid())
+    {
+      processing.get();
+    }
+  };
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    for (auto& t : tracks)
+    {
+      if (!render(t, v))
+      {
+        finishProcessing();
+        return false;
+      }
+    }
+    finishProcessing();
+    for (auto& t : tracks)
+    {
+      t.Image.swap(t.Pending);
+    }
+    processing = std::async(std::launch::async, process, v);
     if (!step())
     {
+      finishProcessing();
       return false;
     }
+  }
+  finishProcessing();
+  for (auto& t : tracks)
+  {
+    std::vector<uint32_t>().swap(t.Pending);
   }
 
   // A histogram for later passes: from the cache, or rendered again.
@@ -256,6 +297,41 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     r.VMI.assign(nv, 0.0);
     r.ViewEntropy.assign(nv, 0.0);
     r.GeneralizedVMI.assign(nv, 0.0);
+    auto measure = [&](std::size_t v, const ViewHistogram& hv) {
+      const ViewMeasures m = t.Channel.ComputeViewMeasures(hv);
+      r.VMI[v] = m.VMI;
+      r.ViewEntropy[v] = m.Entropy;
+      r.GeneralizedVMI[v] = m.GeneralizedMI;
+    };
+    const bool reportsProgress = &t == &tracks[0];
+    if (cached)
+    {
+      // Read-only over the cache: split the views across the hardware threads.
+      const std::size_t nt =
+        std::max<std::size_t>(1, std::min<std::size_t>(std::thread::hardware_concurrency(), nv));
+      std::vector<std::thread> workers;
+      for (std::size_t k = 0; k < nt; ++k)
+      {
+        workers.emplace_back([&, k]() {
+          for (std::size_t v = k; v < nv; v += nt)
+          {
+            measure(v, t.Cache[v]);
+          }
+        });
+      }
+      for (auto& w : workers)
+      {
+        w.join();
+      }
+      for (std::size_t v = 0; v < nv && reportsProgress; ++v)
+      {
+        if (!step())
+        {
+          return false;
+        }
+      }
+      return true;
+    }
     for (std::size_t v = 0; v < nv; ++v)
     {
       const ViewHistogram* hv = fetch(t, v, h);
@@ -263,11 +339,8 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       {
         return false;
       }
-      const ViewMeasures m = t.Channel.ComputeViewMeasures(*hv);
-      r.VMI[v] = m.VMI;
-      r.ViewEntropy[v] = m.Entropy;
-      r.GeneralizedVMI[v] = m.GeneralizedMI;
-      if (&t == &tracks[0] && !step())
+      measure(v, *hv);
+      if (reportsProgress && !step())
       {
         return false;
       }
@@ -335,6 +408,9 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     r.MutualInformation = c.GetMutualInformation();
     r.GeneralizedMutualInformation = c.GetGeneralizedMutualInformation();
     r.HistogramsCached = cached;
+    r.SetupSeconds = setupSeconds;
+    r.VisibilitySeconds = visibilitySeconds;
+    r.ChannelSeconds = since(start) - setupSeconds - visibilitySeconds;
     r.BestViewpoint = -1;
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t v = 0; v < nv; ++v)

@@ -70,6 +70,10 @@ struct Result
   double GeneralizedMutualInformation = 0.0;
   int BestViewpoint = -1;
   bool HistogramsCached = true; ///< false when pass 2 re-rendered
+  // Wall-clock split of RunAmbientOcclusion (seconds).
+  double SetupSeconds = 0.0;      ///< backends' SetScene
+  double VisibilitySeconds = 0.0; ///< backends' Render calls
+  double ChannelSeconds = 0.0;    ///< everything else: histograms and the maths
 };
 
 /// Cross-check statistics (two backends).

@@ -1,0 +1,221 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// itao_benchmark: time the filter against the bare cost of visibility.
+//
+//   itao_benchmark MESH [--backend osmesa|embree] [--subdivision S] [--resolution R]
+//                       [--threads N] [--refine K] [--decimate N] [--mode filter|bare]
+//
+// One measurement per process (so that the peak resident memory is its own):
+// --mode filter runs vtkInformationAmbientOcclusion and prints its split
+// (setup, visibility, channel, output) and seconds per viewpoint; --mode bare
+// runs only the visibility loop of the same backend and cameras (one
+// Render per viewpoint into the same target, no histogram). run_benchmarks.sh
+// runs both and prints filter / bare. --refine K splits every triangle into 4,
+// K times (vtkLinearSubdivisionFilter); --decimate N reduces to about N triangles.
+#include "vtkInformationAmbientOcclusion.h"
+
+#include "itaoTypes.h"
+#include "itaoVisibility.h"
+
+#include "vtkCellArray.h"
+#include "vtkIdList.h"
+#include "vtkLinearSubdivisionFilter.h"
+#include "vtkNew.h"
+#include "vtkOBJReader.h"
+#include "vtkPLYReader.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkQuadricDecimation.h"
+#include "vtkSmartPointer.h"
+#include "vtkTriangleFilter.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <sys/resource.h>
+#include <vector>
+
+namespace
+{
+double Now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double PeakRSSMiB()
+{
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_maxrss / 1024.0; // kB on Linux
+}
+
+vtkSmartPointer<vtkPolyData> Load(const std::string& file)
+{
+  vtkSmartPointer<vtkAlgorithm> reader;
+  const std::string ext = file.size() > 4 ? file.substr(file.size() - 4) : "";
+  if (ext == ".ply")
+  {
+    auto r = vtkSmartPointer<vtkPLYReader>::New();
+    r->SetFileName(file.c_str());
+    reader = r;
+  }
+  else if (ext == ".vtp")
+  {
+    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    r->SetFileName(file.c_str());
+    reader = r;
+  }
+  else
+  {
+    auto r = vtkSmartPointer<vtkOBJReader>::New();
+    r->SetFileName(file.c_str());
+    reader = r;
+  }
+  vtkNew<vtkTriangleFilter> tri;
+  tri->SetInputConnection(reader->GetOutputPort());
+  tri->PassVertsOff();
+  tri->PassLinesOff();
+  tri->Update();
+  vtkSmartPointer<vtkPolyData> pd = tri->GetOutput();
+  return pd;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    std::fprintf(stderr, "usage: itao_benchmark MESH [--backend osmesa|embree] [--subdivision S] "
+                         "[--resolution R] [--threads N] [--refine K] [--decimate N] "
+                         "[--mode filter|bare]\n");
+    return 2;
+  }
+  std::string mesh = argv[1], backend = "embree", mode = "filter";
+  int subdivision = 3, resolution = 512, threads = 0, refine = 0, decimate = 0;
+  for (int i = 2; i + 1 < argc; i += 2)
+  {
+    const std::string a = argv[i], v = argv[i + 1];
+    if (a == "--backend")
+      backend = v;
+    else if (a == "--mode")
+      mode = v;
+    else if (a == "--subdivision")
+      subdivision = std::atoi(v.c_str());
+    else if (a == "--resolution")
+      resolution = std::atoi(v.c_str());
+    else if (a == "--threads")
+      threads = std::atoi(v.c_str());
+    else if (a == "--refine")
+      refine = std::atoi(v.c_str());
+    else if (a == "--decimate")
+      decimate = std::atoi(v.c_str());
+  }
+
+  vtkSmartPointer<vtkPolyData> pd = Load(mesh);
+  if (decimate > 0 && decimate < pd->GetNumberOfCells())
+  {
+    vtkNew<vtkQuadricDecimation> d;
+    d->SetInputData(pd);
+    d->SetTargetReduction(1.0 - static_cast<double>(decimate) / pd->GetNumberOfCells());
+    d->Update();
+    pd = d->GetOutput();
+  }
+  if (refine > 0)
+  {
+    vtkNew<vtkLinearSubdivisionFilter> s;
+    s->SetInputData(pd);
+    s->SetNumberOfSubdivisions(refine);
+    s->Update();
+    pd = s->GetOutput();
+  }
+  const long long cells = pd->GetNumberOfCells();
+  const int views = static_cast<int>(itao::IcosphereSize(subdivision));
+  const double rssLoaded = PeakRSSMiB();
+
+  if (mode == "bare")
+  {
+    // The same normalised scene and cameras as the filter, no histogram.
+    const double t0 = Now();
+    itao::Scene scene;
+    double b[6];
+    pd->GetBounds(b);
+    const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+    double r2 = 0.0, x[3];
+    for (vtkIdType p = 0; p < pd->GetNumberOfPoints(); ++p)
+    {
+      pd->GetPoint(p, x);
+      r2 = std::max(r2, (x[0] - c[0]) * (x[0] - c[0]) + (x[1] - c[1]) * (x[1] - c[1]) +
+          (x[2] - c[2]) * (x[2] - c[2]));
+    }
+    const double r = std::sqrt(r2);
+    for (vtkIdType p = 0; p < pd->GetNumberOfPoints(); ++p)
+    {
+      pd->GetPoint(p, x);
+      for (int k = 0; k < 3; ++k)
+      {
+        scene.Points.push_back(static_cast<float>((x[k] - c[k]) / r));
+      }
+    }
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType cell = 0; cell < pd->GetNumberOfCells(); ++cell)
+    {
+      pd->GetCellPoints(cell, ids);
+      for (int k = 0; k < 3; ++k)
+      {
+        scene.Triangles.push_back(static_cast<uint32_t>(ids->GetId(k)));
+      }
+    }
+    std::string error;
+    std::unique_ptr<itao::VisibilityBackend> be = backend == "osmesa"
+      ? itao::CreateOSMesaBackend(error)
+      : itao::CreateEmbreeBackend(threads, error);
+    if (!be || !be->SetScene(scene, false, error))
+    {
+      std::fprintf(stderr, "itao_benchmark: %s\n", error.c_str());
+      return 1;
+    }
+    const double t1 = Now();
+    std::vector<double> dirs;
+    std::vector<uint32_t> tris;
+    itao::MakeIcosphere(subdivision, dirs, tris);
+    std::vector<uint32_t> image(static_cast<std::size_t>(resolution) * resolution);
+    for (int v = 0; v < views; ++v)
+    {
+      const itao::Camera cam =
+        itao::MakeCamera(&dirs[3 * v], 3.0, itao::Projection::Perspective, resolution);
+      if (!be->Render(cam, image.data(), error))
+      {
+        std::fprintf(stderr, "itao_benchmark: %s\n", error.c_str());
+        return 1;
+      }
+    }
+    const double t2 = Now();
+    std::printf("bare %s cells=%lld views=%d res=%d threads=%d setup=%.3f visibility=%.3f "
+                "total=%.3f per_view_ms=%.3f peak_rss_mib=%.0f\n",
+      backend.c_str(), cells, views, resolution, threads, t1 - t0, t2 - t1, t2 - t0,
+      1000.0 * (t2 - t1) / views, PeakRSSMiB());
+    return 0;
+  }
+
+  vtkNew<vtkInformationAmbientOcclusion> f;
+  f->SetInputData(pd);
+  f->SetViewpointSubdivision(subdivision);
+  f->SetResolution(resolution);
+  f->SetNumberOfThreads(threads);
+  f->SetBackend(backend == "osmesa" ? vtkInformationAmbientOcclusion::OSMESA
+                                    : vtkInformationAmbientOcclusion::EMBREE);
+  const double t0 = Now();
+  f->Update();
+  const double total = Now() - t0;
+  const double output = f->GetExecuteTime() - f->GetSetupTime() - f->GetVisibilityTime() -
+    f->GetChannelTime();
+  std::printf("filter %s cells=%lld views=%d res=%d threads=%d setup=%.3f visibility=%.3f "
+              "channel=%.3f output=%.3f total=%.3f per_view_ms=%.3f peak_rss_mib=%.0f "
+              "mesh_rss_mib=%.0f\n",
+    backend.c_str(), cells, views, resolution, threads, f->GetSetupTime(), f->GetVisibilityTime(),
+    f->GetChannelTime(), output, total, 1000.0 * total / views, PeakRSSMiB(), rssLoaded);
+  return 0;
+}
