@@ -537,36 +537,39 @@ private:
           // Lane r is pixel (pi + r % 4, pj + r / 4): each packet row is one
           // SSE vector. A lane is valid when its pixel is in its row's span.
           const __m128i column = _mm_add_epi32(_mm_set1_epi32(pi), lane);
-          const __m128 x = _mm_sub_ps(
-            _mm_mul_ps(_mm_cvtepi32_ps(_mm_add_epi32(_mm_add_epi32(column, column),
-                         _mm_set1_epi32(1))),
-              invRv),
-            one);
           __m128i any = _mm_setzero_si128();
           for (int q = 0; q < PacketHeight; ++q)
           {
-            const int j = pj + q;
             __m128i rowValid = _mm_setzero_si128();
             if (q < rows)
             {
-              rowValid = _mm_andnot_si128(_mm_cmpgt_epi32(_mm_set1_epi32(spanBegin[j]), column),
-                _mm_cmpgt_epi32(_mm_set1_epi32(spanEnd[j]), column));
+              rowValid =
+                _mm_andnot_si128(_mm_cmpgt_epi32(_mm_set1_epi32(spanBegin[pj + q]), column),
+                  _mm_cmpgt_epi32(_mm_set1_epi32(spanEnd[pj + q]), column));
             }
             _mm_store_si128(reinterpret_cast<__m128i*>(valid + 4 * q), rowValid);
             any = _mm_or_si128(any, rowValid);
-            const float y = static_cast<float>(2 * j + 1) * invR - 1.0f;
-            for (int k = 0; k < 3; ++k)
-            {
-              const __m128 rowBase = _mm_set1_ps(base[k] + y * f.Up[k]);
-              _mm_store_ps(varying[k] + 4 * q,
-                _mm_add_ps(rowBase, _mm_mul_ps(x, _mm_set1_ps(f.Right[k]))));
-            }
-            _mm_store_ps(packet.ray.tfar + 4 * q, far);
-            _mm_store_si128(reinterpret_cast<__m128i*>(packet.hit.geomID + 4 * q), allOnes);
           }
           const bool traced = _mm_movemask_epi8(any) != 0;
           if (traced)
           {
+            const __m128 x = _mm_sub_ps(
+              _mm_mul_ps(_mm_cvtepi32_ps(_mm_add_epi32(_mm_add_epi32(column, column),
+                           _mm_set1_epi32(1))),
+                invRv),
+              one);
+            for (int q = 0; q < PacketHeight; ++q)
+            {
+              const float y = static_cast<float>(2 * (pj + q) + 1) * invR - 1.0f;
+              for (int k = 0; k < 3; ++k)
+              {
+                const __m128 rowBase = _mm_set1_ps(base[k] + y * f.Up[k]);
+                _mm_store_ps(varying[k] + 4 * q,
+                  _mm_add_ps(rowBase, _mm_mul_ps(x, _mm_set1_ps(f.Right[k]))));
+              }
+              _mm_store_ps(packet.ray.tfar + 4 * q, far);
+              _mm_store_si128(reinterpret_cast<__m128i*>(packet.hit.geomID + 4 * q), allOnes);
+            }
             rtcIntersect16(valid, this->SceneHandle, &context, &packet);
           }
           // Every pixel of the packet is written: primID + 1 where a valid
