@@ -2,6 +2,7 @@
 #include "vtkInformationAmbientOcclusion.h"
 
 #include "itaoEngine.h"
+#include "itaoTexture.h"
 #include "itaoVisibility.h"
 
 #include "vtkCellArray.h"
@@ -21,6 +22,7 @@
 #include "vtkPolygon.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <chrono>
@@ -396,6 +398,26 @@ int vtkInformationAmbientOcclusion::RequestData(
     opt.NormalizationClip = this->NormalizationClip;
     opt.EntropicIndex = this->EntropicIndex;
     opt.CacheLimitBytes = static_cast<std::size_t>(this->VisibilityCacheSize) << 20;
+    if (!this->ColorTextureFileName.empty())
+    {
+      // Colour AO: c(v) from the texture at every viewpoint direction.
+      itao::EnvironmentTexture texture;
+      std::string textureError;
+      if (texture.Load(this->ColorTextureFileName,
+            static_cast<itao::TextureMapping>(this->TextureMapping), this->TextureUpAxis,
+            textureError))
+      {
+        std::vector<double> dirs;
+        std::vector<uint32_t> sphereTris;
+        itao::MakeIcosphere(this->ViewpointSubdivision, dirs, sphereTris);
+        opt.ViewColors = texture.SampleDirections(dirs);
+      }
+      else
+      {
+        vtkErrorMacro(<< "ColorTextureFileName: " << textureError
+                      << " (no colour AO; the other arrays are computed).");
+      }
+    }
 
     std::string error;
     std::unique_ptr<itao::VisibilityBackend> gl, rt;
@@ -497,6 +519,60 @@ int vtkInformationAmbientOcclusion::RequestData(
   pdOut->AddArray(MakeArray<vtkDoubleArray>("PMI", pointPMI));
   pdOut->AddArray(MakeArray<vtkFloatArray>("InformationAO", pointAOf));
   pdOut->SetActiveScalars("InformationAO");
+  if (computed && !result.ColorAmbientOcclusion.empty())
+  {
+    // Colour AO: cell arrays, then the area-weighted point average per channel.
+    const std::size_t n = static_cast<std::size_t>(nc);
+    std::vector<std::vector<double>> channel(3, std::vector<double>(n, nan));
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        if (std::isfinite(result.ColorInformation[3 * i + k]))
+        {
+          channel[k][i] = result.ColorAmbientOcclusion[3 * i + k];
+        }
+      }
+    }
+    std::vector<float> pointColor(3 * static_cast<std::size_t>(np), 0.0f);
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::vector<double> pv = CellToPoint(input, channel[k], surface.CellArea);
+      for (std::size_t p = 0; p < pv.size(); ++p)
+      {
+        pointColor[3 * p + k] = std::isfinite(pv[p]) ? static_cast<float>(pv[p]) : 0.0f;
+      }
+    }
+    auto addColor = [](vtkDataSetAttributes* attributes, const std::vector<float>& rgb) {
+      vtkNew<vtkFloatArray> f;
+      f->SetName("ColorAOFloat");
+      f->SetNumberOfComponents(3);
+      f->SetNumberOfTuples(static_cast<vtkIdType>(rgb.size() / 3));
+      vtkNew<vtkUnsignedCharArray> u;
+      u->SetName("ColorAO");
+      u->SetNumberOfComponents(3);
+      u->SetNumberOfTuples(static_cast<vtkIdType>(rgb.size() / 3));
+      for (std::size_t i = 0; i < rgb.size(); ++i)
+      {
+        const float c = std::min(std::max(rgb[i], 0.0f), 1.0f);
+        f->SetValue(static_cast<vtkIdType>(i), c);
+        u->SetValue(static_cast<vtkIdType>(i), static_cast<unsigned char>(std::lround(c * 255.0f)));
+      }
+      attributes->AddArray(u);
+      attributes->AddArray(f);
+    };
+    addColor(cd, result.ColorAmbientOcclusion);
+    addColor(pdOut, pointColor);
+    vtkNew<vtkDoubleArray> colorPMI;
+    colorPMI->SetName("ColorPMI");
+    colorPMI->SetNumberOfComponents(3);
+    colorPMI->SetNumberOfTuples(nc);
+    for (std::size_t i = 0; i < result.ColorInformation.size(); ++i)
+    {
+      colorPMI->SetValue(static_cast<vtkIdType>(i), result.ColorInformation[i]);
+    }
+    cd->AddArray(colorPMI);
+  }
 
   vtkFieldData* fd = output->GetFieldData();
   AddScalarField<vtkDoubleArray>(fd, "MutualInformation", computed ? result.MutualInformation : 0.0);
@@ -543,6 +619,18 @@ int vtkInformationAmbientOcclusion::RequestData(
     {
       spd->AddArray(MakeArray<vtkDoubleArray>("GeneralizedVMI", result.GeneralizedVMI));
     }
+    if (!result.ViewColors.empty())
+    {
+      vtkNew<vtkDoubleArray> color;
+      color->SetName("Color");
+      color->SetNumberOfComponents(3);
+      color->SetNumberOfTuples(static_cast<vtkIdType>(nv));
+      for (std::size_t i = 0; i < result.ViewColors.size(); ++i)
+      {
+        color->SetValue(static_cast<vtkIdType>(i), result.ViewColors[i]);
+      }
+      spd->AddArray(color);
+    }
     spd->SetActiveScalars("VMI");
   }
   return 1;
@@ -572,4 +660,10 @@ void vtkInformationAmbientOcclusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VisibilityTime: " << this->VisibilityTime << " s\n";
   os << indent << "ChannelTime: " << this->ChannelTime << " s\n";
   os << indent << "ExecuteTime: " << this->ExecuteTime << " s\n";
+  os << indent << "ColorTextureFileName: "
+     << (this->ColorTextureFileName.empty() ? "(none)" : this->ColorTextureFileName) << "\n";
+  os << indent << "TextureMapping: "
+     << (this->TextureMapping == CUBE_MAP ? "CubeMap" : "Equirectangular") << "\n";
+  static const char* const axes[6] = { "+X", "-X", "+Y", "-Y", "+Z", "-Z" };
+  os << indent << "TextureUpAxis: " << axes[this->TextureUpAxis] << "\n";
 }

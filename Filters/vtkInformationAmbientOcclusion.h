@@ -52,6 +52,8 @@
 #include "ITAOFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <string> // for ColorTextureFileName
+
 class ITAOFILTERS_EXPORT vtkInformationAmbientOcclusion : public vtkPolyDataAlgorithm
 {
 public:
@@ -208,6 +210,66 @@ public:
   vtkGetMacro(VisibilityCacheSize, int);
   ///@}
 
+  enum TextureMappings
+  {
+    EQUIRECTANGULAR = 0,
+    CUBE_MAP = 1
+  };
+  enum TextureUpAxes
+  {
+    PLUS_X = 0,
+    MINUS_X = 1,
+    PLUS_Y = 2,
+    MINUS_Y = 3,
+    PLUS_Z = 4,
+    MINUS_Z = 5
+  };
+
+  ///@{
+  /**
+   * Colour ambient occlusion (the paper's "relighting", section 4): a colour
+   * texture (PNG, JPEG, TIFF or BMP; 8- or 16-bit; grey or colour; alpha
+   * ignored) warped onto the viewpoint sphere gives each viewpoint a colour
+   * c(v) in [0, 1]^3, and per channel a
+   *   I_a(o) = sum_v I(o,v) (1 - c_a(v)),  I(o,v) = p(v|o) log2(p(v|o)/p(v))
+   * (Shannon, whatever EntropicIndex). The three channels are normalised with
+   * one common scale (the smallest interval holding every channel's
+   * NormalizationClip-clipped range, at least 1 bit) and inverted like
+   * InformationAO, so a black texture gives ColorAO = InformationAO in every
+   * channel. Adds cell and point arrays `ColorAO` (3 x unsigned char 0..255),
+   * `ColorAOFloat` (3 x float in [0, 1]) and the cell array `ColorPMI`
+   * (3 x double, I_a in bits, NaN where never seen), and the viewpoint array
+   * `Color` (3 x double, the c(v) used). Empty (default) = no colour AO. A
+   * missing or unreadable file is an error that names it; everything else is
+   * still output.
+   */
+  vtkSetStdStringFromCharMacro(ColorTextureFileName);
+  vtkGetCharFromStdStringMacro(ColorTextureFileName);
+  ///@}
+
+  ///@{
+  /**
+   * How the texture wraps the viewpoint sphere: Equirectangular (default;
+   * longitude along the width, -180 degrees at the left edge, latitude along
+   * the height, up at the top) or CubeMap (a horizontal cross of 4 x 3
+   * faces; see itaoTexture.h for the face layout and orientation).
+   */
+  vtkSetClampMacro(TextureMapping, int, EQUIRECTANGULAR, CUBE_MAP);
+  vtkGetMacro(TextureMapping, int);
+  void SetTextureMappingToEquirectangular() { this->SetTextureMapping(EQUIRECTANGULAR); }
+  void SetTextureMappingToCubeMap() { this->SetTextureMapping(CUBE_MAP); }
+  ///@}
+
+  ///@{
+  /**
+   * The world axis that is "up" in the texture (the top row of an
+   * equirectangular map, the top face of the cross): 0..5 = +X, -X, +Y, -Y,
+   * +Z, -Z; default +Z (4).
+   */
+  vtkSetClampMacro(TextureUpAxis, int, PLUS_X, MINUS_Z);
+  vtkGetMacro(TextureUpAxis, int);
+  ///@}
+
   /** The backend's name for an enum value ("OSMesa", "Embree", "CrossCheck"). */
   static const char* GetBackendName(int backend);
 
@@ -248,6 +310,9 @@ protected:
   double VisibilityTime = 0.0;
   double ChannelTime = 0.0;
   double ExecuteTime = 0.0;
+  std::string ColorTextureFileName;
+  int TextureMapping = EQUIRECTANGULAR;
+  int TextureUpAxis = PLUS_Z;
 
 private:
   vtkInformationAmbientOcclusion(const vtkInformationAmbientOcclusion&) = delete;

@@ -3,6 +3,7 @@
 #include "vtkInformationAmbientOcclusion.h"
 
 #include "itaoPicture.h"
+#include "itaoTexture.h"
 #include "itaoTypes.h"
 
 #include "vtkCallbackCommand.h"
@@ -64,6 +65,11 @@ const char* Usage =
   "  --clip P              percentile clipped at both ends before normalising (default 0)\n"
   "  --entropic-index Q    Tsallis index 0.1..3 (default 1: Shannon)\n"
   "  --threads N           threads for the Embree backend (default 0: all)\n"
+  "  --texture FILE        colour AO from a PNG/JPEG/TIFF/BMP environment texture on the\n"
+  "                        viewpoint sphere; --png then shows the colour AO\n"
+  "  --texture-mapping M   equirectangular (default) or cubemap (horizontal 4x3 cross)\n"
+  "  --texture-up A        the texture's up axis: +x -x +y -y +z -z (default +z)\n"
+  "  --toon N              --png with N-band cel shading (headlight) times the (colour) AO\n"
   "  -q, --quiet           no progress bar and no summary\n"
   "  -h, --help            this text\n";
 
@@ -191,11 +197,13 @@ bool WritePLY(vtkPolyData* pd, const std::string& fileName, std::string& error)
   return true;
 }
 
-/// Renders the output mesh shaded by its point InformationAO from the best viewpoint.
+/// Renders the output mesh shaded by its point InformationAO from the best viewpoint
+/// (or by another point array, grey or RGB; `toonBands` > 0: cel shaded).
 bool WriteAOPicture(vtkPolyData* mesh, vtkPolyData* viewpoints, int bestView, double distance,
-  int size, const std::string& fileName, std::string& error)
+  int size, const std::string& fileName, std::string& error,
+  const char* arrayName = "InformationAO", int toonBands = 0)
 {
-  vtkDataArray* ao = mesh->GetPointData()->GetArray("InformationAO");
+  vtkDataArray* ao = mesh->GetPointData()->GetArray(arrayName);
   if (!ao || !viewpoints || bestView < 0 || bestView >= viewpoints->GetNumberOfPoints())
   {
     error = "no result to picture";
@@ -228,7 +236,8 @@ bool WriteAOPicture(vtkPolyData* mesh, vtkPolyData* viewpoints, int bestView, do
   const vtkIdType np = t->GetNumberOfPoints();
   scene.Points.resize(3 * np);
   std::vector<float> rgb(3 * np);
-  vtkDataArray* tao = t->GetPointData()->GetArray("InformationAO");
+  vtkDataArray* tao = t->GetPointData()->GetArray(arrayName);
+  const int comp = tao && tao->GetNumberOfComponents() >= 3 ? 1 : 0; // RGB or grey
   for (vtkIdType p = 0; p < np; ++p)
   {
     t->GetPoint(p, x);
@@ -236,7 +245,7 @@ bool WriteAOPicture(vtkPolyData* mesh, vtkPolyData* viewpoints, int bestView, do
     {
       const double v = (x[k] - c[k]) / radius;
       scene.Points[3 * p + k] = std::isfinite(v) ? static_cast<float>(v) : 0.0f;
-      rgb[3 * p + k] = tao ? static_cast<float>(tao->GetComponent(p, 0)) : 0.0f;
+      rgb[3 * p + k] = tao ? static_cast<float>(tao->GetComponent(p, comp * k)) : 0.0f;
     }
   }
   vtkNew<vtkIdList> ids;
@@ -253,7 +262,10 @@ bool WriteAOPicture(vtkPolyData* mesh, vtkPolyData* viewpoints, int bestView, do
   }
   const itao::Camera cam = itao::MakeCamera(dir, distance, itao::Projection::Perspective, size);
   std::vector<uint8_t> pixels;
-  return itao::RenderColoredPicture(scene, rgb, cam, pixels, error) &&
+  const bool rendered = toonBands > 0
+    ? itao::RenderToonPicture(scene, rgb, cam, toonBands, pixels, error)
+    : itao::RenderColoredPicture(scene, rgb, cam, pixels, error);
+  return rendered &&
     itao::WritePicture(fileName, pixels, size, size, error);
 }
 
@@ -263,6 +275,8 @@ int main(int argc, char* argv[])
 {
   std::string input, output, png;
   int pngSize = 800;
+  std::string texture;
+  int textureMapping = 0, textureUp = 4, toonBands = 0;
   bool quiet = false;
   vtkNew<vtkInformationAmbientOcclusion> filter;
 
@@ -322,6 +336,37 @@ int main(int argc, char* argv[])
       filter->SetNumberOfThreads(static_cast<int>(number(i)));
     else if (a == "-q" || a == "--quiet")
       quiet = true;
+    else if (a == "--texture")
+      texture = need(i);
+    else if (a == "--toon")
+      toonBands = std::max(1, std::min(64, static_cast<int>(number(i))));
+    else if (a == "--texture-mapping")
+    {
+      const std::string m = Lower(need(i));
+      if (m == "equirectangular")
+        textureMapping = 0;
+      else if (m == "cubemap")
+        textureMapping = 1;
+      else
+      {
+        std::cerr << "itao: unknown texture mapping '" << m << "' (equirectangular, cubemap)\n";
+        return 2;
+      }
+    }
+    else if (a == "--texture-up")
+    {
+      const std::string m = Lower(need(i));
+      const char* const axes[6] = { "+x", "-x", "+y", "-y", "+z", "-z" };
+      textureUp = -1;
+      for (int k = 0; k < 6; ++k)
+        if (m == axes[k] || (m.size() == 1 && m[0] == axes[k][1] && k % 2 == 0))
+          textureUp = k;
+      if (textureUp < 0)
+      {
+        std::cerr << "itao: unknown texture up axis '" << m << "' (+x -x +y -y +z -z)\n";
+        return 2;
+      }
+    }
     else if (a == "--backend")
     {
       const std::string b = Lower(need(i));
@@ -382,6 +427,20 @@ int main(int argc, char* argv[])
     Extension(png) != ".jpeg")
   {
     return Fail("picture must be .png or .jpg: " + png);
+  }
+
+  if (!texture.empty())
+  {
+    // The user asked for colour: a bad texture is an error before any work.
+    itao::EnvironmentTexture check;
+    std::string why;
+    if (!check.Load(texture, static_cast<itao::TextureMapping>(textureMapping), textureUp, why))
+    {
+      return Fail(why);
+    }
+    filter->SetColorTextureFileName(texture.c_str());
+    filter->SetTextureMapping(textureMapping);
+    filter->SetTextureUpAxis(textureUp);
   }
 
   struct stat st;
@@ -522,8 +581,9 @@ int main(int argc, char* argv[])
                      ->GetValue(0);
   if (!png.empty())
   {
+    const bool colour = result->GetPointData()->GetArray("ColorAOFloat") != nullptr;
     if (!WriteAOPicture(result, filter->GetOutput(1), best, filter->GetDistanceFactor(), pngSize,
-          png, error))
+          png, error, colour ? "ColorAOFloat" : "InformationAO", toonBands))
     {
       return Fail("picture " + png + ": " + error);
     }

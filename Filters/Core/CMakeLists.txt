@@ -10,6 +10,8 @@ add_library(ITAOCore STATIC
   itaoPicture.cxx
   itaoOSMesaBackend.cxx
   itaoEmbreeBackend.cxx
+  itaoTexture.cxx
+  itaoColorAO.cxx
   )
 set_target_properties(ITAOCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ITAOCore PUBLIC

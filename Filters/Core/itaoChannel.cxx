@@ -29,6 +29,22 @@ void InformationChannel::Initialize(std::size_t numberOfCells, std::size_t numbe
   this->PMI.clear();
   this->IQ.clear();
   this->W = this->MI = this->MIQ = 0.0;
+  this->Colors.clear();
+  this->C0.clear();
+  this->C1.clear();
+  this->ColorInfo.clear();
+}
+
+bool InformationChannel::SetViewColors(const std::vector<double>& rgb)
+{
+  if (rgb.size() != 3 * this->Weights.size())
+  {
+    return false;
+  }
+  this->Colors = rgb;
+  this->C0.assign(3 * this->S0.size(), 0.0);
+  this->C1.assign(3 * this->S0.size(), 0.0);
+  return true;
 }
 
 void InformationChannel::AddView(std::size_t v, double weight, const ViewHistogram& h)
@@ -58,6 +74,16 @@ void InformationChannel::AddView(std::size_t v, double weight, const ViewHistogr
       {
         this->TQ[o] += w * std::pow(pov, this->Q);
       }
+      if (!this->Colors.empty())
+      {
+        const double lpov = std::log2(pov);
+        for (int c = 0; c < 3; ++c)
+        {
+          const double qc = qov * (1.0 - this->Colors[3 * v + c]);
+          this->C0[3 * o + c] += qc;
+          this->C1[3 * o + c] += qc * lpov;
+        }
+      }
     }
   }
 }
@@ -80,6 +106,7 @@ void InformationChannel::FinishCells()
   this->PMI.assign(nc, nan);
   this->IQ.assign(nc, nan);
   this->MI = this->MIQ = 0.0;
+  this->ColorInfo.assign(this->Colors.empty() ? 0 : 3 * nc, nan);
   if (!(this->W > 0.0))
   {
     return;
@@ -98,6 +125,15 @@ void InformationChannel::FinishCells()
     const double pmi = std::max(0.0, this->S1[o] / s0 - std::log2(po));
     this->PMI[o] = pmi;
     this->MI += po * pmi;
+    if (!this->Colors.empty())
+    {
+      // Not clamped: with colours the sum of the (signed) terms I(o,v) can be negative.
+      const double lpo = std::log2(po);
+      for (int c = 0; c < 3; ++c)
+      {
+        this->ColorInfo[3 * o + c] = this->C1[3 * o + c] / s0 - lpo * (this->C0[3 * o + c] / s0);
+      }
+    }
     if (generalized)
     {
       const double iq = (this->TQ[o] / (this->W * std::pow(po, this->Q)) - 1.0) / ((this->Q - 1.0) * Ln2);

@@ -97,12 +97,30 @@ public:
   /// sum_o p(o) Iq(o).
   double GetGeneralizedMutualInformation() const { return this->MIQ; }
 
+  /**
+   * Colour ambient occlusion (paper section 4). Call after Initialize and
+   * before the first AddView (Initialize drops the colours, so a channel that
+   * is rebuilt must get them again): `rgb` holds c(v) in [0, 1], 3 per view.
+   * Then AddView also accumulates, per cell and channel a,
+   *   C0a(o) = sum_v q(o,v) (1 - c_a(v)),  C1a(o) = sum_v q(o,v) (1 - c_a(v)) log2 p(o|v)
+   * and FinishCells gives
+   *   I_a(o) = sum_v I(o,v) (1 - c_a(v)) = C1a(o)/S0(o) - log2 p(o) C0a(o)/S0(o),
+   * I(o,v) = p(v|o) log2(p(v|o)/p(v)). With c = 0, I_a = PMI to rounding.
+   * Returns false (and sets nothing) when rgb.size() != 3 * views.
+   */
+  bool SetViewColors(const std::vector<double>& rgb);
+  bool HasViewColors() const { return !this->Colors.empty(); }
+  /// I_a(o), 3 per cell (R, G, B), in bits; NaN for never-seen cells; empty without colours.
+  const std::vector<double>& GetColorInformation() const { return this->ColorInfo; }
+
 private:
   double Q = 1.0;
   std::vector<double> Weights, ViewArea, PV;
   std::vector<double> S0, S1, TQ, VisibleArea;
   std::vector<double> PO, PMI, IQ;
   double W = 0.0, MI = 0.0, MIQ = 0.0;
+  std::vector<double> Colors;         ///< 3 per view, or empty
+  std::vector<double> C0, C1, ColorInfo; ///< 3 per cell
 };
 
 /**

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "itaoEngine.h"
 
+#include "itaoColorAO.h"
 #include "itaoImportance.h"
 
 #include <algorithm>
@@ -125,6 +126,12 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       std::to_string(opt.CustomWeights.size());
     return false;
   }
+  if (!opt.ViewColors.empty() && opt.ViewColors.size() != 3 * nv)
+  {
+    error = "Colour AO needs " + std::to_string(3 * nv) + " colour values (RGB per viewpoint), got " +
+      std::to_string(opt.ViewColors.size());
+    return false;
+  }
 
   std::vector<Track> tracks(secondary ? 2 : 1);
   tracks[0].Backend = primary;
@@ -203,6 +210,10 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   for (auto& t : tracks)
   {
     t.Channel.Initialize(nc, nv, opt.EntropicIndex);
+    if (!opt.ViewColors.empty())
+    {
+      t.Channel.SetViewColors(opt.ViewColors);
+    }
   }
   ViewHistogram h;
   // Histograms and channel sums of view v-1 (on a second thread) overlap the
@@ -371,6 +382,10 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
         return false;
       }
       t.Channel.Initialize(nc, nv, opt.EntropicIndex);
+      if (!opt.ViewColors.empty())
+      {
+        t.Channel.SetViewColors(opt.ViewColors); // Initialize dropped them
+      }
       for (std::size_t v = 0; v < nv; ++v)
       {
         const ViewHistogram* hv = fetch(t, v, h);
@@ -411,6 +426,13 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     r.SetupSeconds = setupSeconds;
     r.VisibilitySeconds = visibilitySeconds;
     r.ChannelSeconds = since(start) - setupSeconds - visibilitySeconds;
+    if (c.HasViewColors())
+    {
+      r.ColorInformation = c.GetColorInformation();
+      r.ColorAmbientOcclusion =
+        NormalizeColorToAmbientOcclusion(r.ColorInformation, opt.NormalizationClip);
+      r.ViewColors = opt.ViewColors;
+    }
     r.BestViewpoint = -1;
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t v = 0; v < nv; ++v)

@@ -50,6 +50,8 @@ struct Options
   double NormalizationClip = 0.0; ///< percent, 0..49
   double EntropicIndex = 1.0;
   std::size_t CacheLimitBytes = std::size_t(512) << 20; ///< pass-2 histogram cache budget
+  /// Colour AO: c(v) in [0,1], 3 per viewpoint (icosphere order), or empty (off).
+  std::vector<double> ViewColors;
 };
 
 /// Everything the filter outputs, per cell and per viewpoint.
@@ -74,6 +76,10 @@ struct Result
   double SetupSeconds = 0.0;      ///< backends' SetScene
   double VisibilitySeconds = 0.0; ///< backends' Render calls
   double ChannelSeconds = 0.0;    ///< everything else: histograms and the maths
+  // colour AO (only with Options::ViewColors): 3 per cell / per viewpoint
+  std::vector<double> ColorInformation;     ///< I_a(o) in bits, NaN where never seen
+  std::vector<float> ColorAmbientOcclusion; ///< in [0,1] (NormalizeColorToAmbientOcclusion)
+  std::vector<double> ViewColors;           ///< c(v) used
 };
 
 /// Cross-check statistics (two backends).

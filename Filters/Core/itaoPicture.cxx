@@ -41,16 +41,68 @@ bool Barycentric(const double o[3], const double d[3], const float* a, const flo
   v = std::min(std::max(v, 0.0), 1.0 - u);
   return true;
 }
+
+/// Area-weighted point normals of the scene, unit (zero where undefined).
+std::vector<float> PointNormals(const Scene& scene)
+{
+  std::vector<double> n(scene.Points.size(), 0.0);
+  for (std::size_t t = 0; t + 2 < scene.Triangles.size(); t += 3)
+  {
+    const float* a = &scene.Points[3 * scene.Triangles[t]];
+    const float* b = &scene.Points[3 * scene.Triangles[t + 1]];
+    const float* c = &scene.Points[3 * scene.Triangles[t + 2]];
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    const double f[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+      u[0] * v[1] - u[1] * v[0] };
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        n[3 * scene.Triangles[t + k] + j] += f[j];
+      }
+    }
+  }
+  std::vector<float> out(n.size(), 0.0f);
+  for (std::size_t p = 0; p + 2 < n.size(); p += 3)
+  {
+    const double len = std::sqrt(n[p] * n[p] + n[p + 1] * n[p + 1] + n[p + 2] * n[p + 2]);
+    for (int j = 0; len > 0 && j < 3; ++j)
+    {
+      out[p + j] = static_cast<float>(n[p + j] / len);
+    }
+  }
+  return out;
+}
+
+bool RenderPicture(const Scene& scene, const std::vector<float>& pointRGB, const Camera& cam,
+  int toonBands, std::vector<uint8_t>& rgb, std::string& error);
 } // namespace
 
 bool RenderColoredPicture(const Scene& scene, const std::vector<float>& pointRGB,
   const Camera& cam, std::vector<uint8_t>& rgb, std::string& error)
+{
+  return RenderPicture(scene, pointRGB, cam, 0, rgb, error);
+}
+
+bool RenderToonPicture(const Scene& scene, const std::vector<float>& pointRGB, const Camera& cam,
+  int bands, std::vector<uint8_t>& rgb, std::string& error)
+{
+  return RenderPicture(scene, pointRGB, cam, std::max(1, std::min(bands, 64)), rgb, error);
+}
+
+namespace
+{
+/// toonBands 0: plain interpolated colour; > 0: times the quantised headlight.
+bool RenderPicture(const Scene& scene, const std::vector<float>& pointRGB, const Camera& cam,
+  int toonBands, std::vector<uint8_t>& rgb, std::string& error)
 {
   if (pointRGB.size() != scene.Points.size())
   {
     error = "one colour per point expected";
     return false;
   }
+  const std::vector<float> normals = toonBands > 0 ? PointNormals(scene) : std::vector<float>();
   auto backend = CreateOSMesaBackend(error);
   if (!backend || !backend->SetScene(scene, false, error))
   {
@@ -106,6 +158,21 @@ bool RenderColoredPicture(const Scene& scene, const std::vector<float>& pointRGB
         c[k] = static_cast<float>((1.0 - u - v) * pointRGB[3 * t[0] + k] +
           u * pointRGB[3 * t[1] + k] + v * pointRGB[3 * t[2] + k]);
       }
+      if (toonBands > 0)
+      {
+        double n[3], len = 0.0, dl = 0.0, ndl = 0.0;
+        for (int k = 0; k < 3; ++k)
+        {
+          n[k] = (1.0 - u - v) * normals[3 * t[0] + k] + u * normals[3 * t[1] + k] +
+            v * normals[3 * t[2] + k];
+          len += n[k] * n[k];
+          dl += d[k] * d[k];
+          ndl -= n[k] * d[k]; // l = -d: towards the eye
+        }
+        const double cosine = len > 0 && dl > 0 ? std::fabs(ndl) / std::sqrt(len * dl) : 1.0;
+        const int band = std::min(toonBands - 1, static_cast<int>(std::floor(cosine * toonBands)));
+        c *= static_cast<float>(band + 1) / static_cast<float>(toonBands);
+      }
       row[i] = c;
     }
   }
@@ -134,6 +201,7 @@ bool RenderColoredPicture(const Scene& scene, const std::vector<float>& pointRGB
   }
   return true;
 }
+} // namespace
 
 bool WritePicture(const std::string& fileName, const std::vector<uint8_t>& rgb, int width,
   int height, std::string& error)

@@ -26,6 +26,17 @@ bool RenderColoredPicture(const Scene& scene, const std::vector<float>& pointRGB
   std::vector<uint8_t>& rgb, std::string& error);
 
 /**
+ * Like RenderColoredPicture, with non-photorealistic cel ("toon") shading:
+ * each pixel's colour is `pointRGB` interpolated, times a headlight term
+ * quantised to `bands` levels (1..64): with n the interpolated, normalised
+ * point normal (area-weighted from the triangles) and l the unit direction
+ * from the surface to the eye, the level is (min(bands - 1, floor(|n.l| bands)) + 1) / bands,
+ * so bands = 1 is the flat colour (two-sided: |n.l|).
+ */
+bool RenderToonPicture(const Scene& scene, const std::vector<float>& pointRGB, const Camera& cam,
+  int bands, std::vector<uint8_t>& rgb, std::string& error);
+
+/**
  * Writes an RGB picture (top row first) with OpenCV; the format follows the
  * file name's extension (.png, .jpg, ...). Returns false with `error` set.
  */
