@@ -6,8 +6,11 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <cstdio>
 #include <iterator>
+#include <mutex>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <opencv2/core.hpp>
 #include <opencv2/core/utils/logger.hpp>
@@ -89,6 +92,82 @@ bool CheckJPEG(const std::vector<unsigned char>& b, std::string& why)
   why = "truncated JPEG (" + std::to_string(b.size()) + " bytes, no end-of-image marker)";
   return false;
 }
+
+/**
+ * Captures what the image libraries print on stderr (libpng, libjpeg and
+ * libtiff write their messages there, past OpenCV's logger) while a decode
+ * runs: file descriptor 2 goes to a temporary file, and the text comes back to
+ * the caller for its error message. One capture at a time.
+ */
+class StderrCapture
+{
+public:
+  StderrCapture()
+    : Lock(Mutex())
+  {
+    std::fflush(stderr);
+    this->Temp = std::tmpfile();
+    if (this->Temp)
+    {
+      this->Saved = dup(2);
+      if (this->Saved < 0 || dup2(fileno(this->Temp), 2) < 0)
+      {
+        this->Restore();
+      }
+    }
+  }
+  ~StderrCapture()
+  {
+    this->Finish();
+  }
+  /// Restores stderr and returns what was written, on one line.
+  std::string Finish()
+  {
+    std::string text;
+    if (this->Temp)
+    {
+      std::fflush(stderr);
+      this->Restore();
+      std::rewind(this->Temp);
+      char buf[512];
+      std::size_t n;
+      while ((n = std::fread(buf, 1, sizeof(buf), this->Temp)) > 0 && text.size() < 4096)
+      {
+        text.append(buf, n);
+      }
+      std::fclose(this->Temp);
+      this->Temp = nullptr;
+    }
+    for (char& c : text)
+    {
+      c = (c == '\n' || c == '\r') ? ' ' : c;
+    }
+    while (!text.empty() && text.back() == ' ')
+    {
+      text.pop_back();
+    }
+    return text;
+  }
+
+private:
+  static std::mutex& Mutex()
+  {
+    static std::mutex m;
+    return m;
+  }
+  void Restore()
+  {
+    if (this->Saved >= 0)
+    {
+      dup2(this->Saved, 2);
+      close(this->Saved);
+      this->Saved = -1;
+    }
+  }
+  std::lock_guard<std::mutex> Lock;
+  std::FILE* Temp = nullptr;
+  int Saved = -1;
+};
 
 /// The (s, t) -> direction table of the cube faces, in (a, b, u) coordinates.
 void FaceDirection(int face, double s, double t, double d[3])
@@ -201,6 +280,17 @@ bool EnvironmentTexture::SetImage(int width, int height, const std::vector<float
   {
     c = std::isfinite(c) ? std::min(std::max(c, 0.0f), 1.0f) : 0.0f;
   }
+  for (int k = 0; k < 3; ++k)
+  {
+    double top = 0, bottom = 0;
+    for (int i = 0; i < width; ++i)
+    {
+      top += this->RGB[3 * static_cast<std::size_t>(i) + k];
+      bottom += this->RGB[(static_cast<std::size_t>(height - 1) * width + i) * 3 + k];
+    }
+    this->PoleTop[k] = top / width;
+    this->PoleBottom[k] = bottom / width;
+  }
   return true;
 }
 
@@ -248,19 +338,28 @@ bool EnvironmentTexture::Load(
     return false;
   }
   cv::Mat img;
-  const auto level = cv::utils::logging::getLogLevel();
-  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
-  try
+  std::string printed;
   {
-    img = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+    const auto level = cv::utils::logging::getLogLevel();
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+    StderrCapture capture;
+    try
+    {
+      img = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+    }
+    catch (const cv::Exception& e)
+    {
+      why = e.what();
+    }
+    printed = capture.Finish();
+    cv::utils::logging::setLogLevel(level);
   }
-  catch (const cv::Exception& e)
-  {
-    why = e.what();
-  }
-  cv::utils::logging::setLogLevel(level);
   if (img.empty() || img.dims != 2)
   {
+    if (why.empty())
+    {
+      why = printed;
+    }
     error = name + ": corrupt or unsupported image data" + (why.empty() ? "" : " (" + why + ")");
     return false;
   }
@@ -328,8 +427,23 @@ void EnvironmentTexture::SampleEquirectangular(double a, double b, double u, dou
   const double tx = x - fx, ty = y - fy;
   const int W = this->Width, H = this->Height;
   const int i0 = ((static_cast<int>(fx) % W) + W) % W, i1 = (i0 + 1) % W;
-  const int j0 = std::min(std::max(static_cast<int>(fy), 0), H - 1);
-  const int j1 = std::min(std::max(static_cast<int>(fy) + 1, 0), H - 1);
+  if (y < 0 || y > H - 1)
+  {
+    // Between the first (last) row's centres and the pole, which is one point
+    // whose colour is the mean of that row: interpolate towards it.
+    const int j = y < 0 ? 0 : H - 1;
+    const double toPole = y < 0 ? -2.0 * y : 2.0 * (y - (H - 1)); // 0 at the row, 1 at the pole
+    const double* pole = y < 0 ? this->PoleTop : this->PoleBottom;
+    double c0[3], c1[3];
+    this->Texel(i0, j, c0);
+    this->Texel(i1, j, c1);
+    for (int k = 0; k < 3; ++k)
+    {
+      rgb[k] = (1 - toPole) * ((1 - tx) * c0[k] + tx * c1[k]) + toPole * pole[k];
+    }
+    return;
+  }
+  const int j0 = static_cast<int>(fy), j1 = std::min(j0 + 1, H - 1);
   double c00[3], c10[3], c01[3], c11[3];
   this->Texel(i0, j0, c00);
   this->Texel(i1, j0, c10);

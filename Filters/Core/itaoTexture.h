@@ -21,8 +21,9 @@
  * x = (longitude + pi) / (2 pi) * width (longitude -180 degrees at the left
  * edge, 0 = direction A at the centre), row y = (pi/2 - latitude) / pi *
  * height (row 0 at the top = up). Pixel (i, j) has its centre at
- * (i + 0.5, j + 0.5). Bilinear, wrapping round in longitude, clamped in
- * latitude.
+ * (i + 0.5, j + 0.5). Bilinear, wrapping round in longitude; beyond the
+ * centres of the first (last) row it blends towards the pole, whose colour is
+ * the mean of that row.
  *
  * CubeMap: a horizontal cross, 4 faces wide and 3 high (width * 3 ==
  * height * 4, face side F = width / 4):
@@ -62,8 +63,11 @@ public:
   /**
    * Reads `fileName`. On failure returns false with `error` naming the file
    * and the reason (missing, empty, not an image, truncated or corrupt, wrong
-   * shape for a cube map) and leaves the texture empty. OpenCV's own
-   * warnings are silenced while it decodes.
+   * shape for a cube map) and leaves the texture empty. The file is checked
+   * before it is decoded (PNG chunks complete up to IEND, JPEG end marker);
+   * while OpenCV decodes, its logger is silenced and what the image libraries
+   * print on stderr (e.g. "libpng error: ...") is captured (file descriptor 2
+   * is redirected for that moment) and put into `error` instead.
    */
   bool Load(const std::string& fileName, TextureMapping mapping, int upAxis, std::string& error);
 
@@ -97,6 +101,7 @@ private:
   std::vector<float> RGB; ///< top row first
   TextureMapping Mapping = TextureMapping::Equirectangular;
   int UpAxis = 4;
+  double PoleTop[3] = { 0, 0, 0 }, PoleBottom[3] = { 0, 0, 0 }; ///< means of the first, last rows
 };
 
 } // namespace itao

@@ -32,3 +32,11 @@ itao_filter_test(TestFilterAnalytic LABELS fast filter)
 itao_filter_test(TestFilterBunny LABELS filter)
 itao_filter_test(TestCLI LABELS fast cli)
 target_link_libraries(TestCLI PRIVATE ITAO::opencv)
+
+# Colour ambient occlusion (texture on the viewpoint sphere).
+itao_core_test(TestColorAOTexture)
+target_link_libraries(TestColorAOTexture PRIVATE ITAO::opencv)
+target_compile_definitions(TestColorAOTexture PRIVATE
+  "ITAO_TEST_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/output\"")
+itao_filter_test(TestColorAOFilter LABELS fast filter)
+target_link_libraries(TestColorAOFilter PRIVATE ITAO::opencv)
