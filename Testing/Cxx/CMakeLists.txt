@@ -40,3 +40,5 @@ target_compile_definitions(TestColorAOTexture PRIVATE
   "ITAO_TEST_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/output\"")
 itao_filter_test(TestColorAOFilter LABELS fast filter)
 target_link_libraries(TestColorAOFilter PRIVATE ITAO::opencv)
+itao_filter_test(TestColorAOCLI LABELS fast cli)
+target_link_libraries(TestColorAOCLI PRIVATE ITAO::opencv)
