@@ -1,4 +1,4 @@
-# ITAOCore: the VTK-free part of ITAO (scene/camera types, the two visibility
+# ITAOCore: the VTK-free part of ITAO (scene/camera types, the visibility
 # backends and the information-channel maths). Built as a static, position
 # independent library that the VTK module links privately, and that the unit
 # tests, benchmarks and fuzz driver link directly.
@@ -8,7 +8,9 @@ add_library(ITAOCore STATIC
   itaoEngine.cxx
   itaoImportance.cxx
   itaoPicture.cxx
+  itaoGLRenderer.cxx
   itaoOSMesaBackend.cxx
+  itaoEGLBackend.cxx
   itaoEmbreeBackend.cxx
   itaoTexture.cxx
   itaoColorAO.cxx

@@ -25,8 +25,14 @@ class VisibilityBackend
 public:
   virtual ~VisibilityBackend() = default;
 
-  /// Short name ("OSMesa", "Embree").
+  /// Short name ("OSMesa", "Embree", "EGL").
   virtual const char* GetName() const = 0;
+
+  /**
+   * What the backend runs on, in words (for GL backends the library, display
+   * or device and GL_RENDERER); by default the name.
+   */
+  virtual std::string GetDescription() const { return this->GetName(); }
 
   /**
    * Uploads the scene (the object keeps no reference to `scene` afterwards).
@@ -51,6 +57,28 @@ public:
  * core context cannot be made.
  */
 std::unique_ptr<VisibilityBackend> CreateOSMesaBackend(std::string& error);
+
+/**
+ * EGL backend: the OSMesa backend's GL 3.3 core renderer (the same code, so
+ * the same ids on the same rasteriser) in a context with no window, made
+ * current on a thread owned by the backend. libEGL is loaded at run time with
+ * dlopen (ITAO_EGL_LIBRARY if set, else libEGL.so.1, libEGL.so); nothing links
+ * libEGL or libGL. Displays are tried in this order, the first that gives a
+ * GL 3.3 core context wins:
+ *  1. the devices of EGL_EXT_device_enumeration + EGL_EXT_platform_device,
+ *     NVIDIA GPUs first (device extension EGL_NV_device_cuda, driver name
+ *     "nvidia", or PCI vendor 0x10de behind its DRM node), then other GPUs,
+ *     then software devices (EGL_MESA_device_software: llvmpipe);
+ *  2. EGL_MESA_platform_surfaceless (llvmpipe without any device);
+ *  3. eglGetDisplay(EGL_DEFAULT_DISPLAY) (whatever EGL_PLATFORM selects).
+ * ITAO_EGL_PLATFORM = device, surfaceless or default restricts this to one
+ * step; ITAO_EGL_DEVICE = N (with device) to the N-th enumerated device. No
+ * environment is needed on a headless machine, with or without a GPU. The
+ * context is made current with no surface (EGL_KHR_surfaceless_context) or on
+ * a 1x1 pbuffer. Returns nullptr and fills `error` (naming the library, the
+ * Debian package and what failed at each display tried) on failure.
+ */
+std::unique_ptr<VisibilityBackend> CreateEGLBackend(std::string& error);
 
 /**
  * Embree 3 ray-casting backend: one primary ray through each pixel centre.

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file itaoGLRenderer.h
+ * @brief Internal to ITAOCore: the OpenGL 3.3 core id-image renderer shared by
+ *        the OSMesa and EGL backends, and the interface of the small object
+ *        that gives it a GL context.
+ *
+ * The renderer (itaoGLRenderer.cxx) owns a thread; every GL call, and every
+ * call of the context provider below except its constructor, happens on it.
+ * So the host application's own GL context (ParaView's) is never made
+ * current, changed or released, and several backends render concurrently.
+ * A provider only has to make a context current on that thread and hand out
+ * entry points: the id program, vertex upload, framebuffer, tiling and read
+ * back are the same code whatever the context comes from, which is why the
+ * OSMesa and EGL backends give the same ids on the same Mesa rasteriser.
+ */
+#ifndef itaoGLRenderer_h
+#define itaoGLRenderer_h
+
+#include "itaoVisibility.h"
+
+#include <memory>
+#include <string>
+
+namespace itao
+{
+
+/// A GL entry point as the context libraries return it.
+using GLProc = void (*)();
+
+/**
+ * Makes an OpenGL >= 3.3 core profile context current on the renderer's
+ * thread. Whatever must be known before that thread runs (libraries loaded
+ * with dlopen, environment variables read) is done by the factory that
+ * constructs the provider, on the caller's thread.
+ */
+class GLContextProvider
+{
+public:
+  virtual ~GLContextProvider() = default;
+
+  /// Backend name used in GetName() and as the prefix of every error ("OSMesa", "EGL").
+  virtual const char* GetName() const = 0;
+
+  /// The library the entry points come from (for "... does not provide glX").
+  virtual const std::string& GetLibraryName() const = 0;
+
+  /**
+   * Creates the context and makes it current on the calling thread (the
+   * renderer's). Returns false with a complete message in `error` (prefixed
+   * "<Name> backend: ") on failure; Release() is called either way.
+   */
+  virtual bool MakeCurrent(std::string& error) = 0;
+
+  /// A GL entry point of the current context, nullptr if there is none.
+  virtual GLProc GetProcAddress(const char* name) const = 0;
+
+  /**
+   * What was created, in words (the display/device chosen and so on); the
+   * renderer appends GL_RENDERER. Called after a successful MakeCurrent.
+   */
+  virtual std::string Describe() const { return this->GetLibraryName(); }
+
+  /// Releases and destroys whatever MakeCurrent created (safe to call twice).
+  virtual void Release() = 0;
+};
+
+/**
+ * The visibility backend rendering with `context`: starts the renderer's
+ * thread, makes the context current there and builds the id program. Reads
+ * ITAO_GL_MAX_TILE (largest tile side, for testing the tiling) on the
+ * caller's thread. Returns nullptr and fills `error` on failure.
+ */
+std::unique_ptr<VisibilityBackend> CreateGLBackend(
+  std::unique_ptr<GLContextProvider> context, std::string& error);
+
+} // namespace itao
+
+#endif
