@@ -285,6 +285,8 @@ const char* vtkInformationAmbientOcclusion::GetBackendName(int backend)
       return "Embree";
     case CROSS_CHECK:
       return "CrossCheck";
+    case EGL:
+      return "EGL";
     default:
       return "Unknown";
   }
@@ -430,6 +432,15 @@ int vtkInformationAmbientOcclusion::RequestData(
                       << " (the Embree backend works without it: Backend = Embree).");
       }
     }
+    if (this->Backend == EGL)
+    {
+      gl = itao::CreateEGLBackend(error);
+      if (!gl)
+      {
+        vtkErrorMacro(<< "EGL backend unavailable: " << error
+                      << " (the other backends work without it).");
+      }
+    }
     if (this->Backend == EMBREE || this->Backend == CROSS_CHECK)
     {
       rt = itao::CreateEmbreeBackend(this->NumberOfThreads, error);
@@ -438,7 +449,7 @@ int vtkInformationAmbientOcclusion::RequestData(
         vtkErrorMacro(<< "Embree backend unavailable: " << error);
       }
     }
-    const bool ready = this->Backend == OSMESA ? bool(gl)
+    const bool ready = this->Backend == OSMESA || this->Backend == EGL ? bool(gl)
       : this->Backend == EMBREE                ? bool(rt)
                                                : (gl && rt);
     if (!ready)

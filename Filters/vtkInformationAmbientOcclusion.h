@@ -44,7 +44,9 @@
  *
  * Backends: OSMesa (default; software OpenGL 3.3 loaded at run time, on a
  * thread of its own so that the application's OpenGL is untouched), Embree
- * (ray casting), CrossCheck (both; the OSMesa result is output).
+ * (ray casting), CrossCheck (both; the OSMesa result is output), EGL (the
+ * OSMesa backend's OpenGL code in a windowless EGL context: an NVIDIA GPU on
+ * a headless server, else Mesa's software EGL; libEGL loaded at run time).
  */
 #ifndef vtkInformationAmbientOcclusion_h
 #define vtkInformationAmbientOcclusion_h
@@ -83,7 +85,8 @@ public:
   {
     OSMESA = 0,
     EMBREE = 1,
-    CROSS_CHECK = 2
+    CROSS_CHECK = 2,
+    EGL = 3
   };
 
   ///@{
@@ -186,12 +189,17 @@ public:
   ///@}
 
   ///@{
-  /** Visibility backend: OSMesa (default), Embree or CrossCheck. */
-  vtkSetClampMacro(Backend, int, OSMESA, CROSS_CHECK);
+  /**
+   * Visibility backend: OSMesa (0, default), Embree (1), CrossCheck (2) or
+   * EGL (3: GPU through EGL, same ids as OSMesa under Mesa's software EGL).
+   * Range 0..3.
+   */
+  vtkSetClampMacro(Backend, int, OSMESA, EGL);
   vtkGetMacro(Backend, int);
   void SetBackendToOSMesa() { this->SetBackend(OSMESA); }
   void SetBackendToEmbree() { this->SetBackend(EMBREE); }
   void SetBackendToCrossCheck() { this->SetBackend(CROSS_CHECK); }
+  void SetBackendToEGL() { this->SetBackend(EGL); }
   ///@}
 
   ///@{
@@ -270,7 +278,7 @@ public:
   vtkGetMacro(TextureUpAxis, int);
   ///@}
 
-  /** The backend's name for an enum value ("OSMesa", "Embree", "CrossCheck"). */
+  /** The backend's name for an enum value ("OSMesa", "Embree", "CrossCheck", "EGL"). */
   static const char* GetBackendName(int backend);
 
   ///@{

@@ -55,7 +55,7 @@ const char* Usage =
   "  --png-size N          picture side in pixels (default 800)\n"
   "  --subdivision S       viewpoint icosphere level 0..5 (default 3: 642 viewpoints)\n"
   "  --resolution R        image side per viewpoint, 16..4096 (default 512)\n"
-  "  --backend B           osmesa (default), embree or crosscheck\n"
+  "  --backend B           osmesa (default), embree, crosscheck or egl (GPU via EGL)\n"
   "  --distance D          camera distance in bounding-sphere radii (default 3)\n"
   "  --orthographic        orthographic cameras (default perspective)\n"
   "  --pixel-count         count pixels as 1 instead of their solid angle\n"
@@ -376,9 +376,11 @@ int main(int argc, char* argv[])
         filter->SetBackendToEmbree();
       else if (b == "crosscheck")
         filter->SetBackendToCrossCheck();
+      else if (b == "egl")
+        filter->SetBackendToEGL();
       else
       {
-        std::cerr << "itao: unknown backend '" << b << "' (osmesa, embree, crosscheck)\n";
+        std::cerr << "itao: unknown backend '" << b << "' (osmesa, embree, crosscheck, egl)\n";
         return 2;
       }
     }
@@ -540,6 +542,10 @@ int main(int argc, char* argv[])
     if (why.find("OSMesa") != std::string::npos)
     {
       why += "\n  install it with: apt-get install libosmesa6   (or use --backend embree)";
+    }
+    if (why.find("EGL backend") != std::string::npos)
+    {
+      why += "\n  install it with: apt-get install libegl1 libegl-mesa0   (or use --backend osmesa)";
     }
     return Fail(why);
   }

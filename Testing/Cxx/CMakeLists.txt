@@ -32,6 +32,7 @@ endfunction()
 itao_filter_test(TestFilterAnalytic LABELS fast filter)
 itao_filter_test(TestFilterBunny LABELS filter)
 itao_filter_test(TestCLI LABELS fast cli)
+itao_filter_test(TestFilterEGL LABELS fast filter)
 target_link_libraries(TestCLI PRIVATE ITAO::opencv)
 
 # Colour ambient occlusion (texture on the viewpoint sphere).
