@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // itao_benchmark: time the filter against the bare cost of visibility.
 //
-//   itao_benchmark MESH [--backend osmesa|embree] [--subdivision S] [--resolution R]
+//   itao_benchmark MESH [--backend osmesa|embree|egl] [--subdivision S] [--resolution R]
 //                       [--threads N] [--refine K] [--decimate N] [--mode filter|bare]
 //
 // One measurement per process (so that the peak resident memory is its own):
@@ -88,7 +88,7 @@ int main(int argc, char* argv[])
 {
   if (argc < 2)
   {
-    std::fprintf(stderr, "usage: itao_benchmark MESH [--backend osmesa|embree] [--subdivision S] "
+    std::fprintf(stderr, "usage: itao_benchmark MESH [--backend osmesa|embree|egl] [--subdivision S] "
                          "[--resolution R] [--threads N] [--refine K] [--decimate N] "
                          "[--mode filter|bare]\n");
     return 2;
@@ -171,12 +171,14 @@ int main(int argc, char* argv[])
     std::string error;
     std::unique_ptr<itao::VisibilityBackend> be = backend == "osmesa"
       ? itao::CreateOSMesaBackend(error)
-      : itao::CreateEmbreeBackend(threads, error);
+      : backend == "egl" ? itao::CreateEGLBackend(error)
+                         : itao::CreateEmbreeBackend(threads, error);
     if (!be || !be->SetScene(scene, false, error))
     {
       std::fprintf(stderr, "itao_benchmark: %s\n", error.c_str());
       return 1;
     }
+    std::fprintf(stderr, "itao_benchmark: %s\n", be->GetDescription().c_str());
     const double t1 = Now();
     std::vector<double> dirs;
     std::vector<uint32_t> tris;
@@ -206,6 +208,7 @@ int main(int argc, char* argv[])
   f->SetResolution(resolution);
   f->SetNumberOfThreads(threads);
   f->SetBackend(backend == "osmesa" ? vtkInformationAmbientOcclusion::OSMESA
+      : backend == "egl"            ? vtkInformationAmbientOcclusion::EGL
                                     : vtkInformationAmbientOcclusion::EMBREE);
   const double t0 = Now();
   f->Update();
