@@ -3,6 +3,7 @@
 
 #include "itaoEngine.h"
 #include "itaoTexture.h"
+#include "itaoImportance.h"
 #include "itaoVisibility.h"
 
 #include "vtkCellArray.h"
@@ -17,6 +18,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolygon.h"
@@ -263,12 +265,119 @@ std::vector<double> CellToPoint(vtkPolyData* pd, const std::vector<double>& cell
   return out;
 }
 
+/**
+ * Custom importance from points with a point array `Importance`: each point's
+ * direction from the bounding-sphere centre (or from the origin when the
+ * points are already relative) goes to its nearest viewpoint, whose weight
+ * sums the importances.
+ */
+bool CustomWeightsFromPoints(vtkPointSet* ps, const double centre[3], bool absolute, int level,
+  std::vector<double>& weights, std::string& error)
+{
+  vtkDataArray* imp = ps->GetPointData()->GetArray("Importance");
+  const vtkIdType n = ps->GetNumberOfPoints();
+  if (!imp || imp->GetNumberOfComponents() != 1)
+  {
+    error = "Custom importance: the viewpoint input (port 1) has no one-component point array "
+            "'Importance'";
+    return false;
+  }
+  std::vector<double> values(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    values[i] = imp->GetComponent(i, 0);
+  }
+  if (!itao::CheckCustomWeights(values, static_cast<std::size_t>(n), error))
+  {
+    error += " (viewpoint input, port 1)";
+    return false;
+  }
+  std::vector<double> dirs;
+  std::vector<uint32_t> tris;
+  itao::MakeIcosphere(level, dirs, tris);
+  const std::size_t nv = dirs.size() / 3;
+  weights.assign(nv, 0.0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double x[3];
+    ps->GetPoint(i, x);
+    if (absolute)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        x[k] -= centre[k];
+      }
+    }
+    const double len = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    if (!(len > 0.0) || !std::isfinite(len))
+    {
+      error = "Custom importance: point " + std::to_string(i) +
+        " of the viewpoint input has no direction (at the centre, or not finite)";
+      return false;
+    }
+    std::size_t best = 0;
+    double bestDot = -2.0;
+    for (std::size_t v = 0; v < nv; ++v)
+    {
+      const double d = (x[0] * dirs[3 * v] + x[1] * dirs[3 * v + 1] + x[2] * dirs[3 * v + 2]) / len;
+      if (d > bestDot)
+      {
+        bestDot = d;
+        best = v;
+      }
+    }
+    weights[best] += values[i];
+  }
+  return true;
+}
+
 } // namespace
+
+//------------------------------------------------------------------------------
+void vtkInformationAmbientOcclusion::SetNumberOfViewpointWeights(int n)
+{
+  n = std::max(0, n);
+  if (static_cast<std::size_t>(n) != this->ViewpointWeights.size())
+  {
+    this->ViewpointWeights.resize(n, 0.0);
+    this->Modified();
+  }
+}
+
+int vtkInformationAmbientOcclusion::GetNumberOfViewpointWeights() const
+{
+  return static_cast<int>(this->ViewpointWeights.size());
+}
+
+void vtkInformationAmbientOcclusion::SetViewpointWeight(int i, double w)
+{
+  if (i < 0)
+  {
+    vtkErrorMacro(<< "SetViewpointWeight: negative index " << i);
+    return;
+  }
+  if (static_cast<std::size_t>(i) >= this->ViewpointWeights.size())
+  {
+    this->ViewpointWeights.resize(i + 1, 0.0);
+  }
+  if (!(this->ViewpointWeights[i] == w)) // a NaN is kept, and reported by RequestData
+  {
+    this->ViewpointWeights[i] = w;
+    this->Modified();
+  }
+}
+
+double vtkInformationAmbientOcclusion::GetViewpointWeight(int i) const
+{
+  return i >= 0 && static_cast<std::size_t>(i) < this->ViewpointWeights.size()
+    ? this->ViewpointWeights[i]
+    : 0.0;
+}
 
 //------------------------------------------------------------------------------
 vtkInformationAmbientOcclusion::vtkInformationAmbientOcclusion()
 {
-  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
 }
 
@@ -296,6 +405,12 @@ int vtkInformationAmbientOcclusion::FillInputPortInformation(int port, vtkInform
   if (port == 0)
   {
     info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    return 1;
+  }
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
     return 1;
   }
   return 0;
@@ -395,6 +510,33 @@ int vtkInformationAmbientOcclusion::RequestData(
     opt.Importance = static_cast<itao::ImportanceMode>(this->ImportanceMode);
     opt.NumberOfBestViews = this->NumberOfBestViews;
     opt.ImportanceFloor = this->ImportanceFloor;
+    opt.ComputeSaliency = this->ComputeSaliency;
+    if (this->ImportanceMode == CUSTOM)
+    {
+      vtkPointSet* custom = inputVector[1]->GetNumberOfInformationObjects() > 0
+        ? vtkPointSet::GetData(inputVector[1], 0)
+        : nullptr;
+      std::string why;
+      if (custom)
+      {
+        if (!CustomWeightsFromPoints(custom, centre, this->CustomViewpointPositionsAbsolute,
+              this->ViewpointSubdivision, opt.CustomWeights, why))
+        {
+          vtkErrorMacro(<< why);
+          return 1;
+        }
+      }
+      else if (this->ViewpointWeights.empty())
+      {
+        vtkErrorMacro("ImportanceMode is Custom but there are no weights: connect points with an "
+                      "'Importance' array to input port 1, or set ViewpointWeights.");
+        return 1;
+      }
+      else
+      {
+        opt.CustomWeights = this->ViewpointWeights;
+      }
+    }
     opt.NormalizationClip = this->NormalizationClip;
     opt.EntropicIndex = this->EntropicIndex;
     opt.CacheLimitBytes = static_cast<std::size_t>(this->VisibilityCacheSize) << 20;
@@ -573,6 +715,12 @@ int vtkInformationAmbientOcclusion::RequestData(
     }
     cd->AddArray(colorPMI);
   }
+  if (computed && result.Saliency.size() == static_cast<std::size_t>(nc))
+  {
+    cd->AddArray(MakeArray<vtkDoubleArray>("Saliency", result.Saliency));
+    pdOut->AddArray(MakeArray<vtkDoubleArray>(
+      "Saliency", CellToPoint(input, result.Saliency, surface.CellArea)));
+  }
 
   vtkFieldData* fd = output->GetFieldData();
   AddScalarField<vtkDoubleArray>(fd, "MutualInformation", computed ? result.MutualInformation : 0.0);
@@ -615,6 +763,8 @@ int vtkInformationAmbientOcclusion::RequestData(
     spd->AddArray(MakeArray<vtkDoubleArray>("ViewpointProbability", result.ViewProbability));
     spd->AddArray(MakeArray<vtkDoubleArray>("ViewpointEntropy", result.ViewEntropy));
     spd->AddArray(MakeArray<vtkDoubleArray>("ProjectedArea", result.ProjectedArea));
+    spd->AddArray(MakeArray<vtkDoubleArray>("Importance", result.ViewProbability));
+    spd->AddArray(MakeArray<vtkIntArray>("BestViewRank", result.BestViewRank));
     if (this->EntropicIndex != 1.0)
     {
       spd->AddArray(MakeArray<vtkDoubleArray>("GeneralizedVMI", result.GeneralizedVMI));
@@ -666,4 +816,13 @@ void vtkInformationAmbientOcclusion::PrintSelf(ostream& os, vtkIndent indent)
      << (this->TextureMapping == CUBE_MAP ? "CubeMap" : "Equirectangular") << "\n";
   static const char* const axes[6] = { "+X", "-X", "+Y", "-Y", "+Z", "-Z" };
   os << indent << "TextureUpAxis: " << axes[this->TextureUpAxis] << "\n";
+  os << indent << "ComputeSaliency: " << (this->ComputeSaliency ? "On" : "Off") << "\n";
+  os << indent << "CustomViewpointPositionsAbsolute: "
+     << (this->CustomViewpointPositionsAbsolute ? "On" : "Off") << "\n";
+  os << indent << "ViewpointWeights: " << this->ViewpointWeights.size() << " value(s)";
+  for (std::size_t i = 0; i < this->ViewpointWeights.size() && i < 8; ++i)
+  {
+    os << (i ? ", " : ": ") << this->ViewpointWeights[i];
+  }
+  os << (this->ViewpointWeights.size() > 8 ? ", ...\n" : "\n");
 }

@@ -23,7 +23,16 @@
  *   `CrossCheckMaxPMIDifference` and `CrossCheckPMICorrelation`.
  * - port 1: the viewpoint sphere (icosphere points at the camera positions and
  *   its triangles) with point arrays `VMI`, `ViewpointProbability` p(v),
- *   `ViewpointEntropy` and `ProjectedArea` a(v).
+ *   `ViewpointEntropy` and `ProjectedArea` a(v), `Importance` (the p(v) used,
+ *   equal to `ViewpointProbability`) and `BestViewRank` (1..N for the views
+ *   selected by BestViews/SalientViews, 0 otherwise).
+ *
+ * With ComputeSaliency (or ImportanceMode SalientViews) port 0 also gets the
+ * cell array `Saliency` (polygonal saliency in bits, [0, 1], NaN for never-seen
+ * cells) and its point interpolation. Input port 1 (optional) feeds Custom
+ * importance: points whose direction from the bounding-sphere centre is a view
+ * direction, with a point array `Importance` (see SetViewpointWeight for the
+ * alternative, a list of per-viewpoint weights).
  *
  * Polygons, quads and triangle strips are triangulated internally and their
  * results mapped back to the original cells; vertices and lines get NaN `PMI`,
@@ -53,6 +62,7 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <string> // for ColorTextureFileName
+#include <vector> // for the custom viewpoint weights
 
 class ITAOFILTERS_EXPORT vtkInformationAmbientOcclusion : public vtkPolyDataAlgorithm
 {
@@ -269,6 +279,56 @@ public:
   vtkSetClampMacro(TextureUpAxis, int, PLUS_X, MINUS_Z);
   vtkGetMacro(TextureUpAxis, int);
   ///@}
+  ///@{
+  /**
+   * Also compute the polygonal saliency (cell and point array `Saliency`) of
+   * Feixas, Sbert and González (2009): the mean Jensen-Shannon divergence
+   * between the p(V|o) of a cell and of each neighbour sharing an edge, on the
+   * channel of the first pass (projected-area p(V) for BestViews and
+   * SalientViews). Default off; always on for SalientViews. Costs one more
+   * pass over the views (from the histogram cache when it fits) and about
+   * 60 MB per million cells.
+   */
+  vtkSetMacro(ComputeSaliency, bool);
+  vtkGetMacro(ComputeSaliency, bool);
+  vtkBooleanMacro(ComputeSaliency, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Custom importance as a list of per-viewpoint weights w(v) >= 0, finite,
+   * not all zero, one per viewpoint (10 * 4^ViewpointSubdivision + 2, in the
+   * order of the viewpoint output); p(v) = w(v) / sum w. Used when
+   * ImportanceMode is Custom and input port 1 is not connected. Default: no
+   * weights (Custom then reports an error). In ParaView, the repeatable
+   * property `ViewpointWeights`.
+   */
+  void SetNumberOfViewpointWeights(int n);
+  int GetNumberOfViewpointWeights() const;
+  void SetViewpointWeight(int i, double w);
+  double GetViewpointWeight(int i) const;
+  ///@}
+
+  ///@{
+  /**
+   * Custom importance from input port 1: off (default), each point is a view
+   * direction from the bounding-sphere centre (any length, i.e. a direction
+   * or a position relative to the centre); on, the points are absolute
+   * positions (for example the filter's own viewpoint output) and the
+   * bounding-sphere centre is subtracted first. Each point's `Importance` is
+   * added to its nearest viewpoint.
+   */
+  vtkSetMacro(CustomViewpointPositionsAbsolute, bool);
+  vtkGetMacro(CustomViewpointPositionsAbsolute, bool);
+  vtkBooleanMacro(CustomViewpointPositionsAbsolute, bool);
+  ///@}
+
+  /** Input port 1 (optional): points with the point array `Importance` for Custom. */
+  void SetViewpointImportanceConnection(vtkAlgorithmOutput* output)
+  {
+    this->SetInputConnection(1, output);
+  }
+  void SetViewpointImportanceData(vtkDataObject* data) { this->SetInputData(1, data); }
 
   /** The backend's name for an enum value ("OSMesa", "Embree", "CrossCheck"). */
   static const char* GetBackendName(int backend);
@@ -313,8 +373,12 @@ protected:
   std::string ColorTextureFileName;
   int TextureMapping = EQUIRECTANGULAR;
   int TextureUpAxis = PLUS_Z;
+  bool ComputeSaliency = false;
+  bool CustomViewpointPositionsAbsolute = false;
 
 private:
+  std::vector<double> ViewpointWeights;
+
   vtkInformationAmbientOcclusion(const vtkInformationAmbientOcclusion&) = delete;
   void operator=(const vtkInformationAmbientOcclusion&) = delete;
 };

@@ -11,6 +11,7 @@
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIntArray.h"
@@ -60,8 +61,14 @@ const char* Usage =
   "  --orthographic        orthographic cameras (default perspective)\n"
   "  --pixel-count         count pixels as 1 instead of their solid angle\n"
   "  --cull-back-faces     back faces are invisible\n"
-  "  --importance M        projected-area (default), uniform, best-views, salient-views\n"
+  "  --importance M        projected-area (default), uniform, best-views, salient-views, custom\n"
   "  --best-views N        views selected by best-views/salient-views (default 4)\n"
+  "  --importance-floor F  weight of the views not selected, relative to a selected one (1e-3)\n"
+  "  --weights FILE        custom importance: one weight per line (one per viewpoint, in the\n"
+  "                        order of the viewpoint output), or 'x y z w' per line (a view\n"
+  "                        direction and its importance, added to the nearest viewpoint)\n"
+  "  --saliency            also output the polygonal saliency (cell and point 'Saliency')\n"
+  "  --png-view V          picture from viewpoint V (0-based) instead of the best one\n"
   "  --clip P              percentile clipped at both ends before normalising (default 0)\n"
   "  --entropic-index Q    Tsallis index 0.1..3 (default 1: Shannon)\n"
   "  --threads N           threads for the Embree backend (default 0: all)\n"
@@ -269,6 +276,94 @@ bool WriteAOPicture(vtkPolyData* mesh, vtkPolyData* viewpoints, int bestView, do
     itao::WritePicture(fileName, pixels, size, size, error);
 }
 
+/**
+ * Reads --weights: one number per line (per-viewpoint weights), or four
+ * (direction x y z and importance, given to the filter's input port 1).
+ * Blank lines and lines starting with '#' are skipped.
+ */
+bool ReadWeights(const std::string& file, vtkInformationAmbientOcclusion* filter,
+  vtkSmartPointer<vtkPolyData>& points)
+{
+  std::ifstream in(file);
+  if (!in)
+  {
+    std::cerr << "itao: cannot read the weights file " << file << "\n";
+    return false;
+  }
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  int lineNo = 0;
+  while (std::getline(in, line))
+  {
+    ++lineNo;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#')
+    {
+      continue;
+    }
+    std::vector<double> row;
+    const char* c = line.c_str();
+    char* end = nullptr;
+    for (;;)
+    {
+      while (*c == ' ' || *c == '\t' || *c == ',' || *c == '\r')
+      {
+        ++c;
+      }
+      if (!*c)
+      {
+        break;
+      }
+      const double v = std::strtod(c, &end);
+      if (end == c)
+      {
+        std::cerr << "itao: " << file << ":" << lineNo << ": not a number: " << c << "\n";
+        return false;
+      }
+      row.push_back(v); // NaN and negative values are reported by the filter
+      c = end;
+    }
+    if (row.size() != 1 && row.size() != 4)
+    {
+      std::cerr << "itao: " << file << ":" << lineNo << ": expected 1 number (a weight) or 4 "
+                << "(x y z importance), got " << row.size() << "\n";
+      return false;
+    }
+    if (!rows.empty() && row.size() != rows[0].size())
+    {
+      std::cerr << "itao: " << file << ":" << lineNo << ": mixes weights and directions\n";
+      return false;
+    }
+    rows.push_back(row);
+  }
+  if (rows.empty())
+  {
+    std::cerr << "itao: the weights file " << file << " holds no weights\n";
+    return false;
+  }
+  if (rows[0].size() == 1)
+  {
+    filter->SetNumberOfViewpointWeights(static_cast<int>(rows.size()));
+    for (std::size_t v = 0; v < rows.size(); ++v)
+    {
+      filter->SetViewpointWeight(static_cast<int>(v), rows[v][0]);
+    }
+    return true;
+  }
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkDoubleArray> imp;
+  imp->SetName("Importance");
+  for (const auto& r : rows)
+  {
+    pts->InsertNextPoint(r[0], r[1], r[2]);
+    imp->InsertNextValue(r[3]);
+  }
+  points = vtkSmartPointer<vtkPolyData>::New();
+  points->SetPoints(pts);
+  points->GetPointData()->AddArray(imp);
+  return true;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -278,7 +373,9 @@ int main(int argc, char* argv[])
   std::string texture;
   int textureMapping = 0, textureUp = 4, toonBands = 0;
   bool quiet = false;
+  int pngView = -1;
   vtkNew<vtkInformationAmbientOcclusion> filter;
+  vtkSmartPointer<vtkPolyData> customPoints;
 
   auto need = [&](int& i) -> const char* {
     if (i + 1 >= argc)
@@ -328,6 +425,20 @@ int main(int argc, char* argv[])
       filter->CullBackFacesOn();
     else if (a == "--best-views")
       filter->SetNumberOfBestViews(static_cast<int>(number(i)));
+    else if (a == "--importance-floor")
+      filter->SetImportanceFloor(number(i));
+    else if (a == "--saliency")
+      filter->ComputeSaliencyOn();
+    else if (a == "--png-view")
+      pngView = static_cast<int>(number(i));
+    else if (a == "--weights")
+    {
+      const std::string file = need(i);
+      if (!ReadWeights(file, filter, customPoints))
+      {
+        return 2;
+      }
+    }
     else if (a == "--clip")
       filter->SetNormalizationClip(number(i));
     else if (a == "--entropic-index")
@@ -393,10 +504,12 @@ int main(int argc, char* argv[])
         filter->SetImportanceMode(vtkInformationAmbientOcclusion::BEST_VIEWS);
       else if (m == "salient-views")
         filter->SetImportanceMode(vtkInformationAmbientOcclusion::SALIENT_VIEWS);
+      else if (m == "custom")
+        filter->SetImportanceMode(vtkInformationAmbientOcclusion::CUSTOM);
       else
       {
         std::cerr << "itao: unknown importance '" << m
-                  << "' (projected-area, uniform, best-views, salient-views)\n";
+                  << "' (projected-area, uniform, best-views, salient-views, custom)\n";
         return 2;
       }
     }
@@ -522,6 +635,10 @@ int main(int argc, char* argv[])
     filter->AddObserver(vtkCommand::ProgressEvent, bar);
   }
   filter->SetInputData(mesh);
+  if (customPoints)
+  {
+    filter->SetViewpointImportanceData(customPoints);
+  }
   const auto t0 = std::chrono::steady_clock::now();
   vtkObject::GlobalWarningDisplayOff();
   filter->Update();
@@ -577,8 +694,9 @@ int main(int argc, char* argv[])
       return Fail("cannot write " + output);
     }
   }
-  const int best = vtkIntArray::SafeDownCast(result->GetFieldData()->GetArray("BestViewpoint"))
-                     ->GetValue(0);
+  const int best = pngView >= 0
+    ? pngView
+    : vtkIntArray::SafeDownCast(result->GetFieldData()->GetArray("BestViewpoint"))->GetValue(0);
   if (!png.empty())
   {
     const bool colour = result->GetPointData()->GetArray("ColorAOFloat") != nullptr;

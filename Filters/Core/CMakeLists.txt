@@ -7,6 +7,7 @@ add_library(ITAOCore STATIC
   itaoChannel.cxx
   itaoEngine.cxx
   itaoImportance.cxx
+  itaoSaliency.cxx
   itaoPicture.cxx
   itaoOSMesaBackend.cxx
   itaoEmbreeBackend.cxx

@@ -3,6 +3,7 @@
 
 #include "itaoColorAO.h"
 #include "itaoImportance.h"
+#include "itaoSaliency.h"
 
 #include <algorithm>
 #include <chrono>
@@ -120,10 +121,8 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   MakeIcosphere(level, dirs, sphereTris);
   const std::size_t nv = dirs.size() / 3;
 
-  if (opt.Importance == ImportanceMode::Custom && opt.CustomWeights.size() != nv)
+  if (opt.Importance == ImportanceMode::Custom && !CheckCustomWeights(opt.CustomWeights, nv, error))
   {
-    error = "Custom importance needs " + std::to_string(nv) + " weights (one per viewpoint), got " +
-      std::to_string(opt.CustomWeights.size());
     return false;
   }
   if (!opt.ViewColors.empty() && opt.ViewColors.size() != 3 * nv)
@@ -367,6 +366,34 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       return false;
     }
     t.Out->BestViewRank.assign(nv, 0);
+    if (opt.Importance == ImportanceMode::Custom)
+    {
+      double sum = 0.0;
+      for (double p : t.Channel.GetViewProbabilities())
+      {
+        sum += p;
+      }
+      if (!(sum > 0.0))
+      {
+        error = "Custom importance: every viewpoint with a non-zero weight sees nothing of the mesh";
+        return false;
+      }
+    }
+  }
+
+  // Polygonal saliency on the first channel (it drives SalientViews).
+  if (opt.ComputeSaliency || opt.Importance == ImportanceMode::SalientViews)
+  {
+    CellAdjacency adjacency;
+    BuildCellAdjacency(input.Triangles, input.TriangleCell, nc, adjacency);
+    for (auto& t : tracks)
+    {
+      auto source = [&](std::size_t v) { return fetch(t, v, h); };
+      if (!ComputeSaliency(t.Channel, source, adjacency, t.Out->Saliency, error))
+      {
+        return false;
+      }
+    }
   }
 
   if (needsSelection)
@@ -376,8 +403,8 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       Result& r = *t.Out;
       std::vector<double> weights;
       auto source = [&](std::size_t v) { return fetch(t, v, h); };
-      if (!SelectViewImportance(opt, t.Channel, r.VMI, source, input, weights, r.BestViewRank,
-            error))
+      if (!SelectViewImportance(opt, t.Channel, r.VMI, source,
+            r.Saliency.empty() ? nullptr : &r.Saliency, weights, r.BestViewRank, error))
       {
         return false;
       }

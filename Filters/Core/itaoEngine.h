@@ -47,6 +47,7 @@ struct Options
   std::vector<double> CustomWeights; ///< Custom: one per viewpoint
   int NumberOfBestViews = 4;
   double ImportanceFloor = 1e-3;
+  bool ComputeSaliency = false; ///< polygonal saliency (always on for SalientViews)
   double NormalizationClip = 0.0; ///< percent, 0..49
   double EntropicIndex = 1.0;
   std::size_t CacheLimitBytes = std::size_t(512) << 20; ///< pass-2 histogram cache budget
@@ -63,6 +64,9 @@ struct Result
   std::vector<double> VisibleArea;
   std::vector<float> AmbientOcclusion;
   std::vector<double> CellProbability;
+  /// Polygonal saliency (itaoSaliency.h) on the first channel (p(V) of the mode,
+  /// projected area for BestViews/SalientViews); empty unless computed.
+  std::vector<double> Saliency;
   // per viewpoint (size = number of viewpoints)
   std::vector<double> ViewDirections; ///< xyz, unit
   std::vector<uint32_t> ViewTriangles; ///< icosphere connectivity

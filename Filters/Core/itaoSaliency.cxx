@@ -1,0 +1,217 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "itaoSaliency.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace itao
+{
+
+void BuildCellAdjacency(const Scene& scene, const std::vector<uint32_t>& triangleCell,
+  std::size_t numberOfCells, CellAdjacency& adj)
+{
+  adj = CellAdjacency();
+  adj.Offsets.assign(numberOfCells + 1, 0);
+  const std::size_t np = scene.GetNumberOfPoints();
+  const std::size_t nt = std::min(scene.GetNumberOfTriangles(), triangleCell.size());
+
+  // Weld points at identical coordinates: canonical id = smallest id of the group.
+  std::vector<uint32_t> canon(np);
+  {
+    std::vector<uint32_t> order(np);
+    std::iota(order.begin(), order.end(), 0u);
+    const float* p = scene.Points.data();
+    auto less = [p](uint32_t a, uint32_t b) {
+      for (int k = 0; k < 3; ++k)
+      {
+        if (p[3 * a + k] != p[3 * b + k])
+        {
+          return p[3 * a + k] < p[3 * b + k];
+        }
+      }
+      return a < b;
+    };
+    std::sort(order.begin(), order.end(), less);
+    for (std::size_t k = 0; k < np; ++k)
+    {
+      const uint32_t i = order[k];
+      const bool same = k > 0 && p[3 * i] == p[3 * order[k - 1]] &&
+        p[3 * i + 1] == p[3 * order[k - 1] + 1] && p[3 * i + 2] == p[3 * order[k - 1] + 2];
+      canon[i] = same ? canon[order[k - 1]] : i;
+    }
+  }
+
+  // Every triangle edge with its cell, grouped by edge.
+  struct EdgeCell
+  {
+    uint32_t A, B, Cell;
+  };
+  std::vector<EdgeCell> ec;
+  ec.reserve(3 * nt);
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    const uint32_t* tri = &scene.Triangles[3 * t];
+    for (int k = 0; k < 3; ++k)
+    {
+      const uint32_t a = tri[k], b = tri[(k + 1) % 3];
+      if (a >= np || b >= np || triangleCell[t] >= numberOfCells)
+      {
+        continue;
+      }
+      const uint32_t ca = canon[a], cb = canon[b];
+      if (ca != cb)
+      {
+        ec.push_back({ std::min(ca, cb), std::max(ca, cb), triangleCell[t] });
+      }
+    }
+  }
+  std::sort(ec.begin(), ec.end(), [](const EdgeCell& x, const EdgeCell& y) {
+    return x.A != y.A ? x.A < y.A : x.B != y.B ? x.B < y.B : x.Cell < y.Cell;
+  });
+  ec.erase(std::unique(ec.begin(), ec.end(),
+             [](const EdgeCell& x, const EdgeCell& y) {
+               return x.A == y.A && x.B == y.B && x.Cell == y.Cell;
+             }),
+    ec.end());
+
+  std::vector<std::pair<uint32_t, uint32_t>> pairs;
+  for (std::size_t i = 0; i < ec.size();)
+  {
+    std::size_t j = i;
+    while (j < ec.size() && ec[j].A == ec[i].A && ec[j].B == ec[i].B)
+    {
+      ++j;
+    }
+    for (std::size_t a = i; a < j; ++a)
+    {
+      for (std::size_t b = a + 1; b < j; ++b)
+      {
+        pairs.emplace_back(ec[a].Cell, ec[b].Cell); // ec sorted by cell: first < second
+      }
+    }
+    i = j;
+  }
+  std::vector<EdgeCell>().swap(ec);
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  adj.NumberOfEdges = pairs.size();
+
+  for (const auto& pr : pairs)
+  {
+    ++adj.Offsets[pr.first + 1];
+    ++adj.Offsets[pr.second + 1];
+  }
+  for (std::size_t c = 0; c < numberOfCells; ++c)
+  {
+    adj.Offsets[c + 1] += adj.Offsets[c];
+  }
+  adj.Neighbors.resize(2 * pairs.size());
+  adj.Edges.resize(2 * pairs.size());
+  std::vector<uint64_t> fill(adj.Offsets.begin(), adj.Offsets.end() - 1);
+  for (std::size_t e = 0; e < pairs.size(); ++e)
+  {
+    const uint32_t a = pairs[e].first, b = pairs[e].second;
+    adj.Neighbors[fill[a]] = b;
+    adj.Edges[fill[a]++] = static_cast<uint32_t>(e);
+    adj.Neighbors[fill[b]] = a;
+    adj.Edges[fill[b]++] = static_cast<uint32_t>(e);
+  }
+}
+
+namespace
+{
+inline double PlogP(double x)
+{
+  return x > 0.0 ? x * std::log2(x) : 0.0;
+}
+}
+
+bool ComputeSaliency(const InformationChannel& channel, const SaliencyHistogramSource& source,
+  const CellAdjacency& adj, std::vector<double>& saliency, std::string& error)
+{
+  const std::size_t nc = channel.GetNumberOfCells();
+  const std::size_t nv = channel.GetNumberOfViews();
+  const std::vector<double>& pv = channel.GetViewProbabilities();
+  const std::vector<double>& po = channel.GetCellProbabilities();
+  saliency.assign(nc, std::numeric_limits<double>::quiet_NaN());
+  if (po.size() != nc || adj.Offsets.size() != nc + 1)
+  {
+    error = "saliency: the channel is not finished or the adjacency does not match it";
+    return false;
+  }
+  std::vector<double> pov(nc, 0.0);         // dense p(o|v) of the current view
+  std::vector<double> hCell(nc, 0.0);       // H(V|o)
+  std::vector<double> hEdge(adj.NumberOfEdges, 0.0); // H of each pair's mixture
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    if (!(pv[v] > 0.0))
+    {
+      continue; // p(v) = 0: no term in any p(v|o)
+    }
+    const ViewHistogram* h = source(v);
+    if (!h)
+    {
+      if (error.empty())
+      {
+        error = "saliency: cannot obtain the histogram of view " + std::to_string(v);
+      }
+      return false;
+    }
+    if (!(h->Total > 0.0))
+    {
+      continue;
+    }
+    const double inv = 1.0 / h->Total;
+    for (std::size_t k = 0; k < h->Cells.size(); ++k)
+    {
+      pov[h->Cells[k]] = h->Areas[k] * inv;
+    }
+    for (std::size_t k = 0; k < h->Cells.size(); ++k)
+    {
+      const uint32_t i = h->Cells[k];
+      const double pi = pov[i];
+      hCell[i] -= PlogP(pv[v] * pi / po[i]);
+      for (uint64_t n = adj.Offsets[i]; n < adj.Offsets[i + 1]; ++n)
+      {
+        const uint32_t j = adj.Neighbors[n];
+        const double pj = pov[j];
+        if ((pj > 0.0 && j < i) || !(po[j] > 0.0))
+        {
+          continue; // done from j, or j never seen (not in the mean)
+        }
+        hEdge[adj.Edges[n]] -= PlogP(pv[v] * (pi + pj) / (po[i] + po[j]));
+      }
+    }
+    for (uint32_t c : h->Cells)
+    {
+      pov[c] = 0.0;
+    }
+  }
+  for (std::size_t i = 0; i < nc; ++i)
+  {
+    if (!(po[i] > 0.0))
+    {
+      continue;
+    }
+    double sum = 0.0;
+    int count = 0;
+    for (uint64_t n = adj.Offsets[i]; n < adj.Offsets[i + 1]; ++n)
+    {
+      const uint32_t j = adj.Neighbors[n];
+      if (!(po[j] > 0.0))
+      {
+        continue;
+      }
+      const double wi = po[i] / (po[i] + po[j]), wj = 1.0 - wi;
+      const double js = hEdge[adj.Edges[n]] - wi * hCell[i] - wj * hCell[j];
+      sum += std::min(std::max(js, 0.0), 1.0);
+      ++count;
+    }
+    saliency[i] = count ? sum / count : 0.0;
+  }
+  return true;
+}
+
+} // namespace itao
