@@ -11,6 +11,7 @@ itao_core_test(TestCamera)
 itao_core_test(TestChannel)
 itao_core_test(TestOSMesaBackend)
 itao_core_test(TestEmbreeBackend)
+itao_core_test(TestImportanceCore)
 
 # Tests of the VTK filter and the itao program.
 function(itao_filter_test name)
