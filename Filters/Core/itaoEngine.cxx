@@ -195,13 +195,17 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   };
 
   // Pass 1: render every view, histogram it, add it to the channel.
+  const double customMax = opt.Importance == ImportanceMode::Custom
+    ? *std::max_element(opt.CustomWeights.begin(), opt.CustomWeights.end())
+    : 1.0;
   auto baseWeight = [&](std::size_t v, const ViewHistogram& h) {
     switch (opt.Importance)
     {
       case ImportanceMode::Uniform:
         return 1.0;
       case ImportanceMode::Custom:
-        return opt.CustomWeights[v];
+        // Scaled to a maximum of 1: equal weights give exactly Uniform's numbers.
+        return opt.CustomWeights[v] / customMax;
       default:
         return h.Total; // ProjectedArea, and the first pass of a selection
     }

@@ -31,6 +31,7 @@ endfunction()
 
 itao_filter_test(TestFilterAnalytic LABELS fast filter)
 itao_filter_test(TestFilterBunny LABELS filter)
+itao_filter_test(TestImportance LABELS fast filter)
 itao_filter_test(TestCLI LABELS fast cli)
 target_link_libraries(TestCLI PRIVATE ITAO::opencv)
 
