@@ -640,9 +640,11 @@ int main(int argc, char* argv[])
     filter->SetViewpointImportanceData(customPoints);
   }
   const auto t0 = std::chrono::steady_clock::now();
-  vtkObject::GlobalWarningDisplayOff();
+  // vtkErrorMacro only raises ErrorEvent while the global warning display is
+  // on: keep it on, and silence the filter's warnings with an observer instead.
+  vtkNew<vtkCallbackCommand> silent;
+  filter->AddObserver(vtkCommand::WarningEvent, silent);
   filter->Update();
-  vtkObject::GlobalWarningDisplayOn();
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (tty)
