@@ -28,6 +28,7 @@ namespace
 class Importance : public ::testing::TestWithParam<int>
 {
 protected:
+  bool Computed = false;
   vtkSmartPointer<vtkInformationAmbientOcclusion> Make(int subdivision, int resolution)
   {
     auto f = vtkSmartPointer<vtkInformationAmbientOcclusion>::New();
@@ -41,7 +42,9 @@ protected:
     f->SetInputData(input);
     f->Update();
     vtkPolyData* out = f->GetOutput(0);
-    EXPECT_NE(out->GetCellData()->GetArray("PMI"), nullptr) << "the filter computed nothing";
+    this->Computed = out->GetCellData()->GetArray("PMI") != nullptr &&
+      f->GetOutput(1)->GetNumberOfPoints() > 0;
+    EXPECT_TRUE(this->Computed) << "the filter computed nothing";
     return out;
   }
 };
@@ -142,6 +145,7 @@ TEST_P(Importance, CubeBestViewIsACornerDirection)
   {
     auto f = this->Make(level, 128);
     this->Run(f, cube);
+    ASSERT_TRUE(this->Computed);
     vtkPolyData* views = f->GetOutput(1);
     const int best = static_cast<int>(FieldValue(f->GetOutput(0), "BestViewpoint"));
     ASSERT_GE(best, 0);
@@ -179,6 +183,7 @@ TEST_P(Importance, PlateBestTwoViewsAreOnOppositeSides)
   f->SetImportanceMode(vtkInformationAmbientOcclusion::BEST_VIEWS);
   f->SetNumberOfBestViews(2);
   this->Run(f, plate);
+  ASSERT_TRUE(this->Computed);
   vtkPolyData* views = f->GetOutput(1);
   const auto rank = Ranks(views);
   ASSERT_EQ(rank.size(), 162u);
@@ -217,6 +222,7 @@ TEST_P(Importance, UniformEqualsCustomWithEqualWeights)
   auto uniform = this->Make(1, 64);
   uniform->SetImportanceMode(vtkInformationAmbientOcclusion::UNIFORM);
   vtkPolyData* u = this->Run(uniform, cup);
+  ASSERT_TRUE(this->Computed);
   vtkPolyData* uViews = uniform->GetOutput(1);
 
   auto list = this->Make(1, 64);
@@ -258,6 +264,7 @@ TEST_P(Importance, UniformEqualsCustomWithEqualWeights)
   for (vtkInformationAmbientOcclusion* f : { list.Get(), viaPositions.Get(), viaDirections.Get() })
   {
     vtkPolyData* c = this->Run(f, cup);
+    ASSERT_TRUE(this->Computed);
     vtkPolyData* cViews = f->GetOutput(1);
     for (const char* name : { "PMI", "InformationAO", "VisibleArea" })
     {
@@ -286,6 +293,7 @@ TEST_P(Importance, CustomOnOneViewLightsWhatItSees)
   f->SetNumberOfViewpointWeights(42);
   f->SetViewpointWeight(chosen, 1.0);
   vtkPolyData* out = this->Run(f, cube);
+  ASSERT_TRUE(this->Computed);
   vtkPolyData* views = f->GetOutput(1);
   double d[3];
   ViewDirection(views, chosen, d);
@@ -348,6 +356,7 @@ TEST_P(Importance, SaliencyIsHigherOnCreases)
     auto f = this->Make(2, 128);
     f->ComputeSaliencyOn();
     vtkPolyData* out = this->Run(f, mesh);
+    ASSERT_TRUE(this->Computed);
     const auto sal = CellArray(out, "Saliency");
     ASSERT_EQ(sal.size(), static_cast<std::size_t>(mesh->GetNumberOfCells()));
     EXPECT_EQ(PointArray(out, "Saliency").size(), static_cast<std::size_t>(mesh->GetNumberOfPoints()));
@@ -422,6 +431,7 @@ TEST_P(Importance, IdentityInEveryMode)
       f->SetViewpointWeight(v, 1.0 + (v % 5));
     }
     vtkPolyData* out = this->Run(f, cup);
+    ASSERT_TRUE(this->Computed);
     vtkPolyData* views = f->GetOutput(1);
     const auto pv = PointArray(views, "Importance");
     const auto vmi = PointArray(views, "VMI");
