@@ -3,6 +3,7 @@
 
 #include "itaoColorAO.h"
 #include "itaoImportance.h"
+#include "itaoSaliency.h"
 
 #include <algorithm>
 #include <chrono>
@@ -120,10 +121,8 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   MakeIcosphere(level, dirs, sphereTris);
   const std::size_t nv = dirs.size() / 3;
 
-  if (opt.Importance == ImportanceMode::Custom && opt.CustomWeights.size() != nv)
+  if (opt.Importance == ImportanceMode::Custom && !CheckCustomWeights(opt.CustomWeights, nv, error))
   {
-    error = "Custom importance needs " + std::to_string(nv) + " weights (one per viewpoint), got " +
-      std::to_string(opt.CustomWeights.size());
     return false;
   }
   if (!opt.ViewColors.empty() && opt.ViewColors.size() != 3 * nv)
@@ -196,13 +195,17 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   };
 
   // Pass 1: render every view, histogram it, add it to the channel.
+  const double customMax = opt.Importance == ImportanceMode::Custom
+    ? *std::max_element(opt.CustomWeights.begin(), opt.CustomWeights.end())
+    : 1.0;
   auto baseWeight = [&](std::size_t v, const ViewHistogram& h) {
     switch (opt.Importance)
     {
       case ImportanceMode::Uniform:
         return 1.0;
       case ImportanceMode::Custom:
-        return opt.CustomWeights[v];
+        // Scaled to a maximum of 1: equal weights give exactly Uniform's numbers.
+        return opt.CustomWeights[v] / customMax;
       default:
         return h.Total; // ProjectedArea, and the first pass of a selection
     }
@@ -367,6 +370,34 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       return false;
     }
     t.Out->BestViewRank.assign(nv, 0);
+    if (opt.Importance == ImportanceMode::Custom)
+    {
+      double sum = 0.0;
+      for (double p : t.Channel.GetViewProbabilities())
+      {
+        sum += p;
+      }
+      if (!(sum > 0.0))
+      {
+        error = "Custom importance: every viewpoint with a non-zero weight sees nothing of the mesh";
+        return false;
+      }
+    }
+  }
+
+  // Polygonal saliency on the first channel (it drives SalientViews).
+  if (opt.ComputeSaliency || opt.Importance == ImportanceMode::SalientViews)
+  {
+    CellAdjacency adjacency;
+    BuildCellAdjacency(input.Triangles, input.TriangleCell, nc, adjacency);
+    for (auto& t : tracks)
+    {
+      auto source = [&](std::size_t v) { return fetch(t, v, h); };
+      if (!ComputeSaliency(t.Channel, source, adjacency, t.Out->Saliency, error))
+      {
+        return false;
+      }
+    }
   }
 
   if (needsSelection)
@@ -376,8 +407,8 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       Result& r = *t.Out;
       std::vector<double> weights;
       auto source = [&](std::size_t v) { return fetch(t, v, h); };
-      if (!SelectViewImportance(opt, t.Channel, r.VMI, source, input, weights, r.BestViewRank,
-            error))
+      if (!SelectViewImportance(opt, t.Channel, r.VMI, source,
+            r.Saliency.empty() ? nullptr : &r.Saliency, weights, r.BestViewRank, error))
       {
         return false;
       }

@@ -12,6 +12,7 @@ itao_core_test(TestChannel)
 itao_core_test(TestOSMesaBackend)
 itao_core_test(TestEmbreeBackend)
 itao_core_test(TestEGLBackend)
+itao_core_test(TestImportanceCore)
 
 # Tests of the VTK filter and the itao program.
 function(itao_filter_test name)
@@ -31,6 +32,7 @@ endfunction()
 
 itao_filter_test(TestFilterAnalytic LABELS fast filter)
 itao_filter_test(TestFilterBunny LABELS filter)
+itao_filter_test(TestImportance LABELS fast filter)
 itao_filter_test(TestCLI LABELS fast cli)
 itao_filter_test(TestFilterEGL LABELS fast filter)
 target_link_libraries(TestCLI PRIVATE ITAO::opencv)
