@@ -17,6 +17,9 @@
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
+#include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
+#include "vtkLogger.h"
 #include "vtkPLYReader.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -364,10 +367,31 @@ bool ReadWeights(const std::string& file, vtkInformationAmbientOcclusion* filter
   return true;
 }
 
+
+/**
+ * VTK's messages reach the user through the MessageTraps (ErrorEvent) as one
+ * line, never as VTK's multi-line dumps. (Turning GlobalWarningDisplay off
+ * instead would also stop vtkErrorMacro from raising ErrorEvent.)
+ */
+class SilentOutputWindow : public vtkOutputWindow
+{
+public:
+  static SilentOutputWindow* New();
+  vtkTypeMacro(SilentOutputWindow, vtkOutputWindow);
+  void DisplayText(const char*) override {}
+
+protected:
+  SilentOutputWindow() = default;
+};
+vtkStandardNewMacro(SilentOutputWindow);
+
 } // namespace
 
 int main(int argc, char* argv[])
 {
+  vtkNew<SilentOutputWindow> silent;
+  vtkOutputWindow::SetInstance(silent);
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   std::string input, output, png;
   int pngSize = 800;
   std::string texture;
@@ -607,9 +631,7 @@ int main(int argc, char* argv[])
     return Fail("unknown input format '" + inExt + "' (.obj .ply .stl .vtp .vtk)");
   }
   readErrors.Watch(reader);
-  vtkObject::GlobalWarningDisplayOff();
   reader->Update();
-  vtkObject::GlobalWarningDisplayOn();
   vtkPolyData* mesh = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
   if (!readErrors.First.empty())
   {
@@ -642,10 +664,6 @@ int main(int argc, char* argv[])
     filter->SetViewpointImportanceData(customPoints);
   }
   const auto t0 = std::chrono::steady_clock::now();
-  // vtkErrorMacro only raises ErrorEvent while the global warning display is
-  // on: keep it on, and silence the filter's warnings with an observer instead.
-  vtkNew<vtkCallbackCommand> silent;
-  filter->AddObserver(vtkCommand::WarningEvent, silent);
   filter->Update();
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
