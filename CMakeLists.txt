@@ -27,6 +27,14 @@ set(ITAO_VTK_COMPONENTS
 
 if (ITAO_BUILD_PLUGIN)
   find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingServerManager)
+  # Debian's ParaView is built with MPI: a plugin links ParaView::RemotingCore,
+  # whose private dependencies (VTK::ParallelMPI -> VTK::mpi) name MPI::MPI_C
+  # for the linker's -rpath-link. Without MPI's development files (17 Debian
+  # packages, gfortran included) that name is only a placeholder: libmpi comes
+  # at run time through ParaView's own libraries.
+  if (NOT TARGET MPI::MPI_C)
+    add_library(MPI::MPI_C INTERFACE IMPORTED)
+  endif ()
   # ParaView brings its own VTK; the components above come through it.
   find_package(VTK REQUIRED COMPONENTS ${ITAO_VTK_COMPONENTS} PATHS "${ParaView_DIR}/vtk" NO_DEFAULT_PATH)
 else ()
@@ -63,6 +71,39 @@ vtk_module_build(
   VERSION "${PROJECT_VERSION}")
 
 add_subdirectory(Filters/Apps)
+
+# The CMake package of the installed module: find_package(ITAO) gives ITAO::Filters.
+set(ITAO_PLUGIN_INSTALL_DIR
+  "${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/ITAO")
+include(CMakePackageConfigHelpers)
+configure_package_config_file(CMake/ITAOConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/ITAOConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/ITAO"
+  PATH_VARS ITAO_PLUGIN_INSTALL_DIR)
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/ITAOConfigVersion.cmake"
+  COMPATIBILITY SameMajorVersion)
+install(FILES
+  "${PROJECT_BINARY_DIR}/ITAOConfig.cmake"
+  "${PROJECT_BINARY_DIR}/ITAOConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/ITAO")
+
+# The ParaView plugin (Plugin/), installed where ParaView's plugins live:
+# <prefix>/lib/paraview-5.11/plugins/ITAO/ITAO.so.
+if (ITAO_BUILD_PLUGIN)
+  paraview_plugin_scan(
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+    PROVIDES_PLUGINS itao_plugins
+    ENABLE_BY_DEFAULT ON
+    HIDE_PLUGINS_FROM_CACHE ON)
+  paraview_plugin_build(
+    PLUGINS ${itao_plugins}
+    LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
+    PLUGINS_FILE_NAME "itao.plugins.xml"
+    TARGET ITAO::paraview_plugins
+    INSTALL_EXPORT ITAOParaViewPlugins
+    CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/ITAO"
+    DISABLE_XML_DOCUMENTATION ON)
+endif ()
 
 if (ITAO_BUILD_TESTING)
   enable_testing()

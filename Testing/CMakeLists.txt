@@ -1,2 +1,5 @@
 set(ITAO_TEST_DATA_DIR "${PROJECT_SOURCE_DIR}/Data")
 add_subdirectory(Cxx)
+if (ITAO_BUILD_PLUGIN)
+  add_subdirectory(Python)
+endif ()

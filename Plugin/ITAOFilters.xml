@@ -1,0 +1,313 @@
+<ServerManagerConfiguration>
+  <!--
+    The ParaView proxy of vtkInformationAmbientOcclusion.
+
+    Adding a property: put it in the block of the group it belongs to (each
+    block starts with a "== group ==" comment), give it a domain and a
+    <Documentation> that states its meaning and its default, mark expert ones
+    panel_visibility="advanced", and list it in the matching <PropertyGroup>
+    at the end. The defaults here must equal the class's.
+  -->
+  <ProxyGroup name="filters">
+    <SourceProxy name="InformationAmbientOcclusion"
+                 class="vtkInformationAmbientOcclusion"
+                 label="Information Ambient Occlusion">
+      <Documentation
+        long_help="Information-theoretic ambient occlusion of a polygonal mesh: the polygonal mutual information PMI of each cell in the channel between the viewpoints of an icosphere around the mesh and its polygons, and InformationAO = 1 - normalised PMI."
+        short_help="Information-theoretic ambient occlusion (PMI, VMI) of a polygonal mesh.">
+The filter renders the mesh from every vertex of an icosphere of viewpoints
+around it (642 by default) into images whose pixels hold the id of the visible
+cell, and builds the information channel between the viewpoints V and the
+polygons O (González, Sbert and Feixas, An Information-Theoretic Ambient
+Occlusion): p(o|v) is the normalised visible projected area of cell o seen from
+v, p(v) the importance of viewpoint v, p(o) = sum_v p(v) p(o|v).
+
+Output port 0 (the mesh) carries the cell arrays PMI (bits; NaN for cells never
+seen), InformationAO (0..1, 1 = fully exposed) and VisibleArea, the point
+arrays InformationAO and PMI, and the field data MutualInformation I(V,O),
+BestViewpoint and Backend; it is coloured by the point InformationAO.
+Output port 1 (Viewpoints) is the viewpoint sphere with the point arrays VMI
+(viewpoint mutual information; the best view has the lowest),
+ViewpointProbability p(v), ViewpointEntropy and ProjectedArea.
+      </Documentation>
+
+      <OutputPort name="Mesh" index="0">
+        <Documentation>The input mesh with the PMI, InformationAO and VisibleArea arrays.</Documentation>
+      </OutputPort>
+      <OutputPort name="Viewpoints" index="1">
+        <Documentation>The viewpoint sphere: one point per camera position, with VMI, ViewpointProbability, ViewpointEntropy and ProjectedArea.</Documentation>
+      </OutputPort>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+A polygonal mesh (vtkPolyData). Polygons, quads and triangle strips are
+triangulated internally and their results mapped back to the original cells;
+vertices and lines get NaN PMI. Apply Extract Surface first to other data sets.
+        </Documentation>
+      </InputProperty>
+
+      <!-- == Viewpoints == -->
+      <IntVectorProperty name="ViewpointSubdivision"
+                         label="Viewpoint Subdivision"
+                         command="SetViewpointSubdivision"
+                         number_of_elements="1"
+                         default_values="3">
+        <IntRangeDomain name="range" min="0" max="5" />
+        <Documentation>
+Icosphere subdivision level of the viewpoint sphere: 0, 1, 2, 3, 4, 5 give 12,
+42, 162, 642, 2562, 10242 viewpoints. Default 3 (642 viewpoints, as in the
+paper). Time grows with the number of viewpoints; 2 (162) is enough for a
+preview, 4 smooths the AO of very occluded regions.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="DistanceFactor"
+                            label="Distance Factor"
+                            command="SetDistanceFactor"
+                            number_of_elements="1"
+                            default_values="3.0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1.001" max="1000" />
+        <Documentation>
+Camera distance from the centre of the bounding sphere, in bounding-sphere
+radii (1.001 to 1000). Default 3. Every camera looks at the centre with a
+frustum that just contains the bounding sphere. Large values approach an
+orthographic projection.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="Projection"
+                         command="SetProjection"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Perspective" />
+          <Entry value="1" text="Orthographic" />
+        </EnumerationDomain>
+        <Documentation>
+Camera projection: Perspective (default) or Orthographic. Orthographic cameras
+see every direction of the object at the same scale (all pixels weigh the
+same).
+        </Documentation>
+      </IntVectorProperty>
+
+      <!-- == Visibility == -->
+      <IntVectorProperty name="Resolution"
+                         command="SetResolution"
+                         number_of_elements="1"
+                         default_values="512">
+        <IntRangeDomain name="range" min="16" max="4096" />
+        <Documentation>
+Side in pixels of the image rendered from each viewpoint (16 to 4096). Default
+512. Raise it for meshes with many small cells (cells smaller than a pixel are
+missed, get NaN PMI and AO 0); lower it (128, 256) for previews. Above the GL
+renderbuffer limit the OSMesa backend renders in tiles.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="PixelWeighting"
+                         label="Pixel Weighting"
+                         command="SetPixelWeighting"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="SolidAngle" />
+          <Entry value="1" text="PixelCount" />
+        </EnumerationDomain>
+        <Documentation>
+How a pixel counts in the visible area a(o,v): SolidAngle (default; the
+pixel's solid angle seen from the viewpoint, the area on the sphere of
+directions) or PixelCount (every pixel counts 1, as the paper's implementation
+did; choose it to reproduce the paper's numbers).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="CullBackFaces"
+                         label="Cull Back Faces"
+                         command="SetCullBackFaces"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+When on, back faces are invisible. Default off: both sides of a polygon count.
+Turn it on for closed meshes with consistently outward normals, so that the
+inside of thin walls does not count.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Backend"
+                         command="SetBackend"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="OSMesa" />
+          <Entry value="1" text="Embree" />
+          <Entry value="2" text="CrossCheck" />
+        </EnumerationDomain>
+        <Documentation>
+The visibility backend that produces the cell-id images: OSMesa (default;
+software OpenGL 3.3 on a thread of its own, so ParaView's own rendering is
+untouched), Embree (ray casting on the CPU cores) or CrossCheck (both; the
+OSMesa result is output, with the field arrays CrossCheckPixelAgreement,
+CrossCheckMaxPMIDifference and CrossCheckPMICorrelation).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="NumberOfThreads"
+                         label="Number Of Threads"
+                         command="SetNumberOfThreads"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024" />
+        <Documentation>
+Threads of the Embree backend (0 to 1024). Default 0: all hardware threads.
+Lower it to leave cores to other work.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="VisibilityCacheSize"
+                         label="Visibility Cache Size"
+                         command="SetVisibilityCacheSize"
+                         number_of_elements="1"
+                         default_values="512"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="65536" />
+        <Documentation>
+Memory budget in MiB (0 to 65536) for the cache of per-view histograms that the
+second pass (the per-view measures, which need the final p(o)) reads; past it
+the views are rendered a second time. Default 512. Raise it for very large
+meshes if memory allows, to avoid the second rendering.
+        </Documentation>
+      </IntVectorProperty>
+
+      <!-- == Importance == -->
+      <IntVectorProperty name="ImportanceMode"
+                         label="Importance Mode"
+                         command="SetImportanceMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <!-- Custom (4) needs per-viewpoint weights, which have no property yet. -->
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="ProjectedArea" />
+          <Entry value="1" text="Uniform" />
+          <Entry value="2" text="BestViews" />
+          <Entry value="3" text="SalientViews" />
+        </EnumerationDomain>
+        <Documentation>
+The viewpoint importance p(v): ProjectedArea (default; proportional to the
+projected area of the whole object seen from v, as in the paper), Uniform
+(every viewpoint the same), BestViews (the views selected greedily by the
+channel, the others weighted by Importance Floor) or SalientViews (the same,
+driven by mesh saliency).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="NumberOfBestViews"
+                         label="Number Of Best Views"
+                         command="SetNumberOfBestViews"
+                         number_of_elements="1"
+                         default_values="4">
+        <IntRangeDomain name="range" min="1" max="64" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="ImportanceMode" values="2 3" />
+        </Hints>
+        <Documentation>
+Number of views (1 to 64) that BestViews and SalientViews select. Default 4.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ImportanceFloor"
+                            label="Importance Floor"
+                            command="SetImportanceFloor"
+                            number_of_elements="1"
+                            default_values="0.001"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="ImportanceMode" values="2 3" />
+        </Hints>
+        <Documentation>
+Importance of the views that BestViews and SalientViews do not select,
+relative to a selected view's (0 to 1). Default 0.001. At 0 the cells that no
+selected view sees get no information at all.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <!-- == Output == -->
+      <DoubleVectorProperty name="NormalizationClip"
+                            label="Normalization Clip (%)"
+                            command="SetNormalizationClip"
+                            number_of_elements="1"
+                            default_values="0.0">
+        <DoubleRangeDomain name="range" min="0" max="49" />
+        <Documentation>
+Percentile (0 to 49) of the visible cells' PMI clipped at both ends before the
+PMI is normalised to InformationAO = 1 - clamp((PMI - lo) / max(hi - lo, 1 bit)).
+Default 0 (min-max). A value of 1 to 5 stops a few extreme cells from
+flattening the contrast of the rest.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="EntropicIndex"
+                            label="Entropic Index"
+                            command="SetEntropicIndex"
+                            number_of_elements="1"
+                            default_values="1.0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.1" max="3" />
+        <Documentation>
+The Havrda-Charvat/Tsallis entropic index q (0.1 to 3). Default 1: Shannon's
+mutual information. For q other than 1 the arrays GeneralizedPMI,
+GeneralizedVMI and the field GeneralizedMutualInformation are added and
+InformationAO comes from the generalised measure; q above 1 stresses the most
+visible cells, below 1 the rarely seen ones.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <PropertyGroup label="Viewpoints">
+        <Property name="ViewpointSubdivision" />
+        <Property name="DistanceFactor" />
+        <Property name="Projection" />
+      </PropertyGroup>
+      <PropertyGroup label="Visibility">
+        <Property name="Resolution" />
+        <Property name="PixelWeighting" />
+        <Property name="CullBackFaces" />
+        <Property name="Backend" />
+        <Property name="NumberOfThreads" />
+        <Property name="VisibilityCacheSize" />
+      </PropertyGroup>
+      <PropertyGroup label="Viewpoint Importance">
+        <Property name="ImportanceMode" />
+        <Property name="NumberOfBestViews" />
+        <Property name="ImportanceFloor" />
+      </PropertyGroup>
+      <PropertyGroup label="Ambient Occlusion">
+        <Property name="NormalizationClip" />
+        <Property name="EntropicIndex" />
+      </PropertyGroup>
+
+      <Hints>
+        <ShowInMenu category="ITAO" />
+        <!-- The mesh as a surface, coloured by its active point scalars,
+             which the filter sets to InformationAO. -->
+        <RepresentationType view="RenderView" type="Surface" port="0" />
+        <!-- The viewpoints as points (coloured by VMI, the active scalars), so
+             that the sphere around the mesh does not hide it. -->
+        <RepresentationType view="RenderView" type="Points" port="1" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
