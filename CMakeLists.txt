@@ -70,6 +70,10 @@ vtk_module_build(
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/ITAO"
   VERSION "${PROJECT_VERSION}")
 
+# Installed programs find the installed libITAOFilters beside them.
+if (NOT APPLE)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif ()
 add_subdirectory(Filters/Apps)
 
 # The CMake package of the installed module: find_package(ITAO) gives ITAO::Filters.

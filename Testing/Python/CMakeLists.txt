@@ -36,3 +36,25 @@ set_tests_properties(TestPluginPipelinePvpython TestPluginPipelinePvbatch PROPER
 set(xvfb_pvpython "${ITAO_XVFB_RUN};-a;${ITAO_PVPYTHON}")
 itao_paraview_test(TestPluginScreenshot "${xvfb_pvpython}" TestPluginScreenshot.py
   --baseline "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/TestPluginScreenshot.png")
+
+# `cmake --install` into a temporary prefix, then the C++ example built
+# against it and run, the installed itao, and the installed plugin found
+# through PV_PLUGIN_PATH.
+set(prefix "${CMAKE_CURRENT_BINARY_DIR}/installed")
+add_test(NAME TestInstalledTree
+  COMMAND "${CMAKE_COMMAND}"
+    "-DBUILD_DIR=${PROJECT_BINARY_DIR}" "-DPREFIX=${prefix}"
+    "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/example"
+    "-DVTK_DIR=${VTK_DIR}" "-DGENERATOR=${CMAKE_GENERATOR}"
+    "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/TestInstalledTree.cmake")
+set_tests_properties(TestInstalledTree PROPERTIES
+  FIXTURES_SETUP itao_installed LABELS "paraview;install" TIMEOUT 600
+  RESOURCE_LOCK itao_install_prefix)
+add_test(NAME TestInstalledPlugin
+  COMMAND ${ITAO_PVPYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/TestInstalledPlugin.py"
+    --data "${data}" --reference "${CMAKE_CURRENT_BINARY_DIR}/example/cup-example.vtp")
+set_tests_properties(TestInstalledPlugin PROPERTIES
+  FIXTURES_REQUIRED itao_installed LABELS "paraview;install"
+  ENVIRONMENT "${common_env};PV_PLUGIN_PATH=${prefix}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/ITAO"
+  RESOURCE_LOCK itao_install_prefix)
