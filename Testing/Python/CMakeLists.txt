@@ -58,3 +58,11 @@ set_tests_properties(TestInstalledPlugin PROPERTIES
   FIXTURES_REQUIRED itao_installed LABELS "paraview;install"
   ENVIRONMENT "${common_env};PV_PLUGIN_PATH=${prefix}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/ITAO"
   RESOURCE_LOCK itao_install_prefix)
+
+# The pvpython example of the documentation runs as a user would run it.
+add_test(NAME TestExampleAmbientOcclusion
+  COMMAND ${xvfb_pvpython} "${PROJECT_SOURCE_DIR}/Documentation/examples/ambient_occlusion.py"
+    "${data}/cup.obj" "${out}/example/cup-ao.vtp" "${out}/example/cup-ao.png"
+    --subdivision 2 --resolution 128 --size 200)
+set_tests_properties(TestExampleAmbientOcclusion PROPERTIES
+  ENVIRONMENT "ITAO_PLUGIN=${plugin}" LABELS "paraview;fast" TIMEOUT 300)
