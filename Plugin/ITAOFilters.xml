@@ -276,6 +276,65 @@ visible cells, below 1 the rarely seen ones.
         </Documentation>
       </DoubleVectorProperty>
 
+      <!-- == Color Ambient Occlusion == -->
+      <StringVectorProperty name="ColorTextureFileName"
+                            label="Color Texture"
+                            command="SetColorTextureFileName"
+                            number_of_elements="1"
+                            default_values=""
+                            panel_visibility="default">
+        <FileListDomain name="files"/>
+        <Hints>
+          <FileChooser extensions="png jpg jpeg tif tiff bmp"
+                       file_description="Environment textures (PNG, JPEG, TIFF, BMP)"/>
+          <AcceptAnyFile/>
+        </Hints>
+        <Documentation>
+          Colour ambient occlusion: a PNG, JPEG, TIFF or BMP image (8- or 16-bit, grey or colour,
+          alpha ignored) warped onto the viewpoint sphere gives each viewpoint a colour c(v), and
+          each channel a gets I_a(o) = sum_v I(o,v) (1 - c_a(v)), normalised with one scale common
+          to the three channels and inverted like InformationAO (a black texture gives
+          ColorAO = InformationAO). Adds the cell and point arrays ColorAO (RGB, 0..255: colour by
+          it with Map Scalars off) and ColorAOFloat, the cell array ColorPMI and the viewpoint
+          array Color. Empty: no colour AO. An unreadable file is reported and the other arrays
+          are still computed. Default empty: no colour AO.
+        </Documentation>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="TextureMapping"
+                         command="SetTextureMapping"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Equirectangular"/>
+          <Entry value="1" text="CubeMap"/>
+        </EnumerationDomain>
+        <Documentation>
+          How the texture wraps the viewpoint sphere. Equirectangular (default): longitude along
+          the width (-180 degrees at the left edge), latitude along the height (up at the top).
+          CubeMap: a horizontal cross 4 faces wide and 3 high; middle row -B, +A, +B, -A, the up
+          face above +A and the down face below it (with +Y up: -X +Z +X -Z, +Y on top).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="TextureUpAxis"
+                         command="SetTextureUpAxis"
+                         number_of_elements="1"
+                         default_values="4">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="+X"/>
+          <Entry value="1" text="-X"/>
+          <Entry value="2" text="+Y"/>
+          <Entry value="3" text="-Y"/>
+          <Entry value="4" text="+Z"/>
+          <Entry value="5" text="-Z"/>
+        </EnumerationDomain>
+        <Documentation>
+          The world axis that is up in the texture (its top row, or the top face of the cross).
+          Default +Z.
+        </Documentation>
+      </IntVectorProperty>
+
       <PropertyGroup label="Viewpoints">
         <Property name="ViewpointSubdivision" />
         <Property name="DistanceFactor" />
@@ -297,6 +356,12 @@ visible cells, below 1 the rarely seen ones.
       <PropertyGroup label="Ambient Occlusion">
         <Property name="NormalizationClip" />
         <Property name="EntropicIndex" />
+      </PropertyGroup>
+
+      <PropertyGroup label="Color Ambient Occlusion">
+        <Property name="ColorTextureFileName"/>
+        <Property name="TextureMapping"/>
+        <Property name="TextureUpAxis"/>
       </PropertyGroup>
 
       <Hints>

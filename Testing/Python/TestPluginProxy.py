@@ -56,9 +56,12 @@ def printed_members(p):
 # The class's own defaults: the VTK object of a proxy whose properties were
 # never pushed.
 members = printed_members(proxy)
+# Read-only results the class also prints (SetupTime, VisibilityTime, ...: the
+# timing of the last run) are not properties.
+members = {k: v for k, v in members.items() if not k.endswith("Time")}
 probe = pxm.NewProxy("filters", "InformationAmbientOcclusion")
 print("class members:", sorted(members))
-t.check(len(members) >= 14, "PrintSelf reported only %r" % sorted(members))
+t.check(len(members) >= 17, "PrintSelf reported only %r" % sorted(members))
 
 # Properties of the proxy (beyond Input), by XML name.
 names = []
@@ -83,10 +86,10 @@ for name in names:
     prop = proxy.GetProperty(name)
     cls = prop.GetClassName()
     default = prop.GetElement(0)  # a fresh proxy holds the XML defaults
-    printed_value = members[name].split()[0]  # "512 MiB" -> "512"
+    printed_value = (members[name].split() or [""])[0]  # "512 MiB" -> "512"
     domain = None
     for kind in ("vtkSMEnumerationDomain", "vtkSMBooleanDomain", "vtkSMIntRangeDomain",
-                 "vtkSMDoubleRangeDomain"):
+                 "vtkSMDoubleRangeDomain", "vtkSMFileListDomain"):
         domain = prop.FindDomain(kind)
         if domain is not None:
             break
@@ -99,6 +102,10 @@ for name in names:
                 % (name, default, texts.get(default), printed_value))
     elif domain.IsA("vtkSMBooleanDomain"):
         t.check(printed_value == ("On" if default else "Off"),
+                "%s: XML default %r, class default %r" % (name, default, printed_value))
+    elif domain.IsA("vtkSMFileListDomain"):
+        printed_value = members[name]  # a file name: may be empty
+        t.check(printed_value in (default, "(none)", "\"%s\"" % default),
                 "%s: XML default %r, class default %r" % (name, default, printed_value))
     else:
         t.check(float(printed_value) == float(default),
@@ -117,9 +124,15 @@ for name in names:
                     "says %g" % (name, beyond, kept, bound))
     doc = prop.GetDocumentation()
     text = " ".join(doc.GetDescription().split()) if doc else ""
-    shown = texts[default] if domain.IsA("vtkSMEnumerationDomain") else \
-        ("off" if domain.IsA("vtkSMBooleanDomain") and not default else "%g" % default)
-    t.check(re.search(r"\bdefault\b", text, re.I) and re.search(r"\b%s\b" % re.escape(shown), text, re.I),
+    if domain.IsA("vtkSMEnumerationDomain"):
+        shown = texts[default]
+    elif domain.IsA("vtkSMBooleanDomain"):
+        shown = "on" if default else "off"
+    elif domain.IsA("vtkSMFileListDomain"):
+        shown = default or "empty"
+    else:
+        shown = "%g" % default
+    t.check(re.search(r"\bdefault\b", text, re.I) and re.search(r"(?<![\w+-])%s(?!\w)" % re.escape(shown), text, re.I),
             "%s: the documentation does not state the default %r" % (name, shown))
     advanced = prop.GetPanelVisibility() == "advanced"
     t.check(advanced == (name in advanced_expected),
