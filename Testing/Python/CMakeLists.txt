@@ -1,0 +1,68 @@
+# Tests of the ParaView plugin through pvpython and pvbatch (Debian's
+# python3-paraview and paraview), and of the installed tree.
+find_program(ITAO_PVPYTHON pvpython REQUIRED)
+find_program(ITAO_PVBATCH pvbatch REQUIRED)
+# Debian's ParaView renders only through X: the screenshot tests run under Xvfb.
+find_program(ITAO_XVFB_RUN xvfb-run REQUIRED)
+
+set(plugin "$<TARGET_FILE:ITAO>")
+set(data "${PROJECT_SOURCE_DIR}/Data")
+set(out "${CMAKE_CURRENT_BINARY_DIR}/output")
+set(common_env "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}")
+
+# The C++ reference: the itao program on the same input and settings.
+add_test(NAME ITAOPythonReference
+  COMMAND itao "${data}/cup.obj" -o "${CMAKE_CURRENT_BINARY_DIR}/cup-reference.vtp"
+    --subdivision 2 --resolution 128 -q)
+set_tests_properties(ITAOPythonReference PROPERTIES
+  FIXTURES_SETUP itao_python_reference LABELS "paraview;fast")
+
+function(itao_paraview_test name interpreter script)
+  add_test(NAME ${name}
+    COMMAND ${interpreter} "${CMAKE_CURRENT_SOURCE_DIR}/${script}"
+      --plugin "${plugin}" --data "${data}" --output "${out}/${name}" ${ARGN})
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "${common_env}" LABELS "paraview;fast" TIMEOUT 300)
+endfunction()
+
+itao_paraview_test(TestPluginProxy ${ITAO_PVPYTHON} TestPluginProxy.py)
+itao_paraview_test(TestPluginPipelinePvpython ${ITAO_PVPYTHON} TestPluginPipeline.py
+  --reference "${CMAKE_CURRENT_BINARY_DIR}/cup-reference.vtp")
+# pvbatch runs headless without X as long as nothing renders.
+itao_paraview_test(TestPluginPipelinePvbatch ${ITAO_PVBATCH} TestPluginPipeline.py
+  --reference "${CMAKE_CURRENT_BINARY_DIR}/cup-reference.vtp")
+set_tests_properties(TestPluginPipelinePvpython TestPluginPipelinePvbatch PROPERTIES
+  FIXTURES_REQUIRED itao_python_reference)
+set(xvfb_pvpython "${ITAO_XVFB_RUN};-a;${ITAO_PVPYTHON}")
+itao_paraview_test(TestPluginScreenshot "${xvfb_pvpython}" TestPluginScreenshot.py
+  --baseline "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/TestPluginScreenshot.png")
+
+# `cmake --install` into a temporary prefix, then the C++ example built
+# against it and run, the installed itao, and the installed plugin found
+# through PV_PLUGIN_PATH.
+set(prefix "${CMAKE_CURRENT_BINARY_DIR}/installed")
+add_test(NAME TestInstalledTree
+  COMMAND "${CMAKE_COMMAND}"
+    "-DBUILD_DIR=${PROJECT_BINARY_DIR}" "-DPREFIX=${prefix}"
+    "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/example"
+    "-DVTK_DIR=${VTK_DIR}" "-DGENERATOR=${CMAKE_GENERATOR}"
+    "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/TestInstalledTree.cmake")
+set_tests_properties(TestInstalledTree PROPERTIES
+  FIXTURES_SETUP itao_installed LABELS "paraview;install" TIMEOUT 600
+  RESOURCE_LOCK itao_install_prefix)
+add_test(NAME TestInstalledPlugin
+  COMMAND ${ITAO_PVPYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/TestInstalledPlugin.py"
+    --data "${data}" --reference "${CMAKE_CURRENT_BINARY_DIR}/example/cup-example.vtp")
+set_tests_properties(TestInstalledPlugin PROPERTIES
+  FIXTURES_REQUIRED itao_installed LABELS "paraview;install"
+  ENVIRONMENT "${common_env};PV_PLUGIN_PATH=${prefix}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/ITAO"
+  RESOURCE_LOCK itao_install_prefix)
+
+# The pvpython example of the documentation runs as a user would run it.
+add_test(NAME TestExampleAmbientOcclusion
+  COMMAND ${xvfb_pvpython} "${PROJECT_SOURCE_DIR}/Documentation/examples/ambient_occlusion.py"
+    "${data}/cup.obj" "${out}/example/cup-ao.vtp" "${out}/example/cup-ao.png"
+    --subdivision 2 --resolution 128 --size 200)
+set_tests_properties(TestExampleAmbientOcclusion PROPERTIES
+  ENVIRONMENT "ITAO_PLUGIN=${plugin}" LABELS "paraview;fast" TIMEOUT 300)
