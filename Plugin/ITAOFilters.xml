@@ -53,6 +53,31 @@ vertices and lines get NaN PMI. Apply Extract Surface first to other data sets.
         </Documentation>
       </InputProperty>
 
+      <InputProperty name="ViewpointImportance"
+                     label="Viewpoint Importance"
+                     port_index="1"
+                     command="SetInputConnection"
+                     null_on_empty="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" optional="1"/>
+        <Documentation>
+          Optional. Custom importance: points whose direction from the bounding-sphere centre is a
+          view direction (or, with CustomViewpointPositionsAbsolute, absolute positions such as the
+          filter's own viewpoint output), with a one-component point array named Importance. Each
+          point's importance is added to its nearest viewpoint. Used when ImportanceMode is Custom;
+          takes precedence over ViewpointWeights.
+        </Documentation>
+        <Hints>
+          <Optional/>
+        </Hints>
+      </InputProperty>
+
       <!-- == Viewpoints == -->
       <IntVectorProperty name="ViewpointSubdivision"
                          label="Viewpoint Subdivision"
@@ -152,13 +177,16 @@ inside of thin walls does not count.
           <Entry value="0" text="OSMesa" />
           <Entry value="1" text="Embree" />
           <Entry value="2" text="CrossCheck" />
+          <Entry value="3" text="EGL" />
         </EnumerationDomain>
         <Documentation>
 The visibility backend that produces the cell-id images: OSMesa (default;
 software OpenGL 3.3 on a thread of its own, so ParaView's own rendering is
-untouched), Embree (ray casting on the CPU cores) or CrossCheck (both; the
+untouched), Embree (ray casting on the CPU cores), CrossCheck (both; the
 OSMesa result is output, with the field arrays CrossCheckPixelAgreement,
-CrossCheckMaxPMIDifference and CrossCheckPMICorrelation).
+CrossCheckMaxPMIDifference and CrossCheckPMICorrelation) or EGL (the same GL
+code on an EGL context: an NVIDIA GPU on a headless server when there is one,
+else Mesa's software EGL).
         </Documentation>
       </IntVectorProperty>
 
@@ -196,19 +224,21 @@ meshes if memory allows, to avoid the second rendering.
                          command="SetImportanceMode"
                          number_of_elements="1"
                          default_values="0">
-        <!-- Custom (4) needs per-viewpoint weights, which have no property yet. -->
         <EnumerationDomain name="enum">
           <Entry value="0" text="ProjectedArea" />
           <Entry value="1" text="Uniform" />
           <Entry value="2" text="BestViews" />
           <Entry value="3" text="SalientViews" />
+          <Entry value="4" text="Custom" />
         </EnumerationDomain>
         <Documentation>
 The viewpoint importance p(v): ProjectedArea (default; proportional to the
 projected area of the whole object seen from v, as in the paper), Uniform
-(every viewpoint the same), BestViews (the views selected greedily by the
-channel, the others weighted by Importance Floor) or SalientViews (the same,
-driven by mesh saliency).
+(every viewpoint the same), BestViews (the NumberOfBestViews views chosen
+greedily: the lowest VMI first, then each view that makes the merged view
+closest to p(O); the others weighted by Importance Floor), SalientViews (the
+same, driven by mesh saliency) or Custom (user weights: Viewpoint Weights, or
+the Viewpoint Importance input).
         </Documentation>
       </IntVectorProperty>
 
@@ -244,6 +274,55 @@ relative to a selected view's (0 to 1). Default 0.001. At 0 the cells that no
 selected view sees get no information at all.
         </Documentation>
       </DoubleVectorProperty>
+
+      <IntVectorProperty name="ComputeSaliency"
+                         command="SetComputeSaliency"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Also output the polygonal saliency (cell and point array Saliency, bits in [0, 1]): the
+          mean Jensen-Shannon divergence between p(V|o) of a cell and of each neighbour sharing an
+          edge. Always on for SalientViews. Default off. One more pass over the views; about 60 MB
+          per million cells.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ViewpointWeights"
+                            command="SetViewpointWeight"
+                            set_number_command="SetNumberOfViewpointWeights"
+                            use_index="1"
+                            repeat_command="1"
+                            number_of_elements_per_command="1"
+                            number_of_elements="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Custom importance as one weight per viewpoint (10 * 4^ViewpointSubdivision + 2 values, in
+          the order of the viewpoint output): finite, non-negative, not all zero. Used when
+          ImportanceMode is Custom and the Viewpoint Importance input is not connected. From
+          pvpython: filter.ViewpointWeights = [w0, w1, ...].
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="ImportanceMode" value="4"/>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="CustomViewpointPositionsAbsolute"
+                         command="SetCustomViewpointPositionsAbsolute"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Off (default): the Viewpoint Importance points are directions from the bounding-sphere
+          centre. On: they are absolute positions (for example the filter's viewpoint output) and
+          the centre is subtracted first.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="ImportanceMode" value="4"/>
+        </Hints>
+      </IntVectorProperty>
 
       <!-- == Output == -->
       <DoubleVectorProperty name="NormalizationClip"
@@ -352,6 +431,10 @@ visible cells, below 1 the rarely seen ones.
         <Property name="ImportanceMode" />
         <Property name="NumberOfBestViews" />
         <Property name="ImportanceFloor" />
+        <Property name="ComputeSaliency" />
+        <Property name="ViewpointWeights" />
+        <Property name="CustomViewpointPositionsAbsolute" />
+        <Property name="ViewpointImportance" />
       </PropertyGroup>
       <PropertyGroup label="Ambient Occlusion">
         <Property name="NormalizationClip" />

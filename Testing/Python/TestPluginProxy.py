@@ -63,12 +63,13 @@ probe = pxm.NewProxy("filters", "InformationAmbientOcclusion")
 print("class members:", sorted(members))
 t.check(len(members) >= 17, "PrintSelf reported only %r" % sorted(members))
 
-# Properties of the proxy (beyond Input), by XML name.
+# Properties of the proxy (beyond the inputs), by XML name.
 names = []
 it = proxy.NewPropertyIterator()
 it.Begin()
 while not it.IsAtEnd():
-    if it.GetKey() != "Input" and not it.GetProperty().GetInformationOnly():
+    prop = it.GetProperty()
+    if not prop.IsA("vtkSMInputProperty") and not prop.GetInformationOnly():
         names.append(it.GetKey())
     it.Next()
 t.check(sorted(names) == sorted(members),
@@ -85,6 +86,11 @@ for g in range(proxy.GetNumberOfPropertyGroups()):
 for name in names:
     prop = proxy.GetProperty(name)
     cls = prop.GetClassName()
+    if prop.GetRepeatCommand():
+        # A repeatable list (ViewpointWeights): empty by default, no scalar default to compare.
+        t.check(prop.GetNumberOfElements() == 0, "%s: a list, empty by default" % name)
+        t.check(prop.GetDocumentation() is not None, "%s: no documentation" % name)
+        continue
     default = prop.GetElement(0)  # a fresh proxy holds the XML defaults
     printed_value = (members[name].split() or [""])[0]  # "512 MiB" -> "512"
     domain = None
