@@ -88,6 +88,20 @@ void InformationChannel::AddView(std::size_t v, double weight, const ViewHistogr
   }
 }
 
+void InformationChannel::SumAcrossProcesses(
+  const std::function<void(double*, std::size_t)>& sum)
+{
+  for (std::vector<double>* a :
+    { &this->Weights, &this->ViewArea, &this->S0, &this->S1, &this->TQ, &this->VisibleArea,
+      &this->C0, &this->C1 })
+  {
+    if (!a->empty())
+    {
+      sum(a->data(), a->size());
+    }
+  }
+}
+
 void InformationChannel::FinishCells()
 {
   const std::size_t nv = this->Weights.size();

@@ -31,6 +31,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace itao
@@ -69,6 +70,14 @@ public:
 
   /// Pass 1: adds viewpoint `v` with importance `weight` (unnormalised, >= 0).
   void AddView(std::size_t v, double weight, const ViewHistogram& h);
+
+  /**
+   * Between pass 1 and FinishCells, when the views were split across
+   * processes: `sum` must replace each array it is given by its element-wise
+   * sum over all processes. Every per-cell and per-view sum is additive over
+   * views, so the channel then equals the one of a single process.
+   */
+  void SumAcrossProcesses(const std::function<void(double*, std::size_t)>& sum);
 
   /// Ends pass 1: computes W, p(v), p(o), PMI(o) and Iq(o).
   void FinishCells();

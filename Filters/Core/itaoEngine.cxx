@@ -163,9 +163,20 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
 
   const bool needsSelection =
     opt.Importance == ImportanceMode::BestViews || opt.Importance == ImportanceMode::SalientViews;
+  // Distributed: this process takes every NumberOfProcesses-th view (see Options).
+  const bool split = opt.NumberOfProcesses > 1 && opt.SumAcrossProcesses && !needsSelection &&
+    !opt.ComputeSaliency;
+  const std::size_t np = split ? static_cast<std::size_t>(opt.NumberOfProcesses) : 1;
+  const std::size_t rank = split ? static_cast<std::size_t>(opt.ProcessIndex) % np : 0;
+  auto owns = [np, rank](std::size_t v) { return v % np == rank; };
+  std::size_t owned = 0;
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    owned += owns(v);
+  }
   // Work units for progress: pass 1 renders, pass 2 per-view measures (and
   // two more passes when a view selection reshapes p(V)).
-  const double totalUnits = static_cast<double>(nv) * (needsSelection ? 4 : 2);
+  const double totalUnits = static_cast<double>(owned) * (needsSelection ? 4 : 2);
   double doneUnits = 0;
   auto step = [&]() {
     doneUnits += 1;
@@ -266,6 +277,10 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   };
   for (std::size_t v = 0; v < nv; ++v)
   {
+    if (!owns(v))
+    {
+      continue;
+    }
     for (auto& t : tracks)
     {
       if (!render(t, v))
@@ -290,6 +305,17 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   for (auto& t : tracks)
   {
     std::vector<uint32_t>().swap(t.Pending);
+  }
+  if (split)
+  {
+    for (auto& t : tracks)
+    {
+      t.Channel.SumAcrossProcesses(opt.SumAcrossProcesses);
+    }
+    double counts[2] = { static_cast<double>(union_), static_cast<double>(agreeing) };
+    opt.SumAcrossProcesses(counts, 2);
+    union_ = static_cast<std::size_t>(counts[0]);
+    agreeing = static_cast<std::size_t>(counts[1]);
   }
 
   // A histogram for later passes: from the cache, or rendered again.
@@ -317,6 +343,16 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       r.ViewEntropy[v] = m.Entropy;
       r.GeneralizedVMI[v] = m.GeneralizedMI;
     };
+    // Distributed: each process measured its own views (the others are 0).
+    auto combine = [&]() {
+      if (split)
+      {
+        for (std::vector<double>* a : { &r.VMI, &r.ViewEntropy, &r.GeneralizedVMI })
+        {
+          opt.SumAcrossProcesses(a->data(), a->size());
+        }
+      }
+    };
     const bool reportsProgress = &t == &tracks[0];
     if (cached)
     {
@@ -329,7 +365,10 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
         workers.emplace_back([&, k]() {
           for (std::size_t v = k; v < nv; v += nt)
           {
-            measure(v, t.Cache[v]);
+            if (owns(v))
+            {
+              measure(v, t.Cache[v]);
+            }
           }
         });
       }
@@ -337,17 +376,22 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       {
         w.join();
       }
-      for (std::size_t v = 0; v < nv && reportsProgress; ++v)
+      for (std::size_t v = 0; v < owned && reportsProgress; ++v)
       {
         if (!step())
         {
           return false;
         }
       }
+      combine();
       return true;
     }
     for (std::size_t v = 0; v < nv; ++v)
     {
+      if (!owns(v))
+      {
+        continue;
+      }
       const ViewHistogram* hv = fetch(t, v, h);
       if (!hv)
       {
@@ -359,8 +403,10 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
         return false;
       }
     }
+    combine();
     return true;
   };
+
 
   for (auto& t : tracks)
   {

@@ -53,6 +53,19 @@ struct Options
   std::size_t CacheLimitBytes = std::size_t(512) << 20; ///< pass-2 histogram cache budget
   /// Colour AO: c(v) in [0,1], 3 per viewpoint (icosphere order), or empty (off).
   std::vector<double> ViewColors;
+  /**
+   * Distributed runs (every process holds the whole surface): with
+   * NumberOfProcesses > 1 and SumAcrossProcesses set, this process renders
+   * only the views v with v % NumberOfProcesses == ProcessIndex, and the
+   * per-cell and per-view sums are combined with SumAcrossProcesses, which
+   * must replace an array by its element-wise sum over all processes (an
+   * all-reduce). Every process then holds the same result. BestViews,
+   * SalientViews and saliency need every view's histogram: with them every
+   * process renders every view (the same result, no speed-up).
+   */
+  int ProcessIndex = 0;
+  int NumberOfProcesses = 1;
+  std::function<void(double*, std::size_t)> SumAcrossProcesses;
 };
 
 /// Everything the filter outputs, per cell and per viewpoint.
