@@ -2,14 +2,15 @@
 // itao_benchmark: time the filter against the bare cost of visibility.
 //
 //   itao_benchmark MESH [--backend osmesa|embree|egl] [--subdivision S] [--resolution R]
-//                       [--threads N] [--refine K] [--decimate N] [--mode filter|bare]
+//                       [--threads N] [--refine K] [--decimate N] [--mode filter|bare|accuracy]
 //
 // One measurement per process (so that the peak resident memory is its own):
 // --mode filter runs vtkInformationAmbientOcclusion and prints its split
 // (setup, visibility, channel, output) and seconds per viewpoint; --mode bare
 // runs only the visibility loop of the same backend and cameras (one
 // Render per viewpoint into the same target, no histogram). run_benchmarks.sh
-// runs both and prints filter / bare. --refine K splits every triangle into 4,
+// runs both and prints filter / bare. --mode accuracy prints the RMS
+// difference of InformationAO between the resolution and 4x the resolution. --refine K splits every triangle into 4,
 // K times (vtkLinearSubdivisionFilter); --decimate N reduces to about N triangles.
 #include "vtkInformationAmbientOcclusion.h"
 
@@ -17,6 +18,9 @@
 #include "itaoVisibility.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkPointData.h"
 #include "vtkIdList.h"
 #include "vtkLinearSubdivisionFilter.h"
 #include "vtkNew.h"
@@ -199,6 +203,45 @@ int main(int argc, char* argv[])
                 "total=%.3f per_view_ms=%.3f peak_rss_mib=%.0f\n",
       backend.c_str(), cells, views, resolution, threads, t1 - t0, t2 - t1, t2 - t0,
       1000.0 * (t2 - t1) / views, PeakRSSMiB());
+    return 0;
+  }
+
+  if (mode == "accuracy")
+  {
+    // InformationAO at the given resolution against 4x that resolution.
+    auto run = [&](int res) {
+      vtkNew<vtkInformationAmbientOcclusion> a;
+      a->SetInputData(pd);
+      a->SetViewpointSubdivision(subdivision);
+      a->SetResolution(res);
+      a->SetNumberOfThreads(threads);
+      a->SetBackend(backend == "osmesa" ? vtkInformationAmbientOcclusion::OSMESA
+          : backend == "egl"            ? vtkInformationAmbientOcclusion::EGL
+                                        : vtkInformationAmbientOcclusion::EMBREE);
+      const double t = Now();
+      a->Update();
+      std::vector<double> cellAO, pointAO;
+      vtkDataArray* c = a->GetOutput()->GetCellData()->GetArray("InformationAO");
+      vtkDataArray* p = a->GetOutput()->GetPointData()->GetArray("InformationAO");
+      for (vtkIdType i = 0; i < c->GetNumberOfTuples(); ++i)
+        cellAO.push_back(c->GetComponent(i, 0));
+      for (vtkIdType i = 0; i < p->GetNumberOfTuples(); ++i)
+        pointAO.push_back(p->GetComponent(i, 0));
+      std::fprintf(stderr, "  resolution %d: %.2f s\n", res, Now() - t);
+      return std::make_pair(cellAO, pointAO);
+    };
+    const auto lo = run(resolution);
+    const auto hi = run(4 * resolution);
+    auto rms = [](const std::vector<double>& a, const std::vector<double>& b) {
+      double s2 = 0.0;
+      for (std::size_t i = 0; i < a.size(); ++i)
+        s2 += (a[i] - b[i]) * (a[i] - b[i]);
+      return std::sqrt(s2 / a.size());
+    };
+    std::printf("accuracy %s cells=%lld views=%d res=%d vs res=%d: InformationAO RMS cell=%.4f "
+                "point=%.4f\n",
+      backend.c_str(), cells, views, resolution, 4 * resolution, rms(lo.first, hi.first),
+      rms(lo.second, hi.second));
     return 0;
   }
 

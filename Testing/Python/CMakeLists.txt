@@ -66,3 +66,13 @@ add_test(NAME TestExampleAmbientOcclusion
     --subdivision 2 --resolution 128 --size 200)
 set_tests_properties(TestExampleAmbientOcclusion PROPERTIES
   ENVIRONMENT "ITAO_PLUGIN=${plugin}" LABELS "paraview;fast" TIMEOUT 300)
+
+# The plugin inside the ParaView GUI (under Xvfb): the filter runs between two
+# GUI renders, and the GUI's pictures show the mesh.
+find_program(ITAO_PARAVIEW paraview REQUIRED)
+add_test(NAME TestPluginGUI
+  COMMAND ${ITAO_XVFB_RUN} -a ${ITAO_PARAVIEW}
+    "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestPluginGUI.py")
+set_tests_properties(TestPluginGUI PROPERTIES
+  ENVIRONMENT "${common_env};ITAO_PLUGIN=${plugin};ITAO_DATA=${data};ITAO_OUTPUT=${out}/TestPluginGUI"
+  LABELS "paraview;fast" TIMEOUT 300)

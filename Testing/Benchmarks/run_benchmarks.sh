@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# On-demand benchmarks (see README.md here). Usage:
+#   Testing/Benchmarks/run_benchmarks.sh [BUILD_DIR] [what...]
+# what: ratio sweep threads accuracy meshlab (default: all). Prints one line per
+# measurement; copy the results into RESULTS.md with the date and CPU model.
+set -uo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+build="${1:-$here/build}"; shift || true
+what="${*:-ratio sweep threads accuracy meshlab}"
+bench="$build/bin/itao_benchmark"
+bunny="$here/Data/bunny.obj"
+if [ ! -x "$bench" ]; then
+  cmake -S "$here" -B "$build" -DITAO_BUILD_BENCHMARKS=ON >/dev/null && cmake --build "$build" --target itao_benchmark || exit 1
+fi
+echo "# $(date -u +%F) $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //') ($(nproc) threads)"
+
+ratio() { # filter / bare for one backend and settings
+  local f b
+  f=$("$bench" "$@" --mode filter) || return
+  b=$("$bench" "$@" --mode bare) || return
+  echo "$f"; echo "$b"
+  awk -v f="$f" -v b="$b" 'BEGIN {
+    split(f, x, "total="); split(x[2], y, " "); split(b, u, "total="); split(u[2], w, " ");
+    printf "ratio filter/bare = %.3f\n", y[1] / w[1] }'
+}
+
+for w in $what; do
+  case $w in
+    ratio)
+      for be in embree osmesa egl; do ratio "$bunny" --backend $be; done ;;
+    sweep) # about 10k, 70k, 280k, 1.1M, 4.4M triangles
+      "$bench" "$bunny" --backend embree --decimate 10000 --mode filter
+      for k in 0 1 2 3; do "$bench" "$bunny" --backend embree --refine $k --mode filter; done ;;
+    threads)
+      for t in 1 2 $(nproc); do ratio "$bunny" --backend embree --threads $t; done ;;
+    accuracy)
+      for r in 128 256 512; do "$bench" "$bunny" --backend embree --mode accuracy --resolution $r; done ;;
+    meshlab) # MeshLab's Embree AO, 642 rays per vertex (pip install pymeshlab)
+      python3 - "$bunny" <<'PY' || echo "meshlab: pymeshlab not importable (pip install pymeshlab)"
+import sys, time
+import pymeshlab
+ms = pymeshlab.MeshSet()
+ms.load_new_mesh(sys.argv[1])
+t = time.time()
+ms.compute_scalar_ambient_occlusion(rays=642)
+print("meshlab compute_scalar_ambient_occlusion rays=642 vertices=%d: %.3f s"
+      % (ms.current_mesh().vertex_number(), time.time() - t))
+PY
+      ;;
+  esac
+done
