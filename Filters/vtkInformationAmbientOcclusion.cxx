@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkInformationAmbientOcclusion.h"
 
+#include "itaoClassicAO.h"
 #include "itaoEngine.h"
 #include "itaoTexture.h"
 #include "itaoImportance.h"
@@ -452,6 +453,7 @@ int vtkInformationAmbientOcclusion::RequestData(
   // Arrays sized to the input, filled as "never seen"; overwritten below.
   std::vector<double> pmi(nc, nan), gpmi(nc, nan), visibleArea(nc, 0.0);
   std::vector<float> ao(nc, 0.0f);
+  std::vector<double> classicAO; // ComputeClassicAO: one per cell when computed
   itao::Result result;
   bool computed = false;
 
@@ -629,6 +631,26 @@ int vtkInformationAmbientOcclusion::RequestData(
     ao = this->EntropicIndex == 1.0
       ? result.AmbientOcclusion
       : itao::NormalizeToAmbientOcclusion(result.GeneralizedPMI, this->NormalizationClip);
+    if (this->ComputeClassicAO)
+    {
+      // Classic AO baseline on the normalised scene (bounding radius 1).
+      itao::ClassicAOOptions classic;
+      classic.Samples = this->ClassicAOSamples;
+      classic.MaxDistance = this->ClassicAOMaxDistance / radius;
+      classic.NumberOfThreads = this->NumberOfThreads;
+      std::string classicError;
+      if (!itao::ComputeClassicAO(in.Triangles, in.TriangleCell, in.NumberOfCells, classic,
+            classicAO, classicError, [this](double) { return !this->CheckAbort(); }))
+      {
+        classicAO.clear();
+        if (this->CheckAbort())
+        {
+          output->Initialize();
+          return 1;
+        }
+        vtkErrorMacro(<< classicError << " (no ClassicAO; the other arrays are computed).");
+      }
+    }
 
     vtkFieldData* fd = output->GetFieldData();
     if (secondary)
@@ -733,6 +755,15 @@ int vtkInformationAmbientOcclusion::RequestData(
       "Saliency", CellToPoint(input, result.Saliency, surface.CellArea)));
   }
 
+  if (classicAO.size() == static_cast<std::size_t>(nc))
+  {
+    const std::vector<double> pointClassic = CellToPoint(input, classicAO, surface.CellArea);
+    cd->AddArray(MakeArray<vtkFloatArray>(
+      "ClassicAO", std::vector<float>(classicAO.begin(), classicAO.end())));
+    pdOut->AddArray(MakeArray<vtkFloatArray>(
+      "ClassicAO", std::vector<float>(pointClassic.begin(), pointClassic.end())));
+  }
+
   vtkFieldData* fd = output->GetFieldData();
   AddScalarField<vtkDoubleArray>(fd, "MutualInformation", computed ? result.MutualInformation : 0.0);
   AddScalarField<vtkIntArray>(fd, "BestViewpoint", computed ? result.BestViewpoint : -1);
@@ -830,6 +861,10 @@ void vtkInformationAmbientOcclusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ComputeSaliency: " << (this->ComputeSaliency ? "On" : "Off") << "\n";
   os << indent << "CustomViewpointPositionsAbsolute: "
      << (this->CustomViewpointPositionsAbsolute ? "On" : "Off") << "\n";
+  os << indent << "ComputeClassicAO: " << (this->ComputeClassicAO ? "On" : "Off") << "\n";
+  os << indent << "ClassicAOSamples: " << this->ClassicAOSamples << "\n";
+  os << indent << "ClassicAOMaxDistance: " << this->ClassicAOMaxDistance
+     << (this->ClassicAOMaxDistance > 0.0 ? "\n" : " (infinite)\n");
   os << indent << "ViewpointWeights: " << this->ViewpointWeights.size() << " value(s)";
   for (std::size_t i = 0; i < this->ViewpointWeights.size() && i < 8; ++i)
   {

@@ -213,7 +213,7 @@ public:
   ///@}
 
   ///@{
-  /** Threads for the Embree backend, 0 = all hardware threads (default). */
+  /** Threads for the Embree backend and ClassicAO, 0 = all hardware threads (default). */
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
   ///@}
@@ -331,6 +331,42 @@ public:
   vtkBooleanMacro(CustomViewpointPositionsAbsolute, bool);
   ///@}
 
+  ///@{
+  /**
+   * Also compute classic ambient occlusion for comparison (cell and point
+   * arrays `ClassicAO`, float in [0, 1], 1 = unoccluded): per cell,
+   * A = (1/pi) * integral over the hemisphere of V(x,w) cos(theta) dw,
+   * estimated with Embree from the cell centroid with ClassicAOSamples
+   * stratified, cosine-distributed directions (fixed seed: reproducible, and
+   * independent of NumberOfThreads), the ray origin moved 1e-4 bounding-sphere
+   * radii off the surface. Two-sided: both hemispheres are traced and the more
+   * open one is kept (the outside of a closed mesh; for an open sheet the side
+   * that more distant viewers see). Cells that are not polygons, or have no
+   * area, get NaN; the point array is the area-weighted average of the
+   * adjacent polygons (NaN where there are none). Independent of the
+   * visibility Backend. Default off.
+   */
+  vtkSetMacro(ComputeClassicAO, bool);
+  vtkGetMacro(ComputeClassicAO, bool);
+  vtkBooleanMacro(ComputeClassicAO, bool);
+  ///@}
+
+  ///@{
+  /** Rays per cell (per hemisphere) for ClassicAO, 1..65536, default 256. */
+  vtkSetClampMacro(ClassicAOSamples, int, 1, 65536);
+  vtkGetMacro(ClassicAOSamples, int);
+  ///@}
+
+  ///@{
+  /**
+   * Maximum ray length for ClassicAO, in the input's units: a ray that hits
+   * nothing closer counts as unoccluded (obscurances). 0 (default) = infinite;
+   * range 0..1e30.
+   */
+  vtkSetClampMacro(ClassicAOMaxDistance, double, 0.0, 1e30);
+  vtkGetMacro(ClassicAOMaxDistance, double);
+  ///@}
+
   /** Input port 1 (optional): points with the point array `Importance` for Custom. */
   void SetViewpointImportanceConnection(vtkAlgorithmOutput* output)
   {
@@ -383,6 +419,9 @@ protected:
   int TextureUpAxis = PLUS_Z;
   bool ComputeSaliency = false;
   bool CustomViewpointPositionsAbsolute = false;
+  bool ComputeClassicAO = false;
+  int ClassicAOSamples = 256;
+  double ClassicAOMaxDistance = 0.0;
 
 private:
   std::vector<double> ViewpointWeights;

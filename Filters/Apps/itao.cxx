@@ -80,6 +80,12 @@ const char* Usage =
   "  --texture-mapping M   equirectangular (default) or cubemap (horizontal 4x3 cross)\n"
   "  --texture-up A        the texture's up axis: +x -x +y -y +z -z (default +z)\n"
   "  --toon N              --png with N-band cel shading (headlight) times the (colour) AO\n"
+  "  --classic-ao          also compute classic (ray-traced, Embree) AO: arrays 'ClassicAO'\n"
+  "  --classic-ao-samples N  rays per cell for --classic-ao (default 256)\n"
+  "  --classic-ao-max-distance D  rays longer than D (input units) are unoccluded (0: infinite)\n"
+  "  --png-array NAME      --png shaded by this point array (grey, [0,1]), e.g. ClassicAO\n"
+  "  --png-cells           --png shaded by the cell array (flat per cell) instead of the points\n"
+  "  --png-wireframe       --png shows the triangles' edges (black on white) instead\n"
   "  -q, --quiet           no progress bar and no summary\n"
   "  -h, --help            this text\n";
 
@@ -207,11 +213,81 @@ bool WritePLY(vtkPolyData* pd, const std::string& fileName, std::string& error)
   return true;
 }
 
+/**
+ * For --png-cells and --png-wireframe: every triangle of `mesh` with points of
+ * its own, carrying the cell value of `arrayName` (cells) or, for the
+ * wireframe, the corner colours (1,0,0), (0,1,0), (0,0,1) in `arrayName`, so
+ * that an interpolated colour is a barycentric coordinate.
+ */
+vtkSmartPointer<vtkPolyData> ExplodeTriangles(vtkPolyData* mesh, const char* arrayName, bool wireframe)
+{
+  vtkNew<vtkTriangleFilter> tri;
+  tri->SetInputData(mesh);
+  tri->PassVertsOff();
+  tri->PassLinesOff();
+  tri->Update();
+  vtkPolyData* t = tri->GetOutput();
+  vtkDataArray* values = t->GetCellData()->GetArray(arrayName);
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkFloatArray> colour;
+  colour->SetName(arrayName);
+  colour->SetNumberOfComponents(3);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < t->GetNumberOfCells(); ++c)
+  {
+    t->GetCellPoints(c, ids);
+    if (ids->GetNumberOfIds() != 3)
+    {
+      continue;
+    }
+    vtkIdType corner[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      corner[k] = pts->InsertNextPoint(t->GetPoint(ids->GetId(k)));
+      float rgb[3] = { 0, 0, 0 };
+      for (int j = 0; j < 3; ++j)
+      {
+        rgb[j] = wireframe ? (j == k ? 1.0f : 0.0f)
+                           : (values ? static_cast<float>(values->GetComponent(c,
+                                         values->GetNumberOfComponents() >= 3 ? j : 0))
+                                     : 0.0f);
+      }
+      colour->InsertNextTuple(rgb);
+    }
+    polys->InsertNextCell(3, corner);
+  }
+  out->SetPoints(pts);
+  out->SetPolys(polys);
+  out->GetPointData()->AddArray(colour);
+  return out;
+}
+
+/// --png-wireframe: pixels whose barycentric colour has a small component are
+/// on an edge (black), the others white; the background stays.
+void BarycentricToWireframe(std::vector<uint8_t>& rgb)
+{
+  for (std::size_t i = 0; i + 2 < rgb.size(); i += 3)
+  {
+    const int r = rgb[i], g = rgb[i + 1], b = rgb[i + 2];
+    const int sum = r + g + b;
+    const bool background = std::abs(r - 82) <= 1 && std::abs(g - 87) <= 1 && std::abs(b - 110) <= 1;
+    if (background || sum == 0)
+    {
+      continue;
+    }
+    const bool edge = std::min(r, std::min(g, b)) * 25 < sum; // a barycentric below 0.04
+    rgb[i] = rgb[i + 1] = rgb[i + 2] = edge ? 0 : 255;
+  }
+}
+
 /// Renders the output mesh shaded by its point InformationAO from the best viewpoint
-/// (or by another point array, grey or RGB; `toonBands` > 0: cel shaded).
+/// (or by another point array, grey or RGB; `toonBands` > 0: cel shaded; `wireframe`:
+/// the mesh from ExplodeTriangles drawn as its edges).
 bool WriteAOPicture(vtkPolyData* mesh, vtkPolyData* viewpoints, int bestView, double distance,
   int size, const std::string& fileName, std::string& error,
-  const char* arrayName = "InformationAO", int toonBands = 0)
+  const char* arrayName = "InformationAO", int toonBands = 0, bool wireframe = false)
 {
   vtkDataArray* ao = mesh->GetPointData()->GetArray(arrayName);
   if (!ao || !viewpoints || bestView < 0 || bestView >= viewpoints->GetNumberOfPoints())
@@ -275,6 +351,10 @@ bool WriteAOPicture(vtkPolyData* mesh, vtkPolyData* viewpoints, int bestView, do
   const bool rendered = toonBands > 0
     ? itao::RenderToonPicture(scene, rgb, cam, toonBands, pixels, error)
     : itao::RenderColoredPicture(scene, rgb, cam, pixels, error);
+  if (rendered && wireframe)
+  {
+    BarycentricToWireframe(pixels);
+  }
   return rendered &&
     itao::WritePicture(fileName, pixels, size, size, error);
 }
@@ -398,6 +478,8 @@ int main(int argc, char* argv[])
   int textureMapping = 0, textureUp = 4, toonBands = 0;
   bool quiet = false;
   int pngView = -1;
+  std::string pngArray;
+  bool pngCells = false, pngWireframe = false;
   vtkNew<vtkInformationAmbientOcclusion> filter;
   vtkSmartPointer<vtkPolyData> customPoints;
 
@@ -469,6 +551,18 @@ int main(int argc, char* argv[])
       filter->SetEntropicIndex(number(i));
     else if (a == "--threads")
       filter->SetNumberOfThreads(static_cast<int>(number(i)));
+    else if (a == "--classic-ao")
+      filter->ComputeClassicAOOn();
+    else if (a == "--classic-ao-samples")
+      filter->SetClassicAOSamples(static_cast<int>(number(i)));
+    else if (a == "--classic-ao-max-distance")
+      filter->SetClassicAOMaxDistance(number(i));
+    else if (a == "--png-array")
+      pngArray = need(i);
+    else if (a == "--png-cells")
+      pngCells = true;
+    else if (a == "--png-wireframe")
+      pngWireframe = true;
     else if (a == "-q" || a == "--quiet")
       quiet = true;
     else if (a == "--texture")
@@ -726,8 +820,23 @@ int main(int argc, char* argv[])
   if (!png.empty())
   {
     const bool colour = result->GetPointData()->GetArray("ColorAOFloat") != nullptr;
-    if (!WriteAOPicture(result, filter->GetOutput(1), best, filter->GetDistanceFactor(), pngSize,
-          png, error, colour ? "ColorAOFloat" : "InformationAO", toonBands))
+    const std::string shade =
+      !pngArray.empty() ? pngArray : (colour ? "ColorAOFloat" : "InformationAO");
+    vtkSmartPointer<vtkPolyData> pictured = result;
+    if (pngCells || pngWireframe)
+    {
+      if (pngCells && !result->GetCellData()->GetArray(shade.c_str()))
+      {
+        return Fail("--png-cells: no cell array '" + shade + "'");
+      }
+      pictured = ExplodeTriangles(result, shade.c_str(), pngWireframe);
+    }
+    else if (!result->GetPointData()->GetArray(shade.c_str()))
+    {
+      return Fail("--png-array: no point array '" + shade + "'");
+    }
+    if (!WriteAOPicture(pictured, filter->GetOutput(1), best, filter->GetDistanceFactor(), pngSize,
+          png, error, shade.c_str(), toonBands, pngWireframe))
     {
       return Fail("picture " + png + ": " + error);
     }

@@ -15,6 +15,7 @@ add_library(ITAOCore STATIC
   itaoEmbreeBackend.cxx
   itaoTexture.cxx
   itaoColorAO.cxx
+  itaoClassicAO.cxx
   )
 set_target_properties(ITAOCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ITAOCore PUBLIC

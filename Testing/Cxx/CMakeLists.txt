@@ -47,3 +47,7 @@ itao_filter_test(TestColorAOFilter LABELS fast filter)
 target_link_libraries(TestColorAOFilter PRIVATE ITAO::opencv)
 itao_filter_test(TestColorAOCLI LABELS fast cli)
 target_link_libraries(TestColorAOCLI PRIVATE ITAO::opencv)
+
+# Classic (ray-traced) ambient occlusion and the generalised (Tsallis) measures on meshes.
+itao_filter_test(TestClassicAO LABELS fast filter)
+itao_filter_test(TestGeneralizedMI LABELS fast filter)

@@ -1,0 +1,360 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "itaoClassicAO.h"
+
+#include <embree3/rtcore.h>
+
+#include <pmmintrin.h>
+#include <xmmintrin.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <thread>
+#include <vector>
+
+namespace itao
+{
+namespace
+{
+
+const double Pi = 3.14159265358979323846;
+
+uint64_t SplitMix64(uint64_t x)
+{
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+double RadicalInverse2(uint32_t i)
+{
+  i = (i << 16) | (i >> 16);
+  i = ((i & 0x00FF00FFu) << 8) | ((i & 0xFF00FF00u) >> 8);
+  i = ((i & 0x0F0F0F0Fu) << 4) | ((i & 0xF0F0F0F0u) >> 4);
+  i = ((i & 0x33333333u) << 2) | ((i & 0xCCCCCCCCu) >> 2);
+  i = ((i & 0x55555555u) << 1) | ((i & 0xAAAAAAAAu) >> 1);
+  return i * (1.0 / 4294967296.0);
+}
+
+/// Orthonormal basis (t, b, n) around the unit vector n (Duff et al. 2017).
+void Basis(const double n[3], double t[3], double b[3])
+{
+  const double sign = std::copysign(1.0, n[2]);
+  const double a = -1.0 / (sign + n[2]);
+  const double c = n[0] * n[1] * a;
+  t[0] = 1.0 + sign * n[0] * n[0] * a;
+  t[1] = sign * c;
+  t[2] = -sign * n[0];
+  b[0] = c;
+  b[1] = sign + n[1] * n[1] * a;
+  b[2] = -n[1];
+}
+
+/// Flush-to-zero and denormals-are-zero for the calling thread (Embree's advice).
+struct ScopedDenormalsOff
+{
+  unsigned int Saved = _mm_getcsr();
+  ScopedDenormalsOff()
+  {
+    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+  }
+  ~ScopedDenormalsOff() { _mm_setcsr(this->Saved); }
+};
+
+struct CellFrame
+{
+  double Centroid[3] = { 0, 0, 0 };
+  double Normal[3] = { 0, 0, 0 };
+  bool Valid = false;
+};
+
+std::string ErrorText(RTCError e)
+{
+  switch (e)
+  {
+    case RTC_ERROR_NONE:
+      return "no error";
+    case RTC_ERROR_INVALID_ARGUMENT:
+      return "invalid argument";
+    case RTC_ERROR_INVALID_OPERATION:
+      return "invalid operation";
+    case RTC_ERROR_OUT_OF_MEMORY:
+      return "out of memory";
+    case RTC_ERROR_UNSUPPORTED_CPU:
+      return "unsupported CPU";
+    case RTC_ERROR_CANCELLED:
+      return "cancelled";
+    default:
+      return "unknown error";
+  }
+}
+
+} // namespace
+
+void ClassicAODirections(int samples, double r1, double r2, std::vector<double>& dirs)
+{
+  const int n = std::max(1, samples);
+  dirs.resize(3 * static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+  {
+    double u1 = (i + 0.5) / n + r1;
+    double u2 = RadicalInverse2(static_cast<uint32_t>(i)) + r2;
+    u1 -= std::floor(u1);
+    u2 -= std::floor(u2);
+    // Malley: uniform on the unit disc, lifted to the hemisphere.
+    const double r = std::sqrt(u1);
+    const double phi = 2.0 * Pi * u2;
+    dirs[3 * i] = r * std::cos(phi);
+    dirs[3 * i + 1] = r * std::sin(phi);
+    dirs[3 * i + 2] = std::sqrt(std::max(0.0, 1.0 - u1));
+  }
+}
+
+bool ComputeClassicAO(const Scene& scene, const std::vector<uint32_t>& triangleCell,
+  std::size_t numberOfCells, const ClassicAOOptions& options, std::vector<double>& ao,
+  std::string& error, const std::function<bool(double)>& progress)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  ao.assign(numberOfCells, nan);
+  const std::size_t nt = scene.GetNumberOfTriangles();
+  const std::size_t np = scene.GetNumberOfPoints();
+  if (triangleCell.size() != nt || scene.Points.size() % 3 || scene.Triangles.size() % 3)
+  {
+    error = "ClassicAO: the triangle-to-cell map does not match the scene";
+    return false;
+  }
+  if (nt >= std::numeric_limits<uint32_t>::max() || np >= std::numeric_limits<uint32_t>::max())
+  {
+    error = "ClassicAO: the scene has too many triangles or points";
+    return false;
+  }
+  for (uint32_t index : scene.Triangles)
+  {
+    if (index >= np)
+    {
+      error = "ClassicAO: triangle point index out of range";
+      return false;
+    }
+  }
+  for (uint32_t c : triangleCell)
+  {
+    if (c >= numberOfCells)
+    {
+      error = "ClassicAO: triangle cell index out of range";
+      return false;
+    }
+  }
+  if (nt == 0 || numberOfCells == 0)
+  {
+    return true;
+  }
+
+  // Per cell: area-weighted centroid and normal of its triangles.
+  std::vector<CellFrame> frames(numberOfCells);
+  std::vector<double> area(numberOfCells, 0.0);
+  double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
+  for (std::size_t p = 0; p < np; ++p)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], double(scene.Points[3 * p + k]));
+      hi[k] = std::max(hi[k], double(scene.Points[3 * p + k]));
+    }
+  }
+  const double radius = 0.5 *
+    std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+      (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    const float* a = &scene.Points[3 * scene.Triangles[3 * t]];
+    const float* b = &scene.Points[3 * scene.Triangles[3 * t + 1]];
+    const float* c = &scene.Points[3 * scene.Triangles[3 * t + 2]];
+    const double u[3] = { double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2] };
+    const double v[3] = { double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2] };
+    const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+      u[0] * v[1] - u[1] * v[0] };
+    const double w = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    CellFrame& f = frames[triangleCell[t]];
+    for (int k = 0; k < 3; ++k)
+    {
+      f.Centroid[k] += w * (double(a[k]) + b[k] + c[k]) / 3.0;
+      f.Normal[k] += n[k];
+    }
+    area[triangleCell[t]] += w;
+  }
+  for (std::size_t o = 0; o < numberOfCells; ++o)
+  {
+    CellFrame& f = frames[o];
+    const double len =
+      std::sqrt(f.Normal[0] * f.Normal[0] + f.Normal[1] * f.Normal[1] + f.Normal[2] * f.Normal[2]);
+    if (!(area[o] > 0.0) || !(len > 0.0) || !std::isfinite(len))
+    {
+      continue; // NaN: no surface to stand on
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      f.Centroid[k] /= area[o];
+      f.Normal[k] /= len;
+    }
+    f.Valid = true;
+  }
+
+  RTCDevice device = rtcNewDevice(nullptr);
+  if (!device)
+  {
+    error = "ClassicAO: Embree rtcNewDevice failed (" + ErrorText(rtcGetDeviceError(nullptr)) + ")";
+    return false;
+  }
+  RTCScene rtScene = rtcNewScene(device);
+  // Watertight: rays through shared edges do not leak out of closed meshes.
+  rtcSetSceneFlags(rtScene, RTC_SCENE_FLAG_ROBUST);
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+    geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), np));
+  auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
+    geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), nt));
+  if (vertices && indices)
+  {
+    std::memcpy(vertices, scene.Points.data(), scene.Points.size() * sizeof(float));
+    std::memcpy(indices, scene.Triangles.data(), scene.Triangles.size() * sizeof(uint32_t));
+  }
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(rtScene, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(rtScene);
+  const RTCError buildError = rtcGetDeviceError(device);
+  if (!vertices || !indices || buildError != RTC_ERROR_NONE)
+  {
+    error = "ClassicAO: Embree could not build the scene (" + ErrorText(buildError) + ")";
+    rtcReleaseScene(rtScene);
+    rtcReleaseDevice(device);
+    return false;
+  }
+
+  const int samples = std::max(1, options.Samples);
+  const float tfar = options.MaxDistance > 0.0 ? static_cast<float>(options.MaxDistance)
+                                               : std::numeric_limits<float>::infinity();
+  const double offset = options.RayOffset * (radius > 0.0 ? radius : 1.0);
+  std::atomic<std::size_t> next{ 0 };
+  std::atomic<bool> abort{ false };
+  constexpr std::size_t Chunk = 64;
+
+  // Fraction of the rays from `f`'s hemisphere around side * normal that escape.
+  auto hemisphere = [&](const CellFrame& f, double side, const std::vector<double>& local,
+                      RTCIntersectContext& context) {
+    const double n[3] = { side * f.Normal[0], side * f.Normal[1], side * f.Normal[2] };
+    double t[3], b[3];
+    Basis(n, t, b);
+    const float org[3] = { static_cast<float>(f.Centroid[0] + offset * n[0]),
+      static_cast<float>(f.Centroid[1] + offset * n[1]),
+      static_cast<float>(f.Centroid[2] + offset * n[2]) };
+    int open = 0;
+    RTCRay16 rays;
+    int valid[16];
+    for (int start = 0; start < samples; start += 16)
+    {
+      const int count = std::min(16, samples - start);
+      for (int k = 0; k < 16; ++k)
+      {
+        valid[k] = k < count ? -1 : 0;
+        const double* d = &local[3 * static_cast<std::size_t>(k < count ? start + k : start)];
+        rays.org_x[k] = org[0];
+        rays.org_y[k] = org[1];
+        rays.org_z[k] = org[2];
+        rays.dir_x[k] = static_cast<float>(d[0] * t[0] + d[1] * b[0] + d[2] * n[0]);
+        rays.dir_y[k] = static_cast<float>(d[0] * t[1] + d[1] * b[1] + d[2] * n[1]);
+        rays.dir_z[k] = static_cast<float>(d[0] * t[2] + d[1] * b[2] + d[2] * n[2]);
+        rays.tnear[k] = 0.0f;
+        rays.tfar[k] = tfar;
+        rays.time[k] = 0.0f;
+        rays.mask[k] = 0xFFFFFFFFu;
+        rays.id[k] = static_cast<unsigned>(k);
+        rays.flags[k] = 0;
+      }
+      rtcOccluded16(valid, rtScene, &context, &rays);
+      for (int k = 0; k < count; ++k)
+      {
+        // An occluded ray comes back with tfar = -inf.
+        open += rays.tfar[k] >= 0.0f ? 1 : 0;
+      }
+    }
+    return static_cast<double>(open) / samples;
+  };
+
+  auto work = [&](bool reporting) {
+    ScopedDenormalsOff denormals;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    std::vector<double> local;
+    while (!abort.load(std::memory_order_relaxed))
+    {
+      const std::size_t begin = next.fetch_add(Chunk);
+      if (begin >= numberOfCells)
+      {
+        break;
+      }
+      const std::size_t end = std::min(numberOfCells, begin + Chunk);
+      for (std::size_t o = begin; o < end; ++o)
+      {
+        const CellFrame& f = frames[o];
+        if (!f.Valid)
+        {
+          continue;
+        }
+        const uint64_t h1 = SplitMix64(options.Seed ^ (0xD1B54A32D192ED03ull * (o + 1)));
+        const uint64_t h2 = SplitMix64(h1);
+        ClassicAODirections(samples, (h1 >> 11) * (1.0 / 9007199254740992.0),
+          (h2 >> 11) * (1.0 / 9007199254740992.0), local);
+        double a = hemisphere(f, 1.0, local, context);
+        if (a < 1.0)
+        {
+          a = std::max(a, hemisphere(f, -1.0, local, context));
+        }
+        ao[o] = a;
+      }
+      if (reporting && progress && !progress(std::min(1.0, double(end) / numberOfCells)))
+      {
+        abort = true;
+      }
+    }
+  };
+
+  int threads = options.NumberOfThreads > 0
+    ? options.NumberOfThreads
+    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = static_cast<int>(
+    std::min<std::size_t>(threads, std::max<std::size_t>(1, numberOfCells / Chunk + 1)));
+  std::vector<std::thread> pool;
+  try
+  {
+    for (int k = 1; k < threads; ++k)
+    {
+      pool.emplace_back(work, false);
+    }
+  }
+  catch (...)
+  {
+    // Fewer threads than asked: the work is shared by those that started.
+  }
+  work(true);
+  for (auto& th : pool)
+  {
+    th.join();
+  }
+  rtcReleaseScene(rtScene);
+  rtcReleaseDevice(device);
+  if (abort)
+  {
+    ao.assign(numberOfCells, nan);
+    error = "aborted";
+    return false;
+  }
+  return true;
+}
+
+} // namespace itao
