@@ -86,6 +86,7 @@ const char* Usage =
   "  --png-array NAME      --png shaded by this point array (grey, [0,1]), e.g. ClassicAO\n"
   "  --png-cells           --png shaded by the cell array (flat per cell) instead of the points\n"
   "  --png-wireframe       --png shows the triangles' edges (black on white) instead\n"
+  "  --png-direction X,Y,Z --png from the viewpoint nearest this direction from the centre\n"
   "  -q, --quiet           no progress bar and no summary\n"
   "  -h, --help            this text\n";
 
@@ -277,7 +278,7 @@ void BarycentricToWireframe(std::vector<uint8_t>& rgb)
     {
       continue;
     }
-    const bool edge = std::min(r, std::min(g, b)) * 25 < sum; // a barycentric below 0.04
+    const bool edge = std::min(r, std::min(g, b)) * 12 < sum; // a barycentric below 1/12
     rgb[i] = rgb[i + 1] = rgb[i + 2] = edge ? 0 : 255;
   }
 }
@@ -480,6 +481,7 @@ int main(int argc, char* argv[])
   int pngView = -1;
   std::string pngArray;
   bool pngCells = false, pngWireframe = false;
+  double pngDirection[3] = { 0, 0, 0 };
   vtkNew<vtkInformationAmbientOcclusion> filter;
   vtkSmartPointer<vtkPolyData> customPoints;
 
@@ -563,6 +565,15 @@ int main(int argc, char* argv[])
       pngCells = true;
     else if (a == "--png-wireframe")
       pngWireframe = true;
+    else if (a == "--png-direction")
+    {
+      const std::string d = need(i);
+      if (std::sscanf(d.c_str(), "%lf,%lf,%lf", pngDirection, pngDirection + 1, pngDirection + 2) != 3)
+      {
+        std::cerr << "itao: --png-direction needs X,Y,Z, got '" << d << "'\n";
+        return 2;
+      }
+    }
     else if (a == "-q" || a == "--quiet")
       quiet = true;
     else if (a == "--texture")
@@ -814,9 +825,38 @@ int main(int argc, char* argv[])
       return Fail("cannot write " + output);
     }
   }
-  const int best = pngView >= 0
+  int best = pngView >= 0
     ? pngView
     : vtkIntArray::SafeDownCast(result->GetFieldData()->GetArray("BestViewpoint"))->GetValue(0);
+  if (pngDirection[0] != 0 || pngDirection[1] != 0 || pngDirection[2] != 0)
+  {
+    // The viewpoint whose direction from the sphere's centre is nearest.
+    vtkPolyData* views = filter->GetOutput(1);
+    const vtkIdType nv = views->GetNumberOfPoints();
+    double c[3] = { 0, 0, 0 }, x[3], bestDot = -2;
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      views->GetPoint(v, x);
+      for (int k = 0; k < 3; ++k)
+      {
+        c[k] += x[k] / nv;
+      }
+    }
+    const double len = std::sqrt(pngDirection[0] * pngDirection[0] +
+      pngDirection[1] * pngDirection[1] + pngDirection[2] * pngDirection[2]);
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      views->GetPoint(v, x);
+      const double d[3] = { x[0] - c[0], x[1] - c[1], x[2] - c[2] };
+      const double dot = (d[0] * pngDirection[0] + d[1] * pngDirection[1] + d[2] * pngDirection[2]) /
+        (len * std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+      if (dot > bestDot)
+      {
+        bestDot = dot;
+        best = static_cast<int>(v);
+      }
+    }
+  }
   if (!png.empty())
   {
     const bool colour = result->GetPointData()->GetArray("ColorAOFloat") != nullptr;
