@@ -414,6 +414,50 @@ visible cells, below 1 the rarely seen ones.
         </Documentation>
       </IntVectorProperty>
 
+      <!-- == Classic ambient occlusion (for comparison) == -->
+      <IntVectorProperty name="ComputeClassicAO"
+                         command="SetComputeClassicAO"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Also compute classic ambient occlusion for comparison: cell and point arrays ClassicAO
+          in [0, 1] (1 = unoccluded), A = (1/pi) * integral over the hemisphere of V cos(theta),
+          estimated with Embree rays from each cell centroid (stratified cosine-distributed
+          directions with a fixed seed; two-sided: the more open hemisphere). Independent of the
+          visibility backend. Default off.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ClassicAOSamples"
+                         command="SetClassicAOSamples"
+                         number_of_elements="1"
+                         default_values="256">
+        <IntRangeDomain name="range" min="1" max="65536" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="ComputeClassicAO" value="1" />
+        </Hints>
+        <Documentation>
+          Rays per cell (per hemisphere) for ClassicAO, 1..65536, default 256. The error of the
+          stratified estimate falls roughly like N^-3/4.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ClassicAOMaxDistance"
+                            command="SetClassicAOMaxDistance"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1e30" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="ComputeClassicAO" value="1" />
+        </Hints>
+        <Documentation>
+          Maximum ray length for ClassicAO in the input's units: rays that hit nothing closer
+          count as unoccluded (obscurances). 0 (default) = infinite; range 0..1e30.
+        </Documentation>
+      </DoubleVectorProperty>
+
+
       <PropertyGroup label="Viewpoints">
         <Property name="ViewpointSubdivision" />
         <Property name="DistanceFactor" />
@@ -445,6 +489,12 @@ visible cells, below 1 the rarely seen ones.
         <Property name="ColorTextureFileName"/>
         <Property name="TextureMapping"/>
         <Property name="TextureUpAxis"/>
+      </PropertyGroup>
+
+      <PropertyGroup label="Classic Ambient Occlusion">
+        <Property name="ComputeClassicAO" />
+        <Property name="ClassicAOSamples" />
+        <Property name="ClassicAOMaxDistance" />
       </PropertyGroup>
 
       <Hints>

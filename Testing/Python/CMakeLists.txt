@@ -76,3 +76,5 @@ add_test(NAME TestPluginGUI
 set_tests_properties(TestPluginGUI PROPERTIES
   ENVIRONMENT "${common_env};ITAO_PLUGIN=${plugin};ITAO_DATA=${data};ITAO_OUTPUT=${out}/TestPluginGUI"
   LABELS "paraview;fast" TIMEOUT 300)
+# xvfb-run -a races for a display number when two start at once.
+set_tests_properties(TestPluginScreenshot TestPluginGUI PROPERTIES RESOURCE_LOCK itao_xvfb)
