@@ -57,6 +57,7 @@ const char* Usage =
   "  --png FILE            picture of the mesh shaded by the point InformationAO, seen from\n"
   "                        the best viewpoint (lowest VMI); .png or .jpg\n"
   "  --png-size N          picture side in pixels (default 800)\n"
+  "  --viewpoints FILE     also write the viewpoint sphere (VMI, p(v), ...) as .vtp\n"
   "  --subdivision S       viewpoint icosphere level 0..5 (default 3: 642 viewpoints)\n"
   "  --resolution R        image side per viewpoint, 16..4096 (default 512)\n"
   "  --backend B           osmesa (default), embree, crosscheck or egl (GPU via EGL)\n"
@@ -473,7 +474,7 @@ int main(int argc, char* argv[])
   vtkNew<SilentOutputWindow> silent;
   vtkOutputWindow::SetInstance(silent);
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-  std::string input, output, png;
+  std::string input, output, png, viewpointsFile;
   int pngSize = 800;
   std::string texture;
   int textureMapping = 0, textureUp = 4, toonBands = 0;
@@ -517,6 +518,8 @@ int main(int argc, char* argv[])
       output = need(i);
     else if (a == "--png")
       png = need(i);
+    else if (a == "--viewpoints")
+      viewpointsFile = need(i);
     else if (a == "--png-size")
       pngSize = std::max(16, std::min(4096, static_cast<int>(number(i))));
     else if (a == "--subdivision")
@@ -809,7 +812,7 @@ int main(int argc, char* argv[])
       vtkNew<vtkXMLPolyDataWriter> w;
       w->SetInputData(result);
       w->SetFileName(output.c_str());
-      written = w->Write() != 0;
+      written = w->Write() != 0 && w->GetErrorCode() == 0;
     }
     else
     {
@@ -817,7 +820,7 @@ int main(int argc, char* argv[])
       w->SetInputData(result);
       w->SetFileName(output.c_str());
       w->SetFileTypeToBinary();
-      written = w->Write() != 0;
+      written = w->Write() != 0 && w->GetErrorCode() == 0;
     }
     if (!written)
     {
@@ -855,6 +858,17 @@ int main(int argc, char* argv[])
         bestDot = dot;
         best = static_cast<int>(v);
       }
+    }
+  }
+  if (!viewpointsFile.empty())
+  {
+    vtkNew<vtkXMLPolyDataWriter> w;
+    w->SetInputData(filter->GetOutput(1));
+    w->SetFileName(viewpointsFile.c_str());
+    if (!w->Write() || w->GetErrorCode() != 0)
+    {
+      std::remove(output.c_str());
+      return Fail("cannot write " + viewpointsFile);
     }
   }
   if (!png.empty())

@@ -125,5 +125,8 @@ TEST_F(CLI, BadInputExitsNonZeroAndWritesNothing)
   EXPECT_EQ(Itao(itaotest::DataFile("cup.obj") + " -o " + Out + "/x.stl", err), 1);
   EXPECT_NE(err.find(".vtp, .vtk or .ply"), std::string::npos);
   EXPECT_EQ(Itao(itaotest::DataFile("cup.obj") + " -o " + vtp + " --backend nonsense", err), 2);
+  // An output that cannot be written (its folder does not exist).
+  EXPECT_EQ(Itao(itaotest::DataFile("cup.obj") + " -o " + Out + "/no/such/folder/x.vtp --subdivision 0 --resolution 32", err), 1);
+  EXPECT_NE(err.find("cannot write"), std::string::npos) << err;
   EXPECT_FALSE(Exists(vtp));
 }
