@@ -78,3 +78,29 @@ set_tests_properties(TestPluginGUI PROPERTIES
   LABELS "paraview;fast" TIMEOUT 300)
 # xvfb-run -a races for a display number when two start at once.
 set_tests_properties(TestPluginScreenshot TestPluginGUI PROPERTIES RESOURCE_LOCK itao_xvfb)
+
+# Parallel ParaView: mpirun -np 2 and 3 pvbatch, pieces from RedistributeDataSet
+# (3 ranks, 5 partitions: unequal pieces), against the serial itao result.
+find_program(ITAO_MPIEXEC NAMES mpiexec mpirun)
+if (ITAO_MPIEXEC)
+  add_test(NAME ITAODistributedReference
+    COMMAND itao "${data}/cup.obj" -o "${CMAKE_CURRENT_BINARY_DIR}/cup-distributed-reference.vtp"
+      --viewpoints "${CMAKE_CURRENT_BINARY_DIR}/cup-distributed-reference-views.vtp"
+      --subdivision 2 --resolution 128 -q)
+  set_tests_properties(ITAODistributedReference PROPERTIES
+    FIXTURES_SETUP itao_distributed_reference LABELS "paraview;mpi")
+  foreach (case "2;2" "3;5")
+    list(GET case 0 np)
+    list(GET case 1 partitions)
+    add_test(NAME TestDistributed${np}Ranks
+      COMMAND ${ITAO_MPIEXEC} --allow-run-as-root --oversubscribe -np ${np}
+        ${ITAO_PVBATCH} "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributed.py"
+        --plugin "${plugin}" --data "${data}" --output "${out}/TestDistributed${np}"
+        --reference "${CMAKE_CURRENT_BINARY_DIR}/cup-distributed-reference.vtp"
+        --reference-views "${CMAKE_CURRENT_BINARY_DIR}/cup-distributed-reference-views.vtp"
+        --partitions ${partitions})
+    set_tests_properties(TestDistributed${np}Ranks PROPERTIES
+      FIXTURES_REQUIRED itao_distributed_reference LABELS "paraview;mpi" TIMEOUT 300
+      ENVIRONMENT "${common_env};OMPI_MCA_rmaps_base_oversubscribe=1")
+  endforeach ()
+endif ()
