@@ -9,6 +9,9 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -34,6 +37,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkInformationAmbientOcclusion);
@@ -176,23 +180,41 @@ void Triangulate(vtkPolyData* pd, SurfaceBuilder& s)
   }
 }
 
-/// Bounding sphere: centre of the bounding box of the triangles' points, radius to the farthest.
-bool BoundingSphere(vtkPoints* pts, const std::vector<vtkIdType>& tris, double c[3], double& r)
+/// One polydata leaf of the input (the whole input when it is polydata) and its output.
+struct Block
+{
+  vtkPolyData* Input = nullptr;
+  vtkSmartPointer<vtkPolyData> Output;
+  SurfaceBuilder Surface;
+  vtkIdType CellOffset = 0;  ///< first cell of this block in the scene's cell numbering
+  vtkIdType PointOffset = 0; ///< first point of this block in the scene's point numbering
+};
+
+/**
+ * Bounding sphere of the triangles of all blocks: centre of the bounding box
+ * of their points, radius to the farthest.
+ */
+bool BoundingSphere(const std::vector<Block>& blocks, double c[3], double& r)
 {
   double lo[3] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
     std::numeric_limits<double>::max() };
   double hi[3] = { -lo[0], -lo[1], -lo[2] };
   double x[3];
-  for (vtkIdType id : tris)
+  bool any = false;
+  for (const Block& b : blocks)
   {
-    pts->GetPoint(id, x);
-    for (int k = 0; k < 3; ++k)
+    for (vtkIdType id : b.Surface.Tris)
     {
-      lo[k] = std::min(lo[k], x[k]);
-      hi[k] = std::max(hi[k], x[k]);
+      b.Input->GetPoints()->GetPoint(id, x);
+      for (int k = 0; k < 3; ++k)
+      {
+        lo[k] = std::min(lo[k], x[k]);
+        hi[k] = std::max(hi[k], x[k]);
+      }
+      any = true;
     }
   }
-  if (tris.empty())
+  if (!any)
   {
     return false;
   }
@@ -201,14 +223,23 @@ bool BoundingSphere(vtkPoints* pts, const std::vector<vtkIdType>& tris, double c
     c[k] = 0.5 * (lo[k] + hi[k]);
   }
   double r2 = 0.0;
-  for (vtkIdType id : tris)
+  for (const Block& b : blocks)
   {
-    pts->GetPoint(id, x);
-    r2 = std::max(r2, (x[0] - c[0]) * (x[0] - c[0]) + (x[1] - c[1]) * (x[1] - c[1]) +
-        (x[2] - c[2]) * (x[2] - c[2]));
+    for (vtkIdType id : b.Surface.Tris)
+    {
+      b.Input->GetPoints()->GetPoint(id, x);
+      r2 = std::max(r2, (x[0] - c[0]) * (x[0] - c[0]) + (x[1] - c[1]) * (x[1] - c[1]) +
+          (x[2] - c[2]) * (x[2] - c[2]));
+    }
   }
   r = std::sqrt(r2);
   return r > 0.0 && std::isfinite(r);
+}
+
+template <class T>
+std::vector<T> Slice(const std::vector<T>& v, vtkIdType offset, vtkIdType n)
+{
+  return std::vector<T>(v.begin() + offset, v.begin() + offset + n);
 }
 
 template <class ArrayT, class T>
@@ -408,6 +439,7 @@ int vtkInformationAmbientOcclusion::FillInputPortInformation(int port, vtkInform
   if (port == 0)
   {
     info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
     return 1;
   }
   if (port == 1)
@@ -417,6 +449,48 @@ int vtkInformationAmbientOcclusion::FillInputPortInformation(int port, vtkInform
     return 1;
   }
   return 0;
+}
+
+//------------------------------------------------------------------------------
+vtkTypeBool vtkInformationAmbientOcclusion::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_OBJECT()))
+  {
+    return this->RequestDataObject(request, inputVector, outputVector);
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+//------------------------------------------------------------------------------
+int vtkInformationAmbientOcclusion::RequestDataObject(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkDataObject* output = outInfo->Get(vtkDataObject::DATA_OBJECT());
+  if (vtkCompositeDataSet::SafeDownCast(input))
+  {
+    if (!output || !output->IsA(input->GetClassName()))
+    {
+      vtkSmartPointer<vtkDataObject> o;
+      o.TakeReference(input->NewInstance());
+      outInfo->Set(vtkDataObject::DATA_OBJECT(), o);
+    }
+  }
+  else if (!vtkPolyData::SafeDownCast(output))
+  {
+    vtkNew<vtkPolyData> o;
+    outInfo->Set(vtkDataObject::DATA_OBJECT(), o);
+  }
+  // Port 1 (the viewpoint sphere) is always polydata.
+  vtkInformation* sphereInfo = outputVector->GetInformationObject(1);
+  if (!vtkPolyData::SafeDownCast(sphereInfo->Get(vtkDataObject::DATA_OBJECT())))
+  {
+    vtkNew<vtkPolyData> o;
+    sphereInfo->Set(vtkDataObject::DATA_OBJECT(), o);
+  }
+  return 1;
 }
 
 //------------------------------------------------------------------------------
@@ -435,19 +509,79 @@ int vtkInformationAmbientOcclusion::RequestData(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Start).count();
     }
   } executeTimer{ this, executeStart };
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkDataObject* inputObject = vtkDataObject::GetData(inputVector[0], 0);
+  vtkDataObject* outputObject = vtkDataObject::GetData(outputVector, 0);
   vtkPolyData* sphere = vtkPolyData::GetData(outputVector, 1);
-  if (!input || !output || !sphere)
+  if (!inputObject || !outputObject || !sphere)
   {
     vtkErrorMacro("Missing input or output.");
     return 0;
   }
-  output->ShallowCopy(input);
   sphere->Initialize();
 
-  const vtkIdType nc = input->GetNumberOfCells();
-  const vtkIdType np = input->GetNumberOfPoints();
+  // The blocks of the scene: the input itself, or every polydata leaf of a
+  // composite input (they occlude each other: one scene, one channel).
+  std::vector<Block> blocks;
+  vtkCompositeDataSet* inputComposite = vtkCompositeDataSet::SafeDownCast(inputObject);
+  vtkCompositeDataSet* outputComposite = vtkCompositeDataSet::SafeDownCast(outputObject);
+  if (inputComposite && outputComposite)
+  {
+    outputComposite->CopyStructure(inputComposite);
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(inputComposite->NewIterator());
+    int others = 0;
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      vtkDataObject* leaf = it->GetCurrentDataObject();
+      if (vtkPolyData* pd = vtkPolyData::SafeDownCast(leaf))
+      {
+        Block b;
+        b.Input = pd;
+        b.Output = vtkSmartPointer<vtkPolyData>::New();
+        b.Output->ShallowCopy(pd);
+        outputComposite->SetDataSet(it, b.Output);
+        blocks.push_back(std::move(b));
+      }
+      else if (leaf)
+      {
+        outputComposite->SetDataSet(it, leaf);
+        ++others;
+      }
+    }
+    if (others > 0)
+    {
+      vtkWarningMacro(<< others
+                      << " block(s) are not polydata: passed through, not part of the scene "
+                         "(extract their surface first).");
+    }
+  }
+  else if (vtkPolyData::SafeDownCast(inputObject) && vtkPolyData::SafeDownCast(outputObject))
+  {
+    Block b;
+    b.Input = vtkPolyData::SafeDownCast(inputObject);
+    b.Output = vtkPolyData::SafeDownCast(outputObject);
+    b.Output->ShallowCopy(b.Input);
+    blocks.push_back(std::move(b));
+  }
+  else
+  {
+    vtkErrorMacro(<< "Unsupported input " << inputObject->GetClassName() << " for output "
+                  << outputObject->GetClassName() << ".");
+    return 0;
+  }
+
+  // Scene-wide cell and point numbering: block after block.
+  vtkIdType nc = 0, np = 0, skippedCells = 0, surfaceCells = 0;
+  for (Block& b : blocks)
+  {
+    b.CellOffset = nc;
+    b.PointOffset = np;
+    nc += b.Input->GetNumberOfCells();
+    np += b.Input->GetNumberOfPoints();
+    Triangulate(b.Input, b.Surface);
+    skippedCells += b.Surface.SkippedCells;
+    surfaceCells += b.Surface.SurfaceCells;
+  }
   const double nan = std::numeric_limits<double>::quiet_NaN();
 
   // Arrays sized to the input, filled as "never seen"; overwritten below.
@@ -456,52 +590,69 @@ int vtkInformationAmbientOcclusion::RequestData(
   std::vector<double> classicAO; // ComputeClassicAO: one per cell when computed
   itao::Result result;
   bool computed = false;
+  std::vector<std::pair<const char*, double>> crossCheckFields;
 
-  SurfaceBuilder surface;
-  Triangulate(input, surface);
-  if (surface.SkippedCells > 0)
+  if (skippedCells > 0)
   {
-    vtkWarningMacro(<< surface.SkippedCells
+    vtkWarningMacro(<< skippedCells
                     << " cell(s) with a non-finite coordinate were skipped (they get NaN PMI).");
   }
-  if (nc > 0 && surface.SurfaceCells == 0)
+  if (nc > 0 && surfaceCells == 0)
   {
     vtkWarningMacro("The input has no polygons: nothing to occlude.");
   }
-  if (static_cast<unsigned long long>(nc) > 0xFFFFFFFEull)
+  if (static_cast<unsigned long long>(nc) > 0xFFFFFFFEull ||
+    static_cast<unsigned long long>(np) > 0xFFFFFFFFull)
   {
-    vtkErrorMacro("More than 2^32 - 2 cells are not supported.");
+    vtkErrorMacro("More than 2^32 - 2 cells or 2^32 points are not supported.");
     return 1;
   }
 
+  std::size_t numberOfTriangles = 0;
+  for (const Block& b : blocks)
+  {
+    numberOfTriangles += b.Surface.TriCell.size();
+  }
   double centre[3] = { 0, 0, 0 }, radius = 1.0;
-  if (!surface.TriCell.empty() && !BoundingSphere(input->GetPoints(), surface.Tris, centre, radius))
+  if (numberOfTriangles > 0 && !BoundingSphere(blocks, centre, radius))
   {
     vtkWarningMacro("The polygons have no extent (all points coincide): nothing to occlude.");
-    surface.Tris.clear();
-    surface.TriCell.clear();
+    numberOfTriangles = 0;
   }
 
-  if (!surface.TriCell.empty())
+  if (numberOfTriangles > 0)
   {
     itao::SurfaceInput in;
     in.NumberOfCells = static_cast<std::size_t>(nc);
-    in.TriangleCell = surface.TriCell;
+    in.TriangleCell.reserve(numberOfTriangles);
+    in.Triangles.Triangles.reserve(3 * numberOfTriangles);
     // Normalise in double (bounding sphere -> unit sphere), then store floats,
     // so that huge offsets and scales keep full float precision.
-    vtkPoints* pts = input->GetPoints();
     in.Triangles.Points.resize(3 * static_cast<std::size_t>(np));
     double x[3];
-    for (vtkIdType p = 0; p < np; ++p)
+    for (const Block& b : blocks)
     {
-      pts->GetPoint(p, x);
-      for (int k = 0; k < 3; ++k)
+      vtkPoints* pts = b.Input->GetPoints();
+      const vtkIdType bnp = b.Input->GetNumberOfPoints();
+      for (vtkIdType p = 0; p < bnp; ++p)
       {
-        const double t = (x[k] - centre[k]) / radius;
-        in.Triangles.Points[3 * p + k] = std::isfinite(t) ? static_cast<float>(t) : 0.0f;
+        pts->GetPoint(p, x);
+        for (int k = 0; k < 3; ++k)
+        {
+          const double t = (x[k] - centre[k]) / radius;
+          in.Triangles.Points[3 * (b.PointOffset + p) + k] =
+            std::isfinite(t) ? static_cast<float>(t) : 0.0f;
+        }
+      }
+      for (vtkIdType id : b.Surface.Tris)
+      {
+        in.Triangles.Triangles.push_back(static_cast<uint32_t>(id + b.PointOffset));
+      }
+      for (uint32_t cell : b.Surface.TriCell)
+      {
+        in.TriangleCell.push_back(static_cast<uint32_t>(cell + b.CellOffset));
       }
     }
-    in.Triangles.Triangles.assign(surface.Tris.begin(), surface.Tris.end());
 
     itao::Options opt;
     opt.ViewpointSubdivision = this->ViewpointSubdivision;
@@ -615,7 +766,7 @@ int vtkInformationAmbientOcclusion::RequestData(
     {
       if (aborted)
       {
-        output->Initialize();
+        outputObject->Initialize();
         return 1;
       }
       vtkErrorMacro(<< error);
@@ -652,12 +803,11 @@ int vtkInformationAmbientOcclusion::RequestData(
       }
     }
 
-    vtkFieldData* fd = output->GetFieldData();
     if (secondary)
     {
-      AddScalarField<vtkDoubleArray>(fd, "CrossCheckPixelAgreement", stats.PixelAgreement);
-      AddScalarField<vtkDoubleArray>(fd, "CrossCheckMaxPMIDifference", stats.MaxPMIDifference);
-      AddScalarField<vtkDoubleArray>(fd, "CrossCheckPMICorrelation", stats.PMICorrelation);
+      crossCheckFields = { { "CrossCheckPixelAgreement", stats.PixelAgreement },
+        { "CrossCheckMaxPMIDifference", stats.MaxPMIDifference },
+        { "CrossCheckPMICorrelation", stats.PMICorrelation } };
       if (stats.PixelAgreement < 0.99)
       {
         vtkWarningMacro(<< "OSMesa and Embree agree on only " << 100.0 * stats.PixelAgreement
@@ -666,87 +816,27 @@ int vtkInformationAmbientOcclusion::RequestData(
     }
   }
 
-  // Port 0: cell and point arrays, always sized to the input.
-  vtkCellData* cd = output->GetCellData();
-  cd->AddArray(MakeArray<vtkDoubleArray>("PMI", pmi));
-  cd->AddArray(MakeArray<vtkFloatArray>("InformationAO", ao));
-  cd->AddArray(MakeArray<vtkDoubleArray>("VisibleArea", visibleArea));
-  if (this->EntropicIndex != 1.0)
-  {
-    cd->AddArray(MakeArray<vtkDoubleArray>("GeneralizedPMI", gpmi));
-  }
-  std::vector<double> aoCell(ao.begin(), ao.end());
-  for (std::size_t i = 0; i < aoCell.size(); ++i)
-  {
-    if (!std::isfinite(pmi[i]))
+  // The scene's field data, on every block (and on a composite output itself).
+  auto addFields = [&](vtkFieldData* fd) {
+    for (const auto& f : crossCheckFields)
     {
-      aoCell[i] = nan; // excluded from the point average
+      AddScalarField<vtkDoubleArray>(fd, f.first, f.second);
     }
-  }
-  const std::vector<double> pointPMI = CellToPoint(input, pmi, surface.CellArea);
-  std::vector<double> pointAO = CellToPoint(input, aoCell, surface.CellArea);
-  std::vector<float> pointAOf(pointAO.size());
-  for (std::size_t i = 0; i < pointAO.size(); ++i)
+    AddScalarField<vtkDoubleArray>(fd, "MutualInformation", computed ? result.MutualInformation : 0.0);
+    AddScalarField<vtkIntArray>(fd, "BestViewpoint", computed ? result.BestViewpoint : -1);
+    if (this->EntropicIndex != 1.0)
+    {
+      AddScalarField<vtkDoubleArray>(
+        fd, "GeneralizedMutualInformation", computed ? result.GeneralizedMutualInformation : 0.0);
+    }
+    vtkNew<vtkStringArray> backendName;
+    backendName->SetName("Backend");
+    backendName->InsertNextValue(GetBackendName(this->Backend));
+    fd->AddArray(backendName);
+  };
+  if (outputComposite)
   {
-    pointAOf[i] = std::isfinite(pointAO[i]) ? static_cast<float>(pointAO[i]) : 0.0f;
-  }
-  vtkPointData* pdOut = output->GetPointData();
-  pdOut->AddArray(MakeArray<vtkDoubleArray>("PMI", pointPMI));
-  pdOut->AddArray(MakeArray<vtkFloatArray>("InformationAO", pointAOf));
-  pdOut->SetActiveScalars("InformationAO");
-  if (computed && !result.ColorAmbientOcclusion.empty())
-  {
-    // Colour AO: cell arrays, then the area-weighted point average per channel.
-    const std::size_t n = static_cast<std::size_t>(nc);
-    std::vector<std::vector<double>> channel(3, std::vector<double>(n, nan));
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        if (std::isfinite(result.ColorInformation[3 * i + k]))
-        {
-          channel[k][i] = result.ColorAmbientOcclusion[3 * i + k];
-        }
-      }
-    }
-    std::vector<float> pointColor(3 * static_cast<std::size_t>(np), 0.0f);
-    for (int k = 0; k < 3; ++k)
-    {
-      const std::vector<double> pv = CellToPoint(input, channel[k], surface.CellArea);
-      for (std::size_t p = 0; p < pv.size(); ++p)
-      {
-        pointColor[3 * p + k] = std::isfinite(pv[p]) ? static_cast<float>(pv[p]) : 0.0f;
-      }
-    }
-    auto addColor = [](vtkDataSetAttributes* attributes, const std::vector<float>& rgb) {
-      vtkNew<vtkFloatArray> f;
-      f->SetName("ColorAOFloat");
-      f->SetNumberOfComponents(3);
-      f->SetNumberOfTuples(static_cast<vtkIdType>(rgb.size() / 3));
-      vtkNew<vtkUnsignedCharArray> u;
-      u->SetName("ColorAO");
-      u->SetNumberOfComponents(3);
-      u->SetNumberOfTuples(static_cast<vtkIdType>(rgb.size() / 3));
-      for (std::size_t i = 0; i < rgb.size(); ++i)
-      {
-        const float c = std::min(std::max(rgb[i], 0.0f), 1.0f);
-        f->SetValue(static_cast<vtkIdType>(i), c);
-        u->SetValue(static_cast<vtkIdType>(i), static_cast<unsigned char>(std::lround(c * 255.0f)));
-      }
-      attributes->AddArray(u);
-      attributes->AddArray(f);
-    };
-    addColor(cd, result.ColorAmbientOcclusion);
-    addColor(pdOut, pointColor);
-    vtkNew<vtkDoubleArray> colorPMI;
-    colorPMI->SetName("ColorPMI");
-    colorPMI->SetNumberOfComponents(3);
-    colorPMI->SetNumberOfTuples(nc);
-    for (std::size_t i = 0; i < result.ColorInformation.size(); ++i)
-    {
-      colorPMI->SetValue(static_cast<vtkIdType>(i), result.ColorInformation[i]);
-    }
-    cd->AddArray(colorPMI);
+    addFields(outputComposite->GetFieldData());
   }
   if (computed && result.Saliency.size() == static_cast<std::size_t>(nc))
   {
@@ -764,18 +854,99 @@ int vtkInformationAmbientOcclusion::RequestData(
       "ClassicAO", std::vector<float>(pointClassic.begin(), pointClassic.end())));
   }
 
-  vtkFieldData* fd = output->GetFieldData();
-  AddScalarField<vtkDoubleArray>(fd, "MutualInformation", computed ? result.MutualInformation : 0.0);
-  AddScalarField<vtkIntArray>(fd, "BestViewpoint", computed ? result.BestViewpoint : -1);
-  if (this->EntropicIndex != 1.0)
+  // Port 0: cell and point arrays, always sized to each block's input.
+  for (const Block& b : blocks)
   {
-    AddScalarField<vtkDoubleArray>(
-      fd, "GeneralizedMutualInformation", computed ? result.GeneralizedMutualInformation : 0.0);
+    vtkPolyData* output = b.Output;
+    const vtkIdType bnc = b.Input->GetNumberOfCells();
+    const std::vector<double> bpmi = Slice(pmi, b.CellOffset, bnc);
+    const std::vector<float> bao = Slice(ao, b.CellOffset, bnc);
+    vtkCellData* cd = output->GetCellData();
+    cd->AddArray(MakeArray<vtkDoubleArray>("PMI", bpmi));
+    cd->AddArray(MakeArray<vtkFloatArray>("InformationAO", bao));
+    cd->AddArray(MakeArray<vtkDoubleArray>("VisibleArea", Slice(visibleArea, b.CellOffset, bnc)));
+    if (this->EntropicIndex != 1.0)
+    {
+      cd->AddArray(MakeArray<vtkDoubleArray>("GeneralizedPMI", Slice(gpmi, b.CellOffset, bnc)));
+    }
+    std::vector<double> aoCell(bao.begin(), bao.end());
+    for (std::size_t i = 0; i < aoCell.size(); ++i)
+    {
+      if (!std::isfinite(bpmi[i]))
+      {
+        aoCell[i] = nan; // excluded from the point average
+      }
+    }
+    const std::vector<double> pointPMI = CellToPoint(b.Input, bpmi, b.Surface.CellArea);
+    std::vector<double> pointAO = CellToPoint(b.Input, aoCell, b.Surface.CellArea);
+    std::vector<float> pointAOf(pointAO.size());
+    for (std::size_t i = 0; i < pointAO.size(); ++i)
+    {
+      pointAOf[i] = std::isfinite(pointAO[i]) ? static_cast<float>(pointAO[i]) : 0.0f;
+    }
+    vtkPointData* pdOut = output->GetPointData();
+    pdOut->AddArray(MakeArray<vtkDoubleArray>("PMI", pointPMI));
+    pdOut->AddArray(MakeArray<vtkFloatArray>("InformationAO", pointAOf));
+    pdOut->SetActiveScalars("InformationAO");
+    if (computed && !result.ColorAmbientOcclusion.empty())
+    {
+      // Colour AO: cell arrays, then the area-weighted point average per channel.
+      const std::size_t n = static_cast<std::size_t>(bnc);
+      const std::size_t first = 3 * static_cast<std::size_t>(b.CellOffset);
+      const std::vector<float> cellColor(result.ColorAmbientOcclusion.begin() + first,
+        result.ColorAmbientOcclusion.begin() + first + 3 * n);
+      std::vector<std::vector<double>> channel(3, std::vector<double>(n, nan));
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          if (std::isfinite(result.ColorInformation[first + 3 * i + k]))
+          {
+            channel[k][i] = cellColor[3 * i + k];
+          }
+        }
+      }
+      std::vector<float> pointColor(3 * static_cast<std::size_t>(b.Input->GetNumberOfPoints()), 0.0f);
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::vector<double> pv = CellToPoint(b.Input, channel[k], b.Surface.CellArea);
+        for (std::size_t p = 0; p < pv.size(); ++p)
+        {
+          pointColor[3 * p + k] = std::isfinite(pv[p]) ? static_cast<float>(pv[p]) : 0.0f;
+        }
+      }
+      auto addColor = [](vtkDataSetAttributes* attributes, const std::vector<float>& rgb) {
+        vtkNew<vtkFloatArray> f;
+        f->SetName("ColorAOFloat");
+        f->SetNumberOfComponents(3);
+        f->SetNumberOfTuples(static_cast<vtkIdType>(rgb.size() / 3));
+        vtkNew<vtkUnsignedCharArray> u;
+        u->SetName("ColorAO");
+        u->SetNumberOfComponents(3);
+        u->SetNumberOfTuples(static_cast<vtkIdType>(rgb.size() / 3));
+        for (std::size_t i = 0; i < rgb.size(); ++i)
+        {
+          const float c = std::min(std::max(rgb[i], 0.0f), 1.0f);
+          f->SetValue(static_cast<vtkIdType>(i), c);
+          u->SetValue(static_cast<vtkIdType>(i), static_cast<unsigned char>(std::lround(c * 255.0f)));
+        }
+        attributes->AddArray(u);
+        attributes->AddArray(f);
+      };
+      addColor(cd, cellColor);
+      addColor(pdOut, pointColor);
+      vtkNew<vtkDoubleArray> colorPMI;
+      colorPMI->SetName("ColorPMI");
+      colorPMI->SetNumberOfComponents(3);
+      colorPMI->SetNumberOfTuples(bnc);
+      for (std::size_t i = 0; i < 3 * n; ++i)
+      {
+        colorPMI->SetValue(static_cast<vtkIdType>(i), result.ColorInformation[first + i]);
+      }
+      cd->AddArray(colorPMI);
+    }
+    addFields(output->GetFieldData());
   }
-  vtkNew<vtkStringArray> backendName;
-  backendName->SetName("Backend");
-  backendName->InsertNextValue(GetBackendName(this->Backend));
-  fd->AddArray(backendName);
 
   // Port 1: the viewpoint sphere at the camera positions.
   if (computed)

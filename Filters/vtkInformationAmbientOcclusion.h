@@ -56,6 +56,14 @@
  * (ray casting), CrossCheck (both; the OSMesa result is output), EGL (the
  * OSMesa backend's OpenGL code in a windowless EGL context: an NVIDIA GPU on
  * a headless server, else Mesa's software EGL; libEGL loaded at run time).
+ *
+ * Composite input (vtkMultiBlockDataSet, vtkPartitionedDataSet,
+ * vtkPartitionedDataSetCollection): all polydata leaves together form ONE
+ * scene that occludes itself (one channel, one viewpoint sphere); port 0 is a
+ * composite of the input's type and structure whose polydata leaves carry
+ * their own slices of the arrays above (and the field data); other leaves
+ * pass through unchanged, with a warning. Read port 0 with
+ * GetOutputDataObject(0) then (GetOutput() is null for composite input).
  */
 #ifndef vtkInformationAmbientOcclusion_h
 #define vtkInformationAmbientOcclusion_h
@@ -394,6 +402,10 @@ protected:
   ~vtkInformationAmbientOcclusion() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  /// Port 0 follows the input's type (polydata, or the composite's own type).
+  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int ViewpointSubdivision = 3;
