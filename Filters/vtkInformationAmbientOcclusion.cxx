@@ -52,6 +52,7 @@ struct SurfaceBuilder
   std::vector<uint32_t> TriCell;    ///< cell of each triangle
   std::vector<double> CellArea;     ///< geometric area per cell
   vtkIdType SkippedCells = 0;       ///< cells with a non-finite coordinate
+  vtkIdType InvalidCells = 0;       ///< cells with a point id out of range
   vtkIdType SurfaceCells = 0;       ///< polygonal cells
 };
 
@@ -114,6 +115,17 @@ void Triangulate(vtkPolyData* pd, SurfaceBuilder& s)
       continue;
     }
     ++s.SurfaceCells;
+    const vtkIdType np = pts->GetNumberOfPoints();
+    bool inRange = true;
+    for (vtkIdType k = 0; k < n && inRange; ++k)
+    {
+      inRange = cellPts->GetId(k) >= 0 && cellPts->GetId(k) < np;
+    }
+    if (!inRange)
+    {
+      ++s.InvalidCells;
+      continue;
+    }
     bool finite = true;
     for (vtkIdType k = 0; k < n && finite; ++k)
     {
@@ -452,6 +464,14 @@ int vtkInformationAmbientOcclusion::FillInputPortInformation(int port, vtkInform
 }
 
 //------------------------------------------------------------------------------
+int vtkInformationAmbientOcclusion::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  // Port 0 is polydata or a composite of the input's type (RequestDataObject).
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkDataObject" : "vtkPolyData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 vtkTypeBool vtkInformationAmbientOcclusion::ProcessRequest(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -571,7 +591,7 @@ int vtkInformationAmbientOcclusion::RequestData(
   }
 
   // Scene-wide cell and point numbering: block after block.
-  vtkIdType nc = 0, np = 0, skippedCells = 0, surfaceCells = 0;
+  vtkIdType nc = 0, np = 0, skippedCells = 0, invalidCells = 0, surfaceCells = 0;
   for (Block& b : blocks)
   {
     b.CellOffset = nc;
@@ -580,6 +600,7 @@ int vtkInformationAmbientOcclusion::RequestData(
     np += b.Input->GetNumberOfPoints();
     Triangulate(b.Input, b.Surface);
     skippedCells += b.Surface.SkippedCells;
+    invalidCells += b.Surface.InvalidCells;
     surfaceCells += b.Surface.SurfaceCells;
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -596,6 +617,11 @@ int vtkInformationAmbientOcclusion::RequestData(
   {
     vtkWarningMacro(<< skippedCells
                     << " cell(s) with a non-finite coordinate were skipped (they get NaN PMI).");
+  }
+  if (invalidCells > 0)
+  {
+    vtkWarningMacro(<< invalidCells
+                    << " cell(s) with a point id out of range were skipped (they get NaN PMI).");
   }
   if (nc > 0 && surfaceCells == 0)
   {

@@ -37,8 +37,8 @@
  * Polygons, quads and triangle strips are triangulated internally and their
  * results mapped back to the original cells; vertices and lines get NaN `PMI`,
  * 0 `InformationAO` and 0 `VisibleArea`. Every array has exactly the input's
- * number of cells or points. Cells with a non-finite coordinate are skipped
- * (counted in a warning).
+ * number of cells or points. Cells with a non-finite coordinate or a point id
+ * out of range are skipped (counted in a warning).
  *
  * `InformationAO` = 1 - clamp((PMI - lo) / max(hi - lo, 1 bit)) with lo/hi the
  * NormalizationClip and 100 - NormalizationClip percentiles of the visible
@@ -402,6 +402,7 @@ protected:
   ~vtkInformationAmbientOcclusion() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
   /// Port 0 follows the input's type (polydata, or the composite's own type).

@@ -1,0 +1,20 @@
+# The fuzz driver of the filter (see Documentation/Reliability.md).
+# ITAO_ENABLE_LIBFUZZER (clang only) builds it as a libFuzzer target; otherwise
+# it is a standalone program that feeds seeded pseudo-random inputs.
+option(ITAO_ENABLE_LIBFUZZER "Build Testing/Fuzz as a libFuzzer target (needs clang)" OFF)
+
+add_executable(itao_fuzz FuzzFilter.cxx)
+target_link_libraries(itao_fuzz PRIVATE
+  ITAO::Filters ITAOCore VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+if (ITAO_ENABLE_LIBFUZZER)
+  if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ITAO_ENABLE_LIBFUZZER needs clang (CMAKE_CXX_COMPILER=clang++)")
+  endif ()
+  target_compile_definitions(itao_fuzz PRIVATE ITAO_LIBFUZZER)
+  target_compile_options(itao_fuzz PRIVATE -fsanitize=fuzzer)
+  target_link_options(itao_fuzz PRIVATE -fsanitize=fuzzer)
+else ()
+  # A short seeded run in the suite (also under the sanitizers in CI).
+  add_test(NAME FuzzFilterSmoke COMMAND itao_fuzz --seed 1 --runs 150)
+  set_tests_properties(FuzzFilterSmoke PROPERTIES LABELS "fast;fuzz")
+endif ()
