@@ -18,6 +18,12 @@ option(ITAO_BUILD_PLUGIN "Build the ParaView plugin (needs the ParaView SDK); OF
 option(ITAO_BUILD_TESTING "Build the tests" ON)
 option(ITAO_BUILD_BENCHMARKS "Build the on-demand benchmarks of Testing/Benchmarks" OFF)
 
+option(ITAO_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer (see Documentation/Reliability.md)" OFF)
+if (ITAO_ENABLE_SANITIZERS)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
+
 find_package(Threads REQUIRED)
 
 set(ITAO_VTK_COMPONENTS

@@ -94,11 +94,28 @@ void Triangulate(vtkPolyData* pd, SurfaceBuilder& s)
   vtkNew<vtkIdList> local;
   vtkNew<vtkPolygon> polygon;
   auto addTri = [&](vtkIdType cell, vtkIdType a, vtkIdType b, vtkIdType c) {
+    // Zero-area triangles (repeated or collinear points) are dropped: once
+    // normalised to float and projected, the rasteriser may give such a
+    // sliver a few pixels, stealing them from the real surface.
+    const double area = TriangleArea(pts, a, b, c);
+    double e2 = 0.0, p[3], q[3];
+    const vtkIdType v[3] = { a, b, c };
+    for (int k = 0; k < 3; ++k)
+    {
+      pts->GetPoint(v[k], p);
+      pts->GetPoint(v[(k + 1) % 3], q);
+      e2 = std::max(e2, (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+          (p[2] - q[2]) * (p[2] - q[2]));
+    }
+    if (!(area > 1e-12 * e2))
+    {
+      return;
+    }
     s.Tris.push_back(a);
     s.Tris.push_back(b);
     s.Tris.push_back(c);
     s.TriCell.push_back(static_cast<uint32_t>(cell));
-    s.CellArea[cell] += TriangleArea(pts, a, b, c);
+    s.CellArea[cell] += area;
   };
   for (vtkIdType cell = 0; cell < nc; ++cell)
   {
@@ -623,7 +640,7 @@ int vtkInformationAmbientOcclusion::RequestData(
     vtkWarningMacro(<< invalidCells
                     << " cell(s) with a point id out of range were skipped (they get NaN PMI).");
   }
-  if (nc > 0 && surfaceCells == 0)
+  if ((nc > 0 || np > 0) && surfaceCells == 0)
   {
     vtkWarningMacro("The input has no polygons: nothing to occlude.");
   }

@@ -51,3 +51,6 @@ target_link_libraries(TestColorAOCLI PRIVATE ITAO::opencv)
 # Classic (ray-traced) ambient occlusion and the generalised (Tsallis) measures on meshes.
 itao_filter_test(TestClassicAO LABELS fast filter)
 itao_filter_test(TestGeneralizedMI LABELS fast filter)
+
+# Reliability (issue 6): awkward input, composite data, execution.
+itao_filter_test(TestReliabilityInput LABELS fast filter reliability)
