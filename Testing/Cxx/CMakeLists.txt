@@ -54,3 +54,4 @@ itao_filter_test(TestGeneralizedMI LABELS fast filter)
 
 # Reliability (issue 6): awkward input, composite data, execution.
 itao_filter_test(TestReliabilityInput LABELS fast filter reliability)
+itao_filter_test(TestReliabilityExecution LABELS fast filter reliability)
