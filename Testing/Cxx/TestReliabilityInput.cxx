@@ -457,13 +457,10 @@ TEST_P(Reliability, PropertyExtremes)
   EXPECT_NEAR(a16, a4096, 0.15 * a4096);
 
   // Subdivision 5 (10242 views) at the smallest resolution.
-  auto o5 = this->Run(this->Make(5, 16), box);
-  ExpectValidArrays(o5, 6, box->GetNumberOfPoints());
-  vtkPolyData* sphere = f->GetOutput(1);
-  (void)sphere;
   auto g = this->Make(5, 16);
   g->SetInputData(box);
   g->Update();
+  ExpectValidArrays(g->GetOutput(0), 6, box->GetNumberOfPoints());
   ASSERT_EQ(g->GetOutput(1)->GetNumberOfPoints(), 10242);
   const auto pv = PointArray(g->GetOutput(1), "ViewpointProbability");
   const auto vmi = PointArray(g->GetOutput(1), "VMI");
