@@ -11,9 +11,11 @@
 // ids above 2^24 are spread over the whole grid. One orthographic view from +z
 // at resolution 512; for every pixel whose centre falls on the grid, the
 // triangle under the centre is computed analytically and must be the id in
-// the image. Pixel centres within 1e-5 grid cells of an edge are ambiguous and
-// not counted. Exit status 0 iff every backend got every unambiguous pixel
-// right, and some of those pixels had ids > 2^24.
+// the image, or (rasterisation: OSMesa snaps vertices to 1/256 pixel, which
+// is 3% of a grid cell here) the id of a neighbouring triangle. Any other id
+// is an id error (e.g. a float round trip above 2^24). Pixel centres within
+// 1e-5 grid cells of an edge are ambiguous and not counted. Exit status 0 iff
+// no backend returned a foreign id, and some pixels had ids > 2^24.
 #include "itaoTypes.h"
 #include "itaoVisibility.h"
 
@@ -108,7 +110,7 @@ int main(int argc, char** argv)
       continue;
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    long long checked = 0, high = 0, wrong = 0, ambiguous = 0;
+    long long checked = 0, high = 0, wrong = 0, near = 0, ambiguous = 0;
     for (int jy = 0; jy < R; ++jy)
     {
       for (int ix = 0; ix < R; ++ix)
@@ -139,6 +141,22 @@ int main(int argc, char** argv)
         high += expected - 1 >= (1u << 24);
         if (got != expected)
         {
+          // A triangle next to the expected one is rasterisation (OSMesa snaps
+          // vertices to 1/256 pixel, 3% of a grid cell here); any other id is
+          // an id error.
+          bool neighbour = false;
+          if (got >= 1 && got <= T)
+          {
+            const uint64_t gl = ((got - 1) * stride) % T, gq = gl / 2;
+            const long long di = static_cast<long long>(gq % N) - static_cast<long long>(std::floor(u));
+            const long long dj = static_cast<long long>(gq / N) - static_cast<long long>(std::floor(v));
+            neighbour = std::llabs(di) <= 1 && std::llabs(dj) <= 1;
+          }
+          if (neighbour)
+          {
+            ++near;
+            continue;
+          }
           if (wrong < 5)
           {
             std::printf("  %s pixel (%d, %d): id %u, expected %u\n", name, ix, jy, got, expected);
@@ -147,9 +165,9 @@ int main(int argc, char** argv)
         }
       }
     }
-    std::printf("%s: scene + render %.1f s; %lld pixels checked (%lld with id > 2^24), %lld wrong, "
-                "%lld ambiguous\n",
-      name, seconds, checked, high, wrong, ambiguous);
+    std::printf("%s: scene + render %.1f s; %lld pixels checked (%lld with id > 2^24): %lld exact, "
+                "%lld a neighbouring triangle (rasterisation), %lld foreign ids; %lld ambiguous\n",
+      name, seconds, checked, high, checked - near - wrong, near, wrong, ambiguous);
     failures += wrong > 0 || high == 0 || checked == 0;
   }
   std::printf(failures ? "FAILED\n" : "OK: ids exact above 2^24 on both backends\n");
