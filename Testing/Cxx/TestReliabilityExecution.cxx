@@ -249,7 +249,15 @@ TEST_P(Execution, RepeatedRunsDoNotLeak)
     before / 1048576.0, after / 1048576.0, (after - before) / 1048576.0, threadsBefore,
     threadsAfter, fdsBefore, fdsAfter);
   ASSERT_GT(before, 0);
-  EXPECT_LT(after - before, 8L << 20);
+#ifdef __SANITIZE_ADDRESS__
+  // Under ASan freed memory sits in a quarantine (256 MiB by default) before
+  // it is reused, so RSS only bounds growth loosely; LeakSanitizer checks
+  // every allocation at exit instead.
+  const long bound = (256L + 8L) << 20;
+#else
+  const long bound = 8L << 20;
+#endif
+  EXPECT_LT(after - before, bound);
   EXPECT_EQ(threadsAfter, threadsBefore);
   EXPECT_EQ(fdsAfter, fdsBefore);
 }
