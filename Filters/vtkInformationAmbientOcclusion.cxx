@@ -839,7 +839,7 @@ int vtkInformationAmbientOcclusion::RequestData(
         classicAO.clear();
         if (this->CheckAbort())
         {
-          output->Initialize();
+          outputObject->Initialize();
           return 1;
         }
         vtkErrorMacro(<< classicError << " (no ClassicAO; the other arrays are computed).");
@@ -881,22 +881,6 @@ int vtkInformationAmbientOcclusion::RequestData(
   {
     addFields(outputComposite->GetFieldData());
   }
-  if (computed && result.Saliency.size() == static_cast<std::size_t>(nc))
-  {
-    cd->AddArray(MakeArray<vtkDoubleArray>("Saliency", result.Saliency));
-    pdOut->AddArray(MakeArray<vtkDoubleArray>(
-      "Saliency", CellToPoint(input, result.Saliency, surface.CellArea)));
-  }
-
-  if (classicAO.size() == static_cast<std::size_t>(nc))
-  {
-    const std::vector<double> pointClassic = CellToPoint(input, classicAO, surface.CellArea);
-    cd->AddArray(MakeArray<vtkFloatArray>(
-      "ClassicAO", std::vector<float>(classicAO.begin(), classicAO.end())));
-    pdOut->AddArray(MakeArray<vtkFloatArray>(
-      "ClassicAO", std::vector<float>(pointClassic.begin(), pointClassic.end())));
-  }
-
   // Port 0: cell and point arrays, always sized to each block's input.
   for (const Block& b : blocks)
   {
@@ -931,6 +915,22 @@ int vtkInformationAmbientOcclusion::RequestData(
     pdOut->AddArray(MakeArray<vtkDoubleArray>("PMI", pointPMI));
     pdOut->AddArray(MakeArray<vtkFloatArray>("InformationAO", pointAOf));
     pdOut->SetActiveScalars("InformationAO");
+    if (computed && result.Saliency.size() == static_cast<std::size_t>(nc))
+    {
+      const std::vector<double> saliency = Slice(result.Saliency, b.CellOffset, bnc);
+      cd->AddArray(MakeArray<vtkDoubleArray>("Saliency", saliency));
+      pdOut->AddArray(MakeArray<vtkDoubleArray>(
+        "Saliency", CellToPoint(b.Input, saliency, b.Surface.CellArea)));
+    }
+    if (classicAO.size() == static_cast<std::size_t>(nc))
+    {
+      const std::vector<double> cellClassic = Slice(classicAO, b.CellOffset, bnc);
+      const std::vector<double> pointClassic = CellToPoint(b.Input, cellClassic, b.Surface.CellArea);
+      cd->AddArray(MakeArray<vtkFloatArray>(
+        "ClassicAO", std::vector<float>(cellClassic.begin(), cellClassic.end())));
+      pdOut->AddArray(MakeArray<vtkFloatArray>(
+        "ClassicAO", std::vector<float>(pointClassic.begin(), pointClassic.end())));
+    }
     if (computed && !result.ColorAmbientOcclusion.empty())
     {
       // Colour AO: cell arrays, then the area-weighted point average per channel.

@@ -428,9 +428,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)
 
   // Errors are allowed only where the input asks for what cannot be done.
   const bool errored = trap.Errors > 0;
-  // (Custom importance without weights; and, until they land, features that
-  // report themselves as "not available yet".)
+  // (Custom importance without weights; BestViews/SalientViews when no view
+  // sees the mesh - tiny triangles between the pixel centres -, where the
+  // other modes give NaN PMI without an error; and features that report
+  // themselves as "not available yet".)
   if (errored && s.Importance != vtkInformationAmbientOcclusion::CUSTOM &&
+    trap.First.find("no viewpoint sees the mesh") == std::string::npos &&
     trap.First.find("not available yet") == std::string::npos)
   {
     Violation("unexpected error: " + trap.First);
