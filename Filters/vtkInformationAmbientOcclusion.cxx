@@ -18,6 +18,8 @@
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkCommunicator.h"
+#include "vtkMultiProcessController.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -220,49 +222,75 @@ struct Block
 };
 
 /**
- * Bounding sphere of the triangles of all blocks: centre of the bounding box
- * of their points, radius to the farthest.
+ * Bounding sphere of the triangles of the scene (`points`: x, y, z per point;
+ * `tris`: three point indices per triangle): centre of the bounding box of
+ * their points, radius to the farthest.
  */
-bool BoundingSphere(const std::vector<Block>& blocks, double c[3], double& r)
+bool BoundingSphere(
+  const std::vector<double>& points, const std::vector<vtkIdType>& tris, double c[3], double& r)
 {
+  if (tris.empty())
+  {
+    return false;
+  }
   double lo[3] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
     std::numeric_limits<double>::max() };
   double hi[3] = { -lo[0], -lo[1], -lo[2] };
-  double x[3];
-  bool any = false;
-  for (const Block& b : blocks)
+  for (vtkIdType id : tris)
   {
-    for (vtkIdType id : b.Surface.Tris)
+    const double* x = &points[3 * id];
+    for (int k = 0; k < 3; ++k)
     {
-      b.Input->GetPoints()->GetPoint(id, x);
-      for (int k = 0; k < 3; ++k)
-      {
-        lo[k] = std::min(lo[k], x[k]);
-        hi[k] = std::max(hi[k], x[k]);
-      }
-      any = true;
+      lo[k] = std::min(lo[k], x[k]);
+      hi[k] = std::max(hi[k], x[k]);
     }
-  }
-  if (!any)
-  {
-    return false;
   }
   for (int k = 0; k < 3; ++k)
   {
     c[k] = 0.5 * (lo[k] + hi[k]);
   }
   double r2 = 0.0;
-  for (const Block& b : blocks)
+  for (vtkIdType id : tris)
   {
-    for (vtkIdType id : b.Surface.Tris)
-    {
-      b.Input->GetPoints()->GetPoint(id, x);
-      r2 = std::max(r2, (x[0] - c[0]) * (x[0] - c[0]) + (x[1] - c[1]) * (x[1] - c[1]) +
-          (x[2] - c[2]) * (x[2] - c[2]));
-    }
+    const double* x = &points[3 * id];
+    r2 = std::max(r2, (x[0] - c[0]) * (x[0] - c[0]) + (x[1] - c[1]) * (x[1] - c[1]) +
+        (x[2] - c[2]) * (x[2] - c[2]));
   }
   r = std::sqrt(r2);
   return r > 0.0 && std::isfinite(r);
+}
+
+/**
+ * The whole scene as flat arrays: this process's blocks, or, under MPI, the
+ * blocks of every rank in rank order (the same scene on every rank).
+ */
+struct FlatScene
+{
+  std::vector<double> Points;      ///< x, y, z per point
+  std::vector<vtkIdType> Tris;     ///< three point indices per triangle
+  std::vector<vtkIdType> TriCell;  ///< scene cell of each triangle
+  vtkIdType NumberOfCells = 0;
+  vtkIdType LocalCellOffset = 0;   ///< first cell of this rank's blocks
+};
+
+template <class T>
+void GatherV(vtkMultiProcessController* c, const std::vector<T>& mine, std::vector<T>& all,
+  std::vector<vtkIdType>* counts = nullptr)
+{
+  const int n = c->GetNumberOfProcesses();
+  std::vector<vtkIdType> lengths(n), offsets(n, 0);
+  const vtkIdType length = static_cast<vtkIdType>(mine.size());
+  c->AllGather(&length, lengths.data(), 1);
+  for (int r = 1; r < n; ++r)
+  {
+    offsets[r] = offsets[r - 1] + lengths[r - 1];
+  }
+  all.resize(static_cast<std::size_t>(offsets[n - 1] + lengths[n - 1]));
+  c->AllGatherV(mine.data(), all.data(), length, lengths.data(), offsets.data());
+  if (counts)
+  {
+    *counts = lengths;
+  }
 }
 
 template <class T>
@@ -651,13 +679,79 @@ int vtkInformationAmbientOcclusion::RequestData(
     return 1;
   }
 
-  std::size_t numberOfTriangles = 0;
+  // The scene as flat arrays: this rank's blocks, block after block.
+  FlatScene scene;
+  scene.NumberOfCells = nc;
+  scene.Points.reserve(3 * static_cast<std::size_t>(np));
   for (const Block& b : blocks)
   {
-    numberOfTriangles += b.Surface.TriCell.size();
+    vtkPoints* pts = b.Input->GetPoints();
+    const vtkIdType bnp = b.Input->GetNumberOfPoints();
+    double x[3];
+    for (vtkIdType p = 0; p < bnp; ++p)
+    {
+      pts->GetPoint(p, x);
+      scene.Points.insert(scene.Points.end(), x, x + 3);
+    }
+    for (vtkIdType id : b.Surface.Tris)
+    {
+      scene.Tris.push_back(id + b.PointOffset);
+    }
+    for (uint32_t cell : b.Surface.TriCell)
+    {
+      scene.TriCell.push_back(cell + b.CellOffset);
+    }
   }
+
+  // Parallel ParaView (pvbatch or pvserver under MPI): visibility needs the
+  // whole surface on every rank. Gather every rank's triangles (rank after
+  // rank: the same scene and cell numbering everywhere), split the viewpoints
+  // across the ranks and combine the sums with all-reduces; each rank outputs
+  // its own cells.
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
+  const int rank = controller ? controller->GetLocalProcessId() : 0;
+  if (ranks > 1)
+  {
+    FlatScene all;
+    std::vector<vtkIdType> pointCounts, triCounts, cellCounts(ranks);
+    GatherV(controller, scene.Points, all.Points, &pointCounts);
+    GatherV(controller, scene.Tris, all.Tris, &triCounts);
+    GatherV(controller, scene.TriCell, all.TriCell);
+    controller->AllGather(&nc, cellCounts.data(), 1);
+    vtkIdType pointOffset = 0, cellOffset = 0, tri = 0;
+    for (int r = 0; r < ranks; ++r)
+    {
+      const vtkIdType nt = triCounts[r] / 3;
+      for (vtkIdType k = 3 * tri; k < 3 * (tri + nt); ++k)
+      {
+        all.Tris[k] += pointOffset;
+      }
+      for (vtkIdType k = tri; k < tri + nt; ++k)
+      {
+        all.TriCell[k] += cellOffset;
+      }
+      if (r == rank)
+      {
+        all.LocalCellOffset = cellOffset;
+      }
+      pointOffset += pointCounts[r] / 3;
+      cellOffset += cellCounts[r];
+      tri += nt;
+    }
+    all.NumberOfCells = cellOffset;
+    scene = std::move(all);
+    if (static_cast<unsigned long long>(scene.NumberOfCells) > 0xFFFFFFFEull ||
+      scene.Points.size() / 3 > 0xFFFFFFFFull)
+    {
+      vtkErrorMacro("More than 2^32 - 2 cells or 2^32 points are not supported.");
+      return 1;
+    }
+  }
+
+  std::size_t numberOfTriangles = scene.TriCell.size();
   double centre[3] = { 0, 0, 0 }, radius = 1.0;
-  if (numberOfTriangles > 0 && !BoundingSphere(blocks, centre, radius))
+  if (numberOfTriangles > 0 && !BoundingSphere(scene.Points, scene.Tris, centre, radius))
   {
     vtkWarningMacro("The polygons have no extent (all points coincide): nothing to occlude.");
     numberOfTriangles = 0;
@@ -666,36 +760,17 @@ int vtkInformationAmbientOcclusion::RequestData(
   if (numberOfTriangles > 0)
   {
     itao::SurfaceInput in;
-    in.NumberOfCells = static_cast<std::size_t>(nc);
-    in.TriangleCell.reserve(numberOfTriangles);
-    in.Triangles.Triangles.reserve(3 * numberOfTriangles);
+    in.NumberOfCells = static_cast<std::size_t>(scene.NumberOfCells);
     // Normalise in double (bounding sphere -> unit sphere), then store floats,
     // so that huge offsets and scales keep full float precision.
-    in.Triangles.Points.resize(3 * static_cast<std::size_t>(np));
-    double x[3];
-    for (const Block& b : blocks)
+    in.Triangles.Points.resize(scene.Points.size());
+    for (std::size_t i = 0; i < scene.Points.size(); ++i)
     {
-      vtkPoints* pts = b.Input->GetPoints();
-      const vtkIdType bnp = b.Input->GetNumberOfPoints();
-      for (vtkIdType p = 0; p < bnp; ++p)
-      {
-        pts->GetPoint(p, x);
-        for (int k = 0; k < 3; ++k)
-        {
-          const double t = (x[k] - centre[k]) / radius;
-          in.Triangles.Points[3 * (b.PointOffset + p) + k] =
-            std::isfinite(t) ? static_cast<float>(t) : 0.0f;
-        }
-      }
-      for (vtkIdType id : b.Surface.Tris)
-      {
-        in.Triangles.Triangles.push_back(static_cast<uint32_t>(id + b.PointOffset));
-      }
-      for (uint32_t cell : b.Surface.TriCell)
-      {
-        in.TriangleCell.push_back(static_cast<uint32_t>(cell + b.CellOffset));
-      }
+      const double t = (scene.Points[i] - centre[i % 3]) / radius;
+      in.Triangles.Points[i] = std::isfinite(t) ? static_cast<float>(t) : 0.0f;
     }
+    in.Triangles.Triangles.assign(scene.Tris.begin(), scene.Tris.end());
+    in.TriangleCell.assign(scene.TriCell.begin(), scene.TriCell.end());
 
     itao::Options opt;
     opt.ViewpointSubdivision = this->ViewpointSubdivision;
@@ -738,6 +813,15 @@ int vtkInformationAmbientOcclusion::RequestData(
     opt.NormalizationClip = this->NormalizationClip;
     opt.EntropicIndex = this->EntropicIndex;
     opt.CacheLimitBytes = static_cast<std::size_t>(this->VisibilityCacheSize) << 20;
+    if (ranks > 1)
+    {
+      opt.ProcessIndex = rank;
+      opt.NumberOfProcesses = ranks;
+      opt.SumAcrossProcesses = [controller](double* data, std::size_t n) {
+        std::vector<double> mine(data, data + n);
+        controller->AllReduce(mine.data(), data, static_cast<vtkIdType>(n), vtkCommunicator::SUM_OP);
+      };
+    }
     if (!this->ColorTextureFileName.empty())
     {
       // Colour AO: c(v) from the texture at every viewpoint direction.
@@ -800,9 +884,10 @@ int vtkInformationAmbientOcclusion::RequestData(
     itao::Result second;
     itao::CrossCheckStats stats;
     bool aborted = false;
-    auto progress = [this](double p) {
+    auto progress = [this, ranks](double p) {
       this->UpdateProgress(p);
-      return !this->CheckAbort();
+      // Under MPI every rank must reach every all-reduce: no abort mid-run.
+      return ranks > 1 || !this->CheckAbort();
     };
     if (!itao::RunAmbientOcclusion(in, opt, primary, secondary, progress, result,
           secondary ? &second : nullptr, secondary ? &stats : nullptr, aborted, error))
@@ -843,6 +928,29 @@ int vtkInformationAmbientOcclusion::RequestData(
           return 1;
         }
         vtkErrorMacro(<< classicError << " (no ClassicAO; the other arrays are computed).");
+      }
+    }
+
+    if (ranks > 1)
+    {
+      // This rank's cells of the scene-wide arrays.
+      const vtkIdType off = scene.LocalCellOffset;
+      pmi = Slice(pmi, off, nc);
+      gpmi = Slice(gpmi, off, nc);
+      visibleArea = Slice(visibleArea, off, nc);
+      ao = Slice(ao, off, nc);
+      if (!classicAO.empty())
+      {
+        classicAO = Slice(classicAO, off, nc);
+      }
+      if (!result.Saliency.empty())
+      {
+        result.Saliency = Slice(result.Saliency, off, nc);
+      }
+      if (!result.ColorAmbientOcclusion.empty())
+      {
+        result.ColorAmbientOcclusion = Slice(result.ColorAmbientOcclusion, 3 * off, 3 * nc);
+        result.ColorInformation = Slice(result.ColorInformation, 3 * off, 3 * nc);
       }
     }
 

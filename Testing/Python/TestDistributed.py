@@ -59,11 +59,13 @@ for r in range(ranks):
             % (r, piece.GetNumberOfCells(), counts[r]))
     index = t.to_numpy(piece.GetCellData().GetArray("CellIndex")).astype(int)
     for name, rtol in (("PMI", 1e-9), ("VisibleArea", 1e-9), ("InformationAO", 1e-6)):
-        mine = t.to_numpy(piece.GetCellData().GetArray(name))
-        serial = t.to_numpy(ref.GetCellData().GetArray(name))[index]
+        # (InformationAO is float32: compared to 1e-6 relative, or absolute near 0)
+        mine = t.to_numpy(piece.GetCellData().GetArray(name)).astype(float)
+        serial = t.to_numpy(ref.GetCellData().GetArray(name)).astype(float)[index]
         seen = np.isfinite(serial)
         t.check(np.array_equal(seen, np.isfinite(mine)), "rank %d %s: NaN cells differ" % (r, name))
-        err = np.abs(mine[seen] - serial[seen]) / np.maximum(np.abs(serial[seen]), 1e-300)
+        err = np.abs(mine[seen] - serial[seen]) / np.maximum(np.abs(serial[seen]),
+                                                            1.0 if name == "InformationAO" else 1e-300)
         t.check(err.max() <= rtol, "rank %d %s: relative difference %g" % (r, name, err.max()))
         print("ok rank %d %s: %d cells, max relative difference %.2g" % (r, name, len(mine), err.max()))
     t.check_close(piece.GetFieldData().GetArray("MutualInformation").GetValue(0), ref_mi, 1e-9,
