@@ -45,9 +45,14 @@ ViewpointProbability p(v), ViewpointEntropy and ProjectedArea.
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData" />
+          <DataType value="vtkCompositeDataSet" child_match="any">
+            <DataType value="vtkPolyData" />
+          </DataType>
         </DataTypeDomain>
         <Documentation>
-A polygonal mesh (vtkPolyData). Polygons, quads and triangle strips are
+A polygonal mesh (vtkPolyData), or a multiblock/partitioned data set whose
+polydata blocks form one scene that occludes itself (each block gets its own
+arrays back). Polygons, quads and triangle strips are
 triangulated internally and their results mapped back to the original cells;
 vertices and lines get NaN PMI. Apply Extract Surface first to other data sets.
         </Documentation>
