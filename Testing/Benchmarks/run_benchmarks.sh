@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # On-demand benchmarks (see README.md here). Usage:
 #   Testing/Benchmarks/run_benchmarks.sh [BUILD_DIR] [what...]
-# what: ratio sweep threads accuracy meshlab (default: all). Prints one line per
+# what: ratio sweep threads accuracy meshlab (default: all); PYTHON names an interpreter with
+# pymeshlab for the meshlab part (default python3). Prints one line per
 # measurement; copy the results into RESULTS.md with the date and CPU model.
 set -uo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -36,7 +37,7 @@ for w in $what; do
     accuracy)
       for r in 128 256 512; do "$bench" "$bunny" --backend embree --mode accuracy --resolution $r; done ;;
     meshlab) # MeshLab's Embree AO, 642 rays per vertex (pip install pymeshlab)
-      python3 - "$bunny" <<'PY' || echo "meshlab: pymeshlab not importable (pip install pymeshlab)"
+      "${PYTHON:-python3}" - "$bunny" <<'PY' || echo "meshlab: pymeshlab not importable (pip install pymeshlab)"
 import sys, time
 import pymeshlab
 ms = pymeshlab.MeshSet()
