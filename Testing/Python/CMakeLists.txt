@@ -77,7 +77,8 @@ set_tests_properties(TestPluginGUI PROPERTIES
   ENVIRONMENT "${common_env};ITAO_PLUGIN=${plugin};ITAO_DATA=${data};ITAO_OUTPUT=${out}/TestPluginGUI"
   LABELS "paraview;fast" TIMEOUT 300)
 # xvfb-run -a races for a display number when two start at once.
-set_tests_properties(TestPluginScreenshot TestPluginGUI PROPERTIES RESOURCE_LOCK itao_xvfb)
+set_tests_properties(TestPluginScreenshot TestPluginGUI TestExampleAmbientOcclusion
+  PROPERTIES RESOURCE_LOCK itao_xvfb)
 
 # Parallel ParaView: mpirun -np 2 and 3 pvbatch, pieces from RedistributeDataSet
 # (3 ranks, 5 partitions: unequal pieces), against the serial itao result.
