@@ -105,3 +105,12 @@ if (ITAO_MPIEXEC)
       ENVIRONMENT "${common_env};OMPI_MCA_rmaps_base_oversubscribe=1")
   endforeach ()
 endif ()
+
+# The VTK module built standalone (no ParaView plugin) with find_package(VTK)
+# against the same VTK, and its itao run on a mesh.
+add_test(NAME TestStandaloneBuild
+  COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/standalone" "-DVTK_DIR=${VTK_DIR}"
+    "-DGENERATOR=${CMAKE_GENERATOR}" "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
+    "-DDATA=${data}" -P "${CMAKE_CURRENT_SOURCE_DIR}/TestStandaloneBuild.cmake")
+set_tests_properties(TestStandaloneBuild PROPERTIES LABELS "install" TIMEOUT 900)
