@@ -450,6 +450,26 @@ bool ReadWeights(const std::string& file, vtkInformationAmbientOcclusion* filter
 }
 
 
+/// A reader for the extension (all of them have SetFileName), or null.
+vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& ext, const std::string& file)
+{
+  auto make = [&file](auto reader) -> vtkSmartPointer<vtkAlgorithm> {
+    reader->SetFileName(file.c_str());
+    return reader;
+  };
+  if (ext == ".obj")
+    return make(vtkSmartPointer<vtkOBJReader>::New());
+  if (ext == ".ply")
+    return make(vtkSmartPointer<vtkPLYReader>::New());
+  if (ext == ".stl")
+    return make(vtkSmartPointer<vtkSTLReader>::New());
+  if (ext == ".vtp")
+    return make(vtkSmartPointer<vtkXMLPolyDataReader>::New());
+  if (ext == ".vtk")
+    return make(vtkSmartPointer<vtkPolyDataReader>::New());
+  return nullptr;
+}
+
 /**
  * VTK's messages reach the user through the MessageTraps (ErrorEvent) as one
  * line, never as VTK's multi-line dumps. (Turning GlobalWarningDisplay off
@@ -702,39 +722,9 @@ int main(int argc, char* argv[])
 
   // Read.
   MessageTrap readErrors;
-  vtkSmartPointer<vtkAlgorithm> reader;
   const std::string inExt = Extension(input);
-  if (inExt == ".obj")
-  {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(input.c_str());
-    reader = r;
-  }
-  else if (inExt == ".ply")
-  {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(input.c_str());
-    reader = r;
-  }
-  else if (inExt == ".stl")
-  {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(input.c_str());
-    reader = r;
-  }
-  else if (inExt == ".vtp")
-  {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(input.c_str());
-    reader = r;
-  }
-  else if (inExt == ".vtk")
-  {
-    auto r = vtkSmartPointer<vtkPolyDataReader>::New();
-    r->SetFileName(input.c_str());
-    reader = r;
-  }
-  else
+  vtkSmartPointer<vtkAlgorithm> reader = MakeReader(inExt, input);
+  if (!reader)
   {
     return Fail("unknown input format '" + inExt + "' (.obj .ply .stl .vtp .vtk)");
   }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "itaoClassicAO.h"
+#include "itaoEmbreeUtilities.h"
 
 #include <embree3/rtcore.h>
 
@@ -72,26 +73,6 @@ struct CellFrame
   bool Valid = false;
 };
 
-std::string ErrorText(RTCError e)
-{
-  switch (e)
-  {
-    case RTC_ERROR_NONE:
-      return "no error";
-    case RTC_ERROR_INVALID_ARGUMENT:
-      return "invalid argument";
-    case RTC_ERROR_INVALID_OPERATION:
-      return "invalid operation";
-    case RTC_ERROR_OUT_OF_MEMORY:
-      return "out of memory";
-    case RTC_ERROR_UNSUPPORTED_CPU:
-      return "unsupported CPU";
-    case RTC_ERROR_CANCELLED:
-      return "cancelled";
-    default:
-      return "unknown error";
-  }
-}
 
 } // namespace
 
@@ -206,7 +187,7 @@ bool ComputeClassicAO(const Scene& scene, const std::vector<uint32_t>& triangleC
   RTCDevice device = rtcNewDevice(nullptr);
   if (!device)
   {
-    error = "ClassicAO: Embree rtcNewDevice failed (" + ErrorText(rtcGetDeviceError(nullptr)) + ")";
+    error = "ClassicAO: Embree rtcNewDevice failed (" + EmbreeErrorName(rtcGetDeviceError(nullptr)) + ")";
     return false;
   }
   RTCScene rtScene = rtcNewScene(device);
@@ -229,7 +210,7 @@ bool ComputeClassicAO(const Scene& scene, const std::vector<uint32_t>& triangleC
   const RTCError buildError = rtcGetDeviceError(device);
   if (!vertices || !indices || buildError != RTC_ERROR_NONE)
   {
-    error = "ClassicAO: Embree could not build the scene (" + ErrorText(buildError) + ")";
+    error = "ClassicAO: Embree could not build the scene (" + EmbreeErrorName(buildError) + ")";
     rtcReleaseScene(rtScene);
     rtcReleaseDevice(device);
     return false;

@@ -133,44 +133,18 @@ std::string ErrorName(EGLint code)
   }
 }
 
-/**
- * dlopen()s libEGL and fetches its entry points. Never dlclose()d, like
- * libOSMesa: the drivers it loads register exit handlers and thread state.
- */
+/// dlopen()s libEGL (OpenLibrary) and fetches its entry points.
 bool LoadEGL(EGLLibrary& api, std::string& error)
 {
-  const char* const defaults[] = { "libEGL.so.1", "libEGL.so" };
-  const char* const forced = std::getenv("ITAO_EGL_LIBRARY");
-  std::vector<std::string> names;
-  if (forced && *forced)
-  {
-    names.emplace_back(forced);
-  }
-  else
-  {
-    names.assign(std::begin(defaults), std::end(defaults));
-  }
-
-  void* handle = nullptr;
-  std::string tried, reasons;
-  for (const std::string& name : names)
-  {
-    handle = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (handle)
-    {
-      api.LibraryName = name;
-      break;
-    }
-    const char* why = dlerror();
-    tried += (tried.empty() ? "" : ", ") + name;
-    reasons += std::string(reasons.empty() ? "" : "; ") + (why ? why : name + ": not found");
-  }
-  const std::string hint = forced && *forced
+  const LoadedLibrary lib = OpenLibrary("ITAO_EGL_LIBRARY", { "libEGL.so.1", "libEGL.so" });
+  void* handle = lib.Handle;
+  api.LibraryName = lib.Name;
+  const std::string hint = lib.Forced
     ? std::string(" (from ITAO_EGL_LIBRARY); ") + PackageHint + " or fix ITAO_EGL_LIBRARY"
     : std::string("; ") + PackageHint;
   if (!handle)
   {
-    error = "EGL backend: could not load " + tried + " (" + reasons + ")" + hint;
+    error = "EGL backend: could not load " + lib.Tried + " (" + lib.Reasons + ")" + hint;
     return false;
   }
 

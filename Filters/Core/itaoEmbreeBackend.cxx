@@ -5,6 +5,7 @@
  *        centre, traced in packets by a small persistent thread pool.
  */
 #include "itaoVisibility.h"
+#include "itaoEmbreeUtilities.h"
 
 #include <embree3/rtcore.h>
 
@@ -218,7 +219,7 @@ public:
     this->Device = rtcNewDevice(nullptr);
     if (!this->Device)
     {
-      error = "Embree: rtcNewDevice failed (" + ErrorName(rtcGetDeviceError(nullptr)) + ")";
+      error = "Embree: rtcNewDevice failed (" + EmbreeErrorName(rtcGetDeviceError(nullptr)) + ")";
       return false;
     }
     rtcSetDeviceErrorFunction(this->Device, &EmbreeBackend::OnDeviceError, this);
@@ -615,26 +616,6 @@ private:
     }
   }
 
-  static std::string ErrorName(RTCError code)
-  {
-    switch (code)
-    {
-      case RTC_ERROR_NONE:
-        return "no error";
-      case RTC_ERROR_INVALID_ARGUMENT:
-        return "invalid argument";
-      case RTC_ERROR_INVALID_OPERATION:
-        return "invalid operation";
-      case RTC_ERROR_OUT_OF_MEMORY:
-        return "out of memory";
-      case RTC_ERROR_UNSUPPORTED_CPU:
-        return "unsupported CPU";
-      case RTC_ERROR_CANCELLED:
-        return "cancelled";
-      default:
-        return "unknown error";
-    }
-  }
 
   /// Records Embree's messages (may be called from Embree's build threads).
   static void OnDeviceError(void* userPtr, RTCError code, const char* message)
@@ -645,7 +626,7 @@ private:
     {
       self->LastError += "; ";
     }
-    self->LastError += ErrorName(code);
+    self->LastError += EmbreeErrorName(code);
     if (message && *message)
     {
       self->LastError += std::string(": ") + message;

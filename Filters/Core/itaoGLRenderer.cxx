@@ -16,6 +16,8 @@
 
 #include <GL/glcorearb.h> // types, enums and PFN typedefs only (no prototypes)
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <climits>
 #include <cstddef>
@@ -663,6 +665,35 @@ std::unique_ptr<VisibilityBackend> CreateGLBackend(
     return nullptr;
   }
   return backend;
+}
+
+LoadedLibrary OpenLibrary(const char* variable, std::initializer_list<const char*> defaults)
+{
+  LoadedLibrary lib;
+  const char* const forced = std::getenv(variable);
+  std::vector<std::string> names;
+  if (forced && *forced)
+  {
+    lib.Forced = true;
+    names.emplace_back(forced);
+  }
+  else
+  {
+    names.assign(defaults.begin(), defaults.end());
+  }
+  for (const std::string& name : names)
+  {
+    lib.Handle = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (lib.Handle)
+    {
+      lib.Name = name;
+      return lib;
+    }
+    const char* why = dlerror();
+    lib.Tried += (lib.Tried.empty() ? "" : ", ") + name;
+    lib.Reasons += std::string(lib.Reasons.empty() ? "" : "; ") + (why ? why : name + ": not found");
+  }
+  return lib;
 }
 
 } // namespace itao

@@ -19,6 +19,7 @@
 
 #include "itaoVisibility.h"
 
+#include <initializer_list>
 #include <memory>
 #include <string>
 
@@ -73,6 +74,25 @@ public:
  */
 std::unique_ptr<VisibilityBackend> CreateGLBackend(
   std::unique_ptr<GLContextProvider> context, std::string& error);
+
+/// A run-time loaded library (OSMesa, EGL), found by OpenLibrary.
+struct LoadedLibrary
+{
+  void* Handle = nullptr;
+  std::string Name;    ///< the name that loaded
+  bool Forced = false; ///< the name came from the environment variable
+  std::string Tried;   ///< on failure: the names tried, comma separated
+  std::string Reasons; ///< on failure: dlerror() of each, semicolon separated
+};
+
+/**
+ * dlopen()s the library that the environment variable `variable` names, or
+ * else the first of `defaults` that loads. It is deliberately never
+ * dlclose()d: Mesa, LLVM and the drivers register exit handlers and
+ * thread-local state that do not survive being unloaded; loading it again
+ * only bumps dlopen's reference count.
+ */
+LoadedLibrary OpenLibrary(const char* variable, std::initializer_list<const char*> defaults);
 
 } // namespace itao
 

@@ -60,46 +60,19 @@ struct OSMesaAPI
   PFNOSMESAGETPROCADDRESS GetProcAddress = nullptr;
 };
 
-/**
- * dlopen()s libOSMesa and fetches the four OSMesa entry points. The library is
- * deliberately never dlclose()d: Mesa and LLVM register exit handlers and
- * thread-local state that do not survive being unloaded. Repeated loads only
- * bump dlopen's reference count.
- */
+/// dlopen()s libOSMesa (OpenLibrary) and fetches the four OSMesa entry points.
 bool LoadOSMesa(OSMesaAPI& api, std::string& error)
 {
-  const char* const defaults[] = { "libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so" };
-  const char* const forced = std::getenv("ITAO_OSMESA_LIBRARY");
-  std::vector<std::string> names;
-  if (forced && *forced)
-  {
-    names.emplace_back(forced);
-  }
-  else
-  {
-    names.assign(std::begin(defaults), std::end(defaults));
-  }
-
-  void* handle = nullptr;
-  std::string tried, reasons;
-  for (const std::string& name : names)
-  {
-    handle = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (handle)
-    {
-      api.LibraryName = name;
-      break;
-    }
-    const char* why = dlerror();
-    tried += (tried.empty() ? "" : ", ") + name;
-    reasons += std::string(reasons.empty() ? "" : "; ") + (why ? why : name + ": not found");
-  }
-  const std::string hint = forced && *forced
+  const LoadedLibrary lib =
+    OpenLibrary("ITAO_OSMESA_LIBRARY", { "libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so" });
+  void* handle = lib.Handle;
+  api.LibraryName = lib.Name;
+  const std::string hint = lib.Forced
     ? " (from ITAO_OSMESA_LIBRARY); install the Debian package libosmesa6 or fix ITAO_OSMESA_LIBRARY"
     : "; install the Debian package libosmesa6";
   if (!handle)
   {
-    error = "OSMesa backend: could not load " + tried + " (" + reasons + ")" + hint;
+    error = "OSMesa backend: could not load " + lib.Tried + " (" + lib.Reasons + ")" + hint;
     return false;
   }
 

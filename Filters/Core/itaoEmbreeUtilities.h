@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file itaoEmbreeUtilities.h
+ * @brief Small helpers shared by the code that uses Embree 3 (internal to Core).
+ */
+#ifndef itaoEmbreeUtilities_h
+#define itaoEmbreeUtilities_h
+
+#include <embree3/rtcore.h>
+
+#include <string>
+
+namespace itao
+{
+
+/// Words for an Embree error code.
+inline std::string EmbreeErrorName(RTCError code)
+{
+  switch (code)
+  {
+    case RTC_ERROR_NONE:
+      return "no error";
+    case RTC_ERROR_INVALID_ARGUMENT:
+      return "invalid argument";
+    case RTC_ERROR_INVALID_OPERATION:
+      return "invalid operation";
+    case RTC_ERROR_OUT_OF_MEMORY:
+      return "out of memory";
+    case RTC_ERROR_UNSUPPORTED_CPU:
+      return "unsupported CPU";
+    case RTC_ERROR_CANCELLED:
+      return "cancelled";
+    default:
+      return "unknown error";
+  }
+}
+
+} // namespace itao
+
+#endif
