@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -128,5 +129,69 @@ TEST_F(CLI, BadInputExitsNonZeroAndWritesNothing)
   // An output that cannot be written (its folder does not exist).
   EXPECT_EQ(Itao(itaotest::DataFile("cup.obj") + " -o " + Out + "/no/such/folder/x.vtp --subdivision 0 --resolution 32", err), 1);
   EXPECT_NE(err.find("cannot write"), std::string::npos) << err;
+  EXPECT_FALSE(Exists(vtp));
+}
+
+// The options added with importance, saliency, classic AO and the viewpoint output.
+TEST_F(CLI, ImportanceClassicAOAndViewpointOptions)
+{
+  const std::string vtp = Out + "/opts.vtp", views = Out + "/opts-views.vtp",
+                    weights = Out + "/weights.txt";
+  const std::string base = itaotest::DataFile("cup.obj") + " -q --subdivision 1 --resolution 64 -o " + vtp;
+  std::string err;
+  auto read = [](const std::string& f) {
+    vtkNew<vtkXMLPolyDataReader> r;
+    r->SetFileName(f.c_str());
+    r->Update();
+    vtkSmartPointer<vtkPolyData> pd = r->GetOutput();
+    return pd;
+  };
+
+  // Best views + saliency + classic AO + the viewpoint sphere.
+  ASSERT_EQ(Itao(base + " --importance best-views --best-views 2 --saliency --classic-ao "
+                  "--classic-ao-samples 16 --viewpoints " + views,
+              err),
+    0)
+    << err;
+  auto out = read(vtp);
+  auto sphere = read(views);
+  EXPECT_EQ(itaotest::CellArray(out, "Saliency").size(), 6144u);
+  const auto classic = itaotest::CellArray(out, "ClassicAO");
+  ASSERT_EQ(classic.size(), 6144u);
+  for (double c : classic)
+  {
+    EXPECT_GE(c, 0.0);
+    EXPECT_LE(c, 1.0);
+  }
+  ASSERT_EQ(sphere->GetNumberOfPoints(), 42);
+  const auto rank = itaotest::PointArray(sphere, "BestViewRank");
+  ASSERT_EQ(rank.size(), 42u);
+  EXPECT_EQ(std::count(rank.begin(), rank.end(), 1.0), 1);
+  EXPECT_EQ(std::count(rank.begin(), rank.end(), 2.0), 1);
+  const auto pv = itaotest::PointArray(sphere, "ViewpointProbability");
+  double sum = 0.0;
+  for (double p : pv)
+  {
+    sum += p;
+  }
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+
+  // Custom weights from a file: all on viewpoint 0.
+  {
+    std::ofstream w(weights);
+    for (int v = 0; v < 42; ++v)
+    {
+      w << (v == 0 ? 1.0 : 0.0) << "\n";
+    }
+  }
+  ASSERT_EQ(Itao(base + " --importance custom --weights " + weights + " --viewpoints " + views, err), 0)
+    << err;
+  const auto pv1 = itaotest::PointArray(read(views), "ViewpointProbability");
+  EXPECT_DOUBLE_EQ(pv1[0], 1.0);
+  // A wrong number of weights is an error with the reason, and nothing is written.
+  std::ofstream(weights) << "1\n2\n";
+  std::remove(vtp.c_str());
+  EXPECT_EQ(Itao(base + " --importance custom --weights " + weights, err), 1);
+  EXPECT_NE(err.find("42"), std::string::npos) << err;
   EXPECT_FALSE(Exists(vtp));
 }
