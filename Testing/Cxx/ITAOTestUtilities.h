@@ -18,7 +18,12 @@
 #include "vtkSmartPointer.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <string>
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <vector>
 
 namespace itaotest
@@ -153,6 +158,27 @@ inline double Pearson(const std::vector<double>& a, const std::vector<double>& b
   }
   const double cov = sab - sa * sb / n, va = saa - sa * sa / n, vb = sbb - sb * sb / n;
   return cov / std::sqrt(va * vb);
+}
+
+#ifdef ITAO_EXECUTABLE
+/**
+ * Runs the itao program with `args`; returns its exit code and fills `err`
+ * with what it printed on stderr (kept in `stderrFile`).
+ */
+inline int RunItao(const std::string& args, std::string& err, const std::string& stderrFile)
+{
+  const std::string cmd = std::string(ITAO_EXECUTABLE) + " " + args + " 2>" + stderrFile;
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(stderrFile);
+  err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+#endif
+
+inline bool FileExists(const std::string& f)
+{
+  struct stat st;
+  return stat(f.c_str(), &st) == 0;
 }
 
 } // namespace itaotest

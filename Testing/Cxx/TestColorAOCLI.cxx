@@ -19,18 +19,13 @@ const std::string Out = ITAO_TEST_OUTPUT_DIR;
 
 bool Exists(const std::string& f)
 {
-  struct stat st;
-  return stat(f.c_str(), &st) == 0;
+  return itaotest::FileExists(f);
 }
 
+/// Runs itao with `args`; returns its exit code and fills `err` with its stderr.
 int Itao(const std::string& args, std::string& err)
 {
-  const std::string errFile = Out + "/color-stderr.txt";
-  const std::string cmd = std::string(ITAO_EXECUTABLE) + " " + args + " 2>" + errFile;
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(errFile);
-  err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return itaotest::RunItao(args, err, Out + "/color-stderr.txt");
 }
 }
 
