@@ -17,6 +17,8 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -174,6 +176,23 @@ inline int RunItao(const std::string& args, std::string& err, const std::string&
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 #endif
+
+/// A filter on `backend` with the given viewpoint subdivision and resolution.
+inline vtkSmartPointer<vtkInformationAmbientOcclusion> MakeFilter(
+  int backend, int subdivision, int resolution)
+{
+  auto f = vtkSmartPointer<vtkInformationAmbientOcclusion>::New();
+  f->SetBackend(backend);
+  f->SetViewpointSubdivision(subdivision);
+  f->SetResolution(resolution);
+  return f;
+}
+
+/// The name of a test instantiated over backends (gtest's name generator).
+inline std::string BackendParamName(const ::testing::TestParamInfo<int>& info)
+{
+  return vtkInformationAmbientOcclusion::GetBackendName(info.param);
+}
 
 inline bool FileExists(const std::string& f)
 {

@@ -41,10 +41,6 @@ protected:
   }
 };
 
-std::string BackendName(const ::testing::TestParamInfo<int>& info)
-{
-  return vtkInformationAmbientOcclusion::GetBackendName(info.param);
-}
 
 /// Component k of every tuple of a cell (or point) array.
 std::vector<double> Component(vtkDataArray* a, int k)
@@ -349,4 +345,4 @@ TEST_P(ColorAO, BadTextureFiles)
 INSTANTIATE_TEST_SUITE_P(Backend, ColorAO,
   ::testing::Values(int(vtkInformationAmbientOcclusion::OSMESA),
     int(vtkInformationAmbientOcclusion::EMBREE)),
-  BackendName);
+  itaotest::BackendParamName);

@@ -27,10 +27,7 @@ class Backends : public ::testing::TestWithParam<int>
 protected:
   vtkSmartPointer<vtkInformationAmbientOcclusion> Make(int subdivision, int resolution)
   {
-    auto f = vtkSmartPointer<vtkInformationAmbientOcclusion>::New();
-    f->SetBackend(this->GetParam());
-    f->SetViewpointSubdivision(subdivision);
-    f->SetResolution(resolution);
+    auto f = itaotest::MakeFilter(this->GetParam(), subdivision, resolution);
     return f;
   }
   vtkPolyData* Run(vtkInformationAmbientOcclusion* f, vtkPolyData* input)
@@ -43,10 +40,6 @@ protected:
   }
 };
 
-std::string BackendName(const ::testing::TestParamInfo<int>& info)
-{
-  return vtkInformationAmbientOcclusion::GetBackendName(info.param);
-}
 
 /// The icosphere of the given level as polydata of radius r.
 vtkSmartPointer<vtkPolyData> Sphere(int level, double r)
@@ -360,4 +353,4 @@ TEST_P(Backends, VerticesAndLinesAreNotSurface)
 
 INSTANTIATE_TEST_SUITE_P(ITAO, Backends,
   ::testing::Values(vtkInformationAmbientOcclusion::OSMESA, vtkInformationAmbientOcclusion::EMBREE),
-  BackendName);
+  itaotest::BackendParamName);

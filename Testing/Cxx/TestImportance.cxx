@@ -31,10 +31,7 @@ protected:
   bool Computed = false;
   vtkSmartPointer<vtkInformationAmbientOcclusion> Make(int subdivision, int resolution)
   {
-    auto f = vtkSmartPointer<vtkInformationAmbientOcclusion>::New();
-    f->SetBackend(this->GetParam());
-    f->SetViewpointSubdivision(subdivision);
-    f->SetResolution(resolution);
+    auto f = itaotest::MakeFilter(this->GetParam(), subdivision, resolution);
     return f;
   }
   vtkPolyData* Run(vtkInformationAmbientOcclusion* f, vtkPolyData* input)
@@ -49,10 +46,6 @@ protected:
   }
 };
 
-std::string BackendName(const ::testing::TestParamInfo<int>& info)
-{
-  return vtkInformationAmbientOcclusion::GetBackendName(info.param);
-}
 
 vtkSmartPointer<vtkPolyData> Triangulated(vtkPolyData* pd)
 {
@@ -497,4 +490,4 @@ TEST_P(Importance, BadCustomWeightsAreAnError)
 
 INSTANTIATE_TEST_SUITE_P(ITAO, Importance,
   ::testing::Values(vtkInformationAmbientOcclusion::OSMESA, vtkInformationAmbientOcclusion::EMBREE),
-  BackendName);
+  itaotest::BackendParamName);

@@ -26,19 +26,12 @@ class Execution : public ::testing::TestWithParam<int>
 protected:
   vtkSmartPointer<vtkInformationAmbientOcclusion> Make(int subdivision, int resolution)
   {
-    auto f = vtkSmartPointer<vtkInformationAmbientOcclusion>::New();
-    f->SetBackend(this->GetParam());
-    f->SetViewpointSubdivision(subdivision);
-    f->SetResolution(resolution);
+    auto f = itaotest::MakeFilter(this->GetParam(), subdivision, resolution);
     f->SetNumberOfThreads(1);
     return f;
   }
 };
 
-std::string BackendName(const ::testing::TestParamInfo<int>& info)
-{
-  return vtkInformationAmbientOcclusion::GetBackendName(info.param);
-}
 
 vtkSmartPointer<vtkPolyData> Scene()
 {
@@ -264,4 +257,4 @@ TEST_P(Execution, RepeatedRunsDoNotLeak)
 
 INSTANTIATE_TEST_SUITE_P(ITAO, Execution,
   ::testing::Values(vtkInformationAmbientOcclusion::OSMESA, vtkInformationAmbientOcclusion::EMBREE),
-  BackendName);
+  itaotest::BackendParamName);

@@ -93,10 +93,7 @@ class Reliability : public ::testing::TestWithParam<int>
 protected:
   vtkSmartPointer<vtkInformationAmbientOcclusion> Make(int subdivision = 1, int resolution = 96)
   {
-    auto f = vtkSmartPointer<vtkInformationAmbientOcclusion>::New();
-    f->SetBackend(this->GetParam());
-    f->SetViewpointSubdivision(subdivision);
-    f->SetResolution(resolution);
+    auto f = itaotest::MakeFilter(this->GetParam(), subdivision, resolution);
     return f;
   }
   /// Runs `f` on `input`; the output is a copy that survives the filter.
@@ -110,10 +107,6 @@ protected:
   }
 };
 
-std::string BackendName(const ::testing::TestParamInfo<int>& info)
-{
-  return vtkInformationAmbientOcclusion::GetBackendName(info.param);
-}
 
 vtkSmartPointer<vtkPolyData> UnitBox(int n = 2)
 {
@@ -564,7 +557,7 @@ TEST_P(Reliability, CompositeBlocksOccludeEachOther)
 
 INSTANTIATE_TEST_SUITE_P(ITAO, Reliability,
   ::testing::Values(vtkInformationAmbientOcclusion::OSMESA, vtkInformationAmbientOcclusion::EMBREE),
-  BackendName);
+  itaotest::BackendParamName);
 
 // A missing OSMesa library: a clear error naming the package, the geometry
 // passes through without AO arrays; Embree is unaffected; itao says what to
