@@ -86,7 +86,7 @@ set_tests_properties(TestPluginScreenshot TestPluginGUI TestExampleAmbientOcclus
 
 # Parallel ParaView: mpirun -np 2 and 3 pvbatch, pieces from RedistributeDataSet
 # (3 ranks, 5 partitions: unequal pieces), against the serial itao result.
-find_program(ITAO_MPIEXEC NAMES mpiexec mpirun)
+find_program(ITAO_MPIEXEC NAMES mpiexec mpirun REQUIRED) # Debian: openmpi-bin
 if (ITAO_MPIEXEC)
   add_test(NAME ITAODistributedReference
     COMMAND itao "${data}/cup.obj" -o "${CMAKE_CURRENT_BINARY_DIR}/cup-distributed-reference.vtp"
