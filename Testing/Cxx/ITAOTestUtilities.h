@@ -4,6 +4,8 @@
 
 #include "vtkInformationAmbientOcclusion.h"
 
+#include "itaoTypes.h"
+
 #include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -19,6 +21,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -176,6 +179,62 @@ inline int RunItao(const std::string& args, std::string& err, const std::string&
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 #endif
+
+/// The icosphere of `level` (itao::MakeIcosphere) as triangles of radius `r`.
+inline vtkSmartPointer<vtkPolyData> Icosphere(int level, double r = 1.0)
+{
+  std::vector<double> p;
+  std::vector<uint32_t> t;
+  itao::MakeIcosphere(level, p, t);
+  vtkNew<vtkPoints> pts;
+  for (std::size_t i = 0; i < p.size(); i += 3)
+  {
+    pts->InsertNextPoint(r * p[i], r * p[i + 1], r * p[i + 2]);
+  }
+  vtkNew<vtkCellArray> polys;
+  for (std::size_t i = 0; i < t.size(); i += 3)
+  {
+    const vtkIdType ids[3] = { t[i], t[i + 1], t[i + 2] };
+    polys->InsertNextCell(3, ids);
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(pts);
+  pd->SetPolys(polys);
+  return pd;
+}
+
+/// Means of a cell array over two regions of Data/cup.obj.
+struct CupRegions
+{
+  double InnerBottom = 0.0; ///< cells at z = 0.08 (the inside floor), r < 0.9
+  double OuterWall = 0.0;   ///< cells at r > 0.99, 0 < z < 1.2
+  int InnerBottomCells = 0;
+  int OuterWallCells = 0;
+};
+
+inline CupRegions CupRegionMeans(vtkPolyData* cup, const std::vector<double>& values)
+{
+  CupRegions m;
+  for (vtkIdType c = 0; c < cup->GetNumberOfCells(); ++c)
+  {
+    double x[3];
+    CellCentroid(cup, c, x);
+    const double r = std::hypot(x[0], x[1]);
+    if (std::fabs(x[2] - 0.08) < 1e-6 && r < 0.9)
+    {
+      m.InnerBottom += values[c];
+      ++m.InnerBottomCells;
+    }
+    else if (r > 0.99 && x[2] > 0.0 && x[2] < 1.2)
+    {
+      m.OuterWall += values[c];
+      ++m.OuterWallCells;
+    }
+  }
+  m.InnerBottom /= std::max(1, m.InnerBottomCells);
+  m.OuterWall /= std::max(1, m.OuterWallCells);
+  return m;
+}
 
 /// A filter on `backend` with the given viewpoint subdivision and resolution.
 inline vtkSmartPointer<vtkInformationAmbientOcclusion> MakeFilter(

@@ -263,28 +263,10 @@ TEST(ClassicAO, CupInnerBottomDarkerThanOuterWall)
   ASSERT_EQ(cup->GetNumberOfCells(), 6144);
   auto f = Make(64);
   const auto ao = CellArray(RunFilter(f, cup), "ClassicAO");
-  double bottom = 0, wall = 0;
-  int nb = 0, nw = 0;
-  for (vtkIdType c = 0; c < cup->GetNumberOfCells(); ++c)
-  {
-    double x[3];
-    itaotest::CellCentroid(cup, c, x);
-    const double r = std::hypot(x[0], x[1]);
-    if (std::fabs(x[2] - 0.08) < 1e-6 && r < 0.9)
-    {
-      bottom += ao[c];
-      ++nb;
-    }
-    else if (r > 0.99 && x[2] > 0.0 && x[2] < 1.2)
-    {
-      wall += ao[c];
-      ++nw;
-    }
-  }
-  ASSERT_GT(nb, 100);
-  ASSERT_GT(nw, 500);
-  bottom /= nb;
-  wall /= nw;
+  const itaotest::CupRegions regions = itaotest::CupRegionMeans(cup, ao);
+  ASSERT_GT(regions.InnerBottomCells, 100);
+  ASSERT_GT(regions.OuterWallCells, 500);
+  const double bottom = regions.InnerBottom, wall = regions.OuterWall;
   std::cout << "cup mean ClassicAO: inner bottom " << bottom << ", outer wall " << wall << "\n";
   EXPECT_LT(bottom, 0.5);
   EXPECT_GT(wall, 0.9);

@@ -53,28 +53,6 @@ std::vector<double> Component(vtkDataArray* a, int k)
   return v;
 }
 
-vtkSmartPointer<vtkPolyData> Sphere(int level)
-{
-  std::vector<double> p;
-  std::vector<uint32_t> t;
-  itao::MakeIcosphere(level, p, t);
-  vtkNew<vtkPoints> pts;
-  for (std::size_t i = 0; i < p.size(); i += 3)
-  {
-    pts->InsertNextPoint(p[i], p[i + 1], p[i + 2]);
-  }
-  vtkNew<vtkCellArray> polys;
-  for (std::size_t i = 0; i < t.size(); i += 3)
-  {
-    const vtkIdType ids[3] = { t[i], t[i + 1], t[i + 2] };
-    polys->InsertNextCell(3, ids);
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(pts);
-  pd->SetPolys(polys);
-  return pd;
-}
-
 /// Collects the filter's error messages.
 struct Errors
 {
@@ -207,7 +185,7 @@ TEST_P(ColorAO, RedSkyBlueGround)
 {
   const std::string tex = this->File("red-blue.png");
   ASSERT_TRUE(itaotest::WriteRedBlue(tex, 64, 32));
-  auto sphere = Sphere(3);
+  auto sphere = itaotest::Icosphere(3);
   auto f = this->Make(tex);
   f->SetInputData(sphere);
   f->Update();

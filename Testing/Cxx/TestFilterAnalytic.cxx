@@ -40,30 +40,6 @@ protected:
   }
 };
 
-
-/// The icosphere of the given level as polydata of radius r.
-vtkSmartPointer<vtkPolyData> Sphere(int level, double r)
-{
-  std::vector<double> p;
-  std::vector<uint32_t> t;
-  itao::MakeIcosphere(level, p, t);
-  vtkNew<vtkPoints> pts;
-  for (std::size_t i = 0; i < p.size(); i += 3)
-  {
-    pts->InsertNextPoint(r * p[i], r * p[i + 1], r * p[i + 2]);
-  }
-  vtkNew<vtkCellArray> polys;
-  for (std::size_t i = 0; i < t.size(); i += 3)
-  {
-    const vtkIdType ids[3] = { t[i], t[i + 1], t[i + 2] };
-    polys->InsertNextCell(3, ids);
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(pts);
-  pd->SetPolys(polys);
-  return pd;
-}
-
 } // namespace
 
 // Test 2: sum_v p(v) VMI(v) = sum_o p(o) PMI(o) = I(V,O) to 1e-9 relative, on a real mesh.
@@ -164,28 +140,10 @@ TEST_P(Backends, CupInnerBottomDarkerThanOuterWall)
   auto f = this->Make(3, 256);
   vtkPolyData* out = this->Run(f, cup);
   const auto ao = CellArray(out, "InformationAO");
-  double bottom = 0, wall = 0;
-  int nb = 0, nw = 0;
-  for (vtkIdType c = 0; c < cup->GetNumberOfCells(); ++c)
-  {
-    double x[3];
-    itaotest::CellCentroid(cup, c, x);
-    const double r = std::hypot(x[0], x[1]);
-    if (std::fabs(x[2] - 0.08) < 1e-6 && r < 0.9)
-    {
-      bottom += ao[c];
-      ++nb;
-    }
-    else if (r > 0.99 && x[2] > 0.0 && x[2] < 1.2)
-    {
-      wall += ao[c];
-      ++nw;
-    }
-  }
-  ASSERT_GT(nb, 100);
-  ASSERT_GT(nw, 500);
-  bottom /= nb;
-  wall /= nw;
+  const itaotest::CupRegions regions = itaotest::CupRegionMeans(cup, ao);
+  ASSERT_GT(regions.InnerBottomCells, 100);
+  ASSERT_GT(regions.OuterWallCells, 500);
+  const double bottom = regions.InnerBottom, wall = regions.OuterWall;
   std::cout << "cup mean InformationAO: inner bottom " << bottom << ", outer wall " << wall << "\n";
   // Measured (642 views, 256 px): bottom 0.26, wall 0.71.
   EXPECT_LT(bottom, wall - 0.3);
@@ -196,7 +154,7 @@ TEST_P(Backends, CupInnerBottomDarkerThanOuterWall)
 // varies by hundredths of a bit, well under the 1-bit normalisation floor).
 TEST_P(Backends, SphereIsUniform)
 {
-  auto sphere = Sphere(5, 2.5); // 20480 triangles
+  auto sphere = itaotest::Icosphere(5, 2.5); // 20480 triangles
   auto f = this->Make(3, 512);
   vtkPolyData* out = this->Run(f, sphere);
   const auto ao = CellArray(out, "InformationAO");
