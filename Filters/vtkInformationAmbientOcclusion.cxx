@@ -779,6 +779,8 @@ int vtkInformationAmbientOcclusion::RequestData(
                                                 : itao::Projection::Perspective;
     opt.Resolution = this->Resolution;
     opt.SolidAngleWeighting = this->PixelWeighting == SOLID_ANGLE;
+    opt.Estimator =
+      this->AreaEstimator == PIXELS ? itao::AreaEstimator::Pixels : itao::AreaEstimator::Analytic;
     opt.CullBackFaces = this->CullBackFaces;
     opt.Importance = static_cast<itao::ImportanceMode>(this->ImportanceMode);
     opt.NumberOfBestViews = this->NumberOfBestViews;
@@ -1161,6 +1163,8 @@ void vtkInformationAmbientOcclusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Resolution: " << this->Resolution << "\n";
   os << indent << "PixelWeighting: "
      << (this->PixelWeighting == PIXEL_COUNT ? "PixelCount" : "SolidAngle") << "\n";
+  os << indent << "AreaEstimator: " << (this->AreaEstimator == PIXELS ? "Pixels" : "Analytic")
+     << "\n";
   os << indent << "CullBackFaces: " << (this->CullBackFaces ? "On" : "Off") << "\n";
   os << indent << "ImportanceMode: " << this->ImportanceMode << "\n";
   os << indent << "NumberOfBestViews: " << this->NumberOfBestViews << "\n";

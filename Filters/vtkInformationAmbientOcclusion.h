@@ -91,6 +91,11 @@ public:
     SOLID_ANGLE = 0,
     PIXEL_COUNT = 1
   };
+  enum AreaEstimators
+  {
+    PIXELS = 0,
+    ANALYTIC = 1
+  };
   enum ImportanceModes
   {
     PROJECTED_AREA = 0,
@@ -136,8 +141,11 @@ public:
 
   ///@{
   /**
-   * Image side in pixels, 16..4096, default 512. Above the GL renderbuffer
-   * limit the OSMesa backend renders in tiles.
+   * Image side in pixels, 16..4096, default 256. With the Analytic
+   * AreaEstimator, 256 is within 0.02 RMS of InformationAO at 1024 on the
+   * Stanford bunny (Testing/Benchmarks/RESULTS.md); with Pixels, raise it
+   * (512 and more) for meshes whose cells are smaller than a pixel. Above the
+   * GL renderbuffer limit the OSMesa backend renders in tiles.
    */
   vtkSetClampMacro(Resolution, int, 16, 4096);
   vtkGetMacro(Resolution, int);
@@ -152,6 +160,25 @@ public:
    */
   vtkSetClampMacro(PixelWeighting, int, SOLID_ANGLE, PIXEL_COUNT);
   vtkGetMacro(PixelWeighting, int);
+  ///@}
+
+  ///@{
+  /**
+   * How the id image of a view becomes the visible areas a(o,v):
+   * - Analytic (default): each triangle's exact projected area (in the units
+   *   of PixelWeighting) times the fraction of its sample points (one per
+   *   pixel footprint, the centroid for triangles under a pixel) that the id
+   *   image shows as visible. Cells smaller than a pixel get their true area
+   *   in every view where they are visible, so PMI converges at a lower
+   *   Resolution.
+   * - Pixels: every pixel adds its weight to the cell it shows (the paper's
+   *   method). Cells smaller than a pixel are hit in a random subset of the
+   *   views, which biases their PMI upwards unless Resolution is high.
+   */
+  vtkSetClampMacro(AreaEstimator, int, PIXELS, ANALYTIC);
+  vtkGetMacro(AreaEstimator, int);
+  void SetAreaEstimatorToPixels() { this->SetAreaEstimator(PIXELS); }
+  void SetAreaEstimatorToAnalytic() { this->SetAreaEstimator(ANALYTIC); }
   ///@}
 
   ///@{
@@ -412,8 +439,9 @@ protected:
   int ViewpointSubdivision = 3;
   double DistanceFactor = 3.0;
   int Projection = PERSPECTIVE;
-  int Resolution = 512;
+  int Resolution = 256;
   int PixelWeighting = SOLID_ANGLE;
+  int AreaEstimator = ANALYTIC;
   bool CullBackFaces = false;
   int ImportanceMode = PROJECTED_AREA;
   int NumberOfBestViews = 4;

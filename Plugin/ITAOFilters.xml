@@ -133,13 +133,15 @@ same).
       <IntVectorProperty name="Resolution"
                          command="SetResolution"
                          number_of_elements="1"
-                         default_values="512">
+                         default_values="256">
         <IntRangeDomain name="range" min="16" max="4096" />
         <Documentation>
 Side in pixels of the image rendered from each viewpoint (16 to 4096). Default
-512. Raise it for meshes with many small cells (cells smaller than a pixel are
-missed, get NaN PMI and AO 0); lower it (128, 256) for previews. Above the GL
-renderbuffer limit the OSMesa backend renders in tiles.
+256: with the Analytic area estimator that is within 0.02 RMS of InformationAO
+at four times the resolution on the Stanford bunny. Lower it (64, 128) for
+previews; with the Pixels estimator raise it (512 and more) for meshes whose
+cells are smaller than a pixel. Above the GL renderbuffer limit the OSMesa
+backend renders in tiles.
         </Documentation>
       </IntVectorProperty>
 
@@ -158,6 +160,28 @@ How a pixel counts in the visible area a(o,v): SolidAngle (default; the
 pixel's solid angle seen from the viewpoint, the area on the sphere of
 directions) or PixelCount (every pixel counts 1, as the paper's implementation
 did; choose it to reproduce the paper's numbers).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="AreaEstimator"
+                         label="Area Estimator"
+                         command="SetAreaEstimator"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Pixels" />
+          <Entry value="1" text="Analytic" />
+        </EnumerationDomain>
+        <Documentation>
+How the visible area a(o,v) of a cell is measured in each view's id image.
+Analytic (default): the cell's exact projected area (in the units of Pixel
+Weighting) times the fraction of its sample points (one per pixel footprint,
+the centroid for triangles smaller than a pixel) that the image shows as
+visible; cells smaller than a pixel get their true area in every view that
+sees them, so PMI converges at a lower Resolution. Pixels: every pixel adds its
+weight to the cell it shows (the paper's method); cells smaller than a pixel
+are hit in a random subset of the views, which biases their PMI upwards.
         </Documentation>
       </IntVectorProperty>
 
@@ -471,6 +495,7 @@ visible cells, below 1 the rarely seen ones.
       <PropertyGroup label="Visibility">
         <Property name="Resolution" />
         <Property name="PixelWeighting" />
+        <Property name="AreaEstimator" />
         <Property name="CullBackFaces" />
         <Property name="Backend" />
         <Property name="NumberOfThreads" />

@@ -59,11 +59,13 @@ const char* Usage =
   "  --png-size N          picture side in pixels (default 800)\n"
   "  --viewpoints FILE     also write the viewpoint sphere (VMI, p(v), ...) as .vtp\n"
   "  --subdivision S       viewpoint icosphere level 0..5 (default 3: 642 viewpoints)\n"
-  "  --resolution R        image side per viewpoint, 16..4096 (default 512)\n"
+  "  --resolution R        image side per viewpoint, 16..4096 (default 256)\n"
   "  --backend B           osmesa (default), embree, crosscheck or egl (GPU via EGL)\n"
   "  --distance D          camera distance in bounding-sphere radii (default 3)\n"
   "  --orthographic        orthographic cameras (default perspective)\n"
   "  --pixel-count         count pixels as 1 instead of their solid angle\n"
+  "  --area-estimator E    analytic (default: projected area of each triangle x the\n"
+  "                        visibility of its sample points) or pixels (count the pixels)\n"
   "  --cull-back-faces     back faces are invisible\n"
   "  --importance M        projected-area (default), uniform, best-views, salient-views, custom\n"
   "  --best-views N        views selected by best-views/salient-views (default 4)\n"
@@ -552,6 +554,20 @@ int main(int argc, char* argv[])
       filter->SetProjectionToOrthographic();
     else if (a == "--pixel-count")
       filter->SetPixelWeighting(vtkInformationAmbientOcclusion::PIXEL_COUNT);
+    else if (a == "--area-estimator")
+    {
+      const std::string e = need(i);
+      if (e == "analytic")
+        filter->SetAreaEstimatorToAnalytic();
+      else if (e == "pixels")
+        filter->SetAreaEstimatorToPixels();
+      else
+      {
+        std::fprintf(stderr, "itao: --area-estimator must be analytic or pixels, not '%s'\n",
+          e.c_str());
+        return 2;
+      }
+    }
     else if (a == "--cull-back-faces")
       filter->CullBackFacesOn();
     else if (a == "--best-views")

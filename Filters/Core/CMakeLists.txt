@@ -4,6 +4,7 @@
 # tests, benchmarks and fuzz driver link directly.
 add_library(ITAOCore STATIC
   itaoTypes.cxx
+  itaoAreaEstimator.cxx
   itaoChannel.cxx
   itaoEngine.cxx
   itaoImportance.cxx
@@ -23,3 +24,10 @@ target_include_directories(ITAOCore PUBLIC
 target_link_libraries(ITAOCore
   PUBLIC Threads::Threads
   PRIVATE ${CMAKE_DL_LIBS} ITAO::embree ITAO::opencv)
+# The estimator's loops vectorise only when the compiler may assume that
+# sqrt sets no errno and that float compares do not trap (neither changes a
+# result: ITAO never reads errno or floating-point exception flags).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(itaoAreaEstimator.cxx PROPERTIES
+    COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+endif()

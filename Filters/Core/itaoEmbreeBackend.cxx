@@ -326,6 +326,14 @@ public:
 
   bool Render(const Camera& cam, uint32_t* image, std::string& error) override
   {
+    return this->RenderWithDepth(cam, image, nullptr, error);
+  }
+
+  bool ProvidesDepth() const override { return true; }
+
+  bool RenderWithDepth(
+    const Camera& cam, uint32_t* image, float* depth, std::string& error) override
+  {
     if (!this->SceneHandle)
     {
       error = "Embree: Render called without a scene";
@@ -359,6 +367,7 @@ public:
     Frame frame;
     frame.Backend = this;
     frame.Image = image;
+    frame.Depth = depth;
     frame.Resolution = R;
     frame.TilesPerRow = (R + TileSize - 1) / TileSize;
     frame.NumberOfTiles = frame.TilesPerRow * frame.TilesPerRow;
@@ -385,6 +394,7 @@ private:
   {
     EmbreeBackend* Backend;
     uint32_t* Image;
+    float* Depth; ///< null: no depth image
     int Resolution;
     int TilesPerRow;
     int NumberOfTiles;
@@ -600,6 +610,26 @@ private:
               alignas(16) uint32_t tmp[PacketWidth];
               _mm_store_si128(reinterpret_cast<__m128i*>(tmp), ids);
               std::copy(tmp, tmp + (R - pi), out);
+            }
+            if (f.Depth && traced)
+            {
+              // tfar is the depth along Forward (the rays' directions have a
+              // Forward component of 1); negated where Ng . d >= 0 (back face).
+              const __m128 ngd = _mm_add_ps(
+                _mm_add_ps(_mm_mul_ps(_mm_load_ps(packet.hit.Ng_x + 4 * q),
+                             _mm_load_ps(packet.ray.dir_x + 4 * q)),
+                  _mm_mul_ps(_mm_load_ps(packet.hit.Ng_y + 4 * q),
+                    _mm_load_ps(packet.ray.dir_y + 4 * q))),
+                _mm_mul_ps(_mm_load_ps(packet.hit.Ng_z + 4 * q),
+                  _mm_load_ps(packet.ray.dir_z + 4 * q)));
+              const __m128 t = _mm_load_ps(packet.ray.tfar + 4 * q);
+              const __m128 back = _mm_cmpge_ps(ngd, _mm_setzero_ps());
+              const __m128 signedDepth =
+                _mm_xor_ps(t, _mm_and_ps(back, _mm_set1_ps(-0.0f)));
+              float* depthOut = f.Depth + static_cast<std::size_t>(pj + q) * R + pi;
+              alignas(16) float tmp[PacketWidth];
+              _mm_store_ps(tmp, signedDepth);
+              std::copy(tmp, tmp + std::min(PacketWidth, R - pi), depthOut);
             }
           }
         }

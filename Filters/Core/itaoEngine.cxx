@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <future>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
 #include <thread>
 #include <limits>
 #include <memory>
@@ -63,8 +65,97 @@ struct Track
   Result* Out = nullptr;
   std::vector<uint32_t> Image;   ///< the render target
   std::vector<uint32_t> Pending; ///< the previous view's image, being histogrammed
+  /// The backend's depth images (analytic estimator, backends with ProvidesDepth).
+  std::vector<float> Depth, PendingDepth;
   std::vector<ViewHistogram> Cache;
   InformationChannel Channel;
+};
+
+/// One thread that runs one job at a time (the histograms of view v - 1
+/// while view v renders), kept for the whole run instead of a thread per view.
+class SerialWorker
+{
+public:
+  SerialWorker() = default;
+  SerialWorker(const SerialWorker&) = delete;
+  SerialWorker& operator=(const SerialWorker&) = delete;
+  ~SerialWorker()
+  {
+    if (this->Thread.joinable())
+    {
+      {
+        std::lock_guard<std::mutex> lock(this->Mutex);
+        this->Stop = true;
+      }
+      this->Changed.notify_all();
+      this->Thread.join();
+    }
+  }
+  /// Starts `job` (the previous one must have finished: call Wait first).
+  void Submit(std::function<void()> job)
+  {
+    if (!this->Thread.joinable())
+    {
+      this->Thread = std::thread([this]() { this->Loop(); });
+    }
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      this->Job = std::move(job);
+      this->Busy = true;
+    }
+    this->Changed.notify_all();
+  }
+  /// Waits for the current job, if any; rethrows what it threw.
+  void Wait()
+  {
+    std::unique_lock<std::mutex> lock(this->Mutex);
+    this->Changed.wait(lock, [this]() { return !this->Busy; });
+    if (this->Failure)
+    {
+      std::exception_ptr failure = this->Failure;
+      this->Failure = nullptr;
+      std::rethrow_exception(failure);
+    }
+  }
+
+private:
+  void Loop()
+  {
+    std::unique_lock<std::mutex> lock(this->Mutex);
+    for (;;)
+    {
+      this->Changed.wait(lock, [this]() { return this->Busy || this->Stop; });
+      if (this->Busy)
+      {
+        std::function<void()> job = std::move(this->Job);
+        lock.unlock();
+        std::exception_ptr failure;
+        try
+        {
+          job();
+        }
+        catch (...)
+        {
+          failure = std::current_exception();
+        }
+        lock.lock();
+        this->Failure = failure;
+        this->Busy = false;
+        this->Changed.notify_all();
+      }
+      else
+      {
+        return; // Stop, nothing pending
+      }
+    }
+  }
+  std::thread Thread;
+  std::mutex Mutex;
+  std::condition_variable Changed;
+  std::function<void()> Job;
+  std::exception_ptr Failure;
+  bool Busy = false;
+  bool Stop = false;
 };
 
 double Pearson(const std::vector<double>& a, const std::vector<double>& b)
@@ -156,14 +247,39 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     }
     t.Image.assign(pixels, 0);
     t.Pending.assign(pixels, 0);
+    if (opt.Estimator == AreaEstimator::Analytic && t.Backend->ProvidesDepth())
+    {
+      t.Depth.assign(pixels, 0.0f);
+      t.PendingDepth.assign(pixels, 0.0f);
+    }
     t.Cache.assign(nv, ViewHistogram());
   }
 
   auto camera = [&](std::size_t v) {
     return MakeCamera(&dirs[3 * v], opt.DistanceFactor, opt.Proj, R);
   };
-  const std::vector<double> pixelWeights = PixelWeights(camera(0), opt.SolidAngleWeighting);
+  const bool analytic = opt.Estimator == AreaEstimator::Analytic;
+  const std::vector<double> pixelWeights =
+    analytic ? std::vector<double>() : PixelWeights(camera(0), opt.SolidAngleWeighting);
+  AnalyticAreaEstimator estimator;
+  if (analytic)
+  {
+    estimator.Initialize(
+      input.Triangles, input.TriangleCell, nc, camera(0), opt.SolidAngleWeighting, opt.CullBackFaces);
+  }
   std::vector<double> scratch(nc, 0.0);
+  // a(o,v) of view v from its id image.
+  auto histogram = [&](std::size_t v, const uint32_t* image, const std::vector<float>& depth,
+                     ViewHistogram& out) {
+    if (analytic)
+    {
+      estimator.Build(camera(v), image, depth.empty() ? nullptr : depth.data(), scratch, out);
+    }
+    else
+    {
+      BuildHistogram(image, pixels, pixelWeights, input.TriangleCell, scratch, out);
+    }
+  };
 
   const bool needsSelection =
     opt.Importance == ImportanceMode::BestViews || opt.Importance == ImportanceMode::SalientViews;
@@ -199,7 +315,9 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
 
   auto render = [&](Track& t, std::size_t v) {
     const auto t0 = Clock::now();
-    const bool ok = t.Backend->Render(camera(v), t.Image.data(), error);
+    const bool ok = t.Depth.empty()
+      ? t.Backend->Render(camera(v), t.Image.data(), error)
+      : t.Backend->RenderWithDepth(camera(v), t.Image.data(), t.Depth.data(), error);
     visibilitySeconds += since(t0);
     if (!ok)
     {
@@ -252,7 +370,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     }
     for (auto& t : tracks)
     {
-      BuildHistogram(t.Pending.data(), pixels, pixelWeights, input.TriangleCell, scratch, h);
+      histogram(v, t.Pending.data(), t.PendingDepth, h);
       t.Channel.AddView(v, baseWeight(v, h), h);
       if (cached)
       {
@@ -272,13 +390,8 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       }
     }
   };
-  std::future<void> processing;
-  auto finishProcessing = [&processing]() {
-    if (processing.valid())
-    {
-      processing.get();
-    }
-  };
+  SerialWorker processing;
+  auto finishProcessing = [&processing]() { processing.Wait(); };
   for (std::size_t v = 0; v < nv; ++v)
   {
     if (!owns(v))
@@ -297,8 +410,9 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     for (auto& t : tracks)
     {
       t.Image.swap(t.Pending);
+      t.Depth.swap(t.PendingDepth);
     }
-    processing = std::async(std::launch::async, process, v);
+    processing.Submit([&process, v]() { process(v); });
     if (!step())
     {
       finishProcessing();
@@ -309,6 +423,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   for (auto& t : tracks)
   {
     std::vector<uint32_t>().swap(t.Pending);
+    std::vector<float>().swap(t.PendingDepth);
   }
   if (split)
   {
@@ -332,7 +447,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     {
       return nullptr;
     }
-    BuildHistogram(t.Image.data(), pixels, pixelWeights, input.TriangleCell, scratch, out);
+    histogram(v, t.Image.data(), t.Depth, out);
     return &out;
   };
 

@@ -13,6 +13,7 @@
 #ifndef itaoEngine_h
 #define itaoEngine_h
 
+#include "itaoAreaEstimator.h"
 #include "itaoChannel.h"
 #include "itaoTypes.h"
 #include "itaoVisibility.h"
@@ -40,8 +41,10 @@ struct Options
   int ViewpointSubdivision = 3;   ///< 0..5
   double DistanceFactor = 3.0;    ///< > 1, camera distance in bounding-sphere radii
   Projection Proj = Projection::Perspective;
-  int Resolution = 512;           ///< 16..4096
+  int Resolution = 256;           ///< 16..4096
   bool SolidAngleWeighting = true; ///< false: every pixel counts 1
+  /// How an id image becomes a(o,v) (itaoAreaEstimator.h).
+  AreaEstimator Estimator = AreaEstimator::Analytic;
   bool CullBackFaces = false;
   ImportanceMode Importance = ImportanceMode::ProjectedArea;
   std::vector<double> CustomWeights; ///< Custom: one per viewpoint

@@ -46,6 +46,28 @@ public:
    * Returns false and fills `error` on failure.
    */
   virtual bool Render(const Camera& cam, uint32_t* image, std::string& error) = 0;
+
+  /// True when RenderWithDepth fills a depth image (the analytic area
+  /// estimator then does not compute one from the id image).
+  virtual bool ProvidesDepth() const { return false; }
+
+  /**
+   * Render, and when `depth` is not null also, per pixel showing a triangle,
+   * the depth along Forward of the hit (measured from the eye, or from the
+   * eye's plane for orthographic cameras), negated where the triangle faces
+   * away from the ray. Background pixels of `depth` are undefined.
+   * Backends without ProvidesDepth() fail when `depth` is not null.
+   */
+  virtual bool RenderWithDepth(
+    const Camera& cam, uint32_t* image, float* depth, std::string& error)
+  {
+    if (depth)
+    {
+      error = std::string(this->GetName()) + ": no depth output";
+      return false;
+    }
+    return this->Render(cam, image, error);
+  }
 };
 
 /**

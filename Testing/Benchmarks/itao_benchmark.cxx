@@ -3,6 +3,8 @@
 //
 //   itao_benchmark MESH [--backend osmesa|embree|egl] [--subdivision S] [--resolution R]
 //                       [--threads N] [--refine K] [--decimate N] [--mode filter|bare|accuracy]
+//                       [--estimator analytic|pixels] [--reference-resolution R2]
+//                       [--reference-estimator analytic|pixels]
 //
 // One measurement per process (so that the peak resident memory is its own):
 // --mode filter runs vtkInformationAmbientOcclusion and prints its split
@@ -10,7 +12,8 @@
 // runs only the visibility loop of the same backend and cameras (one
 // Render per viewpoint into the same target, no histogram). run_benchmarks.sh
 // runs both and prints filter / bare. --mode accuracy prints the RMS
-// difference of InformationAO between the resolution and 4x the resolution. --refine K splits every triangle into 4,
+// difference of InformationAO between the resolution and a reference run
+// (by default 4x the resolution with the same estimator). --refine K splits every triangle into 4,
 // K times (vtkLinearSubdivisionFilter); --decimate N reduces to about N triangles.
 #include "vtkInformationAmbientOcclusion.h"
 
@@ -94,11 +97,14 @@ int main(int argc, char* argv[])
   {
     std::fprintf(stderr, "usage: itao_benchmark MESH [--backend osmesa|embree|egl] [--subdivision S] "
                          "[--resolution R] [--threads N] [--refine K] [--decimate N] "
-                         "[--mode filter|bare]\n");
+                         "[--mode filter|bare|accuracy] [--estimator analytic|pixels] "
+                         "[--reference-resolution R2] [--reference-estimator analytic|pixels]\n");
     return 2;
   }
   std::string mesh = argv[1], backend = "embree", mode = "filter";
-  int subdivision = 3, resolution = 512, threads = 0, refine = 0, decimate = 0;
+  std::string estimator = "analytic", referenceEstimator;
+  int subdivision = 3, resolution = 256, threads = 0, refine = 0, decimate = 0;
+  int referenceResolution = 0;
   for (int i = 2; i + 1 < argc; i += 2)
   {
     const std::string a = argv[i], v = argv[i + 1];
@@ -106,6 +112,12 @@ int main(int argc, char* argv[])
       backend = v;
     else if (a == "--mode")
       mode = v;
+    else if (a == "--estimator")
+      estimator = v;
+    else if (a == "--reference-estimator")
+      referenceEstimator = v;
+    else if (a == "--reference-resolution")
+      referenceResolution = std::atoi(v.c_str());
     else if (a == "--subdivision")
       subdivision = std::atoi(v.c_str());
     else if (a == "--resolution")
@@ -209,9 +221,11 @@ int main(int argc, char* argv[])
   if (mode == "accuracy")
   {
     // InformationAO at the given resolution against 4x that resolution.
-    auto run = [&](int res) {
+    auto run = [&](int res, const std::string& est) {
       vtkNew<vtkInformationAmbientOcclusion> a;
       a->SetInputData(pd);
+      a->SetAreaEstimator(est == "pixels" ? vtkInformationAmbientOcclusion::PIXELS
+                                          : vtkInformationAmbientOcclusion::ANALYTIC);
       a->SetViewpointSubdivision(subdivision);
       a->SetResolution(res);
       a->SetNumberOfThreads(threads);
@@ -220,28 +234,59 @@ int main(int argc, char* argv[])
                                         : vtkInformationAmbientOcclusion::EMBREE);
       const double t = Now();
       a->Update();
-      std::vector<double> cellAO, pointAO;
+      std::vector<double> cellAO, pointAO, pmi;
+      vtkDataArray* m = a->GetOutput()->GetCellData()->GetArray("PMI");
+      for (vtkIdType i = 0; i < m->GetNumberOfTuples(); ++i)
+        pmi.push_back(m->GetComponent(i, 0));
       vtkDataArray* c = a->GetOutput()->GetCellData()->GetArray("InformationAO");
       vtkDataArray* p = a->GetOutput()->GetPointData()->GetArray("InformationAO");
       for (vtkIdType i = 0; i < c->GetNumberOfTuples(); ++i)
         cellAO.push_back(c->GetComponent(i, 0));
       for (vtkIdType i = 0; i < p->GetNumberOfTuples(); ++i)
         pointAO.push_back(p->GetComponent(i, 0));
-      std::fprintf(stderr, "  resolution %d: %.2f s\n", res, Now() - t);
-      return std::make_pair(cellAO, pointAO);
+      std::fprintf(stderr, "  resolution %d (%s): %.2f s\n", res, est.c_str(), Now() - t);
+      struct Arrays
+      {
+        std::vector<double> first, second, pmi;
+      };
+      return Arrays{ cellAO, pointAO, pmi };
     };
-    const auto lo = run(resolution);
-    const auto hi = run(4 * resolution);
+    if (referenceResolution <= 0)
+      referenceResolution = 4 * resolution;
+    if (referenceEstimator.empty())
+      referenceEstimator = estimator;
+    const auto lo = run(resolution, estimator);
+    const auto hi = run(referenceResolution, referenceEstimator);
     auto rms = [](const std::vector<double>& a, const std::vector<double>& b) {
       double s2 = 0.0;
       for (std::size_t i = 0; i < a.size(); ++i)
         s2 += (a[i] - b[i]) * (a[i] - b[i]);
       return std::sqrt(s2 / a.size());
     };
-    std::printf("accuracy %s cells=%lld views=%d res=%d vs res=%d: InformationAO RMS cell=%.4f "
-                "point=%.4f\n",
-      backend.c_str(), cells, views, resolution, 4 * resolution, rms(lo.first, hi.first),
-      rms(lo.second, hi.second));
+    // PMI over the cells both runs saw: RMS difference (bits) and Pearson's r.
+    double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0, d2 = 0;
+    std::size_t both = 0;
+    for (std::size_t i = 0; i < lo.pmi.size(); ++i)
+    {
+      const double x = lo.pmi[i], y = hi.pmi[i];
+      if (std::isfinite(x) && std::isfinite(y))
+      {
+        sa += x;
+        sb += y;
+        saa += x * x;
+        sbb += y * y;
+        sab += x * y;
+        d2 += (x - y) * (x - y);
+        ++both;
+      }
+    }
+    const double nb = static_cast<double>(both);
+    const double r = (sab - sa * sb / nb) / std::sqrt((saa - sa * sa / nb) * (sbb - sb * sb / nb));
+    std::printf("accuracy %s cells=%lld views=%d res=%d (%s) vs res=%d (%s): InformationAO RMS "
+                "cell=%.4f point=%.4f; PMI RMS=%.4f bits r=%.5f\n",
+      backend.c_str(), cells, views, resolution, estimator.c_str(), referenceResolution,
+      referenceEstimator.c_str(), rms(lo.first, hi.first), rms(lo.second, hi.second),
+      std::sqrt(d2 / nb), r);
     return 0;
   }
 
@@ -249,6 +294,8 @@ int main(int argc, char* argv[])
   f->SetInputData(pd);
   f->SetViewpointSubdivision(subdivision);
   f->SetResolution(resolution);
+  f->SetAreaEstimator(estimator == "pixels" ? vtkInformationAmbientOcclusion::PIXELS
+                                            : vtkInformationAmbientOcclusion::ANALYTIC);
   f->SetNumberOfThreads(threads);
   f->SetBackend(backend == "osmesa" ? vtkInformationAmbientOcclusion::OSMESA
       : backend == "egl"            ? vtkInformationAmbientOcclusion::EGL

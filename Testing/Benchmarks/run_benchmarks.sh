@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # On-demand benchmarks (see README.md here). Usage:
 #   Testing/Benchmarks/run_benchmarks.sh [BUILD_DIR] [what...]
-# what: ratio sweep threads accuracy meshlab (default: all); PYTHON names an interpreter with
+# what: ratio sweep threads accuracy estimators meshlab (default: all but estimators, which
+# takes minutes); PYTHON names an interpreter with
 # pymeshlab for the meshlab part (default python3). Prints one line per
 # measurement; copy the results into RESULTS.md with the date and CPU model.
 set -uo pipefail
@@ -34,8 +35,17 @@ for w in $what; do
       for k in 0 1 2 3; do "$bench" "$bunny" --backend embree --refine $k --mode filter; done ;;
     threads)
       for t in 1 2 $(nproc); do ratio "$bunny" --backend embree --threads $t; done ;;
-    accuracy)
-      for r in 128 256 512; do "$bench" "$bunny" --backend embree --mode accuracy --resolution $r; done ;;
+    accuracy) # each resolution against 4x itself, both estimators
+      for e in analytic pixels; do
+        for r in 128 256 512; do
+          "$bench" "$bunny" --backend embree --mode accuracy --resolution $r --estimator $e
+        done
+      done ;;
+    estimators) # the analytic estimator against pixel counting at 2048^2 (the nearest to exact)
+      for r in 256 1024; do
+        "$bench" "$bunny" --backend embree --mode accuracy --resolution $r \
+          --reference-resolution 2048 --reference-estimator pixels
+      done ;;
     meshlab) # MeshLab's Embree AO, 642 rays per vertex (pip install pymeshlab)
       "${PYTHON:-python3}" - "$bunny" <<'PY' || echo "meshlab: pymeshlab not importable (pip install pymeshlab)"
 import sys, time

@@ -9,6 +9,7 @@ endfunction()
 
 itao_core_test(TestCamera)
 itao_core_test(TestChannel)
+itao_core_test(TestAreaEstimator)
 itao_core_test(TestOSMesaBackend)
 itao_core_test(TestEmbreeBackend)
 itao_core_test(TestEGLBackend)

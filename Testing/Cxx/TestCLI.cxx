@@ -189,3 +189,43 @@ TEST_F(CLI, ImportanceClassicAOAndViewpointOptions)
   EXPECT_NE(err.find("42"), std::string::npos) << err;
   EXPECT_FALSE(Exists(vtp));
 }
+
+// --area-estimator: both estimators run and agree on the cup's PMI; a wrong
+// name is a usage error that writes nothing.
+TEST_F(CLI, AreaEstimatorOption)
+{
+  const std::string analytic = Out + "/est-analytic.vtp", pixels = Out + "/est-pixels.vtp";
+  const std::string base =
+    itaotest::DataFile("cup.obj") + " -q --subdivision 2 --resolution 128 --backend embree -o ";
+  std::string err;
+  ASSERT_EQ(Itao(base + analytic, err), 0) << err;
+  ASSERT_EQ(Itao(base + pixels + " --area-estimator pixels", err), 0) << err;
+  auto read = [](const std::string& f) {
+    vtkNew<vtkXMLPolyDataReader> r;
+    r->SetFileName(f.c_str());
+    r->Update();
+    vtkSmartPointer<vtkPolyData> pd = r->GetOutput();
+    return pd;
+  };
+  const auto pa = itaotest::CellArray(read(analytic), "PMI");
+  const auto pp = itaotest::CellArray(read(pixels), "PMI");
+  ASSERT_EQ(pa.size(), 6144u);
+  ASSERT_EQ(pp.size(), 6144u);
+  EXPECT_NE(pa, pp) << "the option changed nothing";
+  const double r = itaotest::Pearson(pa, pp);
+  std::printf("cup PMI, analytic vs pixels at 128^2: r = %.4f\n", r);
+  EXPECT_GT(r, 0.9);
+  // The explicit default gives the default's result.
+  ASSERT_EQ(Itao(base + pixels + " --area-estimator analytic", err), 0) << err;
+  const auto again = itaotest::CellArray(read(pixels), "PMI");
+  ASSERT_EQ(again.size(), pa.size());
+  for (std::size_t c = 0; c < pa.size(); ++c)
+  {
+    EXPECT_TRUE(again[c] == pa[c] || (std::isnan(again[c]) && std::isnan(pa[c]))) << c;
+  }
+
+  std::remove(pixels.c_str());
+  EXPECT_EQ(Itao(base + pixels + " --area-estimator exact", err), 2);
+  EXPECT_NE(err.find("analytic or pixels"), std::string::npos) << err;
+  EXPECT_FALSE(Exists(pixels));
+}

@@ -13,7 +13,8 @@ TEST(Bunny, CrossCheckAgreement)
   vtkNew<vtkInformationAmbientOcclusion> f;
   f->SetBackendToCrossCheck();
   ASSERT_EQ(f->GetViewpointSubdivision(), 3);
-  ASSERT_EQ(f->GetResolution(), 512);
+  ASSERT_EQ(f->GetResolution(), 256);
+  f->SetResolution(512); // the paper's setting
   f->SetInputData(bunny);
   f->Update();
   vtkPolyData* out = f->GetOutput(0);

@@ -354,11 +354,19 @@ TEST_P(Reliability, CoincidentFacesAreDeterministic)
   }
   doubled->DeleteCells(); // DeepCopy copied the cell map: rebuild it with the new cells
   ASSERT_EQ(doubled->GetCellType(2 * n - 1), VTK_QUAD);
-  auto single = this->Run(this->Make(), box);
+  auto make = [this](int estimator) {
+    auto f = this->Make();
+    f->SetAreaEstimator(estimator);
+    return f;
+  };
+  for (int estimator : { vtkInformationAmbientOcclusion::PIXELS,
+         vtkInformationAmbientOcclusion::ANALYTIC })
+  {
+  auto single = this->Run(make(estimator), box);
   std::vector<double> first;
   for (int run = 0; run < 3; ++run)
   {
-    auto out = this->Run(this->Make(), doubled);
+    auto out = this->Run(make(estimator), doubled);
     const auto pmi = CellArray(out, "PMI");
     const auto va = CellArray(out, "VisibleArea");
     ASSERT_EQ(pmi.size(), static_cast<std::size_t>(2 * n));
@@ -368,7 +376,30 @@ TEST_P(Reliability, CoincidentFacesAreDeterministic)
       const auto vaSingle = CellArray(single, "VisibleArea");
       for (vtkIdType c = 0; c < n; ++c)
       {
-        EXPECT_NEAR(va[c] + va[n + c], vaSingle[c], 1e-9 * vaSingle[c]) << c;
+        if (estimator == vtkInformationAmbientOcclusion::PIXELS)
+        {
+          // Each pixel shows one of the two copies.
+          EXPECT_NEAR(va[c] + va[n + c], vaSingle[c], 1e-9 * vaSingle[c]) << c;
+        }
+        else
+        {
+          // The first copy is as visible as the single face (a copy in the
+          // same plane does not hide it), and so is the second where it
+          // faces the same way; a reversed copy is a back face wherever the
+          // first copy is seen, visible where it wins the pixel. Up to
+          // grazing views: where the reversed copy of a face wins a pixel at
+          // a silhouette edge, the back faces behind that edge see a back
+          // face as one sheet with them (measured: at most 1.6 % more).
+          EXPECT_NEAR(va[c], vaSingle[c], 0.025 * vaSingle[c]) << c;
+          if (c % 2 == 0)
+          {
+            EXPECT_NEAR(va[n + c], vaSingle[c], 0.025 * vaSingle[c]) << c;
+          }
+          else
+          {
+            EXPECT_LE(va[n + c], vaSingle[c] * 1.025) << c;
+          }
+        }
       }
     }
     else
@@ -378,6 +409,7 @@ TEST_P(Reliability, CoincidentFacesAreDeterministic)
         EXPECT_EQ(va[c], first[c]) << "run " << run << " cell " << c;
       }
     }
+  }
   }
 }
 

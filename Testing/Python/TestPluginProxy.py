@@ -75,7 +75,7 @@ while not it.IsAtEnd():
 t.check(sorted(names) == sorted(members),
         "XML properties %r differ from the class members %r" % (sorted(names), sorted(members)))
 
-advanced_expected = {"DistanceFactor", "Projection", "PixelWeighting", "NumberOfThreads",
+advanced_expected = {"DistanceFactor", "Projection", "PixelWeighting", "AreaEstimator", "NumberOfThreads",
                      "VisibilityCacheSize", "ImportanceFloor", "EntropicIndex"}
 grouped = set()
 for g in range(proxy.GetNumberOfPropertyGroups()):

@@ -1,0 +1,569 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "itaoAreaEstimator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#if defined(__GNUC__) || defined(__clang__)
+#define ITAO_ALWAYS_INLINE __attribute__((always_inline))
+#else
+#define ITAO_ALWAYS_INLINE
+#endif
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define ITAO_HAVE_AVX2_DISPATCH 1
+#else
+#define ITAO_HAVE_AVX2_DISPATCH 0
+#endif
+
+namespace itao
+{
+
+namespace
+{
+/// Largest subdivision of one triangle (m x m sub-triangles, one sample each).
+constexpr int MaximumSubdivision = 32;
+/// Two facing-alike planes on a pixel's ray may differ by this many pixel
+/// footprints (over the cosine of the slope) and still be one sheet.
+constexpr float SheetTolerance = 1.0f;
+/// Pixel footprints per sample point of a large triangle (a triangle of
+/// under 2.25 footprints has only its centroid).
+constexpr double SampleFootprints = 1.0;
+/// Slopes steeper than this cosine use its tolerance (at most two
+/// footprints, so that a grazing sample does not see through a gap).
+constexpr float MinimumCosine = 0.5f;
+} // namespace
+
+void AnalyticAreaEstimator::Initialize(const Scene& scene,
+  const std::vector<uint32_t>& triangleCell, std::size_t numberOfCells, const Camera& reference,
+  bool solidAngle, bool cullBackFaces)
+{
+  this->TriangleCell = triangleCell;
+  this->IdentityCells = true;
+  for (std::size_t t = 0; t < triangleCell.size() && this->IdentityCells; ++t)
+  {
+    this->IdentityCells = triangleCell[t] == t;
+  }
+  this->NumberOfCells = numberOfCells;
+  this->SolidAngle = solidAngle;
+  this->CullBackFaces = cullBackFaces;
+  const std::size_t nt = scene.GetNumberOfTriangles();
+  const float* pts = scene.Points.data();
+  const std::size_t np = scene.GetNumberOfPoints();
+  this->Planes.assign(4 * nt, 0.0f);
+  this->InverseNorm.assign(nt, 0.0f);
+  std::vector<double> area(nt, 0.0);
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    const uint32_t* tri = &scene.Triangles[3 * t];
+    if (tri[0] >= np || tri[1] >= np || tri[2] >= np)
+    {
+      continue;
+    }
+    const float* a = pts + 3 * tri[0];
+    const float* b = pts + 3 * tri[1];
+    const float* c = pts + 3 * tri[2];
+    const double e1[3] = { double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2] };
+    const double e2[3] = { double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2] };
+    const double n[3] = { 0.5 * (e1[1] * e2[2] - e1[2] * e2[1]),
+      0.5 * (e1[2] * e2[0] - e1[0] * e2[2]), 0.5 * (e1[0] * e2[1] - e1[1] * e2[0]) };
+    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (!(len > 0.0) || !std::isfinite(len))
+    {
+      continue; // degenerate: no area, no samples
+    }
+    double d = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      d += n[k] * (double(a[k]) + b[k] + c[k]) / 3.0;
+      this->Planes[4 * t + k] = static_cast<float>(n[k]);
+    }
+    this->Planes[4 * t + 3] = static_cast<float>(d);
+    this->InverseNorm[t] = static_cast<float>(1.0 / len);
+    area[t] = len;
+  }
+
+  // One sample per pixel footprint (at the distance of the centre), within a
+  // budget of four times the pixels of a view beyond one sample per triangle.
+  const double distance =
+    std::sqrt(reference.Eye[0] * reference.Eye[0] + reference.Eye[1] * reference.Eye[1] +
+      reference.Eye[2] * reference.Eye[2]);
+  const double side = 2.0 * reference.HalfExtent / reference.Resolution *
+    (reference.Proj == Projection::Perspective ? distance : 1.0);
+  double footprint = side * side;
+  const double budget = 4.0 * reference.Resolution * double(reference.Resolution);
+  std::vector<int> m(nt, 0);
+  for (int attempt = 0; attempt < 64; ++attempt)
+  {
+    double extra = 0.0;
+    for (std::size_t t = 0; t < nt; ++t)
+    {
+      if (area[t] > 0.0)
+      {
+        // m x m samples of about SampleFootprints pixel footprints each
+        const double k = std::round(std::sqrt(area[t] / (SampleFootprints * footprint)));
+        m[t] = static_cast<int>(std::max(1.0, std::min<double>(k, MaximumSubdivision)));
+        extra += double(m[t]) * m[t] - 1.0;
+      }
+    }
+    if (extra <= budget)
+    {
+      break;
+    }
+    footprint *= 2.0;
+  }
+
+  for (std::vector<float>* a : { &this->X, &this->Y, &this->Z, &this->NX, &this->NY, &this->NZ })
+  {
+    a->clear();
+  }
+  this->SampleTriangle.clear();
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    if (m[t] == 0)
+    {
+      continue;
+    }
+    const uint32_t* tri = &scene.Triangles[3 * t];
+    const float* a = pts + 3 * tri[0];
+    const float* b = pts + 3 * tri[1];
+    const float* c = pts + 3 * tri[2];
+    const int k = m[t];
+    const float fraction = 1.0f / (float(k) * float(k));
+    std::vector<float>* position[3] = { &this->X, &this->Y, &this->Z };
+    std::vector<float>* normal[3] = { &this->NX, &this->NY, &this->NZ };
+    auto add = [&](double u, double v) {
+      // barycentric (1 - u - v, u, v) of (a, b, c)
+      for (int d = 0; d < 3; ++d)
+      {
+        position[d]->push_back(
+          static_cast<float>((1.0 - u - v) * a[d] + u * double(b[d]) + v * double(c[d])));
+        normal[d]->push_back(this->Planes[4 * t + d] * fraction);
+      }
+      this->SampleTriangle.push_back(static_cast<uint32_t>(t));
+    };
+    // The centroids of the k^2 sub-triangles: k(k+1)/2 upright, k(k-1)/2 inverted.
+    for (int i = 0; i < k; ++i)
+    {
+      for (int j = 0; i + j < k; ++j)
+      {
+        add((i + 1.0 / 3.0) / k, (j + 1.0 / 3.0) / k);
+        if (i + j < k - 1)
+        {
+          add((i + 2.0 / 3.0) / k, (j + 2.0 / 3.0) / k);
+        }
+      }
+    }
+  }
+}
+
+namespace
+{
+enum WeighMode
+{
+  PerspectiveSolidAngle = 0,
+  PerspectivePixels = 1,
+  Orthographic = 2
+};
+
+/// Per-thread buffers of Build (reused from view to view).
+struct BuildBuffers
+{
+  std::vector<float> Weights, Depths, Tolerances, PixelDepths;
+  std::vector<uint32_t> Pixels, Cells;
+};
+} // namespace
+
+namespace
+{
+/// The camera, as the floats phase 1 works in.
+struct ViewConstants
+{
+  float E0, E1, E2, F0, F1, F2, X0, X1, X2, Y0, Y1, Y2;
+  float halfExtent, invHalfExtent, toPixel, toCentre, maxPixel, pixelSide, perPixelArea, cull;
+  int R;
+};
+
+// Phase 1, branch-free so that it vectorises (a free function: restrict
+// parameters are what lets the compiler drop the aliasing checks). For every
+// sample: its share of the projected area (0 when culled), the pixel it
+// falls in, the depth at which its triangle's plane crosses that pixel's
+// centre ray, and the sheet tolerance, negative for back-facing samples.
+template <int Mode>
+ITAO_ALWAYS_INLINE inline void WeighSamples(const ViewConstants& c, std::size_t ns, const float* __restrict px,
+  const float* __restrict py, const float* __restrict pz, const float* __restrict nx,
+  const float* __restrict ny, const float* __restrict nz, float* __restrict w,
+  uint32_t* __restrict pix, float* __restrict zt, float* __restrict tol)
+{
+  const float E0 = c.E0, E1 = c.E1, E2 = c.E2, F0 = c.F0, F1 = c.F1, F2 = c.F2;
+  const float X0 = c.X0, X1 = c.X1, X2 = c.X2, Y0 = c.Y0, Y1 = c.Y1, Y2 = c.Y2;
+  const float halfExtent = c.halfExtent, invHalfExtent = c.invHalfExtent;
+  const float toPixel = c.toPixel, toCentre = c.toCentre, maxPixel = c.maxPixel;
+  const float pixelSide = c.pixelSide, perPixelArea = c.perPixelArea, cull = c.cull;
+  const int R = c.R;
+  for (std::size_t s = 0; s < ns; ++s)
+  {
+    const float r0 = px[s] - E0, r1 = py[s] - E1, r2 = pz[s] - E2;
+    const float n0 = nx[s], n1 = ny[s], n2 = nz[s];
+    const float nr = n0 * r0 + n1 * r1 + n2 * r2; // < 0: front-facing
+    const float nX = n0 * X0 + n1 * X1 + n2 * X2;
+    const float nY = n0 * Y0 + n1 * Y1 + n2 * Y2;
+    const float nF = n0 * F0 + n1 * F1 + n2 * F2;
+    const float x = r0 * X0 + r1 * X1 + r2 * X2;
+    const float y = r0 * Y0 + r1 * Y1 + r2 * Y2;
+    float a, u, v;
+    if (Mode == Orthographic)
+    {
+      a = std::fabs(nF) * perPixelArea;
+      u = x * invHalfExtent;
+      v = y * invHalfExtent;
+    }
+    else
+    {
+      const float z = std::max(r0 * F0 + r1 * F1 + r2 * F2, 1e-6f);
+      const float iz = 1.0f / z;
+      if (Mode == PerspectiveSolidAngle)
+      {
+        const float d2 = r0 * r0 + r1 * r1 + r2 * r2;
+        a = std::fabs(nr) / (d2 * std::sqrt(d2));
+      }
+      else
+      {
+        a = std::fabs(nr) * iz * iz * iz * perPixelArea;
+      }
+      u = x * iz * invHalfExtent;
+      v = y * iz * invHalfExtent;
+    }
+    // Culling: back-facing samples (nr >= 0) weigh nothing.
+    w[s] = nr < 0.0f ? a : a * (1.0f - cull);
+    // The pixel the point falls in (clamped first, so truncation is floor).
+    const int32_t i = static_cast<int32_t>(std::min(maxPixel, std::max(0.0f, (u + 1.0f) * toPixel)));
+    const int32_t j = static_cast<int32_t>(std::min(maxPixel, std::max(0.0f, (v + 1.0f) * toPixel)));
+    pix[s] = static_cast<uint32_t>(j * R + i);
+    // The ray through that pixel's centre: from the eye along
+    // F + cx X + cy Y (perspective), or from E + cx X + cy Y along F.
+    const float cx = (static_cast<float>(i) + 0.5f) * toCentre - halfExtent;
+    const float cy = (static_cast<float>(j) + 0.5f) * toCentre - halfExtent;
+    float depth, footprint, cosine;
+    const float norm = std::sqrt(n0 * n0 + n1 * n1 + n2 * n2);
+    if (Mode == Orthographic)
+    {
+      depth = (nr - cx * nX - cy * nY) / nF;
+      footprint = pixelSide;
+      cosine = std::fabs(nF) / norm;
+    }
+    else
+    {
+      const float nd = nF + cx * nX + cy * nY;
+      depth = nr / nd;
+      footprint = pixelSide * std::fabs(depth);
+      cosine = std::fabs(nd) / (norm * std::sqrt(1.0f + cx * cx + cy * cy));
+    }
+    zt[s] = depth;
+    const float sheet = SheetTolerance * footprint / std::max(cosine, MinimumCosine);
+    tol[s] = nr < 0.0f ? sheet : -sheet;
+  }
+}
+
+// Phase 3, branch-free so that it vectorises where the CPU gathers: a sample
+// is visible when its pixel shows its own triangle or cell, or nothing, or a
+// surface whose depth there is not in front of the sample's plane (by the
+// sheet tolerance when both face the same way, strictly otherwise).
+// `visible` may be `weights`.
+template <bool Identity>
+ITAO_ALWAYS_INLINE inline void VisibleSamples(std::size_t ns, uint32_t nt, const uint32_t* __restrict sampleTriangle,
+  const uint32_t* __restrict cellOf, const uint32_t* __restrict pixels,
+  const uint32_t* __restrict image, const float* __restrict pixelDepths,
+  const float* __restrict depths, const float* __restrict tolerances, const float* weights,
+  float* visible)
+{
+  for (std::size_t s = 0; s < ns; ++s)
+  {
+    const uint32_t t = sampleTriangle[s];
+    const uint32_t p = pixels[s];
+    const uint32_t q = image[p] - 1u; // background (0) wraps to 2^32 - 1
+    const float tl = tolerances[s];
+    // Its own triangle, or background for a front-facing sample (at the
+    // silhouette; a back-facing one there is the far side of the rim).
+    bool shown = q == t || (q >= nt && tl > 0.0f);
+    if (!Identity)
+    {
+      // another triangle of the same cell (index clamped: an unconditional
+      // load keeps the loop vectorisable)
+      shown = shown || (q < nt && cellOf[q < nt ? q : 0u] == cellOf[t]);
+    }
+    const float dq = pixelDepths[p]; // undefined on background, then unused
+    // A back-facing sample behind a front-facing surface (the far side of a
+    // closed surface) must be in front of it by the tolerance; otherwise
+    // within the tolerance behind is one sheet (a back face cannot hide a
+    // front face at the same depth).
+    const bool farSide = tl < 0.0f && dq > 0.0f;
+    const float tolerance = std::fabs(tl);
+    const float bound = std::fabs(dq) + (farSide ? -tolerance : tolerance);
+    visible[s] = (shown || (q < nt && depths[s] <= bound)) ? weights[s] : 0.0f;
+  }
+}
+
+// The two loops above, compiled twice where the compiler can target AVX2
+// (eight lanes, and gathers for phase 3) and picked at run time. Only the
+// vector width differs (no FMA), so both give the same bits.
+#define ITAO_WEIGH_ARGS                                                                       \
+  const ViewConstants &c, std::size_t ns, const float *px, const float *py, const float *pz, \
+    const float *nx, const float *ny, const float *nz, float *w, uint32_t *pix, float *zt,   \
+    float *tol
+#define ITAO_VISIBLE_ARGS                                                                     \
+  std::size_t ns, uint32_t nt, const uint32_t *sampleTriangle, const uint32_t *cellOf,       \
+    const uint32_t *pixels, const uint32_t *image, const float *pixelDepths,                  \
+    const float *depths, const float *tolerances, const float *weights, float *visible
+template <int Mode>
+void WeighDefault(ITAO_WEIGH_ARGS)
+{
+  WeighSamples<Mode>(c, ns, px, py, pz, nx, ny, nz, w, pix, zt, tol);
+}
+template <bool Identity>
+void VisibleDefault(ITAO_VISIBLE_ARGS)
+{
+  VisibleSamples<Identity>(
+    ns, nt, sampleTriangle, cellOf, pixels, image, pixelDepths, depths, tolerances, weights, visible);
+}
+#if ITAO_HAVE_AVX2_DISPATCH
+template <int Mode>
+__attribute__((target("avx2"))) void WeighAVX2(ITAO_WEIGH_ARGS)
+{
+  WeighSamples<Mode>(c, ns, px, py, pz, nx, ny, nz, w, pix, zt, tol);
+}
+template <bool Identity>
+__attribute__((target("avx2"))) void VisibleAVX2(ITAO_VISIBLE_ARGS)
+{
+  VisibleSamples<Identity>(
+    ns, nt, sampleTriangle, cellOf, pixels, image, pixelDepths, depths, tolerances, weights, visible);
+}
+bool HasAVX2()
+{
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+#endif
+
+template <int Mode>
+void Weigh(ITAO_WEIGH_ARGS)
+{
+#if ITAO_HAVE_AVX2_DISPATCH
+  if (HasAVX2())
+  {
+    WeighAVX2<Mode>(c, ns, px, py, pz, nx, ny, nz, w, pix, zt, tol);
+    return;
+  }
+#endif
+  WeighDefault<Mode>(c, ns, px, py, pz, nx, ny, nz, w, pix, zt, tol);
+}
+template <bool Identity>
+void Visible(ITAO_VISIBLE_ARGS)
+{
+#if ITAO_HAVE_AVX2_DISPATCH
+  if (HasAVX2())
+  {
+    VisibleAVX2<Identity>(
+      ns, nt, sampleTriangle, cellOf, pixels, image, pixelDepths, depths, tolerances, weights, visible);
+    return;
+  }
+#endif
+  VisibleDefault<Identity>(
+    ns, nt, sampleTriangle, cellOf, pixels, image, pixelDepths, depths, tolerances, weights, visible);
+}
+#undef ITAO_WEIGH_ARGS
+#undef ITAO_VISIBLE_ARGS
+} // namespace
+
+template <int Mode>
+void AnalyticAreaEstimator::Weigh(const Camera& cam, float* weights, uint32_t* pixels,
+  float* depths, float* tolerances) const
+{
+  ViewConstants c;
+  c.E0 = float(cam.Eye[0]);
+  c.E1 = float(cam.Eye[1]);
+  c.E2 = float(cam.Eye[2]);
+  c.F0 = float(cam.Forward[0]);
+  c.F1 = float(cam.Forward[1]);
+  c.F2 = float(cam.Forward[2]);
+  c.X0 = float(cam.Right[0]);
+  c.X1 = float(cam.Right[1]);
+  c.X2 = float(cam.Right[2]);
+  c.Y0 = float(cam.Up[0]);
+  c.Y1 = float(cam.Up[1]);
+  c.Y2 = float(cam.Up[2]);
+  c.R = cam.Resolution;
+  c.halfExtent = float(cam.HalfExtent);
+  c.invHalfExtent = float(1.0 / cam.HalfExtent);
+  c.toPixel = 0.5f * c.R;
+  c.toCentre = 2.0f * c.halfExtent / c.R; // pixel index -> image-plane coordinate
+  c.maxPixel = static_cast<float>(c.R) - 0.5f;
+  c.pixelSide = float(2.0 * cam.HalfExtent / c.R);
+  c.perPixelArea = this->SolidAngle ? 1.0f : 1.0f / (c.pixelSide * c.pixelSide);
+  c.cull = this->CullBackFaces ? 1.0f : 0.0f;
+  itao::Weigh<Mode>(c, this->SampleTriangle.size(), this->X.data(), this->Y.data(),
+    this->Z.data(), this->NX.data(), this->NY.data(), this->NZ.data(), weights, pixels, depths,
+    tolerances);
+}
+
+void AnalyticAreaEstimator::Build(const Camera& cam, const uint32_t* image, const float* depth,
+  std::vector<double>& scratch, ViewHistogram& h) const
+{
+  thread_local BuildBuffers buffers;
+  const std::size_t ns = this->SampleTriangle.size();
+  const int R = cam.Resolution;
+  const std::size_t np = static_cast<std::size_t>(R) * R;
+  buffers.Weights.resize(ns);
+  buffers.Depths.resize(ns);
+  buffers.Tolerances.resize(ns);
+  buffers.Pixels.resize(ns);
+  buffers.Cells.resize(ns + 1);
+  if (!depth)
+  {
+    buffers.PixelDepths.resize(np);
+  }
+  float* weights = buffers.Weights.data();
+  uint32_t* pixels = buffers.Pixels.data();
+  float* depths = buffers.Depths.data();
+  float* tolerances = buffers.Tolerances.data();
+  if (cam.Proj == Projection::Orthographic)
+  {
+    this->Weigh<Orthographic>(cam, weights, pixels, depths, tolerances);
+  }
+  else if (this->SolidAngle)
+  {
+    this->Weigh<PerspectiveSolidAngle>(cam, weights, pixels, depths, tolerances);
+  }
+  else
+  {
+    this->Weigh<PerspectivePixels>(cam, weights, pixels, depths, tolerances);
+  }
+
+  // Phase 2 (unless the backend gave it): the depth of the visible surface
+  // at every covered pixel centre, from the plane of the triangle it shows;
+  // negative where that triangle faces away.
+  const uint32_t nt = static_cast<uint32_t>(this->TriangleCell.size());
+  const bool perspective = cam.Proj == Projection::Perspective;
+  if (!depth)
+  {
+    const float E[3] = { float(cam.Eye[0]), float(cam.Eye[1]), float(cam.Eye[2]) };
+    const float F[3] = { float(cam.Forward[0]), float(cam.Forward[1]), float(cam.Forward[2]) };
+    const float X[3] = { float(cam.Right[0]), float(cam.Right[1]), float(cam.Right[2]) };
+    const float Y[3] = { float(cam.Up[0]), float(cam.Up[1]), float(cam.Up[2]) };
+    const float halfExtent = float(cam.HalfExtent);
+    const float toCentre = 2.0f * halfExtent / R;
+    const float* planes = this->Planes.data();
+    float* pd = buffers.PixelDepths.data();
+    for (int j = 0; j < R; ++j)
+    {
+      const float cy = (j + 0.5f) * toCentre - halfExtent;
+      const uint32_t* row = image + static_cast<std::size_t>(j) * R;
+      float* out = pd + static_cast<std::size_t>(j) * R;
+      for (int i = 0; i < R; ++i)
+      {
+        const uint32_t q = row[i] - 1u;
+        if (q >= nt)
+        {
+          continue; // background: never read
+        }
+        const float cx = (i + 0.5f) * toCentre - halfExtent;
+        const float* Q = planes + 4 * q;
+        const float qX = Q[0] * X[0] + Q[1] * X[1] + Q[2] * X[2];
+        const float qY = Q[0] * Y[0] + Q[1] * Y[1] + Q[2] * Y[2];
+        const float qF = Q[0] * F[0] + Q[1] * F[1] + Q[2] * F[2];
+        const float qE = Q[3] - (Q[0] * E[0] + Q[1] * E[1] + Q[2] * E[2]);
+        float depth, nd;
+        if (perspective)
+        {
+          nd = qF + cx * qX + cy * qY;
+          depth = qE / nd;
+        }
+        else
+        {
+          nd = qF;
+          depth = (qE - cx * qX - cy * qY) / nd;
+        }
+        out[i] = nd < 0.0f ? depth : -depth;
+      }
+    }
+  }
+
+  // Phase 3, branch-free: a sample is visible when its pixel shows its own
+  // triangle or cell, or nothing, or a surface whose depth there is not in
+  // front of the sample's plane (by the sheet tolerance when both face the
+  // same way, strictly otherwise).
+  const uint32_t* __restrict sampleTriangle = this->SampleTriangle.data();
+  const uint32_t* __restrict cellOf = this->TriangleCell.data();
+  const float* __restrict pixelDepths = depth ? depth : buffers.PixelDepths.data();
+  float* __restrict visibleWeights = buffers.Weights.data(); // in place
+  const bool identity = this->IdentityCells;
+  if (identity)
+  {
+    Visible<true>(ns, nt, sampleTriangle, cellOf, pixels, image, pixelDepths, depths,
+      tolerances, weights, visibleWeights);
+  }
+  else
+  {
+    Visible<false>(ns, nt, sampleTriangle, cellOf, pixels, image, pixelDepths, depths,
+      tolerances, weights, visibleWeights);
+  }
+
+  // Phase 4: the samples of a triangle are consecutive; sum them, then add
+  // the triangle to its cell. With one cell per triangle the cells come in
+  // triangle order and need no scratch.
+  h.Cells.resize(std::min(ns, std::max<std::size_t>(nt, this->NumberOfCells)));
+  h.Areas.resize(h.Cells.size());
+  uint32_t* __restrict outCells = h.Cells.data();
+  double* __restrict outAreas = h.Areas.data();
+  std::size_t out = 0;
+  double total = 0.0;
+  if (identity)
+  {
+    double run = 0.0;
+    for (std::size_t s = 0; s < ns; ++s)
+    {
+      run += visibleWeights[s];
+      const uint32_t t = sampleTriangle[s];
+      if (s + 1 == ns || sampleTriangle[s + 1] != t)
+      {
+        outCells[out] = t;
+        outAreas[out] = run;
+        out += (run > 0.0);
+        total += run;
+        run = 0.0;
+      }
+    }
+  }
+  else
+  {
+    uint32_t* __restrict cells = buffers.Cells.data();
+    double* __restrict sums = scratch.data();
+    std::size_t n = 0;
+    for (std::size_t s = 0; s < ns; ++s)
+    {
+      const float w = visibleWeights[s];
+      if (w > 0.0f)
+      {
+        const uint32_t cell = cellOf[sampleTriangle[s]];
+        double& slot = sums[cell];
+        cells[n] = cell;
+        n += (slot == 0.0);
+        slot += w;
+      }
+    }
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      double& slot = sums[cells[k]];
+      outCells[out] = cells[k];
+      outAreas[out] = slot;
+      total += slot;
+      ++out;
+      slot = 0.0;
+    }
+  }
+  h.Cells.resize(out);
+  h.Areas.resize(out);
+  h.Total = total;
+}
+
+} // namespace itao

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file itaoAreaEstimator.h
+ * @brief The analytic estimator of a(o,v): each triangle's exact projected
+ *        area times the fraction of its sample points that the id image shows
+ *        as visible.
+ *
+ * Counting the pixels that show a cell (BuildHistogram in itaoEngine.h) is
+ * unbiased only for cells much larger than a pixel. A cell smaller than a
+ * pixel is hit in a random subset of the views, so p(v|o) gets spiky and its
+ * PMI is biased upwards; the error falls only slowly with the resolution (on
+ * the Stanford bunny, InformationAO at 512^2 is 0.044 RMS away from 2048^2).
+ *
+ * This estimator separates the two things the pixels measured at once:
+ * - the area: the triangle's projected area (its solid angle for perspective
+ *   solid-angle weighting, |N.r| / |r|^3 at its sample points), computed from
+ *   the geometry, so a fully visible cell gets its exact area in every view;
+ * - the visibility: one sample point per pixel footprint of the triangle
+ *   (the centroid for triangles smaller than a pixel, the centroids of an
+ *   m x m barycentric subdivision for larger ones) is visible when the id
+ *   image, at the pixel the point projects into, shows its own triangle or
+ *   cell, shows nothing, or shows a triangle whose plane, on that pixel's
+ *   ray, is not in front of the sample triangle's plane. Two planes facing the
+ *   same way (one smooth sheet) may differ by a tolerance of a pixel's
+ *   footprint over the cosine of the sample triangle's slope; a triangle
+ *   facing the other way (the far side of a closed surface) must be strictly
+ *   behind.
+ *
+ * The id images are the same (the backends are unchanged); only the way they
+ * become a(o,v) differs. The units are those of PixelWeights: solid angle
+ * (perspective), normalised area (orthographic) or pixels (no solid-angle
+ * weighting). VTK-free.
+ */
+#ifndef itaoAreaEstimator_h
+#define itaoAreaEstimator_h
+
+#include "itaoChannel.h"
+#include "itaoTypes.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace itao
+{
+
+/// How an id image becomes the visible areas a(o,v) of a view.
+enum class AreaEstimator
+{
+  Pixels = 0,  ///< every pixel adds its weight to the cell it shows (BuildHistogram)
+  Analytic = 1 ///< projected area of the geometry x visibility of sample points
+};
+
+class AnalyticAreaEstimator
+{
+public:
+  /**
+   * Prepares the samples. `reference` is any camera of the run (its
+   * resolution, projection, half extent and distance set the samples' pixel
+   * footprint); `solidAngle` as in PixelWeights; with `cullBackFaces`
+   * back-facing triangles have no area.
+   */
+  void Initialize(const Scene& scene, const std::vector<uint32_t>& triangleCell,
+    std::size_t numberOfCells, const Camera& reference, bool solidAngle, bool cullBackFaces);
+
+  /**
+   * a(o,v) of the view `cam` from its id image and, when not null, the
+   * backend's signed depth image (VisibilityBackend::RenderWithDepth; without
+   * it the depths come from the planes of the triangles the pixels show).
+   * `scratch` (size = cells, zeroed) is left zeroed. Thread-safe for
+   * distinct scratch arrays.
+   */
+  void Build(const Camera& cam, const uint32_t* image, const float* depth,
+    std::vector<double>& scratch, ViewHistogram& h) const;
+
+  /// Number of sample points (>= number of non-degenerate triangles).
+  std::size_t GetNumberOfSamples() const { return this->SampleTriangle.size(); }
+
+private:
+  template <int Mode>
+  void Weigh(const Camera& cam, float* weights, uint32_t* pixels, float* depths,
+    float* tolerances) const;
+
+  // Per triangle: area vector N = (b - a) x (c - a) / 2 and D = N . centroid.
+  std::vector<float> Planes;      // 4 per triangle
+  std::vector<float> InverseNorm; // 1 / |N| (0 for degenerate triangles)
+  // Per sample, ordered by triangle: position and its share of the area
+  // vector (N / samples of its triangle), as separate arrays.
+  std::vector<float> X, Y, Z, NX, NY, NZ;
+  std::vector<uint32_t> SampleTriangle;
+  std::vector<uint32_t> TriangleCell;
+  std::size_t NumberOfCells = 0;
+  bool IdentityCells = true; ///< triangle t is cell t
+  bool SolidAngle = true;
+  bool CullBackFaces = false;
+};
+
+} // namespace itao
+
+#endif

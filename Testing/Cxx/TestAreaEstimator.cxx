@@ -1,0 +1,375 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Tests of the analytic area estimator (itaoAreaEstimator.h) against exact
+// solid angles, against pixel counting at a high resolution, and of the
+// Embree backend's depth image that feeds it.
+#include "itaoAreaEstimator.h"
+#include "itaoEngine.h"
+#include "itaoVisibility.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace
+{
+using itao::AnalyticAreaEstimator;
+using itao::Camera;
+using itao::Projection;
+using itao::Scene;
+using itao::ViewHistogram;
+
+constexpr double Pi = 3.14159265358979323846;
+
+std::unique_ptr<itao::VisibilityBackend> Embree(const Scene& scene, bool cull)
+{
+  std::string error;
+  auto backend = itao::CreateEmbreeBackend(0, error);
+  EXPECT_TRUE(backend) << error;
+  if (backend)
+  {
+    EXPECT_TRUE(backend->SetScene(scene, cull, error)) << error;
+  }
+  return backend;
+}
+
+/// The icosphere of radius r (triangles counter-clockwise from outside).
+Scene Sphere(int level, double r)
+{
+  std::vector<double> pts;
+  std::vector<uint32_t> tris;
+  itao::MakeIcosphere(level, pts, tris);
+  Scene s;
+  for (double p : pts)
+  {
+    s.Points.push_back(static_cast<float>(r * p));
+  }
+  s.Triangles = tris;
+  return s;
+}
+
+void AddQuad(Scene& s, const double a[3], const double b[3], const double c[3], const double d[3])
+{
+  const uint32_t base = static_cast<uint32_t>(s.GetNumberOfPoints());
+  for (const double* p : { a, b, c, d })
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      s.Points.push_back(static_cast<float>(p[k]));
+    }
+  }
+  for (uint32_t i : { 0u, 1u, 2u, 0u, 2u, 3u })
+  {
+    s.Triangles.push_back(base + i);
+  }
+}
+
+std::vector<uint32_t> Identity(std::size_t n)
+{
+  std::vector<uint32_t> cells(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    cells[i] = static_cast<uint32_t>(i);
+  }
+  return cells;
+}
+
+/// a(o,v) of one view by the analytic estimator, as a dense vector over cells.
+std::vector<double> Analytic(itao::VisibilityBackend& backend, const Scene& scene,
+  const std::vector<uint32_t>& cells, std::size_t nc, const Camera& cam, bool solidAngle,
+  bool cull, bool backendDepth, double* total = nullptr)
+{
+  const std::size_t pixels = static_cast<std::size_t>(cam.Resolution) * cam.Resolution;
+  std::vector<uint32_t> image(pixels);
+  std::vector<float> depth(pixels);
+  std::string error;
+  EXPECT_TRUE(backend.RenderWithDepth(cam, image.data(), depth.data(), error)) << error;
+  AnalyticAreaEstimator estimator;
+  estimator.Initialize(scene, cells, nc, cam, solidAngle, cull);
+  std::vector<double> scratch(nc, 0.0);
+  ViewHistogram h;
+  estimator.Build(cam, image.data(), backendDepth ? depth.data() : nullptr, scratch, h);
+  for (double v : scratch)
+  {
+    EXPECT_EQ(v, 0.0); // left zeroed
+  }
+  std::vector<double> dense(nc, 0.0);
+  double sum = 0.0;
+  for (std::size_t k = 0; k < h.Cells.size(); ++k)
+  {
+    EXPECT_LT(h.Cells[k], nc);
+    EXPECT_GT(h.Areas[k], 0.0);
+    EXPECT_EQ(dense[h.Cells[k]], 0.0) << "cell listed twice";
+    dense[h.Cells[k]] = h.Areas[k];
+    sum += h.Areas[k];
+  }
+  EXPECT_NEAR(h.Total, sum, 1e-12 * sum);
+  if (total)
+  {
+    *total = h.Total;
+  }
+  return dense;
+}
+
+/// a(o,v) by counting pixels (BuildHistogram), dense.
+std::vector<double> Pixels(itao::VisibilityBackend& backend, const std::vector<uint32_t>& cells,
+  std::size_t nc, const Camera& cam, bool solidAngle)
+{
+  const std::size_t pixels = static_cast<std::size_t>(cam.Resolution) * cam.Resolution;
+  std::vector<uint32_t> image(pixels);
+  std::string error;
+  EXPECT_TRUE(backend.Render(cam, image.data(), error)) << error;
+  std::vector<double> scratch(nc, 0.0);
+  ViewHistogram h;
+  itao::BuildHistogram(image.data(), pixels, itao::PixelWeights(cam, solidAngle), cells, scratch, h);
+  std::vector<double> dense(nc, 0.0);
+  for (std::size_t k = 0; k < h.Cells.size(); ++k)
+  {
+    dense[h.Cells[k]] = h.Areas[k];
+  }
+  return dense;
+}
+
+double Sum(const std::vector<double>& v)
+{
+  double s = 0.0;
+  for (double x : v)
+  {
+    s += x;
+  }
+  return s;
+}
+
+// A sphere whose triangles are far smaller than a pixel: every front-facing
+// triangle gets its own solid angle (|N . r| / |r|^3) in full, every
+// back-facing one nothing, and the total is the sphere's solid angle
+// 2 pi (1 - sqrt(1 - (r/d)^2)). Pixel counting at this resolution gets the
+// total right but the single triangles wrong by a factor of several.
+TEST(AnalyticAreaEstimator, SubPixelTrianglesGetTheirExactArea)
+{
+  const double r = 1.0, d = 3.0;
+  const Scene scene = Sphere(5, r); // 20480 triangles
+  const std::size_t nt = scene.GetNumberOfTriangles();
+  const auto cells = Identity(nt);
+  auto backend = Embree(scene, false);
+  ASSERT_TRUE(backend);
+  const double dir[3] = { 0.3, -0.5, 0.81 };
+  const Camera cam = itao::MakeCamera(dir, d, Projection::Perspective, 64);
+  double total = 0.0;
+  const auto a = Analytic(*backend, scene, cells, nt, cam, true, false, true, &total);
+  const double sphere = 2.0 * Pi * (1.0 - std::sqrt(1.0 - (r / d) * (r / d)));
+  EXPECT_NEAR(total, sphere, 2e-3 * sphere);
+
+  std::size_t front = 0, exact = 0, backSeen = 0;
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    double c[3], n[3], e1[3], e2[3];
+    const uint32_t* tri = &scene.Triangles[3 * t];
+    for (int k = 0; k < 3; ++k)
+    {
+      const double p0 = scene.Points[3 * tri[0] + k], p1 = scene.Points[3 * tri[1] + k],
+                   p2 = scene.Points[3 * tri[2] + k];
+      c[k] = (p0 + p1 + p2) / 3.0 - cam.Eye[k];
+      e1[k] = p1 - p0;
+      e2[k] = p2 - p0;
+    }
+    n[0] = 0.5 * (e1[1] * e2[2] - e1[2] * e2[1]);
+    n[1] = 0.5 * (e1[2] * e2[0] - e1[0] * e2[2]);
+    n[2] = 0.5 * (e1[0] * e2[1] - e1[1] * e2[0]);
+    const double nr = n[0] * c[0] + n[1] * c[1] + n[2] * c[2];
+    const double len = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    const double nlen = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    const double cosine = -nr / (nlen * len);
+    if (cosine > 0.2)
+    {
+      ++front;
+      const double omega = -nr / (len * len * len);
+      exact += std::fabs(a[t] - omega) <= 1e-4 * omega;
+    }
+    else if (cosine < -0.05)
+    {
+      backSeen += a[t] > 0.0;
+    }
+  }
+  EXPECT_GT(front, nt / 5);
+  EXPECT_EQ(exact, front) << "front-facing triangles with their exact solid angle";
+  EXPECT_EQ(backSeen, 0u) << "back-facing triangles counted as visible";
+
+  // Pixel counting: the same total, but a single triangle is off by a lot.
+  const auto p = Pixels(*backend, cells, nt, cam, true);
+  EXPECT_NEAR(Sum(p), sphere, 2e-2 * sphere);
+  std::size_t off = 0;
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    off += a[t] > 0.0 && std::fabs(p[t] - a[t]) > 0.5 * a[t];
+  }
+  EXPECT_GT(off, front / 2) << "pixel counts of sub-pixel triangles are far from their areas";
+}
+
+// A large quad half hidden behind a smaller one in front: the estimator's
+// visible areas match pixel counting at 16x the resolution, in all three
+// units (solid angle, orthographic area, pixels), with the backend's depth
+// image and with the depths computed from the planes.
+TEST(AnalyticAreaEstimator, PartialOcclusionMatchesFinePixelCounts)
+{
+  Scene scene;
+  const double a[3] = { -0.6, -0.6, -0.2 }, b[3] = { 0.6, -0.6, -0.2 }, c[3] = { 0.6, 0.6, -0.2 },
+               d[3] = { -0.6, 0.6, -0.2 };
+  AddQuad(scene, a, b, c, d); // cell 0 (two triangles), facing +Z
+  const double e[3] = { -0.1, -0.5, 0.3 }, f[3] = { 0.5, -0.5, 0.3 }, g[3] = { 0.5, 0.3, 0.3 },
+               h[3] = { -0.1, 0.3, 0.3 };
+  AddQuad(scene, e, f, g, h); // cell 1, in front
+  const std::vector<uint32_t> cells = { 0, 0, 1, 1 };
+  auto backend = Embree(scene, false);
+  ASSERT_TRUE(backend);
+  for (Projection proj : { Projection::Perspective, Projection::Orthographic })
+  {
+    for (bool solidAngle : { true, false })
+    {
+      const double dir[3] = { 0.1, 0.15, 1.0 };
+      const Camera low = itao::MakeCamera(dir, 3.0, proj, 64);
+      const Camera high = itao::MakeCamera(dir, 3.0, proj, 1024);
+      auto fine = Pixels(*backend, cells, 2, high, solidAngle);
+      if (!solidAngle)
+      {
+        for (double& x : fine)
+        {
+          x /= 256.0; // 1024^2 pixels of the fine image per 64^2
+        }
+      }
+      for (bool backendDepth : { true, false })
+      {
+        const auto est = Analytic(*backend, scene, cells, 2, low, solidAngle, false, backendDepth);
+        for (int o = 0; o < 2; ++o)
+        {
+          EXPECT_NEAR(est[o], fine[o], 0.02 * fine[o])
+            << "cell " << o << " projection " << int(proj) << " solid angle " << solidAngle
+            << " backend depth " << backendDepth;
+        }
+      }
+    }
+  }
+}
+
+// With culling, back faces weigh nothing; without it, the inside of an open
+// half-sphere seen from above counts (the same sheet facing away).
+TEST(AnalyticAreaEstimator, BackFacesAndCulling)
+{
+  Scene bowl;
+  const Scene sphere = Sphere(4, 0.8);
+  bowl.Points = sphere.Points;
+  for (std::size_t t = 0; t < sphere.GetNumberOfTriangles(); ++t)
+  {
+    const uint32_t* tri = &sphere.Triangles[3 * t];
+    const float z = (sphere.Points[3 * tri[0] + 2] + sphere.Points[3 * tri[1] + 2] +
+                      sphere.Points[3 * tri[2] + 2]) / 3.0f;
+    if (z < 0.0f) // the lower half: seen from above, its inside faces away
+    {
+      bowl.Triangles.insert(bowl.Triangles.end(), tri, tri + 3);
+    }
+  }
+  const std::size_t nt = bowl.GetNumberOfTriangles();
+  const auto cells = Identity(nt);
+  const double up[3] = { 0.0, 0.05, 1.0 };
+  const Camera cam = itao::MakeCamera(up, 3.0, Projection::Perspective, 96);
+  auto twoSided = Embree(bowl, false);
+  auto culled = Embree(bowl, true);
+  ASSERT_TRUE(twoSided && culled);
+  const auto seen = Analytic(*twoSided, bowl, cells, nt, cam, true, false, true);
+  const auto none = Analytic(*culled, bowl, cells, nt, cam, true, true, true);
+  const Camera high = itao::MakeCamera(up, 3.0, Projection::Perspective, 1536);
+  const double fine = Sum(Pixels(*twoSided, cells, nt, high, true));
+  EXPECT_NEAR(Sum(seen), fine, 0.01 * fine);
+  EXPECT_EQ(Sum(none), 0.0);
+}
+
+// The box with a hidden box inside: nothing of the inner box is visible from
+// any of 162 views, and every outer face is seen.
+TEST(AnalyticAreaEstimator, HiddenInnerBoxIsNeverSeen)
+{
+  Scene scene;
+  auto box = [&scene](double s) {
+    const double p[8][3] = { { -s, -s, -s }, { s, -s, -s }, { s, s, -s }, { -s, s, -s },
+      { -s, -s, s }, { s, -s, s }, { s, s, s }, { -s, s, s } };
+    const int faces[6][4] = { { 0, 3, 2, 1 }, { 4, 5, 6, 7 }, { 0, 1, 5, 4 }, { 2, 3, 7, 6 },
+      { 1, 2, 6, 5 }, { 0, 4, 7, 3 } };
+    for (const auto& f : faces)
+    {
+      AddQuad(scene, p[f[0]], p[f[1]], p[f[2]], p[f[3]]);
+    }
+  };
+  box(0.55);
+  box(0.25);
+  const std::size_t nt = scene.GetNumberOfTriangles();
+  const auto cells = Identity(nt);
+  auto backend = Embree(scene, false);
+  ASSERT_TRUE(backend);
+  std::vector<double> dirs;
+  std::vector<uint32_t> tris;
+  itao::MakeIcosphere(2, dirs, tris);
+  std::vector<double> seen(nt, 0.0);
+  for (std::size_t v = 0; v < dirs.size() / 3; ++v)
+  {
+    const Camera cam = itao::MakeCamera(&dirs[3 * v], 3.0, Projection::Perspective, 48);
+    const auto a = Analytic(*backend, scene, cells, nt, cam, true, false, v % 2 == 0);
+    for (std::size_t t = 0; t < nt; ++t)
+    {
+      seen[t] += a[t];
+    }
+  }
+  for (std::size_t t = 0; t < 12; ++t)
+  {
+    EXPECT_GT(seen[t], 0.0) << "outer triangle " << t;
+  }
+  for (std::size_t t = 12; t < nt; ++t)
+  {
+    EXPECT_EQ(seen[t], 0.0) << "inner triangle " << t;
+  }
+}
+
+// Embree's depth image: the depth along Forward of a plane facing the
+// camera, negated for the same plane turned around.
+TEST(EmbreeDepth, SignedDepthOfAPlane)
+{
+  for (bool flip : { false, true })
+  {
+    Scene scene;
+    const double a[3] = { -0.7, -0.7, 0.25 }, b[3] = { 0.7, -0.7, 0.25 }, c[3] = { 0.7, 0.7, 0.25 },
+                 d[3] = { -0.7, 0.7, 0.25 };
+    if (flip)
+    {
+      AddQuad(scene, a, d, c, b);
+    }
+    else
+    {
+      AddQuad(scene, a, b, c, d);
+    }
+    auto backend = Embree(scene, false);
+    ASSERT_TRUE(backend);
+    EXPECT_TRUE(backend->ProvidesDepth());
+    for (Projection proj : { Projection::Perspective, Projection::Orthographic })
+    {
+      const double dir[3] = { 0, 0, 1 };
+      const Camera cam = itao::MakeCamera(dir, 3.0, proj, 32);
+      std::vector<uint32_t> image(32 * 32);
+      std::vector<float> depth(32 * 32);
+      std::string error;
+      ASSERT_TRUE(backend->RenderWithDepth(cam, image.data(), depth.data(), error)) << error;
+      std::size_t hits = 0;
+      for (std::size_t p = 0; p < image.size(); ++p)
+      {
+        if (image[p])
+        {
+          ++hits;
+          EXPECT_NEAR(depth[p], flip ? -2.75f : 2.75f, 1e-5f);
+        }
+      }
+      EXPECT_GT(hits, 100u);
+    }
+  }
+}
+
+} // namespace
