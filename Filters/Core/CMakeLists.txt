@@ -5,6 +5,7 @@
 add_library(ITAOCore STATIC
   itaoTypes.cxx
   itaoAreaEstimator.cxx
+  itaoMath.cxx
   itaoChannel.cxx
   itaoEngine.cxx
   itaoImportance.cxx

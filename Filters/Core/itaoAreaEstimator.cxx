@@ -283,24 +283,28 @@ ITAO_ALWAYS_INLINE inline void VisibleSamples(std::size_t ns, uint32_t nt, const
     const uint32_t p = pixels[s];
     const uint32_t q = image[p] - 1u; // background (0) wraps to 2^32 - 1
     const float tl = tolerances[s];
+    const float dq = pixelDepths[p]; // undefined on background, then unused
+    // (Bitwise & and | throughout: short-circuits would be branches.)
+    const bool hit = q < nt;
     // Its own triangle, or background for a front-facing sample (at the
     // silhouette; a back-facing one there is the far side of the rim).
-    bool shown = q == t || (q >= nt && tl > 0.0f);
+    bool shown = (q == t) | (!hit & (tl > 0.0f));
     if (!Identity)
     {
       // another triangle of the same cell (index clamped: an unconditional
       // load keeps the loop vectorisable)
-      shown = shown || (q < nt && cellOf[q < nt ? q : 0u] == cellOf[t]);
+      const uint32_t qi = std::min(q, nt - 1u);
+      const uint32_t qc = cellOf[qi], tc = cellOf[t];
+      shown = shown | (hit & (qc == tc));
     }
-    const float dq = pixelDepths[p]; // undefined on background, then unused
     // A back-facing sample behind a front-facing surface (the far side of a
     // closed surface) must be in front of it by the tolerance; otherwise
     // within the tolerance behind is one sheet (a back face cannot hide a
     // front face at the same depth).
-    const bool farSide = tl < 0.0f && dq > 0.0f;
+    const bool farSide = (tl < 0.0f) & (dq > 0.0f);
     const float tolerance = std::fabs(tl);
     const float bound = std::fabs(dq) + (farSide ? -tolerance : tolerance);
-    visible[s] = (shown || (q < nt && depths[s] <= bound)) ? weights[s] : 0.0f;
+    visible[s] = (shown | (hit & (depths[s] <= bound))) ? weights[s] : 0.0f;
   }
 }
 
@@ -539,18 +543,31 @@ void AnalyticAreaEstimator::Build(const Camera& cam, const uint32_t* image, cons
     uint32_t* __restrict cells = buffers.Cells.data();
     double* __restrict sums = scratch.data();
     std::size_t n = 0;
-    for (std::size_t s = 0; s < ns; ++s)
-    {
-      const float w = visibleWeights[s];
-      if (w > 0.0f)
+    // Runs of samples in one cell (the triangles of a polygon are
+    // consecutive) are summed before they go to the cell's slot.
+    auto flush = [&](uint32_t cell, double run) {
+      if (run > 0.0)
       {
-        const uint32_t cell = cellOf[sampleTriangle[s]];
         double& slot = sums[cell];
         cells[n] = cell;
         n += (slot == 0.0);
-        slot += w;
+        slot += run;
       }
+    };
+    uint32_t runCell = ns ? cellOf[sampleTriangle[0]] : 0u;
+    double run = 0.0;
+    for (std::size_t s = 0; s < ns; ++s)
+    {
+      const uint32_t cell = cellOf[sampleTriangle[s]];
+      if (cell != runCell)
+      {
+        flush(runCell, run);
+        runCell = cell;
+        run = 0.0;
+      }
+      run += visibleWeights[s];
     }
+    flush(runCell, run);
     for (std::size_t k = 0; k < n; ++k)
     {
       double& slot = sums[cells[k]];

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "itaoChannel.h"
 
+#include "itaoMath.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -26,6 +28,7 @@ void InformationChannel::Initialize(std::size_t numberOfCells, std::size_t numbe
   this->TQ.assign(this->Q == 1.0 ? 0 : numberOfCells, 0.0);
   this->VisibleArea.assign(numberOfCells, 0.0);
   this->PO.clear();
+  this->LPO.clear();
   this->PMI.clear();
   this->IQ.clear();
   this->W = this->MI = this->MIQ = 0.0;
@@ -59,30 +62,50 @@ void InformationChannel::AddView(std::size_t v, double weight, const ViewHistogr
   const double w = this->Weights[v];
   const double inv = 1.0 / h.Total;
   const bool generalized = !this->TQ.empty();
-  for (std::size_t k = 0; k < h.Cells.size(); ++k)
+  const std::size_t n = h.Cells.size();
+  if (!(w > 0.0))
+  {
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      this->VisibleArea[h.Cells[k]] += h.Areas[k];
+    }
+    return;
+  }
+  // p(o|v) and its log2 for the whole view first (vectorised), then the sums.
+  thread_local std::vector<double> pov, lpov;
+  pov.resize(n);
+  lpov.resize(n);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    pov[k] = h.Areas[k] * inv;
+  }
+  Log2(pov.data(), lpov.data(), n);
+  for (std::size_t k = 0; k < n; ++k)
   {
     const uint32_t o = h.Cells[k];
-    const double a = h.Areas[k];
-    this->VisibleArea[o] += a;
-    if (w > 0.0)
+    this->VisibleArea[o] += h.Areas[k];
+    const double qov = w * pov[k];
+    this->S0[o] += qov;
+    this->S1[o] += qov * lpov[k];
+  }
+  if (generalized)
+  {
+    for (std::size_t k = 0; k < n; ++k)
     {
-      const double pov = a * inv;
-      const double qov = w * pov;
-      this->S0[o] += qov;
-      this->S1[o] += qov * std::log2(pov);
-      if (generalized)
+      this->TQ[h.Cells[k]] += w * std::pow(pov[k], this->Q);
+    }
+  }
+  if (!this->Colors.empty())
+  {
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const uint32_t o = h.Cells[k];
+      const double qov = w * pov[k];
+      for (int c = 0; c < 3; ++c)
       {
-        this->TQ[o] += w * std::pow(pov, this->Q);
-      }
-      if (!this->Colors.empty())
-      {
-        const double lpov = std::log2(pov);
-        for (int c = 0; c < 3; ++c)
-        {
-          const double qc = qov * (1.0 - this->Colors[3 * v + c]);
-          this->C0[3 * o + c] += qc;
-          this->C1[3 * o + c] += qc * lpov;
-        }
+        const double qc = qov * (1.0 - this->Colors[3 * v + c]);
+        this->C0[3 * o + c] += qc;
+        this->C1[3 * o + c] += qc * lpov[k];
       }
     }
   }
@@ -117,6 +140,7 @@ void InformationChannel::FinishCells()
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();
   this->PO.assign(nc, 0.0);
+  this->LPO.assign(nc, 0.0);
   this->PMI.assign(nc, nan);
   this->IQ.assign(nc, nan);
   this->MI = this->MIQ = 0.0;
@@ -135,8 +159,9 @@ void InformationChannel::FinishCells()
     }
     const double po = s0 / this->W;
     this->PO[o] = po;
+    this->LPO[o] = std::log2(po);
     // KL divergence: non-negative; clamp the rounding error of the difference.
-    const double pmi = std::max(0.0, this->S1[o] / s0 - std::log2(po));
+    const double pmi = std::max(0.0, this->S1[o] / s0 - this->LPO[o]);
     this->PMI[o] = pmi;
     this->MI += po * pmi;
     if (!this->Colors.empty())
@@ -174,19 +199,27 @@ ViewMeasures InformationChannel::ComputeViewMeasures(const ViewHistogram& h) con
   }
   const double inv = 1.0 / h.Total;
   const bool generalized = !this->TQ.empty();
-  double tq = 0.0;
-  for (std::size_t k = 0; k < h.Cells.size(); ++k)
+  const std::size_t n = h.Cells.size();
+  thread_local std::vector<double> pov, lpov;
+  pov.resize(n);
+  lpov.resize(n);
+  for (std::size_t k = 0; k < n; ++k)
   {
-    const double po = this->PO[h.Cells[k]];
-    const double pov = h.Areas[k] * inv;
-    const double lpov = std::log2(pov);
-    m.Entropy -= pov * lpov;
+    pov[k] = h.Areas[k] * inv;
+  }
+  Log2(pov.data(), lpov.data(), n);
+  double tq = 0.0;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const uint32_t o = h.Cells[k];
+    const double po = this->PO[o];
+    m.Entropy -= pov[k] * lpov[k];
     if (po > 0.0)
     {
-      m.VMI += pov * (lpov - std::log2(po));
+      m.VMI += pov[k] * (lpov[k] - this->LPO[o]);
       if (generalized)
       {
-        tq += std::pow(pov, this->Q) * std::pow(po, 1.0 - this->Q);
+        tq += std::pow(pov[k], this->Q) * std::pow(po, 1.0 - this->Q);
       }
     }
   }

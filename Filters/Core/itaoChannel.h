@@ -126,7 +126,7 @@ private:
   double Q = 1.0;
   std::vector<double> Weights, ViewArea, PV;
   std::vector<double> S0, S1, TQ, VisibleArea;
-  std::vector<double> PO, PMI, IQ;
+  std::vector<double> PO, LPO, PMI, IQ; ///< LPO = log2 p(o)
   double W = 0.0, MI = 0.0, MIQ = 0.0;
   std::vector<double> Colors;         ///< 3 per view, or empty
   std::vector<double> C0, C1, ColorInfo; ///< 3 per cell

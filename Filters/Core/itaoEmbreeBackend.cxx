@@ -627,9 +627,16 @@ private:
               const __m128 signedDepth =
                 _mm_xor_ps(t, _mm_and_ps(back, _mm_set1_ps(-0.0f)));
               float* depthOut = f.Depth + static_cast<std::size_t>(pj + q) * R + pi;
-              alignas(16) float tmp[PacketWidth];
-              _mm_store_ps(tmp, signedDepth);
-              std::copy(tmp, tmp + std::min(PacketWidth, R - pi), depthOut);
+              if (pi + PacketWidth <= R)
+              {
+                _mm_storeu_ps(depthOut, signedDepth);
+              }
+              else
+              {
+                alignas(16) float tmp[PacketWidth];
+                _mm_store_ps(tmp, signedDepth);
+                std::copy(tmp, tmp + (R - pi), depthOut);
+              }
             }
           }
         }

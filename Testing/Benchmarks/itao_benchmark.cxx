@@ -2,7 +2,8 @@
 // itao_benchmark: time the filter against the bare cost of visibility.
 //
 //   itao_benchmark MESH [--backend osmesa|embree|egl] [--subdivision S] [--resolution R]
-//                       [--threads N] [--refine K] [--decimate N] [--mode filter|bare|accuracy]
+//                       [--threads N] [--refine K] [--decimate N]
+//                       [--mode filter|bare|bare-depth|accuracy]
 //                       [--estimator analytic|pixels] [--reference-resolution R2]
 //                       [--reference-estimator analytic|pixels]
 //
@@ -10,7 +11,8 @@
 // --mode filter runs vtkInformationAmbientOcclusion and prints its split
 // (setup, visibility, channel, output) and seconds per viewpoint; --mode bare
 // runs only the visibility loop of the same backend and cameras (one
-// Render per viewpoint into the same target, no histogram). run_benchmarks.sh
+// Render per viewpoint into the same target, no histogram; bare-depth: with
+// the depth image too, for backends that return one). run_benchmarks.sh
 // runs both and prints filter / bare. --mode accuracy prints the RMS
 // difference of InformationAO between the resolution and a reference run
 // (by default 4x the resolution with the same estimator). --refine K splits every triangle into 4,
@@ -97,7 +99,7 @@ int main(int argc, char* argv[])
   {
     std::fprintf(stderr, "usage: itao_benchmark MESH [--backend osmesa|embree|egl] [--subdivision S] "
                          "[--resolution R] [--threads N] [--refine K] [--decimate N] "
-                         "[--mode filter|bare|accuracy] [--estimator analytic|pixels] "
+                         "[--mode filter|bare|bare-depth|accuracy] [--estimator analytic|pixels] "
                          "[--reference-resolution R2] [--reference-estimator analytic|pixels]\n");
     return 2;
   }
@@ -151,7 +153,7 @@ int main(int argc, char* argv[])
   const int views = static_cast<int>(itao::IcosphereSize(subdivision));
   const double rssLoaded = PeakRSSMiB();
 
-  if (mode == "bare")
+  if (mode == "bare" || mode == "bare-depth")
   {
     // The same normalised scene and cameras as the filter, no histogram.
     const double t0 = Now();
@@ -200,20 +202,24 @@ int main(int argc, char* argv[])
     std::vector<uint32_t> tris;
     itao::MakeIcosphere(subdivision, dirs, tris);
     std::vector<uint32_t> image(static_cast<std::size_t>(resolution) * resolution);
+    // bare-depth: also the depth image that the analytic estimator reads
+    // (backends with ProvidesDepth; the others compute it in the estimator).
+    const bool depth = mode == "bare-depth" && be->ProvidesDepth();
+    std::vector<float> depths(depth ? image.size() : 0);
     for (int v = 0; v < views; ++v)
     {
       const itao::Camera cam =
         itao::MakeCamera(&dirs[3 * v], 3.0, itao::Projection::Perspective, resolution);
-      if (!be->Render(cam, image.data(), error))
+      if (!be->RenderWithDepth(cam, image.data(), depth ? depths.data() : nullptr, error))
       {
         std::fprintf(stderr, "itao_benchmark: %s\n", error.c_str());
         return 1;
       }
     }
     const double t2 = Now();
-    std::printf("bare %s cells=%lld views=%d res=%d threads=%d setup=%.3f visibility=%.3f "
+    std::printf("%s %s cells=%lld views=%d res=%d threads=%d setup=%.3f visibility=%.3f "
                 "total=%.3f per_view_ms=%.3f peak_rss_mib=%.0f\n",
-      backend.c_str(), cells, views, resolution, threads, t1 - t0, t2 - t1, t2 - t0,
+      mode.c_str(), backend.c_str(), cells, views, resolution, threads, t1 - t0, t2 - t1, t2 - t0,
       1000.0 * (t2 - t1) / views, PeakRSSMiB());
     return 0;
   }

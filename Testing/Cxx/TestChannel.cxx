@@ -1,10 +1,14 @@
 // The channel maths on hand-made counts, against values worked out by hand.
 #include "itaoChannel.h"
 #include "itaoEngine.h"
+#include "itaoMath.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 namespace
 {
@@ -191,4 +195,56 @@ TEST(Channel, HistogramOfAnIdImage)
   EXPECT_DOUBLE_EQ(h.Total, 0.875);
   EXPECT_EQ(scratch[0], 0.0);
   EXPECT_EQ(scratch[1], 0.0);
+}
+
+// The vectorised log2 of the channel sums: within 4 ulp of std::log2 over
+// the whole normal range (and exactly 0 at 1), std::log2's values for the
+// inputs it does not cover, in place as well as out of place.
+TEST(Log2, MatchesTheLibrary)
+{
+  std::vector<double> x;
+  double v = 2.2250738585072014e-308; // DBL_MIN
+  while (v < 1e307)
+  {
+    x.push_back(v);
+    v *= 1.0137;
+  }
+  for (int i = -2000; i <= 2000; ++i)
+  {
+    x.push_back(1.0 + i * 1e-7); // around 1, where log2 is small
+  }
+  x.push_back(1.0);
+  x.push_back(std::sqrt(2.0));
+  x.push_back(std::nextafter(std::sqrt(2.0), 0.0));
+  std::vector<double> y(x.size());
+  itao::Log2(x.data(), y.data(), x.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+  {
+    const double r = std::log2(x[i]);
+    const double ulp = std::fabs(std::nextafter(r, 2.0 * r + 1.0) - r);
+    worst = std::max(worst, std::fabs(y[i] - r) / std::max(ulp, 1e-300));
+    if (x[i] == 1.0)
+    {
+      EXPECT_EQ(y[i], 0.0);
+    }
+  }
+  std::printf("Log2: worst %.1f ulp over %zu values\n", worst, x.size());
+  EXPECT_LE(worst, 4.0);
+
+  // In place.
+  std::vector<double> z = x;
+  itao::Log2(z.data(), z.data(), z.size());
+  EXPECT_EQ(z, y);
+
+  // Zero, negative, subnormal, infinite and NaN: as std::log2.
+  std::vector<double> special = { 0.0, -1.0, 1e-310, std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::quiet_NaN(), 0.5 };
+  std::vector<double> out(special.size());
+  itao::Log2(special.data(), out.data(), special.size());
+  for (std::size_t i = 0; i < special.size(); ++i)
+  {
+    const double r = std::log2(special[i]);
+    EXPECT_TRUE(out[i] == r || (std::isnan(out[i]) && std::isnan(r))) << special[i];
+  }
 }
