@@ -9,7 +9,10 @@
  * visible cell, and builds the information channel V -> O of González, Sbert
  * and Feixas, "An Information-Theoretic Ambient Occlusion":
  * p(o|v) is the normalised visible projected area of cell o seen from v, p(v)
- * the viewpoint importance, p(o) = sum_v p(v) p(o|v). It outputs
+ * the viewpoint importance, p(o) = sum_v p(v) p(o|v). The visible area is
+ * the cell's exact projected area times the visible fraction of its sample
+ * points in the id image (AreaEstimator Analytic, default), or the count of
+ * the pixels that show it (Pixels, the paper's method). It outputs
  *
  * - port 0: the input mesh (geometry and attributes passed through) with cell
  *   arrays `PMI` (double, polygonal mutual information

@@ -169,31 +169,52 @@ enum WeighMode
 /// Per-thread buffers of Build (reused from view to view).
 struct BuildBuffers
 {
-  std::vector<float> Weights, Depths, Tolerances, PixelDepths;
-  std::vector<uint32_t> Pixels, Cells;
+  std::vector<float> Visible, PixelDepths;
+  std::vector<uint32_t> Cells;
 };
-} // namespace
 
-namespace
-{
-/// The camera, as the floats phase 1 works in.
+/// The camera, as the floats the sample loop works in.
 struct ViewConstants
 {
   float E0, E1, E2, F0, F1, F2, X0, X1, X2, Y0, Y1, Y2;
   float halfExtent, invHalfExtent, toPixel, toCentre, maxPixel, pixelSide, perPixelArea, cull;
   int R;
+  uint32_t nt; ///< number of triangles
 };
 
-// Phase 1, branch-free so that it vectorises (a free function: restrict
-// parameters are what lets the compiler drop the aliasing checks). For every
-// sample: its share of the projected area (0 when culled), the pixel it
-// falls in, the depth at which its triangle's plane crosses that pixel's
-// centre ray, and the sheet tolerance, negative for back-facing samples.
-template <int Mode>
-ITAO_ALWAYS_INLINE inline void WeighSamples(const ViewConstants& c, std::size_t ns, const float* __restrict px,
-  const float* __restrict py, const float* __restrict pz, const float* __restrict nx,
-  const float* __restrict ny, const float* __restrict nz, float* __restrict w,
-  uint32_t* __restrict pix, float* __restrict zt, float* __restrict tol)
+/// What the sample loop reads and writes.
+struct SampleArrays
+{
+  std::size_t ns;
+  const float *px, *py, *pz, *nx, *ny, *nz;
+  const uint32_t* sampleTriangle;
+  const uint32_t* cellOf;
+  const uint32_t* image;
+  const float* pixelDepths;
+  float* visible;
+};
+
+/*
+ * The sample loop, branch-free so that it vectorises (with gathers where the
+ * CPU has them). Per sample: its share of the projected area (0 when
+ * culled); the pixel it falls in; the depth at which its triangle's plane
+ * crosses that pixel's centre ray, and the sheet tolerance. It is visible
+ * when the pixel shows its own triangle or cell, or nothing (front-facing
+ * samples only: a back-facing one there is the far side of a rim), or a
+ * surface whose depth there is not in front of the sample's plane: within the
+ * tolerance behind is one sheet, except for a back-facing sample behind a
+ * front-facing surface (the far side of a closed surface), which must be in
+ * front of it by the tolerance. Bitwise & and | throughout: short-circuits
+ * would be branches. The arrays are passed as restrict parameters, which is
+ * what lets the compiler drop its aliasing checks.
+ */
+template <int Mode, bool Identity>
+ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns,
+  const float* __restrict px, const float* __restrict py, const float* __restrict pz,
+  const float* __restrict nx, const float* __restrict ny, const float* __restrict nz,
+  const uint32_t* __restrict sampleTriangle, const uint32_t* __restrict cellOf,
+  const uint32_t* __restrict image, const float* __restrict pixelDepths,
+  float* __restrict visible)
 {
   const float E0 = c.E0, E1 = c.E1, E2 = c.E2, F0 = c.F0, F1 = c.F1, F2 = c.F2;
   const float X0 = c.X0, X1 = c.X1, X2 = c.X2, Y0 = c.Y0, Y1 = c.Y1, Y2 = c.Y2;
@@ -201,6 +222,7 @@ ITAO_ALWAYS_INLINE inline void WeighSamples(const ViewConstants& c, std::size_t 
   const float toPixel = c.toPixel, toCentre = c.toCentre, maxPixel = c.maxPixel;
   const float pixelSide = c.pixelSide, perPixelArea = c.perPixelArea, cull = c.cull;
   const int R = c.R;
+  const uint32_t nt = c.nt;
   for (std::size_t s = 0; s < ns; ++s)
   {
     const float r0 = px[s] - E0, r1 = py[s] - E1, r2 = pz[s] - E2;
@@ -234,12 +256,13 @@ ITAO_ALWAYS_INLINE inline void WeighSamples(const ViewConstants& c, std::size_t 
       u = x * iz * invHalfExtent;
       v = y * iz * invHalfExtent;
     }
-    // Culling: back-facing samples (nr >= 0) weigh nothing.
-    w[s] = nr < 0.0f ? a : a * (1.0f - cull);
+    const bool front = nr < 0.0f;
+    // Culling: back-facing samples weigh nothing.
+    const float w = front ? a : a * (1.0f - cull);
     // The pixel the point falls in (clamped first, so truncation is floor).
     const int32_t i = static_cast<int32_t>(std::min(maxPixel, std::max(0.0f, (u + 1.0f) * toPixel)));
     const int32_t j = static_cast<int32_t>(std::min(maxPixel, std::max(0.0f, (v + 1.0f) * toPixel)));
-    pix[s] = static_cast<uint32_t>(j * R + i);
+    const uint32_t p = static_cast<uint32_t>(j * R + i);
     // The ray through that pixel's centre: from the eye along
     // F + cx X + cy Y (perspective), or from E + cx X + cy Y along F.
     const float cx = (static_cast<float>(i) + 0.5f) * toCentre - halfExtent;
@@ -259,156 +282,79 @@ ITAO_ALWAYS_INLINE inline void WeighSamples(const ViewConstants& c, std::size_t 
       footprint = pixelSide * std::fabs(depth);
       cosine = std::fabs(nd) / (norm * std::sqrt(1.0f + cx * cx + cy * cy));
     }
-    zt[s] = depth;
-    const float sheet = SheetTolerance * footprint / std::max(cosine, MinimumCosine);
-    tol[s] = nr < 0.0f ? sheet : -sheet;
-  }
-}
+    const float tolerance = SheetTolerance * footprint / std::max(cosine, MinimumCosine);
 
-// Phase 3, branch-free so that it vectorises where the CPU gathers: a sample
-// is visible when its pixel shows its own triangle or cell, or nothing, or a
-// surface whose depth there is not in front of the sample's plane (by the
-// sheet tolerance when both face the same way, strictly otherwise).
-// `visible` may be `weights`.
-template <bool Identity>
-ITAO_ALWAYS_INLINE inline void VisibleSamples(std::size_t ns, uint32_t nt, const uint32_t* __restrict sampleTriangle,
-  const uint32_t* __restrict cellOf, const uint32_t* __restrict pixels,
-  const uint32_t* __restrict image, const float* __restrict pixelDepths,
-  const float* __restrict depths, const float* __restrict tolerances, const float* weights,
-  float* visible)
-{
-  for (std::size_t s = 0; s < ns; ++s)
-  {
     const uint32_t t = sampleTriangle[s];
-    const uint32_t p = pixels[s];
     const uint32_t q = image[p] - 1u; // background (0) wraps to 2^32 - 1
-    const float tl = tolerances[s];
-    const float dq = pixelDepths[p]; // undefined on background, then unused
-    // (Bitwise & and | throughout: short-circuits would be branches.)
+    const float dq = pixelDepths[p];  // undefined on background, then unused
     const bool hit = q < nt;
-    // Its own triangle, or background for a front-facing sample (at the
-    // silhouette; a back-facing one there is the far side of the rim).
-    bool shown = (q == t) | (!hit & (tl > 0.0f));
+    bool shown = (q == t) | (!hit & front);
     if (!Identity)
     {
-      // another triangle of the same cell (index clamped: an unconditional
-      // load keeps the loop vectorisable)
-      const uint32_t qi = std::min(q, nt - 1u);
-      const uint32_t qc = cellOf[qi], tc = cellOf[t];
+      // another triangle of the same cell (the index clamped: an
+      // unconditional load keeps the loop vectorisable)
+      const uint32_t qc = cellOf[std::min(q, nt - 1u)], tc = cellOf[t];
       shown = shown | (hit & (qc == tc));
     }
-    // A back-facing sample behind a front-facing surface (the far side of a
-    // closed surface) must be in front of it by the tolerance; otherwise
-    // within the tolerance behind is one sheet (a back face cannot hide a
-    // front face at the same depth).
-    const bool farSide = (tl < 0.0f) & (dq > 0.0f);
-    const float tolerance = std::fabs(tl);
+    const bool farSide = !front & (dq > 0.0f);
     const float bound = std::fabs(dq) + (farSide ? -tolerance : tolerance);
-    visible[s] = (shown | (hit & (depths[s] <= bound))) ? weights[s] : 0.0f;
+    visible[s] = (shown | (hit & (depth <= bound))) ? w : 0.0f;
   }
 }
 
-// The two loops above, compiled twice where the compiler can target AVX2
-// (eight lanes, and gathers for phase 3) and picked at run time. Only the
-// vector width differs (no FMA), so both give the same bits.
-#define ITAO_WEIGH_ARGS                                                                       \
-  const ViewConstants &c, std::size_t ns, const float *px, const float *py, const float *pz, \
-    const float *nx, const float *ny, const float *nz, float *w, uint32_t *pix, float *zt,   \
-    float *tol
-#define ITAO_VISIBLE_ARGS                                                                     \
-  std::size_t ns, uint32_t nt, const uint32_t *sampleTriangle, const uint32_t *cellOf,       \
-    const uint32_t *pixels, const uint32_t *image, const float *pixelDepths,                  \
-    const float *depths, const float *tolerances, const float *weights, float *visible
-template <int Mode>
-void WeighDefault(ITAO_WEIGH_ARGS)
+#define ITAO_SAMPLE_CALL(Mode, Identity)                                                      \
+  SampleLoop<Mode, Identity>(c, a.ns, a.px, a.py, a.pz, a.nx, a.ny, a.nz, a.sampleTriangle,  \
+    a.cellOf, a.image, a.pixelDepths, a.visible)
+
+template <int Mode, bool Identity>
+void SamplesDefault(const ViewConstants& c, const SampleArrays& a)
 {
-  WeighSamples<Mode>(c, ns, px, py, pz, nx, ny, nz, w, pix, zt, tol);
+  ITAO_SAMPLE_CALL(Mode, Identity);
 }
-template <bool Identity>
-void VisibleDefault(ITAO_VISIBLE_ARGS)
-{
-  VisibleSamples<Identity>(
-    ns, nt, sampleTriangle, cellOf, pixels, image, pixelDepths, depths, tolerances, weights, visible);
-}
+
 #if ITAO_HAVE_AVX2_DISPATCH
-template <int Mode>
-__attribute__((target("avx2"))) void WeighAVX2(ITAO_WEIGH_ARGS)
+// The same loop compiled for AVX2 (eight lanes and gathers), picked at run
+// time. Only the vector width differs (no FMA), so both give the same bits.
+template <int Mode, bool Identity>
+__attribute__((target("avx2"))) void SamplesAVX2(const ViewConstants& c, const SampleArrays& a)
 {
-  WeighSamples<Mode>(c, ns, px, py, pz, nx, ny, nz, w, pix, zt, tol);
+  ITAO_SAMPLE_CALL(Mode, Identity);
 }
-template <bool Identity>
-__attribute__((target("avx2"))) void VisibleAVX2(ITAO_VISIBLE_ARGS)
-{
-  VisibleSamples<Identity>(
-    ns, nt, sampleTriangle, cellOf, pixels, image, pixelDepths, depths, tolerances, weights, visible);
-}
+
 bool HasAVX2()
 {
   static const bool has = __builtin_cpu_supports("avx2");
   return has;
 }
 #endif
+#undef ITAO_SAMPLE_CALL
+
+template <int Mode, bool Identity>
+void Samples(const ViewConstants& c, const SampleArrays& a)
+{
+#if ITAO_HAVE_AVX2_DISPATCH
+  if (HasAVX2())
+  {
+    SamplesAVX2<Mode, Identity>(c, a);
+    return;
+  }
+#endif
+  SamplesDefault<Mode, Identity>(c, a);
+}
 
 template <int Mode>
-void Weigh(ITAO_WEIGH_ARGS)
+void Samples(const ViewConstants& c, const SampleArrays& a, bool identity)
 {
-#if ITAO_HAVE_AVX2_DISPATCH
-  if (HasAVX2())
+  if (identity)
   {
-    WeighAVX2<Mode>(c, ns, px, py, pz, nx, ny, nz, w, pix, zt, tol);
-    return;
+    Samples<Mode, true>(c, a);
   }
-#endif
-  WeighDefault<Mode>(c, ns, px, py, pz, nx, ny, nz, w, pix, zt, tol);
-}
-template <bool Identity>
-void Visible(ITAO_VISIBLE_ARGS)
-{
-#if ITAO_HAVE_AVX2_DISPATCH
-  if (HasAVX2())
+  else
   {
-    VisibleAVX2<Identity>(
-      ns, nt, sampleTriangle, cellOf, pixels, image, pixelDepths, depths, tolerances, weights, visible);
-    return;
+    Samples<Mode, false>(c, a);
   }
-#endif
-  VisibleDefault<Identity>(
-    ns, nt, sampleTriangle, cellOf, pixels, image, pixelDepths, depths, tolerances, weights, visible);
 }
-#undef ITAO_WEIGH_ARGS
-#undef ITAO_VISIBLE_ARGS
 } // namespace
-
-template <int Mode>
-void AnalyticAreaEstimator::Weigh(const Camera& cam, float* weights, uint32_t* pixels,
-  float* depths, float* tolerances) const
-{
-  ViewConstants c;
-  c.E0 = float(cam.Eye[0]);
-  c.E1 = float(cam.Eye[1]);
-  c.E2 = float(cam.Eye[2]);
-  c.F0 = float(cam.Forward[0]);
-  c.F1 = float(cam.Forward[1]);
-  c.F2 = float(cam.Forward[2]);
-  c.X0 = float(cam.Right[0]);
-  c.X1 = float(cam.Right[1]);
-  c.X2 = float(cam.Right[2]);
-  c.Y0 = float(cam.Up[0]);
-  c.Y1 = float(cam.Up[1]);
-  c.Y2 = float(cam.Up[2]);
-  c.R = cam.Resolution;
-  c.halfExtent = float(cam.HalfExtent);
-  c.invHalfExtent = float(1.0 / cam.HalfExtent);
-  c.toPixel = 0.5f * c.R;
-  c.toCentre = 2.0f * c.halfExtent / c.R; // pixel index -> image-plane coordinate
-  c.maxPixel = static_cast<float>(c.R) - 0.5f;
-  c.pixelSide = float(2.0 * cam.HalfExtent / c.R);
-  c.perPixelArea = this->SolidAngle ? 1.0f : 1.0f / (c.pixelSide * c.pixelSide);
-  c.cull = this->CullBackFaces ? 1.0f : 0.0f;
-  itao::Weigh<Mode>(c, this->SampleTriangle.size(), this->X.data(), this->Y.data(),
-    this->Z.data(), this->NX.data(), this->NY.data(), this->NZ.data(), weights, pixels, depths,
-    tolerances);
-}
 
 void AnalyticAreaEstimator::Build(const Camera& cam, const uint32_t* image, const float* depth,
   std::vector<double>& scratch, ViewHistogram& h) const
@@ -417,39 +363,17 @@ void AnalyticAreaEstimator::Build(const Camera& cam, const uint32_t* image, cons
   const std::size_t ns = this->SampleTriangle.size();
   const int R = cam.Resolution;
   const std::size_t np = static_cast<std::size_t>(R) * R;
-  buffers.Weights.resize(ns);
-  buffers.Depths.resize(ns);
-  buffers.Tolerances.resize(ns);
-  buffers.Pixels.resize(ns);
+  buffers.Visible.resize(ns);
   buffers.Cells.resize(ns + 1);
+  const uint32_t nt = static_cast<uint32_t>(this->TriangleCell.size());
+  const bool perspective = cam.Proj == Projection::Perspective;
+
+  // Unless the backend gave it: the depth of the visible surface at every
+  // covered pixel centre, from the plane of the triangle it shows; negative
+  // where that triangle faces away.
   if (!depth)
   {
     buffers.PixelDepths.resize(np);
-  }
-  float* weights = buffers.Weights.data();
-  uint32_t* pixels = buffers.Pixels.data();
-  float* depths = buffers.Depths.data();
-  float* tolerances = buffers.Tolerances.data();
-  if (cam.Proj == Projection::Orthographic)
-  {
-    this->Weigh<Orthographic>(cam, weights, pixels, depths, tolerances);
-  }
-  else if (this->SolidAngle)
-  {
-    this->Weigh<PerspectiveSolidAngle>(cam, weights, pixels, depths, tolerances);
-  }
-  else
-  {
-    this->Weigh<PerspectivePixels>(cam, weights, pixels, depths, tolerances);
-  }
-
-  // Phase 2 (unless the backend gave it): the depth of the visible surface
-  // at every covered pixel centre, from the plane of the triangle it shows;
-  // negative where that triangle faces away.
-  const uint32_t nt = static_cast<uint32_t>(this->TriangleCell.size());
-  const bool perspective = cam.Proj == Projection::Perspective;
-  if (!depth)
-  {
     const float E[3] = { float(cam.Eye[0]), float(cam.Eye[1]), float(cam.Eye[2]) };
     const float F[3] = { float(cam.Forward[0]), float(cam.Forward[1]), float(cam.Forward[2]) };
     const float X[3] = { float(cam.Right[0]), float(cam.Right[1]), float(cam.Right[2]) };
@@ -476,41 +400,75 @@ void AnalyticAreaEstimator::Build(const Camera& cam, const uint32_t* image, cons
         const float qY = Q[0] * Y[0] + Q[1] * Y[1] + Q[2] * Y[2];
         const float qF = Q[0] * F[0] + Q[1] * F[1] + Q[2] * F[2];
         const float qE = Q[3] - (Q[0] * E[0] + Q[1] * E[1] + Q[2] * E[2]);
-        float depth, nd;
+        float d, nd;
         if (perspective)
         {
           nd = qF + cx * qX + cy * qY;
-          depth = qE / nd;
+          d = qE / nd;
         }
         else
         {
           nd = qF;
-          depth = (qE - cx * qX - cy * qY) / nd;
+          d = (qE - cx * qX - cy * qY) / nd;
         }
-        out[i] = nd < 0.0f ? depth : -depth;
+        out[i] = nd < 0.0f ? d : -d;
       }
     }
   }
 
-  // Phase 3, branch-free: a sample is visible when its pixel shows its own
-  // triangle or cell, or nothing, or a surface whose depth there is not in
-  // front of the sample's plane (by the sheet tolerance when both face the
-  // same way, strictly otherwise).
-  const uint32_t* __restrict sampleTriangle = this->SampleTriangle.data();
-  const uint32_t* __restrict cellOf = this->TriangleCell.data();
-  const float* __restrict pixelDepths = depth ? depth : buffers.PixelDepths.data();
-  float* __restrict visibleWeights = buffers.Weights.data(); // in place
+  // The samples: each one's visible share of its triangle's area.
+  ViewConstants c;
+  c.E0 = float(cam.Eye[0]);
+  c.E1 = float(cam.Eye[1]);
+  c.E2 = float(cam.Eye[2]);
+  c.F0 = float(cam.Forward[0]);
+  c.F1 = float(cam.Forward[1]);
+  c.F2 = float(cam.Forward[2]);
+  c.X0 = float(cam.Right[0]);
+  c.X1 = float(cam.Right[1]);
+  c.X2 = float(cam.Right[2]);
+  c.Y0 = float(cam.Up[0]);
+  c.Y1 = float(cam.Up[1]);
+  c.Y2 = float(cam.Up[2]);
+  c.R = R;
+  c.nt = nt;
+  c.halfExtent = float(cam.HalfExtent);
+  c.invHalfExtent = float(1.0 / cam.HalfExtent);
+  c.toPixel = 0.5f * R;
+  c.toCentre = 2.0f * c.halfExtent / R; // pixel index -> image-plane coordinate
+  c.maxPixel = static_cast<float>(R) - 0.5f;
+  c.pixelSide = float(2.0 * cam.HalfExtent / R);
+  c.perPixelArea = this->SolidAngle ? 1.0f : 1.0f / (c.pixelSide * c.pixelSide);
+  c.cull = this->CullBackFaces ? 1.0f : 0.0f;
+  SampleArrays arrays;
+  arrays.ns = ns;
+  arrays.px = this->X.data();
+  arrays.py = this->Y.data();
+  arrays.pz = this->Z.data();
+  arrays.nx = this->NX.data();
+  arrays.ny = this->NY.data();
+  arrays.nz = this->NZ.data();
+  arrays.sampleTriangle = this->SampleTriangle.data();
+  arrays.cellOf = this->TriangleCell.data();
+  arrays.image = image;
+  arrays.pixelDepths = depth ? depth : buffers.PixelDepths.data();
+  arrays.visible = buffers.Visible.data();
   const bool identity = this->IdentityCells;
-  if (identity)
+  if (!perspective)
   {
-    Visible<true>(ns, nt, sampleTriangle, cellOf, pixels, image, pixelDepths, depths,
-      tolerances, weights, visibleWeights);
+    Samples<Orthographic>(c, arrays, identity);
+  }
+  else if (this->SolidAngle)
+  {
+    Samples<PerspectiveSolidAngle>(c, arrays, identity);
   }
   else
   {
-    Visible<false>(ns, nt, sampleTriangle, cellOf, pixels, image, pixelDepths, depths,
-      tolerances, weights, visibleWeights);
+    Samples<PerspectivePixels>(c, arrays, identity);
   }
+  const float* __restrict visibleWeights = buffers.Visible.data();
+  const uint32_t* __restrict sampleTriangle = this->SampleTriangle.data();
+  const uint32_t* __restrict cellOf = this->TriangleCell.data();
 
   // Phase 4: the samples of a triangle are consecutive; sum them, then add
   // the triangle to its cell. With one cell per triangle the cells come in

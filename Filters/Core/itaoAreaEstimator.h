@@ -77,10 +77,6 @@ public:
   std::size_t GetNumberOfSamples() const { return this->SampleTriangle.size(); }
 
 private:
-  template <int Mode>
-  void Weigh(const Camera& cam, float* weights, uint32_t* pixels, float* depths,
-    float* tolerances) const;
-
   // Per triangle: area vector N = (b - a) x (c - a) / 2 and D = N . centroid.
   std::vector<float> Planes;      // 4 per triangle
   std::vector<float> InverseNorm; // 1 / |N| (0 for degenerate triangles)

@@ -505,23 +505,44 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       combine();
       return true;
     }
+    // Past the cache: render the views again, each one's histogram and
+    // measures on the worker while the next one renders (as in pass 1).
+    t.Pending.assign(pixels, 0);
+    if (!t.Depth.empty())
+    {
+      t.PendingDepth.assign(pixels, 0.0f);
+    }
+    ViewHistogram hw;
+    auto release = [&]() {
+      finishProcessing();
+      std::vector<uint32_t>().swap(t.Pending);
+      std::vector<float>().swap(t.PendingDepth);
+    };
     for (std::size_t v = 0; v < nv; ++v)
     {
       if (!owns(v))
       {
         continue;
       }
-      const ViewHistogram* hv = fetch(t, v, h);
-      if (!hv)
+      if (!render(t, v))
       {
+        release();
         return false;
       }
-      measure(v, *hv);
+      finishProcessing();
+      t.Image.swap(t.Pending);
+      t.Depth.swap(t.PendingDepth);
+      processing.Submit([&t, &hw, &histogram, &measure, v]() {
+        histogram(v, t.Pending.data(), t.PendingDepth, hw);
+        measure(v, hw);
+      });
       if (reportsProgress && !step())
       {
+        release();
         return false;
       }
     }
+    release();
     combine();
     return true;
   };

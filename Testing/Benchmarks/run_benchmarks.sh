@@ -29,12 +29,18 @@ ratio() { # filter / bare for one backend and settings
 for w in $what; do
   case $w in
     ratio)
-      for be in embree osmesa egl; do ratio "$bunny" --backend $be; done ;;
+      for be in embree osmesa egl; do ratio "$bunny" --backend $be; done
+      "$bench" "$bunny" --backend embree --mode bare-depth ;;
     sweep) # about 10k, 70k, 280k, 1.1M, 4.4M triangles
       "$bench" "$bunny" --backend embree --decimate 10000 --mode filter
       for k in 0 1 2 3; do "$bench" "$bunny" --backend embree --refine $k --mode filter; done ;;
-    threads)
-      for t in 1 2 $(nproc); do ratio "$bunny" --backend embree --threads $t; done ;;
+    threads) # the whole process on 1, 2, ... cores (taskset), Embree on as many threads
+      for t in $(printf '%s\n' 1 2 "$(nproc)" | sort -un); do
+        [ "$t" -le "$(nproc)" ] || continue
+        echo "== $t core(s)"
+        taskset -c "0-$((t - 1))" "$bench" "$bunny" --backend embree --threads $t --mode filter
+        taskset -c "0-$((t - 1))" "$bench" "$bunny" --backend embree --threads $t --mode bare
+      done ;;
     accuracy) # each resolution against 4x itself, both estimators
       for e in analytic pixels; do
         for r in 128 256 512; do

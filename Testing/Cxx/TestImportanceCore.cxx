@@ -539,6 +539,22 @@ TEST_P(EngineBackends, SelectionWithoutCacheMatchesCached)
     EXPECT_NEAR(cached.Saliency[o], rendered.Saliency[o], 1e-12);
     EXPECT_NEAR(cached.PMI[o], rendered.PMI[o], 1e-12);
   }
+  // The per-view measures of the second pass (rendered again, pipelined).
+  for (ImportanceMode mode : { ImportanceMode::SalientViews, ImportanceMode::ProjectedArea })
+  {
+    opt.Importance = mode;
+    opt.CacheLimitBytes = std::size_t(512) << 20;
+    const Result a = this->Run(in, opt);
+    opt.CacheLimitBytes = 0;
+    const Result b = this->Run(in, opt);
+    ASSERT_EQ(a.VMI.size(), b.VMI.size());
+    for (std::size_t v = 0; v < a.VMI.size(); ++v)
+    {
+      EXPECT_NEAR(a.VMI[v], b.VMI[v], 1e-12) << v;
+      EXPECT_NEAR(a.ViewEntropy[v], b.ViewEntropy[v], 1e-12) << v;
+    }
+    EXPECT_EQ(a.BestViewpoint, b.BestViewpoint);
+  }
 }
 
 TEST_P(EngineBackends, CustomWeightErrors)
