@@ -29,7 +29,7 @@ p.add_argument("mesh", nargs="?", default=os.path.join(root, "Data", "spot.obj")
 p.add_argument("output", nargs="?", default="spot-ao.vtp")
 p.add_argument("picture", nargs="?", default="spot-ao.png")
 p.add_argument("--subdivision", type=int, default=3, help="viewpoint icosphere level (3: 642)")
-p.add_argument("--resolution", type=int, default=512, help="image side per viewpoint")
+p.add_argument("--resolution", type=int, default=256, help="image side per viewpoint")
 p.add_argument("--clip", type=float, default=0.0,
                help="NormalizationClip: percentile clipped at both ends of the PMI")
 p.add_argument("--size", type=int, default=400, help="picture side in pixels")

@@ -35,7 +35,7 @@ int main(int argc, char* argv[])
   }
   if (argc > 4)
   {
-    ao->SetResolution(std::atoi(argv[4])); // default 512 pixels
+    ao->SetResolution(std::atoi(argv[4])); // default 256 pixels
   }
   ao->Update();
 
