@@ -176,7 +176,7 @@ struct BuildBuffers
 /// The camera, as the floats the sample loop works in.
 struct ViewConstants
 {
-  float E0, E1, E2, F0, F1, F2, X0, X1, X2, Y0, Y1, Y2;
+  float E[3], F[3], X[3], Y[3]; ///< eye, forward, right, up
   float halfExtent, invHalfExtent, toPixel, toCentre, maxPixel, pixelSide, perPixelArea, cull;
   int R;
   uint32_t nt; ///< number of triangles
@@ -216,8 +216,8 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
   const uint32_t* __restrict image, const float* __restrict pixelDepths,
   float* __restrict visible)
 {
-  const float E0 = c.E0, E1 = c.E1, E2 = c.E2, F0 = c.F0, F1 = c.F1, F2 = c.F2;
-  const float X0 = c.X0, X1 = c.X1, X2 = c.X2, Y0 = c.Y0, Y1 = c.Y1, Y2 = c.Y2;
+  const float E0 = c.E[0], E1 = c.E[1], E2 = c.E[2], F0 = c.F[0], F1 = c.F[1], F2 = c.F[2];
+  const float X0 = c.X[0], X1 = c.X[1], X2 = c.X[2], Y0 = c.Y[0], Y1 = c.Y[1], Y2 = c.Y[2];
   const float halfExtent = c.halfExtent, invHalfExtent = c.invHalfExtent;
   const float toPixel = c.toPixel, toCentre = c.toCentre, maxPixel = c.maxPixel;
   const float pixelSide = c.pixelSide, perPixelArea = c.perPixelArea, cull = c.cull;
@@ -368,18 +368,34 @@ void AnalyticAreaEstimator::Build(const Camera& cam, const uint32_t* image, cons
   const uint32_t nt = static_cast<uint32_t>(this->TriangleCell.size());
   const bool perspective = cam.Proj == Projection::Perspective;
 
+  // The camera as floats.
+  ViewConstants c;
+  for (int k = 0; k < 3; ++k)
+  {
+    c.E[k] = float(cam.Eye[k]);
+    c.F[k] = float(cam.Forward[k]);
+    c.X[k] = float(cam.Right[k]);
+    c.Y[k] = float(cam.Up[k]);
+  }
+  c.R = R;
+  c.nt = nt;
+  c.halfExtent = float(cam.HalfExtent);
+  c.invHalfExtent = float(1.0 / cam.HalfExtent);
+  c.toPixel = 0.5f * R;
+  c.toCentre = 2.0f * c.halfExtent / R; // pixel index -> image-plane coordinate
+  c.maxPixel = static_cast<float>(R) - 0.5f;
+  c.pixelSide = float(2.0 * cam.HalfExtent / R);
+  c.perPixelArea = this->SolidAngle ? 1.0f : 1.0f / (c.pixelSide * c.pixelSide);
+  c.cull = this->CullBackFaces ? 1.0f : 0.0f;
+
   // Unless the backend gave it: the depth of the visible surface at every
   // covered pixel centre, from the plane of the triangle it shows; negative
   // where that triangle faces away.
   if (!depth)
   {
     buffers.PixelDepths.resize(np);
-    const float E[3] = { float(cam.Eye[0]), float(cam.Eye[1]), float(cam.Eye[2]) };
-    const float F[3] = { float(cam.Forward[0]), float(cam.Forward[1]), float(cam.Forward[2]) };
-    const float X[3] = { float(cam.Right[0]), float(cam.Right[1]), float(cam.Right[2]) };
-    const float Y[3] = { float(cam.Up[0]), float(cam.Up[1]), float(cam.Up[2]) };
-    const float halfExtent = float(cam.HalfExtent);
-    const float toCentre = 2.0f * halfExtent / R;
+    const float *E = c.E, *F = c.F, *X = c.X, *Y = c.Y;
+    const float halfExtent = c.halfExtent, toCentre = c.toCentre;
     const float* planes = this->Planes.data();
     float* pd = buffers.PixelDepths.data();
     for (int j = 0; j < R; ++j)
@@ -417,29 +433,6 @@ void AnalyticAreaEstimator::Build(const Camera& cam, const uint32_t* image, cons
   }
 
   // The samples: each one's visible share of its triangle's area.
-  ViewConstants c;
-  c.E0 = float(cam.Eye[0]);
-  c.E1 = float(cam.Eye[1]);
-  c.E2 = float(cam.Eye[2]);
-  c.F0 = float(cam.Forward[0]);
-  c.F1 = float(cam.Forward[1]);
-  c.F2 = float(cam.Forward[2]);
-  c.X0 = float(cam.Right[0]);
-  c.X1 = float(cam.Right[1]);
-  c.X2 = float(cam.Right[2]);
-  c.Y0 = float(cam.Up[0]);
-  c.Y1 = float(cam.Up[1]);
-  c.Y2 = float(cam.Up[2]);
-  c.R = R;
-  c.nt = nt;
-  c.halfExtent = float(cam.HalfExtent);
-  c.invHalfExtent = float(1.0 / cam.HalfExtent);
-  c.toPixel = 0.5f * R;
-  c.toCentre = 2.0f * c.halfExtent / R; // pixel index -> image-plane coordinate
-  c.maxPixel = static_cast<float>(R) - 0.5f;
-  c.pixelSide = float(2.0 * cam.HalfExtent / R);
-  c.perPixelArea = this->SolidAngle ? 1.0f : 1.0f / (c.pixelSide * c.pixelSide);
-  c.cull = this->CullBackFaces ? 1.0f : 0.0f;
   SampleArrays arrays;
   arrays.ns = ns;
   arrays.px = this->X.data();

@@ -15,6 +15,24 @@ namespace
 // The generalised measures are divided by ln 2 so that, like the Shannon ones,
 // they are in bits and tend to PMI/VMI as q -> 1.
 const double Ln2 = 0.69314718055994530942;
+
+/// p(o|v) = a(o,v) * inv and its log2 for every entry of a view, in buffers
+/// of the calling thread (valid until its next call).
+void ConditionalProbabilities(
+  const ViewHistogram& h, double inv, const double*& pov, const double*& lpov)
+{
+  thread_local std::vector<double> p, lp;
+  const std::size_t n = h.Cells.size();
+  p.resize(n);
+  lp.resize(n);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    p[k] = h.Areas[k] * inv;
+  }
+  Log2(p.data(), lp.data(), n);
+  pov = p.data();
+  lpov = lp.data();
+}
 }
 
 void InformationChannel::Initialize(std::size_t numberOfCells, std::size_t numberOfViews, double q)
@@ -72,14 +90,9 @@ void InformationChannel::AddView(std::size_t v, double weight, const ViewHistogr
     return;
   }
   // p(o|v) and its log2 for the whole view first (vectorised), then the sums.
-  thread_local std::vector<double> pov, lpov;
-  pov.resize(n);
-  lpov.resize(n);
-  for (std::size_t k = 0; k < n; ++k)
-  {
-    pov[k] = h.Areas[k] * inv;
-  }
-  Log2(pov.data(), lpov.data(), n);
+  const double* pov = nullptr;
+  const double* lpov = nullptr;
+  ConditionalProbabilities(h, inv, pov, lpov);
   for (std::size_t k = 0; k < n; ++k)
   {
     const uint32_t o = h.Cells[k];
@@ -200,14 +213,9 @@ ViewMeasures InformationChannel::ComputeViewMeasures(const ViewHistogram& h) con
   const double inv = 1.0 / h.Total;
   const bool generalized = !this->TQ.empty();
   const std::size_t n = h.Cells.size();
-  thread_local std::vector<double> pov, lpov;
-  pov.resize(n);
-  lpov.resize(n);
-  for (std::size_t k = 0; k < n; ++k)
-  {
-    pov[k] = h.Areas[k] * inv;
-  }
-  Log2(pov.data(), lpov.data(), n);
+  const double* pov = nullptr;
+  const double* lpov = nullptr;
+  ConditionalProbabilities(h, inv, pov, lpov);
   double tq = 0.0;
   for (std::size_t k = 0; k < n; ++k)
   {

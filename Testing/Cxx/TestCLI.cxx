@@ -31,6 +31,15 @@ int Itao(const std::string& args, std::string& err)
   return itaotest::RunItao(args, err, Out + "/stderr.txt");
 }
 
+vtkSmartPointer<vtkPolyData> ReadVTP(const std::string& f)
+{
+  vtkNew<vtkXMLPolyDataReader> r;
+  r->SetFileName(f.c_str());
+  r->Update();
+  vtkSmartPointer<vtkPolyData> pd = r->GetOutput();
+  return pd;
+}
+
 class CLI : public ::testing::Test
 {
 protected:
@@ -133,13 +142,6 @@ TEST_F(CLI, ImportanceClassicAOAndViewpointOptions)
                     weights = Out + "/weights.txt";
   const std::string base = itaotest::DataFile("cup.obj") + " -q --subdivision 1 --resolution 64 -o " + vtp;
   std::string err;
-  auto read = [](const std::string& f) {
-    vtkNew<vtkXMLPolyDataReader> r;
-    r->SetFileName(f.c_str());
-    r->Update();
-    vtkSmartPointer<vtkPolyData> pd = r->GetOutput();
-    return pd;
-  };
 
   // Best views + saliency + classic AO + the viewpoint sphere.
   ASSERT_EQ(Itao(base + " --importance best-views --best-views 2 --saliency --classic-ao "
@@ -147,8 +149,8 @@ TEST_F(CLI, ImportanceClassicAOAndViewpointOptions)
               err),
     0)
     << err;
-  auto out = read(vtp);
-  auto sphere = read(views);
+  auto out = ReadVTP(vtp);
+  auto sphere = ReadVTP(views);
   EXPECT_EQ(itaotest::CellArray(out, "Saliency").size(), 6144u);
   const auto classic = itaotest::CellArray(out, "ClassicAO");
   ASSERT_EQ(classic.size(), 6144u);
@@ -180,7 +182,7 @@ TEST_F(CLI, ImportanceClassicAOAndViewpointOptions)
   }
   ASSERT_EQ(Itao(base + " --importance custom --weights " + weights + " --viewpoints " + views, err), 0)
     << err;
-  const auto pv1 = itaotest::PointArray(read(views), "ViewpointProbability");
+  const auto pv1 = itaotest::PointArray(ReadVTP(views), "ViewpointProbability");
   EXPECT_DOUBLE_EQ(pv1[0], 1.0);
   // A wrong number of weights is an error with the reason, and nothing is written.
   std::ofstream(weights) << "1\n2\n";
@@ -200,15 +202,8 @@ TEST_F(CLI, AreaEstimatorOption)
   std::string err;
   ASSERT_EQ(Itao(base + analytic, err), 0) << err;
   ASSERT_EQ(Itao(base + pixels + " --area-estimator pixels", err), 0) << err;
-  auto read = [](const std::string& f) {
-    vtkNew<vtkXMLPolyDataReader> r;
-    r->SetFileName(f.c_str());
-    r->Update();
-    vtkSmartPointer<vtkPolyData> pd = r->GetOutput();
-    return pd;
-  };
-  const auto pa = itaotest::CellArray(read(analytic), "PMI");
-  const auto pp = itaotest::CellArray(read(pixels), "PMI");
+  const auto pa = itaotest::CellArray(ReadVTP(analytic), "PMI");
+  const auto pp = itaotest::CellArray(ReadVTP(pixels), "PMI");
   ASSERT_EQ(pa.size(), 6144u);
   ASSERT_EQ(pp.size(), 6144u);
   EXPECT_NE(pa, pp) << "the option changed nothing";
@@ -217,7 +212,7 @@ TEST_F(CLI, AreaEstimatorOption)
   EXPECT_GT(r, 0.9);
   // The explicit default gives the default's result.
   ASSERT_EQ(Itao(base + pixels + " --area-estimator analytic", err), 0) << err;
-  const auto again = itaotest::CellArray(read(pixels), "PMI");
+  const auto again = itaotest::CellArray(ReadVTP(pixels), "PMI");
   ASSERT_EQ(again.size(), pa.size());
   for (std::size_t c = 0; c < pa.size(); ++c)
   {
