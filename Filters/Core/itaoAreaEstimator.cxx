@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "itaoAreaEstimator.h"
 
+#include "itaoMath.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -320,12 +322,6 @@ __attribute__((target("avx2"))) void SamplesAVX2(const ViewConstants& c, const S
 {
   ITAO_SAMPLE_CALL(Mode, Identity);
 }
-
-bool HasAVX2()
-{
-  static const bool has = __builtin_cpu_supports("avx2");
-  return has;
-}
 #endif
 #undef ITAO_SAMPLE_CALL
 
@@ -333,7 +329,7 @@ template <int Mode, bool Identity>
 void Samples(const ViewConstants& c, const SampleArrays& a)
 {
 #if ITAO_HAVE_AVX2_DISPATCH
-  if (HasAVX2())
+  if (UseAVX2())
   {
     SamplesAVX2<Mode, Identity>(c, a);
     return;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "itaoMath.h"
 
+#include <atomic>
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
@@ -80,13 +81,25 @@ __attribute__((target("avx2"))) void Log2AVX2(const double* x, double* y, std::s
   Log2Body(x, y, n);
 }
 
-bool HasAVX2()
-{
-  static const bool has = __builtin_cpu_supports("avx2");
-  return has;
-}
 #endif
+
+std::atomic<bool> AVX2Allowed{ true };
 } // namespace
+
+bool UseAVX2()
+{
+#if ITAO_MATH_AVX2
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has && AVX2Allowed.load(std::memory_order_relaxed);
+#else
+  return false;
+#endif
+}
+
+bool SetAVX2Allowed(bool allowed)
+{
+  return AVX2Allowed.exchange(allowed);
+}
 
 void Log2(const double* x, double* y, std::size_t n)
 {
@@ -105,7 +118,7 @@ void Log2(const double* x, double* y, std::size_t n)
     return;
   }
 #if ITAO_MATH_AVX2
-  if (HasAVX2())
+  if (UseAVX2())
   {
     Log2AVX2(x, y, n);
     return;

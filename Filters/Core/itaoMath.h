@@ -20,6 +20,17 @@ namespace itao
  */
 void Log2(const double* x, double* y, std::size_t n);
 
+/**
+ * Whether the vectorised loops (Log2, the analytic area estimator) may use
+ * AVX2: true when the CPU has it (x86-64 builds with GCC or Clang) and it has
+ * not been turned off with SetAVX2Allowed(false). Both code paths give the
+ * same bits; the switch is there so that tests can check that.
+ */
+bool UseAVX2();
+
+/// Allows (default) or forbids the AVX2 code paths; returns the previous setting.
+bool SetAVX2Allowed(bool allowed);
+
 } // namespace itao
 
 #endif

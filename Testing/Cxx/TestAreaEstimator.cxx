@@ -4,6 +4,7 @@
 // Embree backend's depth image that feeds it.
 #include "itaoAreaEstimator.h"
 #include "itaoEngine.h"
+#include "itaoMath.h"
 #include "itaoVisibility.h"
 
 #include <gtest/gtest.h>
@@ -368,6 +369,48 @@ TEST(EmbreeDepth, SignedDepthOfAPlane)
         }
       }
       EXPECT_GT(hits, 100u);
+    }
+  }
+}
+
+// The AVX2 and the SSE2 code paths give the same bits, for every projection,
+// unit and cell mapping (on a CPU without AVX2 both runs take the same path).
+TEST(AnalyticAreaEstimator, VectorPathsAgreeBitForBit)
+{
+  Scene scene = Sphere(4, 0.7);
+  const double a[3] = { -0.9, -0.9, -0.75 }, b[3] = { 0.9, -0.9, -0.75 }, c[3] = { 0.9, 0.9, -0.75 },
+               d[3] = { -0.9, 0.9, -0.75 };
+  AddQuad(scene, a, b, c, d); // a floor the sphere shadows, larger than a pixel
+  const std::size_t nt = scene.GetNumberOfTriangles();
+  std::vector<uint32_t> pairs(nt);
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    pairs[t] = static_cast<uint32_t>(t / 2);
+  }
+  auto backend = Embree(scene, false);
+  ASSERT_TRUE(backend);
+  std::printf("AVX2 %s\n", itao::UseAVX2() ? "available: comparing AVX2 with SSE2" : "not available");
+  for (Projection proj : { Projection::Perspective, Projection::Orthographic })
+  {
+    for (bool solidAngle : { true, false })
+    {
+      for (bool identity : { true, false })
+      {
+        const auto cells = identity ? Identity(nt) : pairs;
+        const std::size_t nc = identity ? nt : (nt + 1) / 2;
+        const double dir[3] = { 0.2, -0.4, 0.9 };
+        const Camera cam = itao::MakeCamera(dir, 3.0, proj, 80);
+        std::vector<double> runs[2];
+        for (int k = 0; k < 2; ++k)
+        {
+          const bool previous = itao::SetAVX2Allowed(k == 0);
+          runs[k] = Analytic(*backend, scene, cells, nc, cam, solidAngle, false, true);
+          itao::SetAVX2Allowed(previous);
+        }
+        EXPECT_EQ(runs[0], runs[1]) << "projection " << int(proj) << " solid angle " << solidAngle
+                                    << " identity " << identity;
+        EXPECT_GT(Sum(runs[0]), 0.0);
+      }
     }
   }
 }

@@ -237,6 +237,13 @@ TEST(Log2, MatchesTheLibrary)
   itao::Log2(z.data(), z.data(), z.size());
   EXPECT_EQ(z, y);
 
+  // The AVX2 and SSE2 paths: the same bits.
+  const bool previous = itao::SetAVX2Allowed(false);
+  std::vector<double> sse(x.size());
+  itao::Log2(x.data(), sse.data(), x.size());
+  itao::SetAVX2Allowed(previous);
+  EXPECT_EQ(sse, y);
+
   // Zero, negative, subnormal, infinite and NaN: as std::log2.
   std::vector<double> special = { 0.0, -1.0, 1e-310, std::numeric_limits<double>::infinity(),
     std::numeric_limits<double>::quiet_NaN(), 0.5 };
