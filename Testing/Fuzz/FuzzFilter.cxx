@@ -213,7 +213,7 @@ Case MakeCase(Bytes& in)
 
 struct Settings
 {
-  int Subdivision, Resolution, Projection, Weighting, Importance, BestViews, Backend;
+  int Subdivision, Resolution, Projection, Weighting, Importance, BestViews, Backend, Estimator;
   bool Cull;
   double Distance, Floor, Clip, Q;
 };
@@ -235,6 +235,8 @@ Settings MakeSettings(Bytes& in)
   s.Floor = in.Unit();
   s.Clip = 49.0 * in.Unit() * in.Chance(30);
   s.Q = in.Chance(70) ? 1.0 : 0.1 + 2.9 * in.Unit();
+  s.Estimator = in.Chance(25) ? vtkInformationAmbientOcclusion::PIXELS
+                              : vtkInformationAmbientOcclusion::ANALYTIC;
   return s;
 }
 
@@ -252,6 +254,7 @@ vtkSmartPointer<vtkInformationAmbientOcclusion> MakeFilter(const Settings& s, Er
   f->SetResolution(s.Resolution);
   f->SetProjection(s.Projection);
   f->SetPixelWeighting(s.Weighting);
+  f->SetAreaEstimator(s.Estimator);
   f->SetImportanceMode(s.Importance);
   f->SetNumberOfBestViews(s.BestViews);
   f->SetBackend(s.Backend);
