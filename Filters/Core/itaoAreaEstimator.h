@@ -16,18 +16,22 @@
  *   solid-angle weighting, |N.r| / |r|^3 at its sample points), computed from
  *   the geometry, so a fully visible cell gets its exact area in every view;
  * - the visibility: one sample point per pixel footprint of the triangle
- *   (the centroid for triangles smaller than a pixel, the centroids of an
- *   m x m barycentric subdivision for larger ones) is visible when the id
- *   image, at the pixel the point projects into, shows its own triangle or
- *   cell, shows nothing, or shows a triangle whose plane, on that pixel's
- *   ray, is not in front of the sample triangle's plane. Two planes facing the
- *   same way (one smooth sheet) may differ by a tolerance of a pixel's
- *   footprint over the cosine of the sample triangle's slope; a triangle
- *   facing the other way (the far side of a closed surface) must be strictly
- *   behind.
+ *   (the centroid for triangles under about two footprints, the centroids of
+ *   an m x m barycentric subdivision for larger ones; at most 4 R^2 extra
+ *   samples per view) is visible when the id image, at the pixel the point
+ *   projects into, shows its own triangle or cell; or shows nothing and the
+ *   sample faces the camera (a back-facing one there is the far side of a
+ *   rim); or shows a surface whose depth on that pixel's ray is not in front
+ *   of the sample triangle's plane by more than a tolerance of one pixel
+ *   footprint over the cosine of the sample's slope (at most two
+ *   footprints). A back-facing sample behind a front-facing surface (the far
+ *   side of a closed surface) must instead be in front of it by that
+ *   tolerance.
  *
- * The id images are the same (the backends are unchanged); only the way they
- * become a(o,v) differs. The units are those of PixelWeights: solid angle
+ * The id images are the same as for pixel counting; only the way they become
+ * a(o,v) differs. The depths come with them from backends that have them
+ * (Embree, VisibilityBackend::RenderWithDepth); otherwise from the planes of
+ * the triangles the pixels show. The units are those of PixelWeights: solid angle
  * (perspective), normalised area (orthographic) or pixels (no solid-angle
  * weighting). VTK-free.
  */
