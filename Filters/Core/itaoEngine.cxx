@@ -10,6 +10,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <thread>
 #include <limits>
@@ -246,11 +247,9 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       return false;
     }
     t.Image.assign(pixels, 0);
-    t.Pending.assign(pixels, 0);
     if (opt.Estimator == AreaEstimator::Analytic && t.Backend->ProvidesDepth())
     {
       t.Depth.assign(pixels, 0.0f);
-      t.PendingDepth.assign(pixels, 0.0f);
     }
     t.Cache.assign(nv, ViewHistogram());
   }
@@ -392,38 +391,57 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   };
   SerialWorker processing;
   auto finishProcessing = [&processing]() { processing.Wait(); };
-  for (std::size_t v = 0; v < nv; ++v)
-  {
-    if (!owns(v))
+  // Renders the owned views of `ts` in order; job(v) runs on the worker with
+  // each track's Pending (and PendingDepth) holding view v while view v + 1
+  // renders. Returns false on a render error or an abort, with the worker
+  // finished either way and the second buffers released.
+  auto pipeline = [&](const std::vector<Track*>& ts, const std::function<void(std::size_t)>& job,
+                    bool reportsProgress) {
+    for (Track* t : ts)
     {
-      continue;
+      t->Pending.assign(pixels, 0);
+      t->PendingDepth.assign(t->Depth.size(), 0.0f);
     }
-    for (auto& t : tracks)
+    bool ok = true;
+    for (std::size_t v = 0; v < nv && ok; ++v)
     {
-      if (!render(t, v))
+      if (!owns(v))
       {
-        finishProcessing();
-        return false;
+        continue;
       }
+      for (std::size_t k = 0; k < ts.size() && ok; ++k)
+      {
+        ok = render(*ts[k], v);
+      }
+      if (!ok)
+      {
+        break;
+      }
+      finishProcessing();
+      for (Track* t : ts)
+      {
+        t->Image.swap(t->Pending);
+        t->Depth.swap(t->PendingDepth);
+      }
+      processing.Submit([&job, v]() { job(v); });
+      ok = !reportsProgress || step();
     }
     finishProcessing();
-    for (auto& t : tracks)
+    for (Track* t : ts)
     {
-      t.Image.swap(t.Pending);
-      t.Depth.swap(t.PendingDepth);
+      std::vector<uint32_t>().swap(t->Pending);
+      std::vector<float>().swap(t->PendingDepth);
     }
-    processing.Submit([&process, v]() { process(v); });
-    if (!step())
-    {
-      finishProcessing();
-      return false;
-    }
-  }
-  finishProcessing();
+    return ok;
+  };
+  std::vector<Track*> allTracks;
   for (auto& t : tracks)
   {
-    std::vector<uint32_t>().swap(t.Pending);
-    std::vector<float>().swap(t.PendingDepth);
+    allTracks.push_back(&t);
+  }
+  if (!pipeline(allTracks, process, true))
+  {
+    return false;
   }
   if (split)
   {
@@ -507,42 +525,15 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     }
     // Past the cache: render the views again, each one's histogram and
     // measures on the worker while the next one renders (as in pass 1).
-    t.Pending.assign(pixels, 0);
-    if (!t.Depth.empty())
-    {
-      t.PendingDepth.assign(pixels, 0.0f);
-    }
     ViewHistogram hw;
-    auto release = [&]() {
-      finishProcessing();
-      std::vector<uint32_t>().swap(t.Pending);
-      std::vector<float>().swap(t.PendingDepth);
+    auto job = [&t, &hw, &histogram, &measure](std::size_t v) {
+      histogram(v, t.Pending.data(), t.PendingDepth, hw);
+      measure(v, hw);
     };
-    for (std::size_t v = 0; v < nv; ++v)
+    if (!pipeline({ &t }, job, reportsProgress))
     {
-      if (!owns(v))
-      {
-        continue;
-      }
-      if (!render(t, v))
-      {
-        release();
-        return false;
-      }
-      finishProcessing();
-      t.Image.swap(t.Pending);
-      t.Depth.swap(t.PendingDepth);
-      processing.Submit([&t, &hw, &histogram, &measure, v]() {
-        histogram(v, t.Pending.data(), t.PendingDepth, hw);
-        measure(v, hw);
-      });
-      if (reportsProgress && !step())
-      {
-        release();
-        return false;
-      }
+      return false;
     }
-    release();
     combine();
     return true;
   };
