@@ -65,10 +65,12 @@ void AnalyticAreaEstimator::Initialize(const Scene& scene,
     const float* a = pts + 3 * tri[0];
     const float* b = pts + 3 * tri[1];
     const float* c = pts + 3 * tri[2];
-    const double e1[3] = { double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2] };
-    const double e2[3] = { double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2] };
-    const double n[3] = { 0.5 * (e1[1] * e2[2] - e1[2] * e2[1]),
-      0.5 * (e1[2] * e2[0] - e1[0] * e2[2]), 0.5 * (e1[0] * e2[1] - e1[1] * e2[0]) };
+    double n[3];
+    scene.TriangleCross(t, n);
+    for (double& x : n)
+    {
+      x *= 0.5; // the area vector
+    }
     const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     if (!(len > 0.0) || !std::isfinite(len))
     {

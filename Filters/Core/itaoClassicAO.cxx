@@ -154,10 +154,8 @@ bool ComputeClassicAO(const Scene& scene, const std::vector<uint32_t>& triangleC
     const float* a = &scene.Points[3 * scene.Triangles[3 * t]];
     const float* b = &scene.Points[3 * scene.Triangles[3 * t + 1]];
     const float* c = &scene.Points[3 * scene.Triangles[3 * t + 2]];
-    const double u[3] = { double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2] };
-    const double v[3] = { double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2] };
-    const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-      u[0] * v[1] - u[1] * v[0] };
+    double n[3];
+    scene.TriangleCross(t, n);
     const double w = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     CellFrame& f = frames[triangleCell[t]];
     for (int k = 0; k < 3; ++k)

@@ -43,6 +43,23 @@ struct Scene
 
   std::size_t GetNumberOfTriangles() const { return this->Triangles.size() / 3; }
   std::size_t GetNumberOfPoints() const { return this->Points.size() / 3; }
+
+  /**
+   * (b - a) x (c - a) of triangle t, in double precision: twice its area
+   * times its unit normal (facing where the triangle is counter-clockwise).
+   * Its point ids must be valid.
+   */
+  void TriangleCross(std::size_t t, double n[3]) const
+  {
+    const float* a = &this->Points[3 * this->Triangles[3 * t]];
+    const float* b = &this->Points[3 * this->Triangles[3 * t + 1]];
+    const float* c = &this->Points[3 * this->Triangles[3 * t + 2]];
+    const double u[3] = { double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2] };
+    const double v[3] = { double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2] };
+    n[0] = u[1] * v[2] - u[2] * v[1];
+    n[1] = u[2] * v[0] - u[0] * v[2];
+    n[2] = u[0] * v[1] - u[1] * v[0];
+  }
 };
 
 enum class Projection
