@@ -153,6 +153,21 @@ int main(int argc, char* argv[])
   const int views = static_cast<int>(itao::IcosphereSize(subdivision));
   const double rssLoaded = PeakRSSMiB();
 
+  // The filter on the mesh with the command line's settings.
+  auto makeFilter = [&](int res, const std::string& est) {
+    auto f = vtkSmartPointer<vtkInformationAmbientOcclusion>::New();
+    f->SetInputData(pd);
+    f->SetViewpointSubdivision(subdivision);
+    f->SetResolution(res);
+    f->SetAreaEstimator(est == "pixels" ? vtkInformationAmbientOcclusion::PIXELS
+                                        : vtkInformationAmbientOcclusion::ANALYTIC);
+    f->SetNumberOfThreads(threads);
+    f->SetBackend(backend == "osmesa" ? vtkInformationAmbientOcclusion::OSMESA
+        : backend == "egl"            ? vtkInformationAmbientOcclusion::EGL
+                                      : vtkInformationAmbientOcclusion::EMBREE);
+    return f;
+  };
+
   if (mode == "bare" || mode == "bare-depth")
   {
     // The same normalised scene and cameras as the filter, no histogram.
@@ -228,34 +243,24 @@ int main(int argc, char* argv[])
   {
     // InformationAO at the given resolution against 4x that resolution.
     auto run = [&](int res, const std::string& est) {
-      vtkNew<vtkInformationAmbientOcclusion> a;
-      a->SetInputData(pd);
-      a->SetAreaEstimator(est == "pixels" ? vtkInformationAmbientOcclusion::PIXELS
-                                          : vtkInformationAmbientOcclusion::ANALYTIC);
-      a->SetViewpointSubdivision(subdivision);
-      a->SetResolution(res);
-      a->SetNumberOfThreads(threads);
-      a->SetBackend(backend == "osmesa" ? vtkInformationAmbientOcclusion::OSMESA
-          : backend == "egl"            ? vtkInformationAmbientOcclusion::EGL
-                                        : vtkInformationAmbientOcclusion::EMBREE);
+      auto a = makeFilter(res, est);
       const double t = Now();
       a->Update();
-      std::vector<double> cellAO, pointAO, pmi;
-      vtkDataArray* m = a->GetOutput()->GetCellData()->GetArray("PMI");
-      for (vtkIdType i = 0; i < m->GetNumberOfTuples(); ++i)
-        pmi.push_back(m->GetComponent(i, 0));
-      vtkDataArray* c = a->GetOutput()->GetCellData()->GetArray("InformationAO");
-      vtkDataArray* p = a->GetOutput()->GetPointData()->GetArray("InformationAO");
-      for (vtkIdType i = 0; i < c->GetNumberOfTuples(); ++i)
-        cellAO.push_back(c->GetComponent(i, 0));
-      for (vtkIdType i = 0; i < p->GetNumberOfTuples(); ++i)
-        pointAO.push_back(p->GetComponent(i, 0));
+      auto values = [](vtkDataArray* x) {
+        std::vector<double> v(static_cast<std::size_t>(x->GetNumberOfTuples()));
+        for (vtkIdType i = 0; i < x->GetNumberOfTuples(); ++i)
+          v[static_cast<std::size_t>(i)] = x->GetComponent(i, 0);
+        return v;
+      };
       std::fprintf(stderr, "  resolution %d (%s): %.2f s\n", res, est.c_str(), Now() - t);
       struct Arrays
       {
-        std::vector<double> first, second, pmi;
+        std::vector<double> cellAO, pointAO, pmi;
       };
-      return Arrays{ cellAO, pointAO, pmi };
+      vtkPolyData* out = a->GetOutput();
+      return Arrays{ values(out->GetCellData()->GetArray("InformationAO")),
+        values(out->GetPointData()->GetArray("InformationAO")),
+        values(out->GetCellData()->GetArray("PMI")) };
     };
     if (referenceResolution <= 0)
       referenceResolution = 4 * resolution;
@@ -291,21 +296,12 @@ int main(int argc, char* argv[])
     std::printf("accuracy %s cells=%lld views=%d res=%d (%s) vs res=%d (%s): InformationAO RMS "
                 "cell=%.4f point=%.4f; PMI RMS=%.4f bits r=%.5f\n",
       backend.c_str(), cells, views, resolution, estimator.c_str(), referenceResolution,
-      referenceEstimator.c_str(), rms(lo.first, hi.first), rms(lo.second, hi.second),
+      referenceEstimator.c_str(), rms(lo.cellAO, hi.cellAO), rms(lo.pointAO, hi.pointAO),
       std::sqrt(d2 / nb), r);
     return 0;
   }
 
-  vtkNew<vtkInformationAmbientOcclusion> f;
-  f->SetInputData(pd);
-  f->SetViewpointSubdivision(subdivision);
-  f->SetResolution(resolution);
-  f->SetAreaEstimator(estimator == "pixels" ? vtkInformationAmbientOcclusion::PIXELS
-                                            : vtkInformationAmbientOcclusion::ANALYTIC);
-  f->SetNumberOfThreads(threads);
-  f->SetBackend(backend == "osmesa" ? vtkInformationAmbientOcclusion::OSMESA
-      : backend == "egl"            ? vtkInformationAmbientOcclusion::EGL
-                                    : vtkInformationAmbientOcclusion::EMBREE);
+  auto f = makeFilter(resolution, estimator);
   const double t0 = Now();
   f->Update();
   const double total = Now() - t0;
