@@ -556,15 +556,14 @@ int main(int argc, char* argv[])
       filter->SetPixelWeighting(vtkInformationAmbientOcclusion::PIXEL_COUNT);
     else if (a == "--area-estimator")
     {
-      const std::string e = need(i);
+      const std::string e = Lower(need(i));
       if (e == "analytic")
         filter->SetAreaEstimatorToAnalytic();
       else if (e == "pixels")
         filter->SetAreaEstimatorToPixels();
       else
       {
-        std::fprintf(stderr, "itao: --area-estimator must be analytic or pixels, not '%s'\n",
-          e.c_str());
+        std::cerr << "itao: unknown area estimator '" << e << "' (analytic, pixels)\n";
         return 2;
       }
     }

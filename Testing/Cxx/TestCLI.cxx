@@ -221,6 +221,7 @@ TEST_F(CLI, AreaEstimatorOption)
 
   std::remove(pixels.c_str());
   EXPECT_EQ(Itao(base + pixels + " --area-estimator exact", err), 2);
-  EXPECT_NE(err.find("analytic or pixels"), std::string::npos) << err;
+  EXPECT_NE(err.find("unknown area estimator 'exact' (analytic, pixels)"), std::string::npos)
+    << err;
   EXPECT_FALSE(Exists(pixels));
 }
