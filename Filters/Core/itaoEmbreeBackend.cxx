@@ -18,6 +18,8 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstring>
+#include <exception>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <thread>
@@ -334,21 +336,43 @@ public:
   bool RenderWithDepth(
     const Camera& cam, uint32_t* image, float* depth, std::string& error) override
   {
+    return this->RenderFrame(cam, image, depth, nullptr, error);
+  }
+
+  bool SharesThreads() const override { return true; }
+
+  bool RenderWithDepthAndJob(const Camera& cam, uint32_t* image, float* depth,
+    const std::function<void()>& job, std::string& error) override
+  {
+    return this->RenderFrame(cam, image, depth, job ? &job : nullptr, error);
+  }
+
+private:
+  /// Renders `cam`; `job`, when not null, runs as the first task a thread of
+  /// the pool picks up (see RenderWithDepthAndJob).
+  bool RenderFrame(const Camera& cam, uint32_t* image, float* depth,
+    const std::function<void()>* job, std::string& error)
+  {
+    auto fail = [&](std::string message) {
+      if (job)
+      {
+        (*job)(); // the contract: the job runs whatever happens to the image
+      }
+      error = std::move(message);
+      return false;
+    };
     if (!this->SceneHandle)
     {
-      error = "Embree: Render called without a scene";
-      return false;
+      return fail("Embree: Render called without a scene");
     }
     if (!image || cam.Resolution <= 0 || cam.Resolution > (1 << 15))
     {
-      error = "Embree: invalid image or resolution " + std::to_string(cam.Resolution);
-      return false;
+      return fail("Embree: invalid image or resolution " + std::to_string(cam.Resolution));
     }
     if (!(cam.HalfExtent > 0.0) || !(cam.Near >= 0.0) || !(cam.Far > cam.Near) ||
       !std::isfinite(cam.HalfExtent) || !std::isfinite(cam.Far))
     {
-      error = "Embree: invalid camera (HalfExtent, Near or Far)";
-      return false;
+      return fail("Embree: invalid camera (HalfExtent, Near or Far)");
     }
 
     const int R = cam.Resolution;
@@ -382,13 +406,21 @@ public:
       frame.Up[k] = static_cast<float>(cam.HalfExtent * cam.Up[k]);
     }
     frame.NextTile.store(0, std::memory_order_relaxed);
+    frame.Job = job;
+    frame.JobTaken.store(false, std::memory_order_relaxed);
+    frame.CallerMode = _mm_getcsr();
 
-    ScopedDenormalsOff denormals;
-    this->Pool.Run(&EmbreeBackend::RenderTiles, &frame);
+    {
+      ScopedDenormalsOff denormals;
+      this->Pool.Run(&EmbreeBackend::RenderTiles, &frame);
+    }
+    if (frame.JobFailure)
+    {
+      std::rethrow_exception(frame.JobFailure);
+    }
     return true;
   }
 
-private:
   /// One Render call's data, shared by the threads.
   struct Frame
   {
@@ -403,6 +435,12 @@ private:
     /// Eye, Forward, and Right and Up scaled by HalfExtent.
     float Eye[3], Forward[3], Right[3], Up[3];
     std::atomic<int> NextTile;
+    /// The caller's job (or null), taken by the first thread that starts,
+    /// run in the caller's floating-point mode; what it threw.
+    const std::function<void()>* Job;
+    std::atomic<bool> JobTaken;
+    unsigned int CallerMode;
+    std::exception_ptr JobFailure;
   };
 
   /**
@@ -495,6 +533,22 @@ private:
 
   void RenderTilesImpl(Frame& f) const
   {
+    if (f.Job && !f.JobTaken.exchange(true, std::memory_order_relaxed))
+    {
+      // The thread's flush-to-zero mode for tracing, the caller's for the
+      // job, so that its results do not depend on which thread ran it.
+      const unsigned int tracingMode = _mm_getcsr();
+      _mm_setcsr(f.CallerMode);
+      try
+      {
+        (*f.Job)();
+      }
+      catch (...)
+      {
+        f.JobFailure = std::current_exception();
+      }
+      _mm_setcsr(tracingMode);
+    }
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;

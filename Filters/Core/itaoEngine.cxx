@@ -312,11 +312,14 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   bool cached = true;
   std::size_t agreeing = 0, union_ = 0;
 
-  auto render = [&](Track& t, std::size_t v) {
+  // Renders view v into t.Image (and t.Depth); `side`, when not empty, runs
+  // meanwhile on the backend's threads (SharesThreads).
+  auto render = [&](Track& t, std::size_t v, const std::function<void()>& side) {
     const auto t0 = Clock::now();
-    const bool ok = t.Depth.empty()
-      ? t.Backend->Render(camera(v), t.Image.data(), error)
-      : t.Backend->RenderWithDepth(camera(v), t.Image.data(), t.Depth.data(), error);
+    float* depth = t.Depth.empty() ? nullptr : t.Depth.data();
+    const bool ok = side ? t.Backend->RenderWithDepthAndJob(camera(v), t.Image.data(), depth, side, error)
+      : depth ? t.Backend->RenderWithDepth(camera(v), t.Image.data(), depth, error)
+              : t.Backend->Render(camera(v), t.Image.data(), error);
     visibilitySeconds += since(t0);
     if (!ok)
     {
@@ -395,6 +398,10 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   // each track's Pending (and PendingDepth) holding view v while view v + 1
   // renders. Returns false on a render error or an abort, with the worker
   // finished either way and the second buffers released.
+  //
+  // A single backend that renders on threads of its own (SharesThreads: Embree)
+  // runs job(v) among its tiles instead, so that the per-view work and the
+  // rendering share the cores rather than oversubscribe them.
   auto pipeline = [&](const std::vector<Track*>& ts, const std::function<void(std::size_t)>& job,
                     bool reportsProgress) {
     for (Track* t : ts)
@@ -402,29 +409,60 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       t->Pending.assign(pixels, 0);
       t->PendingDepth.assign(t->Depth.size(), 0.0f);
     }
+    const bool shared = ts.size() == 1 && ts[0]->Backend->SharesThreads();
     bool ok = true;
+    bool pending = false; // shared: job(pendingView) is still to run
+    std::size_t pendingView = 0;
     for (std::size_t v = 0; v < nv && ok; ++v)
     {
       if (!owns(v))
       {
         continue;
       }
-      for (std::size_t k = 0; k < ts.size() && ok; ++k)
+      if (shared)
       {
-        ok = render(*ts[k], v);
+        std::function<void()> side;
+        if (pending)
+        {
+          side = [&job, pendingView]() { job(pendingView); };
+        }
+        ok = render(*ts[0], v, side);
+        pending = false;
+      }
+      else
+      {
+        for (std::size_t k = 0; k < ts.size() && ok; ++k)
+        {
+          ok = render(*ts[k], v, nullptr);
+        }
       }
       if (!ok)
       {
         break;
       }
-      finishProcessing();
+      if (!shared)
+      {
+        finishProcessing();
+      }
       for (Track* t : ts)
       {
         t->Image.swap(t->Pending);
         t->Depth.swap(t->PendingDepth);
       }
-      processing.Submit([&job, v]() { job(v); });
+      if (shared)
+      {
+        pending = true;
+        pendingView = v;
+      }
+      else
+      {
+        processing.Submit([&job, v]() { job(v); });
+      }
       ok = !reportsProgress || step();
+    }
+    if (ok && pending)
+    {
+      job(pendingView);
     }
     finishProcessing();
     for (Track* t : ts)
@@ -461,7 +499,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     {
       return &t.Cache[v];
     }
-    if (!render(t, v))
+    if (!render(t, v, nullptr))
     {
       return nullptr;
     }

@@ -14,6 +14,7 @@
 
 #include "itaoTypes.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -67,6 +68,33 @@ public:
       return false;
     }
     return this->Render(cam, image, error);
+  }
+
+  /**
+   * True when the backend renders on threads of its own that keep every core
+   * busy (Embree), and RenderWithDepthAndJob then runs the caller's job on
+   * them. The engine then hands it the previous view's per-view work instead
+   * of running that on a thread of its own, which would compete with the
+   * rendering for the same cores.
+   */
+  virtual bool SharesThreads() const { return false; }
+
+  /**
+   * RenderWithDepth, with `job` (when not empty) run while the image renders:
+   * as one task among the backend's own (SharesThreads), or by default on the
+   * calling thread before rendering. `job` must not touch `image` or `depth`;
+   * it runs in the caller's floating-point mode (flush-to-zero as on the
+   * calling thread). It runs even when the rendering fails; what it throws is
+   * rethrown here once the rendering has finished.
+   */
+  virtual bool RenderWithDepthAndJob(const Camera& cam, uint32_t* image, float* depth,
+    const std::function<void()>& job, std::string& error)
+  {
+    if (job)
+    {
+      job();
+    }
+    return this->RenderWithDepth(cam, image, depth, error);
   }
 };
 

@@ -8,8 +8,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -690,6 +692,67 @@ TEST(EmbreeBackend, ConcurrentBackends)
   ASSERT_EQ(seq2.size(), dirs.size() / 3);
   EXPECT_EQ(seq1, par1);
   EXPECT_EQ(seq2, par2);
+}
+
+// 8. RenderWithDepthAndJob: the images of RenderWithDepth, the job run once
+// per call on one of the backend's threads in the caller's floating-point
+// mode (not the tracing threads' flush-to-zero), its exception rethrown after
+// the image is complete, and run too when the rendering fails.
+TEST(EmbreeBackend, RenderWithJob)
+{
+  const Scene s = BumpyTorus(80, 40);
+  std::vector<double> dirs;
+  std::vector<uint32_t> unused;
+  itao::MakeIcosphere(1, dirs, unused);
+  for (const int threads : { 1, 2, 3 })
+  {
+    auto backend = MakeBackend(threads, s, false);
+    ASSERT_TRUE(backend);
+    EXPECT_TRUE(backend->SharesThreads());
+    for (std::size_t v = 0; v < dirs.size(); v += 9)
+    {
+      const Camera cam = itao::MakeCamera(&dirs[v], 2.5, Projection::Perspective, 96);
+      const std::size_t n = 96 * 96;
+      std::vector<uint32_t> a(n), b(n, 7u);
+      std::vector<float> da(n), db(n);
+      std::string error;
+      ASSERT_TRUE(backend->RenderWithDepth(cam, a.data(), da.data(), error)) << error;
+      int runs = 0;
+      float tiny = 0.0f;
+      const std::function<void()> job = [&]() {
+        ++runs;
+        volatile float x = 1e-30f;
+        tiny = x * 1e-10f; // a denormal: flushed to 0 under flush-to-zero
+      };
+      ASSERT_TRUE(backend->RenderWithDepthAndJob(cam, b.data(), db.data(), job, error)) << error;
+      EXPECT_EQ(runs, 1);
+      EXPECT_GT(tiny, 0.0f) << "the job ran with flush-to-zero";
+      EXPECT_EQ(a, b);
+      for (std::size_t p = 0; p < n; ++p)
+      {
+        if (a[p])
+        {
+          ASSERT_EQ(da[p], db[p]) << p;
+        }
+      }
+      // An exception from the job reaches the caller, after a complete image.
+      std::fill(b.begin(), b.end(), 7u);
+      const std::function<void()> throwing = []() { throw std::runtime_error("job failed"); };
+      EXPECT_THROW(backend->RenderWithDepthAndJob(cam, b.data(), nullptr, throwing, error),
+        std::runtime_error);
+      EXPECT_EQ(a, b);
+    }
+    // A failing render still runs the job, and reports the failure.
+    Camera bad = itao::MakeCamera(&dirs[0], 2.5, Projection::Perspective, 16);
+    bad.HalfExtent = 0.0;
+    std::vector<uint32_t> image(16 * 16);
+    int runs = 0;
+    std::string error;
+    EXPECT_FALSE(backend->RenderWithDepthAndJob(
+      bad, image.data(), nullptr, [&]() { ++runs; }, error));
+    EXPECT_EQ(runs, 1);
+    EXPECT_FALSE(error.empty());
+  }
 }
 
 // Re-uploading a scene replaces the old one; an empty scene is background.
