@@ -33,6 +33,9 @@ void ConditionalProbabilities(
   pov = p.data();
   lpov = lp.data();
 }
+
+/// Entries per block of the fused Shannon sums (their p and log2 p stay in L1).
+constexpr std::size_t Block = 512;
 }
 
 void InformationChannel::Initialize(std::size_t numberOfCells, std::size_t numberOfViews, double q)
@@ -41,6 +44,8 @@ void InformationChannel::Initialize(std::size_t numberOfCells, std::size_t numbe
   this->Weights.assign(numberOfViews, 0.0);
   this->ViewArea.assign(numberOfViews, 0.0);
   this->PV.assign(numberOfViews, 0.0);
+  this->ViewPLogP.assign(numberOfViews, 0.0);
+  this->HasViewPLogP.assign(numberOfViews, 0);
   this->S0.assign(numberOfCells, 0.0);
   this->S1.assign(numberOfCells, 0.0);
   this->TQ.assign(this->Q == 1.0 ? 0 : numberOfCells, 0.0);
@@ -71,6 +76,8 @@ bool InformationChannel::SetViewColors(const std::vector<double>& rgb)
 void InformationChannel::AddView(std::size_t v, double weight, const ViewHistogram& h)
 {
   this->ViewArea[v] = h.Total;
+  this->HasViewPLogP[v] = 0;
+  this->ViewPLogP[v] = 0.0;
   if (!(h.Total > 0.0))
   {
     this->Weights[v] = 0.0;
@@ -87,6 +94,39 @@ void InformationChannel::AddView(std::size_t v, double weight, const ViewHistogr
     {
       this->VisibleArea[h.Cells[k]] += h.Areas[k];
     }
+    return;
+  }
+  if (!generalized && this->Colors.empty())
+  {
+    // The common case, fused: per block, p(o|v) and its log2 (vectorised),
+    // then the sums, while both are in L1.
+    alignas(64) double p[Block], lp[Block];
+    const uint32_t* cells = h.Cells.data();
+    const double* areas = h.Areas.data();
+    double* va = this->VisibleArea.data();
+    double* s0 = this->S0.data();
+    double* s1 = this->S1.data();
+    double plogp = 0.0;
+    for (std::size_t k0 = 0; k0 < n; k0 += Block)
+    {
+      const std::size_t m = std::min(Block, n - k0);
+      for (std::size_t k = 0; k < m; ++k)
+      {
+        p[k] = areas[k0 + k] * inv;
+      }
+      Log2(p, lp, m);
+      for (std::size_t k = 0; k < m; ++k)
+      {
+        const uint32_t o = cells[k0 + k];
+        va[o] += areas[k0 + k];
+        const double qov = w * p[k];
+        s0[o] += qov;
+        s1[o] += qov * lp[k];
+        plogp += p[k] * lp[k];
+      }
+    }
+    this->ViewPLogP[v] = plogp;
+    this->HasViewPLogP[v] = 1;
     return;
   }
   // p(o|v) and its log2 for the whole view first (vectorised), then the sums.
@@ -201,6 +241,31 @@ void InformationChannel::FinishCells()
   {
     this->MIQ = this->MI;
   }
+}
+
+ViewMeasures InformationChannel::ComputeViewMeasures(std::size_t v, const ViewHistogram& h) const
+{
+  if (v >= this->HasViewPLogP.size() || !this->HasViewPLogP[v] || !this->TQ.empty() ||
+    !(h.Total > 0.0) || this->PO.empty())
+  {
+    return this->ComputeViewMeasures(h);
+  }
+  // A view with w(v) > 0 raises p(o) above 0 for every cell it shows.
+  ViewMeasures m;
+  const double inv = 1.0 / h.Total;
+  const std::size_t n = h.Cells.size();
+  const uint32_t* cells = h.Cells.data();
+  const double* areas = h.Areas.data();
+  const double* lpo = this->LPO.data();
+  double dot = 0.0;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    dot += areas[k] * lpo[cells[k]];
+  }
+  m.Entropy = -this->ViewPLogP[v];
+  m.VMI = this->ViewPLogP[v] - dot * inv;
+  m.GeneralizedMI = m.VMI;
+  return m;
 }
 
 ViewMeasures InformationChannel::ComputeViewMeasures(const ViewHistogram& h) const

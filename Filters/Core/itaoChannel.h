@@ -85,6 +85,14 @@ public:
   /// Pass 2 (after FinishCells): the measures of a view from its histogram.
   ViewMeasures ComputeViewMeasures(const ViewHistogram& h) const;
 
+  /**
+   * The same for view `v`, whose histogram `h` must be the one AddView was
+   * given: AddView kept sum_o p(o|v) log2 p(o|v) of the views with a
+   * non-zero importance, so that (Shannon) only VMI(v) = sum_o p(o|v) log2
+   * p(o|v) - sum_o p(o|v) log2 p(o) remains, with no logarithm per cell.
+   */
+  ViewMeasures ComputeViewMeasures(std::size_t v, const ViewHistogram& h) const;
+
   std::size_t GetNumberOfCells() const { return this->S0.size(); }
   std::size_t GetNumberOfViews() const { return this->Weights.size(); }
   double GetEntropicIndex() const { return this->Q; }
@@ -125,6 +133,9 @@ public:
 private:
   double Q = 1.0;
   std::vector<double> Weights, ViewArea, PV;
+  /// sum_o p(o|v) log2 p(o|v), from AddView (views with w(v) > 0).
+  std::vector<double> ViewPLogP;
+  std::vector<char> HasViewPLogP;
   std::vector<double> S0, S1, TQ, VisibleArea;
   std::vector<double> PO, LPO, PMI, IQ; ///< LPO = log2 p(o)
   double W = 0.0, MI = 0.0, MIQ = 0.0;

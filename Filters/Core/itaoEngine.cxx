@@ -513,7 +513,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     r.ViewEntropy.assign(nv, 0.0);
     r.GeneralizedVMI.assign(nv, 0.0);
     auto measure = [&](std::size_t v, const ViewHistogram& hv) {
-      const ViewMeasures m = t.Channel.ComputeViewMeasures(hv);
+      const ViewMeasures m = t.Channel.ComputeViewMeasures(v, hv);
       r.VMI[v] = m.VMI;
       r.ViewEntropy[v] = m.Entropy;
       r.GeneralizedVMI[v] = m.GeneralizedMI;

@@ -91,6 +91,65 @@ TEST(Channel, HandWorkedProjectedArea)
     0.625 + 0.25 * std::log2(4.0 / 3) + 0.125 * std::log2(2.0 / 3), 1e-14);
 }
 
+// The per-view measures from AddView's sum p log2 p (ComputeViewMeasures(v, h))
+// against the ones with a logarithm per cell, on the hand-worked channel and
+// on random views of 2000 cells (more than one block of the fused sums),
+// with views of zero importance (they fall back) among them.
+TEST(Channel, ViewMeasuresFromPass1)
+{
+  for (const auto& weights : { std::vector<double>{ 1, 1, 1 }, std::vector<double>{ 0, 3, 0 } })
+  {
+    const auto c = Build(weights);
+    for (std::size_t v = 0; v < Views.size(); ++v)
+    {
+      const auto a = c.ComputeViewMeasures(Views[v]);
+      const auto b = c.ComputeViewMeasures(v, Views[v]);
+      EXPECT_NEAR(a.VMI, b.VMI, 1e-14) << v;
+      EXPECT_NEAR(a.Entropy, b.Entropy, 1e-14) << v;
+      EXPECT_NEAR(a.GeneralizedMI, b.GeneralizedMI, 1e-14) << v;
+    }
+  }
+  const std::size_t nc = 2000, nv = 12;
+  std::vector<itao::ViewHistogram> views(nv);
+  uint64_t state = 12345;
+  auto next = [&state]() {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    std::vector<uint32_t> cells;
+    std::vector<double> areas;
+    for (uint32_t o = 0; o < nc; ++o)
+    {
+      if (next() < 0.6)
+      {
+        cells.push_back(o);
+        areas.push_back(std::pow(10.0, -6.0 * next()));
+      }
+    }
+    views[v] = Hist(cells, areas);
+  }
+  itao::InformationChannel c;
+  c.Initialize(nc, nv);
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    c.AddView(v, v % 4 == 3 ? 0.0 : 0.5 + next(), views[v]);
+  }
+  c.FinishCells();
+  double viaViews = 0.0;
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    const auto a = c.ComputeViewMeasures(views[v]);
+    const auto b = c.ComputeViewMeasures(v, views[v]);
+    EXPECT_NEAR(a.VMI, b.VMI, 1e-12 * std::max(1.0, a.VMI)) << v;
+    EXPECT_NEAR(a.Entropy, b.Entropy, 1e-12 * a.Entropy) << v;
+    EXPECT_GT(b.Entropy, 5.0);
+    viaViews += c.GetViewProbabilities()[v] * b.VMI;
+  }
+  EXPECT_NEAR(viaViews, c.GetMutualInformation(), 1e-12);
+}
+
 TEST(Channel, UniformIgnoresViewArea)
 {
   // Uniform importance with view 1's areas doubled: p(O|v) and p(v) are unchanged.
