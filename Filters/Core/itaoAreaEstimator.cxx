@@ -122,12 +122,27 @@ void AnalyticAreaEstimator::Initialize(const Scene& scene,
     a->clear();
   }
   this->SampleTriangle.clear();
+  // The triangles with one sample first (most of them on fine meshes: their
+  // areas need no summing), then the others, each one's samples together.
+  this->NumberOfSingles = 0;
   for (std::size_t t = 0; t < nt; ++t)
   {
-    if (m[t] == 0)
+    this->NumberOfSingles += m[t] == 1;
+  }
+  std::vector<uint32_t> order;
+  order.reserve(nt);
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    for (std::size_t t = 0; t < nt; ++t)
     {
-      continue;
+      if ((pass == 0) == (m[t] == 1) && m[t] > 0)
+      {
+        order.push_back(static_cast<uint32_t>(t));
+      }
     }
+  }
+  for (const uint32_t t : order)
+  {
     const uint32_t* tri = &scene.Triangles[3 * t];
     const float* a = pts + 3 * tri[0];
     const float* b = pts + 3 * tri[1];
@@ -461,9 +476,9 @@ void AnalyticAreaEstimator::Build(const Camera& cam, const uint32_t* image, cons
   const uint32_t* __restrict sampleTriangle = this->SampleTriangle.data();
   const uint32_t* __restrict cellOf = this->TriangleCell.data();
 
-  // Phase 4: the samples of a triangle are consecutive; sum them, then add
-  // the triangle to its cell. With one cell per triangle the cells come in
-  // triangle order and need no scratch.
+  // The samples of a triangle are consecutive; sum them, then add the
+  // triangle to its cell. With one cell per triangle every cell comes once
+  // and needs no scratch.
   h.Cells.resize(std::min(ns, std::max<std::size_t>(nt, this->NumberOfCells)));
   h.Areas.resize(h.Cells.size());
   uint32_t* __restrict outCells = h.Cells.data();
@@ -472,8 +487,22 @@ void AnalyticAreaEstimator::Build(const Camera& cam, const uint32_t* image, cons
   double total = 0.0;
   if (identity)
   {
+    // One sample, one triangle, one cell: appended where visible, without a
+    // branch; the total in four partial sums (a single one would make each
+    // addition wait for the last).
+    const std::size_t singles = this->NumberOfSingles;
+    double partial[4] = { 0.0, 0.0, 0.0, 0.0 };
+    for (std::size_t s = 0; s < singles; ++s)
+    {
+      const double a = visibleWeights[s];
+      outCells[out] = sampleTriangle[s];
+      outAreas[out] = a;
+      out += (a > 0.0);
+      partial[s & 3] += a;
+    }
+    total = (partial[0] + partial[1]) + (partial[2] + partial[3]);
     double run = 0.0;
-    for (std::size_t s = 0; s < ns; ++s)
+    for (std::size_t s = singles; s < ns; ++s)
     {
       run += visibleWeights[s];
       const uint32_t t = sampleTriangle[s];

@@ -84,10 +84,12 @@ private:
   // Per triangle: area vector N = (b - a) x (c - a) / 2 and D = N . centroid.
   std::vector<float> Planes;      // 4 per triangle
   std::vector<float> InverseNorm; // 1 / |N| (0 for degenerate triangles)
-  // Per sample, ordered by triangle: position and its share of the area
+  // Per sample (the one-sample triangles first, then the samples of each
+  // other triangle together): position and its share of the area
   // vector (N / samples of its triangle), as separate arrays.
   std::vector<float> X, Y, Z, NX, NY, NZ;
   std::vector<uint32_t> SampleTriangle;
+  std::size_t NumberOfSingles = 0; ///< the first samples, of one-sample triangles
   std::vector<uint32_t> TriangleCell;
   std::size_t NumberOfCells = 0;
   bool IdentityCells = true; ///< triangle t is cell t
