@@ -201,6 +201,50 @@ struct ViewConstants
   uint32_t nt; ///< number of triangles
 };
 
+/// The constants of the projection to pixels, copied into the loops.
+struct PixelProjection
+{
+  float E0, E1, E2, F0, F1, F2, X0, X1, X2, Y0, Y1, Y2;
+  float invHalfExtent, toPixel, maxPixel;
+
+  explicit PixelProjection(const ViewConstants& c)
+    : E0(c.E[0]), E1(c.E[1]), E2(c.E[2]), F0(c.F[0]), F1(c.F[1]), F2(c.F[2]), X0(c.X[0]),
+      X1(c.X[1]), X2(c.X[2]), Y0(c.Y[0]), Y1(c.Y[1]), Y2(c.Y[2]),
+      invHalfExtent(c.invHalfExtent), toPixel(c.toPixel), maxPixel(c.maxPixel)
+  {
+  }
+};
+
+/**
+ * The pixel (i, j) that the point at r from the eye falls in, and 1 / its
+ * depth (perspective; 1 orthographic). The one definition for the sample
+ * loop and for MarkBlocks, so that both find the same pixel to the bit.
+ */
+template <int Mode>
+ITAO_ALWAYS_INLINE inline void ProjectToPixel(const PixelProjection& c, float r0, float r1,
+  float r2, float& iz, int32_t& i, int32_t& j)
+{
+  const float x = r0 * c.X0 + r1 * c.X1 + r2 * c.X2;
+  const float y = r0 * c.Y0 + r1 * c.Y1 + r2 * c.Y2;
+  float u, v;
+  if (Mode == Orthographic)
+  {
+    iz = 1.0f;
+    u = x * c.invHalfExtent;
+    v = y * c.invHalfExtent;
+  }
+  else
+  {
+    const float z = std::max(r0 * c.F0 + r1 * c.F1 + r2 * c.F2, 1e-6f);
+    iz = 1.0f / z;
+    u = x * iz * c.invHalfExtent;
+    v = y * iz * c.invHalfExtent;
+  }
+  // Clamped first, so that truncation is floor.
+  i = static_cast<int32_t>(std::min(c.maxPixel, std::max(0.0f, (u + 1.0f) * c.toPixel)));
+  j = static_cast<int32_t>(std::min(c.maxPixel, std::max(0.0f, (v + 1.0f) * c.toPixel)));
+}
+
 /// What the sample loop reads and writes.
 struct SampleArrays
 {
@@ -235,10 +279,11 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
   const uint32_t* __restrict image, const float* __restrict pixelDepths,
   float* __restrict visible)
 {
+  const PixelProjection projection(c);
   const float E0 = c.E[0], E1 = c.E[1], E2 = c.E[2], F0 = c.F[0], F1 = c.F[1], F2 = c.F[2];
   const float X0 = c.X[0], X1 = c.X[1], X2 = c.X[2], Y0 = c.Y[0], Y1 = c.Y[1], Y2 = c.Y[2];
-  const float halfExtent = c.halfExtent, invHalfExtent = c.invHalfExtent;
-  const float toPixel = c.toPixel, toCentre = c.toCentre, maxPixel = c.maxPixel;
+  const float halfExtent = c.halfExtent;
+  const float toCentre = c.toCentre;
   const float pixelSide = c.pixelSide, perPixelArea = c.perPixelArea, cull = c.cull;
   const int R = c.R;
   const uint32_t nt = c.nt;
@@ -250,37 +295,27 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
     const float nX = n0 * X0 + n1 * X1 + n2 * X2;
     const float nY = n0 * Y0 + n1 * Y1 + n2 * Y2;
     const float nF = n0 * F0 + n1 * F1 + n2 * F2;
-    const float x = r0 * X0 + r1 * X1 + r2 * X2;
-    const float y = r0 * Y0 + r1 * Y1 + r2 * Y2;
-    float a, u, v;
+    // The pixel the point falls in.
+    float iz;
+    int32_t i, j;
+    ProjectToPixel<Mode>(projection, r0, r1, r2, iz, i, j);
+    float a;
     if (Mode == Orthographic)
     {
       a = std::fabs(nF) * perPixelArea;
-      u = x * invHalfExtent;
-      v = y * invHalfExtent;
+    }
+    else if (Mode == PerspectiveSolidAngle)
+    {
+      const float d2 = r0 * r0 + r1 * r1 + r2 * r2;
+      a = std::fabs(nr) / (d2 * std::sqrt(d2));
     }
     else
     {
-      const float z = std::max(r0 * F0 + r1 * F1 + r2 * F2, 1e-6f);
-      const float iz = 1.0f / z;
-      if (Mode == PerspectiveSolidAngle)
-      {
-        const float d2 = r0 * r0 + r1 * r1 + r2 * r2;
-        a = std::fabs(nr) / (d2 * std::sqrt(d2));
-      }
-      else
-      {
-        a = std::fabs(nr) * iz * iz * iz * perPixelArea;
-      }
-      u = x * iz * invHalfExtent;
-      v = y * iz * invHalfExtent;
+      a = std::fabs(nr) * iz * iz * iz * perPixelArea;
     }
     const bool front = nr < 0.0f;
     // Culling: back-facing samples weigh nothing.
     const float w = front ? a : a * (1.0f - cull);
-    // The pixel the point falls in (clamped first, so truncation is floor).
-    const int32_t i = static_cast<int32_t>(std::min(maxPixel, std::max(0.0f, (u + 1.0f) * toPixel)));
-    const int32_t j = static_cast<int32_t>(std::min(maxPixel, std::max(0.0f, (v + 1.0f) * toPixel)));
     const uint32_t p = static_cast<uint32_t>(j * R + i);
     // The ray through that pixel's centre: from the eye along
     // F + cx X + cy Y (perspective), or from E + cx X + cy Y along F.
@@ -355,34 +390,11 @@ void Samples(const ViewConstants& c, const SampleArrays& a)
   SamplesDefault<Mode, Identity>(c, a);
 }
 
-template <int Mode>
-void Samples(const ViewConstants& c, const SampleArrays& a, bool identity)
+/// The camera as the floats the loops work in.
+ViewConstants MakeViewConstants(const Camera& cam, uint32_t nt, bool solidAngle, bool cull)
 {
-  if (identity)
-  {
-    Samples<Mode, true>(c, a);
-  }
-  else
-  {
-    Samples<Mode, false>(c, a);
-  }
-}
-} // namespace
-
-void AnalyticAreaEstimator::Build(const Camera& cam, const uint32_t* image, const float* depth,
-  std::vector<double>& scratch, ViewHistogram& h) const
-{
-  thread_local BuildBuffers buffers;
-  const std::size_t ns = this->SampleTriangle.size();
-  const int R = cam.Resolution;
-  const std::size_t np = static_cast<std::size_t>(R) * R;
-  buffers.Visible.resize(ns);
-  buffers.Cells.resize(ns + 1);
-  const uint32_t nt = static_cast<uint32_t>(this->TriangleCell.size());
-  const bool perspective = cam.Proj == Projection::Perspective;
-
-  // The camera as floats.
   ViewConstants c;
+  const int R = cam.Resolution;
   for (int k = 0; k < 3; ++k)
   {
     c.E[k] = float(cam.Eye[k]);
@@ -398,8 +410,145 @@ void AnalyticAreaEstimator::Build(const Camera& cam, const uint32_t* image, cons
   c.toCentre = 2.0f * c.halfExtent / R; // pixel index -> image-plane coordinate
   c.maxPixel = static_cast<float>(R) - 0.5f;
   c.pixelSide = float(2.0 * cam.HalfExtent / R);
-  c.perPixelArea = this->SolidAngle ? 1.0f : 1.0f / (c.pixelSide * c.pixelSide);
-  c.cull = this->CullBackFaces ? 1.0f : 0.0f;
+  c.perPixelArea = solidAngle ? 1.0f : 1.0f / (c.pixelSide * c.pixelSide);
+  c.cull = cull ? 1.0f : 0.0f;
+  return c;
+}
+
+/// What MarkBlocks reads and writes.
+struct MarkArrays
+{
+  std::size_t ns;
+  const float *px, *py, *pz;
+  int shift, perRow;
+  uint8_t* blocks;
+};
+
+/*
+ * The block of each sample's pixel, a chunk at a time: the projection
+ * vectorises into an index array, the stores (which would not) follow.
+ */
+template <int Mode>
+ITAO_ALWAYS_INLINE inline void MarkLoop(const ViewConstants& c, const MarkArrays& a)
+{
+  constexpr std::size_t Chunk = 1024;
+  alignas(64) int32_t index[Chunk];
+  const PixelProjection projection(c);
+  const float E0 = c.E[0], E1 = c.E[1], E2 = c.E[2];
+  const int shift = a.shift, perRow = a.perRow;
+  const float* __restrict px = a.px;
+  const float* __restrict py = a.py;
+  const float* __restrict pz = a.pz;
+  for (std::size_t s0 = 0; s0 < a.ns; s0 += Chunk)
+  {
+    const std::size_t m = std::min(Chunk, a.ns - s0);
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      const std::size_t s = s0 + k;
+      float iz;
+      int32_t i, j;
+      ProjectToPixel<Mode>(projection, px[s] - E0, py[s] - E1, pz[s] - E2, iz, i, j);
+      index[k] = (j >> shift) * perRow + (i >> shift);
+    }
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      a.blocks[index[k]] = 1;
+    }
+  }
+}
+
+template <int Mode>
+void MarkDefault(const ViewConstants& c, const MarkArrays& a)
+{
+  MarkLoop<Mode>(c, a);
+}
+
+#if ITAO_HAVE_AVX2_DISPATCH
+template <int Mode>
+__attribute__((target("avx2"))) void MarkAVX2(const ViewConstants& c, const MarkArrays& a)
+{
+  MarkLoop<Mode>(c, a);
+}
+#endif
+
+template <int Mode>
+void Mark(const ViewConstants& c, const MarkArrays& a)
+{
+#if ITAO_HAVE_AVX2_DISPATCH
+  if (UseAVX2())
+  {
+    MarkAVX2<Mode>(c, a);
+    return;
+  }
+#endif
+  MarkDefault<Mode>(c, a);
+}
+
+template <int Mode>
+void Samples(const ViewConstants& c, const SampleArrays& a, bool identity)
+{
+  if (identity)
+  {
+    Samples<Mode, true>(c, a);
+  }
+  else
+  {
+    Samples<Mode, false>(c, a);
+  }
+}
+} // namespace
+
+void AnalyticAreaEstimator::MarkBlocks(
+  const Camera& cam, int blockSize, std::vector<uint8_t>& blocks) const
+{
+  const int R = cam.Resolution;
+  int shift = 0;
+  while (shift < 16 && (1 << shift) < blockSize)
+  {
+    ++shift;
+  }
+  if (blockSize <= 0 || R <= 0 || (1 << shift) != blockSize)
+  {
+    // not a power of two: every block (a superset is always valid)
+    const std::size_t perRow = blockSize > 0 && R > 0 ? (R + blockSize - 1) / blockSize : 0;
+    blocks.assign(perRow * perRow, 1);
+    return;
+  }
+  const int perRow = (R + (1 << shift) - 1) >> shift;
+  blocks.assign(static_cast<std::size_t>(perRow) * perRow, 0);
+  const ViewConstants c = MakeViewConstants(
+    cam, static_cast<uint32_t>(this->TriangleCell.size()), this->SolidAngle, this->CullBackFaces);
+  MarkArrays a;
+  a.ns = this->SampleTriangle.size();
+  a.px = this->X.data();
+  a.py = this->Y.data();
+  a.pz = this->Z.data();
+  a.shift = shift;
+  a.perRow = perRow;
+  a.blocks = blocks.data();
+  if (cam.Proj == Projection::Perspective)
+  {
+    Mark<PerspectiveSolidAngle>(c, a); // the pixel does not depend on the weighting
+  }
+  else
+  {
+    Mark<Orthographic>(c, a);
+  }
+}
+
+void AnalyticAreaEstimator::Build(const Camera& cam, const uint32_t* image, const float* depth,
+  std::vector<double>& scratch, ViewHistogram& h) const
+{
+  thread_local BuildBuffers buffers;
+  const std::size_t ns = this->SampleTriangle.size();
+  const int R = cam.Resolution;
+  const std::size_t np = static_cast<std::size_t>(R) * R;
+  buffers.Visible.resize(ns);
+  buffers.Cells.resize(ns + 1);
+  const uint32_t nt = static_cast<uint32_t>(this->TriangleCell.size());
+  const bool perspective = cam.Proj == Projection::Perspective;
+
+  const ViewConstants c = MakeViewConstants(cam, nt, this->SolidAngle, this->CullBackFaces);
 
   // Unless the backend gave it: the depth of the visible surface at every
   // covered pixel centre, from the plane of the triangle it shows; negative

@@ -77,6 +77,17 @@ public:
   void Build(const Camera& cam, const uint32_t* image, const float* depth,
     std::vector<double>& scratch, ViewHistogram& h) const;
 
+  /**
+   * The pixels Build reads for the view `cam`: `blocks` is resized to one
+   * byte per `blockSize` x `blockSize` block of pixels (ceil(R / blockSize)
+   * per row, rows as the image's) and set to 1 where a block holds the pixel
+   * of a sample, 0 elsewhere. Build then gives the same areas from an image
+   * whose other blocks were never rendered
+   * (VisibilityBackend::RenderWithDepthAndJob). With a block size that is not
+   * a power of two every block is set. Thread-safe.
+   */
+  void MarkBlocks(const Camera& cam, int blockSize, std::vector<uint8_t>& blocks) const;
+
   /// Number of sample points (>= number of non-degenerate triangles).
   std::size_t GetNumberOfSamples() const { return this->SampleTriangle.size(); }
 

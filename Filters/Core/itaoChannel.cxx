@@ -243,6 +243,26 @@ void InformationChannel::FinishCells()
   }
 }
 
+namespace
+{
+/// VMI and H of a view from its sum p log2 p (a view with w(v) > 0 raises p(o)
+/// above 0 for every cell it shows).
+ViewMeasures MeasuresFromPLogP(double plogp, const uint32_t* cells, const double* areas,
+  std::size_t n, double total, const double* lpo)
+{
+  ViewMeasures m;
+  double dot = 0.0;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    dot += areas[k] * lpo[cells[k]];
+  }
+  m.Entropy = -plogp;
+  m.VMI = plogp - dot / total;
+  m.GeneralizedMI = m.VMI;
+  return m;
+}
+}
+
 ViewMeasures InformationChannel::ComputeViewMeasures(std::size_t v, const ViewHistogram& h) const
 {
   if (v >= this->HasViewPLogP.size() || !this->HasViewPLogP[v] || !this->TQ.empty() ||
@@ -250,22 +270,23 @@ ViewMeasures InformationChannel::ComputeViewMeasures(std::size_t v, const ViewHi
   {
     return this->ComputeViewMeasures(h);
   }
-  // A view with w(v) > 0 raises p(o) above 0 for every cell it shows.
-  ViewMeasures m;
-  const double inv = 1.0 / h.Total;
-  const std::size_t n = h.Cells.size();
-  const uint32_t* cells = h.Cells.data();
-  const double* areas = h.Areas.data();
-  const double* lpo = this->LPO.data();
-  double dot = 0.0;
-  for (std::size_t k = 0; k < n; ++k)
+  return MeasuresFromPLogP(
+    this->ViewPLogP[v], h.Cells.data(), h.Areas.data(), h.Cells.size(), h.Total, this->LPO.data());
+}
+
+ViewMeasures InformationChannel::ComputeViewMeasures(std::size_t v, const uint32_t* cells,
+  const double* areas, std::size_t n, double total) const
+{
+  if (v >= this->HasViewPLogP.size() || !this->HasViewPLogP[v] || !this->TQ.empty() ||
+    !(total > 0.0) || this->PO.empty())
   {
-    dot += areas[k] * lpo[cells[k]];
+    thread_local ViewHistogram h;
+    h.Cells.assign(cells, cells + n);
+    h.Areas.assign(areas, areas + n);
+    h.Total = total;
+    return this->ComputeViewMeasures(h);
   }
-  m.Entropy = -this->ViewPLogP[v];
-  m.VMI = this->ViewPLogP[v] - dot * inv;
-  m.GeneralizedMI = m.VMI;
-  return m;
+  return MeasuresFromPLogP(this->ViewPLogP[v], cells, areas, n, total, this->LPO.data());
 }
 
 ViewMeasures InformationChannel::ComputeViewMeasures(const ViewHistogram& h) const

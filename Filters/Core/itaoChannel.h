@@ -93,6 +93,11 @@ public:
    */
   ViewMeasures ComputeViewMeasures(std::size_t v, const ViewHistogram& h) const;
 
+  /// The same from a histogram held as `n` cells and areas in arrays of
+  /// their own (the engine's cache), total a(v).
+  ViewMeasures ComputeViewMeasures(std::size_t v, const uint32_t* cells, const double* areas,
+    std::size_t n, double total) const;
+
   std::size_t GetNumberOfCells() const { return this->S0.size(); }
   std::size_t GetNumberOfViews() const { return this->Weights.size(); }
   double GetEntropicIndex() const { return this->Q; }

@@ -191,6 +191,7 @@ constexpr int PacketWidth = 4;
 constexpr int PacketHeight = 4;
 constexpr int PacketSize = PacketWidth * PacketHeight;
 static_assert(TileSize % PacketWidth == 0 && TileSize % PacketHeight == 0, "whole packets");
+static_assert(PacketWidth == PacketHeight, "square blocks (GetBlockSize)");
 
 class EmbreeBackend final : public VisibilityBackend
 {
@@ -336,22 +337,25 @@ public:
   bool RenderWithDepth(
     const Camera& cam, uint32_t* image, float* depth, std::string& error) override
   {
-    return this->RenderFrame(cam, image, depth, nullptr, error);
+    return this->RenderFrame(cam, image, depth, nullptr, nullptr, error);
   }
 
   bool SharesThreads() const override { return true; }
 
+  /// A block is one ray packet.
+  int GetBlockSize() const override { return PacketWidth; }
+
   bool RenderWithDepthAndJob(const Camera& cam, uint32_t* image, float* depth,
-    const std::function<void()>& job, std::string& error) override
+    const std::function<void()>& job, const uint8_t* blocks, std::string& error) override
   {
-    return this->RenderFrame(cam, image, depth, job ? &job : nullptr, error);
+    return this->RenderFrame(cam, image, depth, job ? &job : nullptr, blocks, error);
   }
 
 private:
   /// Renders `cam`; `job`, when not null, runs as the first task a thread of
-  /// the pool picks up (see RenderWithDepthAndJob).
+  /// the pool picks up; `blocks` as in RenderWithDepthAndJob.
   bool RenderFrame(const Camera& cam, uint32_t* image, float* depth,
-    const std::function<void()>* job, std::string& error)
+    const std::function<void()>* job, const uint8_t* blocks, std::string& error)
   {
     auto fail = [&](std::string message) {
       if (job)
@@ -406,6 +410,8 @@ private:
       frame.Up[k] = static_cast<float>(cam.HalfExtent * cam.Up[k]);
     }
     frame.NextTile.store(0, std::memory_order_relaxed);
+    frame.Blocks = blocks;
+    frame.BlocksPerRow = (R + PacketWidth - 1) / PacketWidth;
     frame.Job = job;
     frame.JobTaken.store(false, std::memory_order_relaxed);
     frame.CallerMode = _mm_getcsr();
@@ -435,6 +441,9 @@ private:
     /// Eye, Forward, and Right and Up scaled by HalfExtent.
     float Eye[3], Forward[3], Right[3], Up[3];
     std::atomic<int> NextTile;
+    /// One byte per packet: 0 = not traced (null: all traced).
+    const uint8_t* Blocks;
+    int BlocksPerRow;
     /// The caller's job (or null), taken by the first thread that starts,
     /// run in the caller's floating-point mode; what it threw.
     const std::function<void()>* Job;
@@ -615,7 +624,8 @@ private:
             _mm_store_si128(reinterpret_cast<__m128i*>(valid + 4 * q), rowValid);
             any = _mm_or_si128(any, rowValid);
           }
-          const bool traced = _mm_movemask_epi8(any) != 0;
+          const bool traced = _mm_movemask_epi8(any) != 0 &&
+            (!f.Blocks || f.Blocks[(pj / PacketHeight) * f.BlocksPerRow + pi / PacketWidth]);
           if (traced)
           {
             const __m128 x = _mm_sub_ps(

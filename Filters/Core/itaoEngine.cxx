@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <condition_variable>
 #include <exception>
@@ -14,7 +15,12 @@
 #include <mutex>
 #include <thread>
 #include <limits>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 #include <memory>
+#include <new>
 
 namespace itao
 {
@@ -59,6 +65,125 @@ void BuildHistogram(const uint32_t* image, std::size_t pixels, const std::vector
 namespace
 {
 
+/**
+ * The histograms of pass 1 for the later passes: each view's cells and
+ * areas, packed into blocks of 16 MiB or more rather than two vectors per
+ * view (each of which the allocator mapped and unmapped on its own), mapped
+ * with their pages at once on Linux.
+ * Transparent huge pages were tried for the blocks: on this project's
+ * virtual machines their zeroing cost more kernel time than the faults of
+ * 4 KiB pages they saved.
+ */
+class HistogramCache
+{
+public:
+  struct View
+  {
+    const uint32_t* Cells = nullptr;
+    const double* Areas = nullptr;
+    std::size_t Size = 0;
+    double Total = 0.0;
+  };
+
+  explicit HistogramCache(std::size_t numberOfViews)
+    : Views(numberOfViews)
+  {
+  }
+  HistogramCache(const HistogramCache&) = delete;
+  HistogramCache& operator=(const HistogramCache&) = delete;
+  ~HistogramCache() { this->Clear(); }
+
+  /// Bytes of the entries stored so far.
+  std::size_t GetBytes() const { return this->Bytes; }
+
+  /// Stores view v (once).
+  void Add(std::size_t v, const ViewHistogram& h)
+  {
+    const std::size_t n = h.Cells.size();
+    // the areas first: doubles stay 8-byte aligned
+    const std::size_t need = n * (sizeof(double) + sizeof(uint32_t));
+    if (need > this->Left)
+    {
+      this->NewBlock(need);
+    }
+    double* areas = reinterpret_cast<double*>(this->Next);
+    uint32_t* cells = reinterpret_cast<uint32_t*>(this->Next + n * sizeof(double));
+    std::copy(h.Areas.begin(), h.Areas.end(), areas);
+    std::copy(h.Cells.begin(), h.Cells.end(), cells);
+    // the next view's areas start 8-byte aligned
+    const std::size_t used = (need + 7) / 8 * 8;
+    this->Next += std::min(used, this->Left);
+    this->Left -= std::min(used, this->Left);
+    this->Bytes += need;
+    View& view = this->Views[v];
+    view.Cells = cells;
+    view.Areas = areas;
+    view.Size = n;
+    view.Total = h.Total;
+  }
+
+  const View& Get(std::size_t v) const { return this->Views[v]; }
+
+  /// View v as a ViewHistogram (in `out`).
+  void Get(std::size_t v, ViewHistogram& out) const
+  {
+    const View& view = this->Views[v];
+    out.Cells.assign(view.Cells, view.Cells + view.Size);
+    out.Areas.assign(view.Areas, view.Areas + view.Size);
+    out.Total = view.Total;
+  }
+
+  /// Frees everything.
+  void Clear()
+  {
+    for (std::size_t b = 0; b < this->Blocks.size(); ++b)
+    {
+#if defined(__linux__)
+      munmap(this->Blocks[b], this->Sizes[b]);
+#else
+      std::free(this->Blocks[b]);
+#endif
+    }
+    this->Blocks.clear();
+    this->Sizes.clear();
+    this->Views.assign(this->Views.size(), View());
+    this->Next = nullptr;
+    this->Left = this->Bytes = 0;
+  }
+
+private:
+  void NewBlock(std::size_t need)
+  {
+    constexpr std::size_t Page = 4096;
+    const std::size_t size = (std::max(need, std::size_t(16) << 20) + Page - 1) / Page * Page;
+#if defined(__linux__)
+    // Mapped with its pages: one call instead of a page fault per 4 KiB.
+    void* block = mmap(nullptr, size, PROT_READ | PROT_WRITE,
+      MAP_PRIVATE | MAP_ANONYMOUS | MAP_POPULATE, -1, 0);
+    if (block == MAP_FAILED)
+    {
+      throw std::bad_alloc();
+    }
+#else
+    void* block = std::aligned_alloc(Page, size);
+    if (!block)
+    {
+      throw std::bad_alloc();
+    }
+#endif
+    this->Sizes.push_back(size);
+    this->Blocks.push_back(block);
+    this->Next = static_cast<unsigned char*>(block);
+    this->Left = size;
+  }
+
+  std::vector<View> Views;
+  std::vector<void*> Blocks;
+  std::vector<std::size_t> Sizes;
+  unsigned char* Next = nullptr;
+  std::size_t Left = 0, Bytes = 0;
+};
+
 /// One backend's state through the passes.
 struct Track
 {
@@ -68,7 +193,7 @@ struct Track
   std::vector<uint32_t> Pending; ///< the previous view's image, being histogrammed
   /// The backend's depth images (analytic estimator, backends with ProvidesDepth).
   std::vector<float> Depth, PendingDepth;
-  std::vector<ViewHistogram> Cache;
+  std::unique_ptr<HistogramCache> Cache;
   InformationChannel Channel;
 };
 
@@ -251,7 +376,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     {
       t.Depth.assign(pixels, 0.0f);
     }
-    t.Cache.assign(nv, ViewHistogram());
+    t.Cache = std::make_unique<HistogramCache>(nv);
   }
 
   auto camera = [&](std::size_t v) {
@@ -314,10 +439,12 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
 
   // Renders view v into t.Image (and t.Depth); `side`, when not empty, runs
   // meanwhile on the backend's threads (SharesThreads).
-  auto render = [&](Track& t, std::size_t v, const std::function<void()>& side) {
+  auto render = [&](Track& t, std::size_t v, const std::function<void()>& side,
+                  const uint8_t* blocks) {
     const auto t0 = Clock::now();
     float* depth = t.Depth.empty() ? nullptr : t.Depth.data();
-    const bool ok = side ? t.Backend->RenderWithDepthAndJob(camera(v), t.Image.data(), depth, side, error)
+    const bool ok = side || blocks
+      ? t.Backend->RenderWithDepthAndJob(camera(v), t.Image.data(), depth, side, blocks, error)
       : depth ? t.Backend->RenderWithDepth(camera(v), t.Image.data(), depth, error)
               : t.Backend->Render(camera(v), t.Image.data(), error);
     visibilitySeconds += since(t0);
@@ -382,12 +509,12 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
           cached = false;
           for (auto& u : tracks)
           {
-            std::vector<ViewHistogram>().swap(u.Cache);
+            u.Cache->Clear();
           }
         }
         else
         {
-          t.Cache[v] = h;
+          t.Cache->Add(v, h);
         }
       }
     }
@@ -410,6 +537,25 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       t->PendingDepth.assign(t->Depth.size(), 0.0f);
     }
     const bool shared = ts.size() == 1 && ts[0]->Backend->SharesThreads();
+    // The analytic estimator reads the pixels of its samples only: a backend
+    // that can leave blocks of pixels out renders just the blocks that hold
+    // one (the mask of view v is made while view v - 1 renders).
+    const int blockSize = shared && analytic ? ts[0]->Backend->GetBlockSize() : 0;
+    std::vector<uint8_t> blocks, nextBlocks;
+    auto nextOwned = [&](std::size_t v) {
+      for (++v; v < nv && !owns(v); ++v)
+      {
+      }
+      return v;
+    };
+    if (blockSize > 0)
+    {
+      const std::size_t first = owns(0) ? 0 : nextOwned(0);
+      if (first < nv)
+      {
+        estimator.MarkBlocks(camera(first), blockSize, blocks);
+      }
+    }
     bool ok = true;
     bool pending = false; // shared: job(pendingView) is still to run
     std::size_t pendingView = 0;
@@ -421,19 +567,31 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       }
       if (shared)
       {
+        const std::size_t next = nextOwned(v);
+        const bool marks = blockSize > 0 && next < nv;
         std::function<void()> side;
-        if (pending)
+        if (pending || marks)
         {
-          side = [&job, pendingView]() { job(pendingView); };
+          side = [&, pending, pendingView, marks, next]() {
+            if (pending)
+            {
+              job(pendingView);
+            }
+            if (marks)
+            {
+              estimator.MarkBlocks(camera(next), blockSize, nextBlocks);
+            }
+          };
         }
-        ok = render(*ts[0], v, side);
+        ok = render(*ts[0], v, side, blockSize > 0 ? blocks.data() : nullptr);
+        blocks.swap(nextBlocks);
         pending = false;
       }
       else
       {
         for (std::size_t k = 0; k < ts.size() && ok; ++k)
         {
-          ok = render(*ts[k], v, nullptr);
+          ok = render(*ts[k], v, nullptr, nullptr);
         }
       }
       if (!ok)
@@ -497,9 +655,10 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   auto fetch = [&](Track& t, std::size_t v, ViewHistogram& out) -> const ViewHistogram* {
     if (cached)
     {
-      return &t.Cache[v];
+      t.Cache->Get(v, out);
+      return &out;
     }
-    if (!render(t, v, nullptr))
+    if (!render(t, v, nullptr, nullptr))
     {
       return nullptr;
     }
@@ -542,7 +701,12 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
           {
             if (owns(v))
             {
-              measure(v, t.Cache[v]);
+              const HistogramCache::View& hv = t.Cache->Get(v);
+              const ViewMeasures m =
+                t.Channel.ComputeViewMeasures(v, hv.Cells, hv.Areas, hv.Size, hv.Total);
+              r.VMI[v] = m.VMI;
+              r.ViewEntropy[v] = m.Entropy;
+              r.GeneralizedVMI[v] = m.GeneralizedMI;
             }
           }
         });

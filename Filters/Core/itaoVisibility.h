@@ -80,16 +80,30 @@ public:
   virtual bool SharesThreads() const { return false; }
 
   /**
+   * Side in pixels of the blocks of RenderWithDepthAndJob's `blocks` mask; 0
+   * (the default) when the backend renders whole images only.
+   */
+  virtual int GetBlockSize() const { return 0; }
+
+  /**
    * RenderWithDepth, with `job` (when not empty) run while the image renders:
    * as one task among the backend's own (SharesThreads), or by default on the
-   * calling thread before rendering. `job` must not touch `image` or `depth`;
-   * it runs in the caller's floating-point mode (flush-to-zero as on the
-   * calling thread). It runs even when the rendering fails; what it throws is
-   * rethrown here once the rendering has finished.
+   * calling thread before rendering. `job` must not touch `image`, `depth` or
+   * `blocks`; it runs in the caller's floating-point mode (flush-to-zero as
+   * on the calling thread). It runs even when the rendering fails; what it
+   * throws is rethrown here once the rendering has finished.
+   *
+   * `blocks`, when not null and GetBlockSize() = b > 0, holds one byte per
+   * b x b block of the image (ceil(R / b) per row, rows from the bottom, as
+   * the pixels): the pixels of the blocks that are 0 need not be rendered and
+   * are background in `image` (their depth is undefined); the others are as
+   * without the mask. Backends with no block size ignore it and render every
+   * pixel.
    */
   virtual bool RenderWithDepthAndJob(const Camera& cam, uint32_t* image, float* depth,
-    const std::function<void()>& job, std::string& error)
+    const std::function<void()>& job, const uint8_t* blocks, std::string& error)
   {
+    (void)blocks;
     if (job)
     {
       job();

@@ -415,4 +415,83 @@ TEST(AnalyticAreaEstimator, VectorPathsAgreeBitForBit)
   }
 }
 
+// MarkBlocks: an image rendered only in the blocks it marks gives the same
+// areas to the bit as the full image, on both vector paths, while most of the
+// image's blocks are left out (the background around the silhouette).
+TEST(AnalyticAreaEstimator, MarkedBlocksGiveTheFullImagesAreas)
+{
+  Scene floorScene = Sphere(4, 0.5); // a floor the sphere shadows, larger than a pixel
+  const double a[3] = { -0.9, -0.9, -0.75 }, b[3] = { 0.9, -0.9, -0.75 }, c[3] = { 0.9, 0.9, -0.75 },
+               d[3] = { -0.9, 0.9, -0.75 };
+  AddQuad(floorScene, a, b, c, d);
+  const Scene fine = Sphere(5, 0.6); // 20480 triangles, most under a pixel at 48^2
+  std::vector<double> dirs;
+  std::vector<uint32_t> unused;
+  itao::MakeIcosphere(1, dirs, unused);
+  for (const Scene* scene : { static_cast<const Scene*>(&floorScene), &fine })
+  {
+    const std::size_t nt = scene->GetNumberOfTriangles();
+    std::vector<uint32_t> pairs(nt);
+    for (std::size_t t = 0; t < nt; ++t)
+    {
+      pairs[t] = static_cast<uint32_t>(t / 2);
+    }
+    auto backend = Embree(*scene, false);
+    ASSERT_TRUE(backend);
+    const int bs = backend->GetBlockSize();
+    ASSERT_GT(bs, 0);
+    for (std::size_t v = 0; v < dirs.size() / 3; v += 5)
+    {
+      const Projection proj = v % 2 ? Projection::Orthographic : Projection::Perspective;
+      const int R = scene == &fine ? 48 : 90;
+      const Camera cam = itao::MakeCamera(&dirs[3 * v], 3.0, proj, R);
+      const std::size_t n = static_cast<std::size_t>(R) * R;
+      std::vector<uint32_t> full(n), part(n);
+      std::vector<float> dfull(n), dpart(n);
+      std::string error;
+      ASSERT_TRUE(backend->RenderWithDepth(cam, full.data(), dfull.data(), error)) << error;
+      for (const bool identity : { true, false })
+      {
+        const auto cells = identity ? Identity(nt) : pairs;
+        const std::size_t nc = identity ? nt : (nt + 1) / 2;
+        for (const bool avx2 : { true, false })
+        {
+          const bool previous = itao::SetAVX2Allowed(avx2);
+          AnalyticAreaEstimator estimator;
+          estimator.Initialize(*scene, cells, nc, cam, v % 3 != 0, false);
+          std::vector<uint8_t> blocks;
+          estimator.MarkBlocks(cam, bs, blocks);
+          const int perRow = (R + bs - 1) / bs;
+          ASSERT_EQ(blocks.size(), static_cast<std::size_t>(perRow) * perRow);
+          std::size_t set = 0;
+          for (uint8_t m : blocks)
+          {
+            set += m != 0;
+          }
+          EXPECT_LT(set, scene == &fine ? blocks.size() / 2 : blocks.size());
+          EXPECT_GT(set, 0u);
+          ASSERT_TRUE(backend->RenderWithDepthAndJob(
+            cam, part.data(), dpart.data(), nullptr, blocks.data(), error)) << error;
+          std::vector<double> scratch(nc, 0.0);
+          ViewHistogram hFull, hPart;
+          estimator.Build(cam, full.data(), dfull.data(), scratch, hFull);
+          estimator.Build(cam, part.data(), dpart.data(), scratch, hPart);
+          EXPECT_EQ(hFull.Cells, hPart.Cells) << v;
+          EXPECT_EQ(hFull.Areas, hPart.Areas) << v;
+          EXPECT_EQ(hFull.Total, hPart.Total) << v;
+          EXPECT_GT(hFull.Total, 0.0);
+          itao::SetAVX2Allowed(previous);
+        }
+      }
+    }
+    // Block sizes that are not powers of two mark every block.
+    const Camera cam = itao::MakeCamera(&dirs[0], 3.0, Projection::Perspective, 30);
+    AnalyticAreaEstimator estimator;
+    estimator.Initialize(*scene, Identity(nt), nt, cam, true, false);
+    std::vector<uint8_t> blocks;
+    estimator.MarkBlocks(cam, 3, blocks);
+    EXPECT_EQ(blocks, std::vector<uint8_t>(100, 1));
+  }
+}
+
 } // namespace

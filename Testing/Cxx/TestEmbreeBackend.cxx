@@ -724,7 +724,7 @@ TEST(EmbreeBackend, RenderWithJob)
         volatile float x = 1e-30f;
         tiny = x * 1e-10f; // a denormal: flushed to 0 under flush-to-zero
       };
-      ASSERT_TRUE(backend->RenderWithDepthAndJob(cam, b.data(), db.data(), job, error)) << error;
+      ASSERT_TRUE(backend->RenderWithDepthAndJob(cam, b.data(), db.data(), job, nullptr, error)) << error;
       EXPECT_EQ(runs, 1);
       EXPECT_GT(tiny, 0.0f) << "the job ran with flush-to-zero";
       EXPECT_EQ(a, b);
@@ -738,7 +738,7 @@ TEST(EmbreeBackend, RenderWithJob)
       // An exception from the job reaches the caller, after a complete image.
       std::fill(b.begin(), b.end(), 7u);
       const std::function<void()> throwing = []() { throw std::runtime_error("job failed"); };
-      EXPECT_THROW(backend->RenderWithDepthAndJob(cam, b.data(), nullptr, throwing, error),
+      EXPECT_THROW(backend->RenderWithDepthAndJob(cam, b.data(), nullptr, throwing, nullptr, error),
         std::runtime_error);
       EXPECT_EQ(a, b);
     }
@@ -749,9 +749,63 @@ TEST(EmbreeBackend, RenderWithJob)
     int runs = 0;
     std::string error;
     EXPECT_FALSE(backend->RenderWithDepthAndJob(
-      bad, image.data(), nullptr, [&]() { ++runs; }, error));
+      bad, image.data(), nullptr, [&]() { ++runs; }, nullptr, error));
     EXPECT_EQ(runs, 1);
     EXPECT_FALSE(error.empty());
+  }
+}
+
+// 9. A block mask: the blocks that are set match the full image (ids and
+// depths), the others are background; any block size other than 4 is wrong.
+TEST(EmbreeBackend, RenderBlocks)
+{
+  const Scene s = BumpyTorus(80, 40);
+  auto backend = MakeBackend(2, s, false);
+  ASSERT_TRUE(backend);
+  ASSERT_EQ(backend->GetBlockSize(), 4);
+  std::vector<double> dirs;
+  std::vector<uint32_t> unused;
+  itao::MakeIcosphere(1, dirs, unused);
+  for (const int R : { 64, 90 }) // 90: the last block column and row are partial
+  {
+    const int perRow = (R + 3) / 4;
+    const Camera cam = itao::MakeCamera(&dirs[6], 2.5, Projection::Perspective, R);
+    const std::size_t n = static_cast<std::size_t>(R) * R;
+    std::vector<uint32_t> full(n), part(n, 7u);
+    std::vector<float> dfull(n), dpart(n);
+    std::string error;
+    ASSERT_TRUE(backend->RenderWithDepth(cam, full.data(), dfull.data(), error)) << error;
+    std::vector<uint8_t> blocks(static_cast<std::size_t>(perRow) * perRow);
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+    {
+      blocks[b] = (b * 7919) % 3 == 0;
+    }
+    ASSERT_TRUE(backend->RenderWithDepthAndJob(
+      cam, part.data(), dpart.data(), nullptr, blocks.data(), error)) << error;
+    std::size_t kept = 0, dropped = 0;
+    for (int j = 0; j < R; ++j)
+    {
+      for (int i = 0; i < R; ++i)
+      {
+        const std::size_t p = static_cast<std::size_t>(j) * R + i;
+        if (blocks[(j / 4) * perRow + i / 4])
+        {
+          ASSERT_EQ(part[p], full[p]) << i << " " << j;
+          if (full[p])
+          {
+            ASSERT_EQ(dpart[p], dfull[p]);
+          }
+          kept += full[p] != 0;
+        }
+        else
+        {
+          ASSERT_EQ(part[p], 0u) << i << " " << j;
+          dropped += full[p] != 0;
+        }
+      }
+    }
+    EXPECT_GT(kept, 100u);
+    EXPECT_GT(dropped, 100u);
   }
 }
 
