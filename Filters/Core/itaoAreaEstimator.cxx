@@ -117,7 +117,8 @@ void AnalyticAreaEstimator::Initialize(const Scene& scene,
     footprint *= 2.0;
   }
 
-  for (std::vector<float>* a : { &this->X, &this->Y, &this->Z, &this->NX, &this->NY, &this->NZ })
+  for (std::vector<float>* a :
+    { &this->X, &this->Y, &this->Z, &this->NX, &this->NY, &this->NZ, &this->SN })
   {
     a->clear();
   }
@@ -159,6 +160,7 @@ void AnalyticAreaEstimator::Initialize(const Scene& scene,
           static_cast<float>((1.0 - u - v) * a[d] + u * double(b[d]) + v * double(c[d])));
         normal[d]->push_back(this->Planes[4 * t + d] * fraction);
       }
+      this->SN.push_back(static_cast<float>(area[t]) * fraction);
       this->SampleTriangle.push_back(static_cast<uint32_t>(t));
     };
     // The centroids of the k^2 sub-triangles: k(k+1)/2 upright, k(k-1)/2 inverted.
@@ -249,7 +251,7 @@ ITAO_ALWAYS_INLINE inline void ProjectToPixel(const PixelProjection& c, float r0
 struct SampleArrays
 {
   std::size_t ns;
-  const float *px, *py, *pz, *nx, *ny, *nz;
+  const float *px, *py, *pz, *nx, *ny, *nz, *sn;
   const uint32_t* sampleTriangle;
   const uint32_t* cellOf;
   const uint32_t* image;
@@ -275,90 +277,121 @@ template <int Mode, bool Identity>
 ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns,
   const float* __restrict px, const float* __restrict py, const float* __restrict pz,
   const float* __restrict nx, const float* __restrict ny, const float* __restrict nz,
-  const uint32_t* __restrict sampleTriangle, const uint32_t* __restrict cellOf,
-  const uint32_t* __restrict image, const float* __restrict pixelDepths,
-  float* __restrict visible)
+  const float* __restrict sn, const uint32_t* __restrict sampleTriangle,
+  const uint32_t* __restrict cellOf, const uint32_t* __restrict image,
+  const float* __restrict pixelDepths, float* __restrict visible)
 {
   const PixelProjection projection(c);
   const float E0 = c.E[0], E1 = c.E[1], E2 = c.E[2], F0 = c.F[0], F1 = c.F[1], F2 = c.F[2];
   const float X0 = c.X[0], X1 = c.X[1], X2 = c.X[2], Y0 = c.Y[0], Y1 = c.Y[1], Y2 = c.Y[2];
   const float halfExtent = c.halfExtent;
   const float toCentre = c.toCentre;
-  const float pixelSide = c.pixelSide, perPixelArea = c.perPixelArea, cull = c.cull;
+  const float tolerancePerDepth = SheetTolerance * c.pixelSide;
+  const float perPixelArea = c.perPixelArea, cull = c.cull;
   const int R = c.R;
   const uint32_t nt = c.nt;
-  for (std::size_t s = 0; s < ns; ++s)
+  // Two loops per chunk of samples: the arithmetic, then the look-ups. In
+  // one loop every vector of samples was one long chain (projection, pixel,
+  // emulated gather, test) that the out-of-order window could not overlap
+  // with the next one's.
+  constexpr std::size_t Chunk = 256;
+  alignas(64) uint32_t pixel[Chunk];
+  alignas(64) float weight[Chunk], numerator[Chunk], denominator[Chunk], sheet[Chunk],
+    facing[Chunk];
+  for (std::size_t s0 = 0; s0 < ns; s0 += Chunk)
   {
-    const float r0 = px[s] - E0, r1 = py[s] - E1, r2 = pz[s] - E2;
-    const float n0 = nx[s], n1 = ny[s], n2 = nz[s];
-    const float nr = n0 * r0 + n1 * r1 + n2 * r2; // < 0: front-facing
-    const float nX = n0 * X0 + n1 * X1 + n2 * X2;
-    const float nY = n0 * Y0 + n1 * Y1 + n2 * Y2;
-    const float nF = n0 * F0 + n1 * F1 + n2 * F2;
-    // The pixel the point falls in.
-    float iz;
-    int32_t i, j;
-    ProjectToPixel<Mode>(projection, r0, r1, r2, iz, i, j);
-    float a;
-    if (Mode == Orthographic)
+    const std::size_t m = std::min(Chunk, ns - s0);
+    for (std::size_t k = 0; k < m; ++k)
     {
-      a = std::fabs(nF) * perPixelArea;
+      const std::size_t s = s0 + k;
+      const float r0 = px[s] - E0, r1 = py[s] - E1, r2 = pz[s] - E2;
+      const float n0 = nx[s], n1 = ny[s], n2 = nz[s];
+      const float nr = n0 * r0 + n1 * r1 + n2 * r2; // < 0: front-facing
+      const float nX = n0 * X0 + n1 * X1 + n2 * X2;
+      const float nY = n0 * Y0 + n1 * Y1 + n2 * Y2;
+      const float nF = n0 * F0 + n1 * F1 + n2 * F2;
+      // The pixel the point falls in.
+      float iz;
+      int32_t i, j;
+      ProjectToPixel<Mode>(projection, r0, r1, r2, iz, i, j);
+      const float anr = std::fabs(nr), norm = sn[s];
+      const bool front = nr < 0.0f;
+      pixel[k] = static_cast<uint32_t>(j * R + i);
+      // The ray through that pixel's centre: from the eye along
+      // F + cx X + cy Y (perspective), or from E + cx X + cy Y along F. The
+      // plane crosses it at depth num / den.
+      const float cx = (static_cast<float>(i) + 0.5f) * toCentre - halfExtent;
+      const float cy = (static_cast<float>(j) + 0.5f) * toCentre - halfExtent;
+      float a, num, den, tolerance;
+      if (Mode == Orthographic)
+      {
+        // footprint: the pixel side; cosine |nF| / |N|
+        a = std::fabs(nF) * perPixelArea;
+        num = nr - cx * nX - cy * nY;
+        den = nF;
+        tolerance = tolerancePerDepth * norm / std::max(std::fabs(nF), MinimumCosine * norm);
+      }
+      else
+      {
+        // footprint z pixelSide, over the cosine max(|nr| / (|N| d), MinimumCosine)
+        // at the sample; the solid angle |nr| / d^3 shares the division.
+        const float z = r0 * F0 + r1 * F1 + r2 * F2;
+        const float d2 = r0 * r0 + r1 * r1 + r2 * r2;
+        const float d = std::sqrt(d2);
+        const float cosineD = std::max(anr, MinimumCosine * norm * d); // |N| d cos
+        const float inv = 1.0f / (d2 * d * cosineD);
+        if (Mode == PerspectiveSolidAngle)
+        {
+          a = anr * cosineD * inv;
+        }
+        else
+        {
+          a = anr * iz * iz * iz * perPixelArea;
+        }
+        num = nr;
+        den = nF + cx * nX + cy * nY;
+        tolerance = tolerancePerDepth * std::fabs(z) * norm * d * (d2 * d) * inv;
+      }
+      // Culling: back-facing samples weigh nothing.
+      weight[k] = front ? a : a * (1.0f - cull);
+      facing[k] = front ? 1.0f : -1.0f;
+      numerator[k] = num;
+      denominator[k] = den;
+      sheet[k] = tolerance;
     }
-    else if (Mode == PerspectiveSolidAngle)
+    for (std::size_t k = 0; k < m; ++k)
     {
-      const float d2 = r0 * r0 + r1 * r1 + r2 * r2;
-      a = std::fabs(nr) / (d2 * std::sqrt(d2));
+      const std::size_t s = s0 + k;
+      const uint32_t p = pixel[k];
+      const bool front = facing[k] > 0.0f;
+      const float tolerance = sheet[k];
+      const uint32_t t = sampleTriangle[s];
+      const uint32_t q = image[p] - 1u; // background (0) wraps to 2^32 - 1
+      const float dq = pixelDepths[p];  // undefined on background, then unused
+      const bool hit = q < nt;
+      bool shown = (q == t) | (!hit & front);
+      if (!Identity)
+      {
+        // another triangle of the same cell (the index clamped: an
+        // unconditional load keeps the loop vectorisable)
+        const uint32_t qc = cellOf[std::min(q, nt - 1u)], tc = cellOf[t];
+        shown = shown | (hit & (qc == tc));
+      }
+      const bool farSide = !front & (dq > 0.0f);
+      // plane depth num / den <= bound, multiplied out (no division)
+      const float den = denominator[k];
+      const float bound = (std::fabs(dq) + (farSide ? -tolerance : tolerance)) * den;
+      const bool negative = den < 0.0f;
+      const bool notInFront =
+        (negative & (numerator[k] >= bound)) | (!negative & (numerator[k] <= bound));
+      visible[s] = (shown | (hit & notInFront)) ? weight[k] : 0.0f;
     }
-    else
-    {
-      a = std::fabs(nr) * iz * iz * iz * perPixelArea;
-    }
-    const bool front = nr < 0.0f;
-    // Culling: back-facing samples weigh nothing.
-    const float w = front ? a : a * (1.0f - cull);
-    const uint32_t p = static_cast<uint32_t>(j * R + i);
-    // The ray through that pixel's centre: from the eye along
-    // F + cx X + cy Y (perspective), or from E + cx X + cy Y along F.
-    const float cx = (static_cast<float>(i) + 0.5f) * toCentre - halfExtent;
-    const float cy = (static_cast<float>(j) + 0.5f) * toCentre - halfExtent;
-    float depth, footprint, cosine;
-    const float norm = std::sqrt(n0 * n0 + n1 * n1 + n2 * n2);
-    if (Mode == Orthographic)
-    {
-      depth = (nr - cx * nX - cy * nY) / nF;
-      footprint = pixelSide;
-      cosine = std::fabs(nF) / norm;
-    }
-    else
-    {
-      const float nd = nF + cx * nX + cy * nY;
-      depth = nr / nd;
-      footprint = pixelSide * std::fabs(depth);
-      cosine = std::fabs(nd) / (norm * std::sqrt(1.0f + cx * cx + cy * cy));
-    }
-    const float tolerance = SheetTolerance * footprint / std::max(cosine, MinimumCosine);
-
-    const uint32_t t = sampleTriangle[s];
-    const uint32_t q = image[p] - 1u; // background (0) wraps to 2^32 - 1
-    const float dq = pixelDepths[p];  // undefined on background, then unused
-    const bool hit = q < nt;
-    bool shown = (q == t) | (!hit & front);
-    if (!Identity)
-    {
-      // another triangle of the same cell (the index clamped: an
-      // unconditional load keeps the loop vectorisable)
-      const uint32_t qc = cellOf[std::min(q, nt - 1u)], tc = cellOf[t];
-      shown = shown | (hit & (qc == tc));
-    }
-    const bool farSide = !front & (dq > 0.0f);
-    const float bound = std::fabs(dq) + (farSide ? -tolerance : tolerance);
-    visible[s] = (shown | (hit & (depth <= bound))) ? w : 0.0f;
   }
 }
 
 #define ITAO_SAMPLE_CALL(Mode, Identity)                                                      \
-  SampleLoop<Mode, Identity>(c, a.ns, a.px, a.py, a.pz, a.nx, a.ny, a.nz, a.sampleTriangle,  \
-    a.cellOf, a.image, a.pixelDepths, a.visible)
+  SampleLoop<Mode, Identity>(c, a.ns, a.px, a.py, a.pz, a.nx, a.ny, a.nz, a.sn,               \
+    a.sampleTriangle, a.cellOf, a.image, a.pixelDepths, a.visible)
 
 template <int Mode, bool Identity>
 void SamplesDefault(const ViewConstants& c, const SampleArrays& a)
@@ -603,6 +636,7 @@ void AnalyticAreaEstimator::Build(const Camera& cam, const uint32_t* image, cons
   arrays.nx = this->NX.data();
   arrays.ny = this->NY.data();
   arrays.nz = this->NZ.data();
+  arrays.sn = this->SN.data();
   arrays.sampleTriangle = this->SampleTriangle.data();
   arrays.cellOf = this->TriangleCell.data();
   arrays.image = image;

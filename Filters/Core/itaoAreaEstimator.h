@@ -97,8 +97,9 @@ private:
   std::vector<float> InverseNorm; // 1 / |N| (0 for degenerate triangles)
   // Per sample (the one-sample triangles first, then the samples of each
   // other triangle together): position and its share of the area
-  // vector (N / samples of its triangle), as separate arrays.
-  std::vector<float> X, Y, Z, NX, NY, NZ;
+  // vector (N / samples of its triangle) and that share's length, as
+  // separate arrays.
+  std::vector<float> X, Y, Z, NX, NY, NZ, SN;
   std::vector<uint32_t> SampleTriangle;
   std::size_t NumberOfSingles = 0; ///< the first samples, of one-sample triangles
   std::vector<uint32_t> TriangleCell;
