@@ -419,7 +419,10 @@ public:
   /**
    * Wall-clock seconds of the last execution: the backends' scene setup,
    * their rendering / ray casting, the histograms and channel maths, and the
-   * whole RequestData (the rest is input conversion and output arrays).
+   * whole RequestData (the rest is input conversion and output arrays). The
+   * Embree backend runs each view's histogram and channel sums among its
+   * ray-casting tasks (while the next view renders), so with it most of that
+   * work is counted in VisibilityTime.
    */
   vtkGetMacro(SetupTime, double);
   vtkGetMacro(VisibilityTime, double);

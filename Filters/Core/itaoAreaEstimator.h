@@ -23,10 +23,11 @@
  *   sample faces the camera (a back-facing one there is the far side of a
  *   rim); or shows a surface whose depth on that pixel's ray is not in front
  *   of the sample triangle's plane by more than a tolerance of one pixel
- *   footprint over the cosine of the sample's slope (at most two
- *   footprints). A back-facing sample behind a front-facing surface (the far
- *   side of a closed surface) must instead be in front of it by that
- *   tolerance.
+ *   footprint over the cosine of the sample's slope, both at the sample on
+ *   its own ray (at most two footprints). A back-facing sample behind a
+ *   front-facing surface (the far side of a closed surface) must instead be
+ *   in front of it by that tolerance. Only the samples' pixels are read
+ *   (MarkBlocks says which).
  *
  * The id images are the same as for pixel counting; only the way they become
  * a(o,v) differs. The depths come with them from backends that have them

@@ -94,8 +94,11 @@ struct Result
   bool HistogramsCached = true; ///< false when pass 2 re-rendered
   // Wall-clock split of RunAmbientOcclusion (seconds).
   double SetupSeconds = 0.0;      ///< backends' SetScene
-  double VisibilitySeconds = 0.0; ///< backends' Render calls
-  double ChannelSeconds = 0.0;    ///< everything else: histograms and the maths
+  /// Backends' Render calls, wall time. A backend that shares its threads
+  /// (Embree) runs the previous view's histogram and channel sums among its
+  /// tiles, so that time is in here.
+  double VisibilitySeconds = 0.0;
+  double ChannelSeconds = 0.0; ///< everything else: histograms (GL backends) and the maths
   // colour AO (only with Options::ViewColors): 3 per cell / per viewpoint
   std::vector<double> ColorInformation;     ///< I_a(o) in bits, NaN where never seen
   std::vector<float> ColorAmbientOcclusion; ///< in [0,1] (NormalizeColorToAmbientOcclusion)
