@@ -122,8 +122,23 @@ void InformationChannel::AddView(std::size_t v, double weight, const ViewHistogr
         const double qov = w * p[k];
         s0[o] += qov;
         s1[o] += qov * lp[k];
-        plogp += p[k] * lp[k];
       }
+      // In four partial sums: one accumulator would make every addition
+      // wait for the one before.
+      double q[4] = { 0.0, 0.0, 0.0, 0.0 };
+      std::size_t k = 0;
+      for (; k + 4 <= m; k += 4)
+      {
+        q[0] += p[k] * lp[k];
+        q[1] += p[k + 1] * lp[k + 1];
+        q[2] += p[k + 2] * lp[k + 2];
+        q[3] += p[k + 3] * lp[k + 3];
+      }
+      for (; k < m; ++k)
+      {
+        q[0] += p[k] * lp[k];
+      }
+      plogp += (q[0] + q[1]) + (q[2] + q[3]);
     }
     this->ViewPLogP[v] = plogp;
     this->HasViewPLogP[v] = 1;
