@@ -16,21 +16,35 @@ if [ ! -x "$bench" ]; then
 fi
 echo "# $(date -u +%F) $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //') ($(nproc) threads)"
 
-ratio() { # filter / bare for one backend and settings
-  local f b
-  f=$("$bench" "$@" --mode filter) || return
-  b=$("$bench" "$@" --mode bare) || return
-  echo "$f"; echo "$b"
-  awk -v f="$f" -v b="$b" 'BEGIN {
-    split(f, x, "total="); split(x[2], y, " "); split(b, u, "total="); split(u[2], w, " ");
-    printf "ratio filter/bare = %.3f\n", y[1] / w[1] }'
+total() { sed -n 's/.* total=\([0-9.]*\) .*/\1/p'; }
+median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+# filter / bare (and filter / bare-depth, Embree) for one backend and settings: REPEAT (default
+# 5) interleaved runs of each, as the machine this was written on is shared and runs spread by
+# +-15 %; prints every run and the ratio of the medians.
+ratio() {
+  local modes="filter bare" m i line
+  case " $* " in *" embree "*) modes="filter bare bare-depth" ;; esac
+  local tmp; tmp=$(mktemp -d)
+  for i in $(seq "${REPEAT:-5}"); do
+    for m in $modes; do
+      line=$("$bench" "$@" --mode $m) || { rm -rf "$tmp"; return; }
+      echo "$line"; echo "$line" | total >>"$tmp/$m"
+    done
+  done
+  for m in $modes; do echo "median $m $(median <"$tmp/$m") s"; done
+  awk -v f="$(median <"$tmp/filter")" -v b="$(median <"$tmp/bare")" \
+    'BEGIN { printf "ratio filter/bare = %.3f\n", f / b }'
+  if [ -f "$tmp/bare-depth" ]; then
+    awk -v f="$(median <"$tmp/filter")" -v b="$(median <"$tmp/bare-depth")" \
+      'BEGIN { printf "ratio filter/bare-depth = %.3f\n", f / b }'
+  fi
+  rm -rf "$tmp"
 }
 
 for w in $what; do
   case $w in
     ratio)
-      for be in embree osmesa egl; do ratio "$bunny" --backend $be; done
-      "$bench" "$bunny" --backend embree --mode bare-depth ;;
+      for be in embree osmesa egl; do ratio "$bunny" --backend $be; done ;;
     sweep) # about 10k, 70k, 280k, 1.1M, 4.4M triangles
       "$bench" "$bunny" --backend embree --decimate 10000 --mode filter
       for k in 0 1 2 3; do "$bench" "$bunny" --backend embree --refine $k --mode filter; done ;;
