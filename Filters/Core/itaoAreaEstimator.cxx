@@ -256,6 +256,8 @@ struct SampleArrays
   const uint32_t* cellOf;
   const uint32_t* image;
   const float* pixelDepths;
+  const uint64_t* bitsIn; ///< not null: the visibility from a previous Build
+  uint64_t* bitsOut;      ///< not null: where Build writes the visibility
   float* visible;
 };
 
@@ -273,13 +275,14 @@ struct SampleArrays
  * would be branches. The arrays are passed as restrict parameters, which is
  * what lets the compiler drop its aliasing checks.
  */
-template <int Mode, bool Identity>
+template <int Mode, bool Identity, bool FromBits>
 ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns,
   const float* __restrict px, const float* __restrict py, const float* __restrict pz,
   const float* __restrict nx, const float* __restrict ny, const float* __restrict nz,
   const float* __restrict sn, const uint32_t* __restrict sampleTriangle,
   const uint32_t* __restrict cellOf, const uint32_t* __restrict image,
-  const float* __restrict pixelDepths, float* __restrict visible)
+  const float* __restrict pixelDepths, const uint64_t* __restrict bitsIn,
+  uint64_t* __restrict bitsOut, float* __restrict visible)
 {
   const PixelProjection projection(c);
   const float E0 = c.E[0], E1 = c.E[1], E2 = c.E[2], F0 = c.F[0], F1 = c.F[1], F2 = c.F[2];
@@ -296,8 +299,10 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
   // with the next one's.
   constexpr std::size_t Chunk = 256;
   alignas(64) uint32_t pixel[Chunk];
+  static_assert(Chunk % 64 == 0, "whole words of visibility bits per chunk");
   alignas(64) float weight[Chunk], numerator[Chunk], denominator[Chunk], sheet[Chunk],
     facing[Chunk];
+  alignas(64) uint8_t seen[Chunk];
   for (std::size_t s0 = 0; s0 < ns; s0 += Chunk)
   {
     const std::size_t m = std::min(Chunk, ns - s0);
@@ -359,6 +364,18 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
       denominator[k] = den;
       sheet[k] = tolerance;
     }
+    if (FromBits)
+    {
+      // Visibility from a previous Build: only the weights are computed
+      // (the rest of the loop above is dead code here), the same bits.
+      for (std::size_t k = 0; k < m; ++k)
+      {
+        const std::size_t s = s0 + k;
+        const bool bit = (bitsIn[s >> 6] >> (s & 63)) & 1u;
+        visible[s] = bit ? weight[k] : 0.0f;
+      }
+      continue;
+    }
     for (std::size_t k = 0; k < m; ++k)
     {
       const std::size_t s = s0 + k;
@@ -384,43 +401,58 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
       const bool negative = den < 0.0f;
       const bool notInFront =
         (negative & (numerator[k] >= bound)) | (!negative & (numerator[k] <= bound));
-      visible[s] = (shown | (hit & notInFront)) ? weight[k] : 0.0f;
+      const bool isVisible = shown | (hit & notInFront);
+      seen[k] = isVisible;
+      visible[s] = isVisible ? weight[k] : 0.0f;
+    }
+    if (bitsOut)
+    {
+      for (std::size_t w = 0; w * 64 < m; ++w)
+      {
+        uint64_t word = 0;
+        const std::size_t n = std::min<std::size_t>(64, m - w * 64);
+        for (std::size_t b = 0; b < n; ++b)
+        {
+          word |= static_cast<uint64_t>(seen[w * 64 + b]) << b;
+        }
+        bitsOut[(s0 >> 6) + w] = word;
+      }
     }
   }
 }
 
-#define ITAO_SAMPLE_CALL(Mode, Identity)                                                      \
-  SampleLoop<Mode, Identity>(c, a.ns, a.px, a.py, a.pz, a.nx, a.ny, a.nz, a.sn,               \
-    a.sampleTriangle, a.cellOf, a.image, a.pixelDepths, a.visible)
+#define ITAO_SAMPLE_CALL(Mode, Identity, FromBits)                                            \
+  SampleLoop<Mode, Identity, FromBits>(c, a.ns, a.px, a.py, a.pz, a.nx, a.ny, a.nz, a.sn,     \
+    a.sampleTriangle, a.cellOf, a.image, a.pixelDepths, a.bitsIn, a.bitsOut, a.visible)
 
-template <int Mode, bool Identity>
+template <int Mode, bool Identity, bool FromBits>
 void SamplesDefault(const ViewConstants& c, const SampleArrays& a)
 {
-  ITAO_SAMPLE_CALL(Mode, Identity);
+  ITAO_SAMPLE_CALL(Mode, Identity, FromBits);
 }
 
 #if ITAO_HAVE_AVX2_DISPATCH
 // The same loop compiled for AVX2 (eight lanes and gathers), picked at run
 // time. Only the vector width differs (no FMA), so both give the same bits.
-template <int Mode, bool Identity>
+template <int Mode, bool Identity, bool FromBits>
 __attribute__((target("avx2"))) void SamplesAVX2(const ViewConstants& c, const SampleArrays& a)
 {
-  ITAO_SAMPLE_CALL(Mode, Identity);
+  ITAO_SAMPLE_CALL(Mode, Identity, FromBits);
 }
 #endif
 #undef ITAO_SAMPLE_CALL
 
-template <int Mode, bool Identity>
+template <int Mode, bool Identity, bool FromBits>
 void Samples(const ViewConstants& c, const SampleArrays& a)
 {
 #if ITAO_HAVE_AVX2_DISPATCH
   if (UseAVX2())
   {
-    SamplesAVX2<Mode, Identity>(c, a);
+    SamplesAVX2<Mode, Identity, FromBits>(c, a);
     return;
   }
 #endif
-  SamplesDefault<Mode, Identity>(c, a);
+  SamplesDefault<Mode, Identity, FromBits>(c, a);
 }
 
 /// The camera as the floats the loops work in.
@@ -520,13 +552,18 @@ void Mark(const ViewConstants& c, const MarkArrays& a)
 template <int Mode>
 void Samples(const ViewConstants& c, const SampleArrays& a, bool identity)
 {
-  if (identity)
+  // From bits the cells do not matter: one instance for both.
+  if (a.bitsIn)
   {
-    Samples<Mode, true>(c, a);
+    Samples<Mode, true, true>(c, a);
+  }
+  else if (identity)
+  {
+    Samples<Mode, true, false>(c, a);
   }
   else
   {
-    Samples<Mode, false>(c, a);
+    Samples<Mode, false, false>(c, a);
   }
 }
 } // namespace
@@ -570,7 +607,19 @@ void AnalyticAreaEstimator::MarkBlocks(
 }
 
 void AnalyticAreaEstimator::Build(const Camera& cam, const uint32_t* image, const float* depth,
+  std::vector<double>& scratch, ViewHistogram& h, uint64_t* visibility) const
+{
+  this->BuildFrom(cam, image, depth, nullptr, visibility, scratch, h);
+}
+
+void AnalyticAreaEstimator::Rebuild(const Camera& cam, const uint64_t* visibility,
   std::vector<double>& scratch, ViewHistogram& h) const
+{
+  this->BuildFrom(cam, nullptr, nullptr, visibility, nullptr, scratch, h);
+}
+
+void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, const float* depth,
+  const uint64_t* bitsIn, uint64_t* bitsOut, std::vector<double>& scratch, ViewHistogram& h) const
 {
   thread_local BuildBuffers buffers;
   const std::size_t ns = this->SampleTriangle.size();
@@ -586,7 +635,7 @@ void AnalyticAreaEstimator::Build(const Camera& cam, const uint32_t* image, cons
   // Unless the backend gave it: the depth of the visible surface at every
   // covered pixel centre, from the plane of the triangle it shows; negative
   // where that triangle faces away.
-  if (!depth)
+  if (!depth && !bitsIn)
   {
     buffers.PixelDepths.resize(np);
     const float *E = c.E, *F = c.F, *X = c.X, *Y = c.Y;
@@ -641,6 +690,8 @@ void AnalyticAreaEstimator::Build(const Camera& cam, const uint32_t* image, cons
   arrays.cellOf = this->TriangleCell.data();
   arrays.image = image;
   arrays.pixelDepths = depth ? depth : buffers.PixelDepths.data();
+  arrays.bitsIn = bitsIn;
+  arrays.bitsOut = bitsOut;
   arrays.visible = buffers.Visible.data();
   const bool identity = this->IdentityCells;
   if (!perspective)

@@ -76,7 +76,20 @@ public:
    * distinct scratch arrays.
    */
   void Build(const Camera& cam, const uint32_t* image, const float* depth,
-    std::vector<double>& scratch, ViewHistogram& h) const;
+    std::vector<double>& scratch, ViewHistogram& h, uint64_t* visibility = nullptr) const;
+
+  /**
+   * With `visibility` (GetNumberOfVisibilityWords() words) Build also keeps
+   * each sample's visibility in one bit; Rebuild gives the same `h` again
+   * from those bits, to the bit, without the images: the areas come from the
+   * geometry. 71,000 samples per view on the bunny take 9 KB, where its
+   * histogram takes 470 KB.
+   */
+  void Rebuild(const Camera& cam, const uint64_t* visibility, std::vector<double>& scratch,
+    ViewHistogram& h) const;
+
+  /// 64-bit words of one view's visibility bits.
+  std::size_t GetNumberOfVisibilityWords() const { return (this->SampleTriangle.size() + 63) / 64; }
 
   /**
    * The pixels Build reads for the view `cam`: `blocks` is resized to one
@@ -93,6 +106,10 @@ public:
   std::size_t GetNumberOfSamples() const { return this->SampleTriangle.size(); }
 
 private:
+  void BuildFrom(const Camera& cam, const uint32_t* image, const float* depth,
+    const uint64_t* bitsIn, uint64_t* bitsOut, std::vector<double>& scratch,
+    ViewHistogram& h) const;
+
   // Per triangle: area vector N = (b - a) x (c - a) / 2 and D = N . centroid.
   std::vector<float> Planes;      // 4 per triangle
   std::vector<float> InverseNorm; // 1 / |N| (0 for degenerate triangles)

@@ -194,6 +194,9 @@ struct Track
   /// The backend's depth images (analytic estimator, backends with ProvidesDepth).
   std::vector<float> Depth, PendingDepth;
   std::unique_ptr<HistogramCache> Cache;
+  /// Analytic estimator: each view's visibility bits (AnalyticAreaEstimator::
+  /// Rebuild), in place of the histograms, when they fit the cache budget.
+  std::vector<uint64_t> Visibility;
   InformationChannel Channel;
 };
 
@@ -392,12 +395,36 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       input.Triangles, input.TriangleCell, nc, camera(0), opt.SolidAngleWeighting, opt.CullBackFaces);
   }
   std::vector<double> scratch(nc, 0.0);
-  // a(o,v) of view v from its id image.
+  // The later passes' histograms: with the analytic estimator each view's
+  // visibility bits (1/64 of a word per sample: 9 KB a view on the bunny,
+  // where its histogram takes 470 KB), from which Rebuild gives the same
+  // histogram again; with pixel counting the histograms themselves
+  // (HistogramCache). Past the budget, the views are rendered again.
+  const std::size_t visibilityWords = analytic ? estimator.GetNumberOfVisibilityWords() : 0;
+  std::size_t cacheBytes = 0;
+  bool cached = true;
+  if (analytic)
+  {
+    cacheBytes = tracks.size() * nv * visibilityWords * sizeof(uint64_t);
+    cached = cacheBytes <= opt.CacheLimitBytes;
+    for (auto& t : tracks)
+    {
+      if (cached)
+      {
+        t.Visibility.assign(nv * visibilityWords, 0);
+      }
+    }
+  }
+  auto visibilityOf = [&](Track& t, std::size_t v) -> uint64_t* {
+    return analytic && cached ? t.Visibility.data() + v * visibilityWords : nullptr;
+  };
+  // a(o,v) of view v from its id image (with the analytic estimator also
+  // into `bits` when not null).
   auto histogram = [&](std::size_t v, const uint32_t* image, const std::vector<float>& depth,
-                     ViewHistogram& out) {
+                     ViewHistogram& out, uint64_t* bits) {
     if (analytic)
     {
-      estimator.Build(camera(v), image, depth.empty() ? nullptr : depth.data(), scratch, out);
+      estimator.Build(camera(v), image, depth.empty() ? nullptr : depth.data(), scratch, out, bits);
     }
     else
     {
@@ -433,8 +460,6 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     return true;
   };
 
-  std::size_t cacheBytes = 0;
-  bool cached = true;
   std::size_t agreeing = 0, union_ = 0;
 
   // Renders view v into t.Image (and t.Depth); `side`, when not empty, runs
@@ -499,9 +524,9 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     }
     for (auto& t : tracks)
     {
-      histogram(v, t.Pending.data(), t.PendingDepth, h);
+      histogram(v, t.Pending.data(), t.PendingDepth, h, visibilityOf(t, v));
       t.Channel.AddView(v, baseWeight(v, h), h);
-      if (cached)
+      if (cached && !analytic)
       {
         cacheBytes += h.Cells.size() * (sizeof(uint32_t) + sizeof(double));
         if (cacheBytes > opt.CacheLimitBytes)
@@ -653,6 +678,11 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
 
   // A histogram for later passes: from the cache, or rendered again.
   auto fetch = [&](Track& t, std::size_t v, ViewHistogram& out) -> const ViewHistogram* {
+    if (cached && analytic)
+    {
+      estimator.Rebuild(camera(v), visibilityOf(t, v), scratch, out);
+      return &out;
+    }
     if (cached)
     {
       t.Cache->Get(v, out);
@@ -662,7 +692,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     {
       return nullptr;
     }
-    histogram(v, t.Image.data(), t.Depth, out);
+    histogram(v, t.Image.data(), t.Depth, out, nullptr);
     return &out;
   };
 
@@ -697,9 +727,17 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       for (std::size_t k = 0; k < nt; ++k)
       {
         workers.emplace_back([&, k]() {
+          // Each thread its own histogram and (zeroed) scratch for Rebuild.
+          ViewHistogram rebuilt;
+          std::vector<double> own(analytic ? nc : 0, 0.0);
           for (std::size_t v = k; v < nv; v += nt)
           {
-            if (owns(v))
+            if (owns(v) && analytic)
+            {
+              estimator.Rebuild(camera(v), visibilityOf(t, v), own, rebuilt);
+              measure(v, rebuilt);
+            }
+            else if (owns(v))
             {
               const HistogramCache::View& hv = t.Cache->Get(v);
               const ViewMeasures m =
@@ -729,7 +767,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     // measures on the worker while the next one renders (as in pass 1).
     ViewHistogram hw;
     auto job = [&t, &hw, &histogram, &measure](std::size_t v) {
-      histogram(v, t.Pending.data(), t.PendingDepth, hw);
+      histogram(v, t.Pending.data(), t.PendingDepth, hw, nullptr);
       measure(v, hw);
     };
     if (!pipeline({ &t }, job, reportsProgress))

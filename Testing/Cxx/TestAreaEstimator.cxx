@@ -494,4 +494,76 @@ TEST(AnalyticAreaEstimator, MarkedBlocksGiveTheFullImagesAreas)
   }
 }
 
+// Rebuild from the visibility bits that Build kept gives Build's histogram
+// to the bit, in every weighting, projection, culling and cell mapping, on
+// both vector paths, with the depths from the backend or from the planes.
+TEST(AnalyticAreaEstimator, RebuildFromBitsGivesBuildsHistogram)
+{
+  Scene scene = Sphere(4, 0.5);
+  const double a[3] = { -0.9, -0.9, -0.75 }, b[3] = { 0.9, -0.9, -0.75 }, c[3] = { 0.9, 0.9, -0.75 },
+               d[3] = { -0.9, 0.9, -0.75 };
+  AddQuad(scene, a, b, c, d); // large triangles: several samples each
+  const std::size_t nt = scene.GetNumberOfTriangles();
+  std::vector<uint32_t> pairs(nt);
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    pairs[t] = static_cast<uint32_t>(t / 2);
+  }
+  std::vector<double> dirs;
+  std::vector<uint32_t> unused;
+  itao::MakeIcosphere(1, dirs, unused);
+  for (const bool cull : { false, true })
+  {
+    auto backend = Embree(scene, cull);
+    ASSERT_TRUE(backend);
+    for (std::size_t v = 0; v < dirs.size() / 3; v += 7)
+    {
+      const Projection proj = v % 2 ? Projection::Orthographic : Projection::Perspective;
+      const Camera cam = itao::MakeCamera(&dirs[3 * v], 3.0, proj, 72);
+      const std::size_t n = 72 * 72;
+      std::vector<uint32_t> image(n);
+      std::vector<float> depth(n);
+      std::string error;
+      ASSERT_TRUE(backend->RenderWithDepth(cam, image.data(), depth.data(), error)) << error;
+      for (const bool identity : { true, false })
+      {
+        const auto cells = identity ? Identity(nt) : pairs;
+        const std::size_t nc = identity ? nt : (nt + 1) / 2;
+        for (const bool solidAngle : { true, false })
+        {
+          for (const bool avx2 : { true, false })
+          {
+            const bool previous = itao::SetAVX2Allowed(avx2);
+            AnalyticAreaEstimator estimator;
+            estimator.Initialize(scene, cells, nc, cam, solidAngle, cull);
+            const std::size_t words = estimator.GetNumberOfVisibilityWords();
+            ASSERT_EQ(words, (estimator.GetNumberOfSamples() + 63) / 64);
+            std::vector<uint64_t> bits(words, 0xA5A5A5A5A5A5A5A5ull);
+            std::vector<double> scratch(nc, 0.0);
+            ViewHistogram built, rebuilt;
+            estimator.Build(cam, image.data(), (v / 7) % 2 ? nullptr : depth.data(), scratch,
+              built, bits.data());
+            estimator.Rebuild(cam, bits.data(), scratch, rebuilt);
+            EXPECT_EQ(built.Cells, rebuilt.Cells) << v;
+            EXPECT_EQ(built.Areas, rebuilt.Areas) << v;
+            EXPECT_EQ(built.Total, rebuilt.Total) << v;
+            std::size_t set = 0;
+            for (uint64_t w : bits)
+            {
+              set += static_cast<std::size_t>(__builtin_popcountll(w));
+            }
+            EXPECT_GT(set, 0u);
+            EXPECT_LT(set, estimator.GetNumberOfSamples()); // the far side is hidden
+            for (double x : scratch)
+            {
+              ASSERT_EQ(x, 0.0);
+            }
+            itao::SetAVX2Allowed(previous);
+          }
+        }
+      }
+    }
+  }
+}
+
 } // namespace
