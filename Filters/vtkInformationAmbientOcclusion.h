@@ -51,8 +51,10 @@
  *
  * Memory grows with cells + viewpoints: the per-cell and per-view sums are
  * streamed, and the per-view measures, which need the final p(o), come from
- * a cache of the sparse per-view histograms bounded by VisibilityCacheSize
- * (past it, the views are rendered a second time).
+ * a cache bounded by VisibilityCacheSize (past it, the views are rendered a
+ * second time): with the Analytic estimator on a fine mesh, one bit per
+ * sample point and view, from which the histograms are rebuilt exactly;
+ * otherwise the sparse per-view histograms.
  *
  * Backends: OSMesa (default; software OpenGL 3.3 loaded at run time, on a
  * thread of its own so that the application's OpenGL is untouched), Embree
@@ -258,9 +260,11 @@ public:
 
   ///@{
   /**
-   * Budget in MiB for the cache of per-view histograms that the second pass
-   * (per-view measures) reads; past it the views are rendered again.
-   * 0..65536, default 512.
+   * Budget in MiB for what the second pass (per-view measures) reads of
+   * each view: its visibility bits (Analytic estimator, triangles mostly
+   * under two samples: 1 bit per sample, 5.7 MB for the bunny's 642 views)
+   * or its sparse histogram (12 bytes per visible cell: 300 MB for the
+   * bunny); past it the views are rendered again. 0..65536, default 512.
    */
   vtkSetClampMacro(VisibilityCacheSize, int, 0, 65536);
   vtkGetMacro(VisibilityCacheSize, int);

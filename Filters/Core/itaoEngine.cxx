@@ -395,15 +395,19 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       input.Triangles, input.TriangleCell, nc, camera(0), opt.SolidAngleWeighting, opt.CullBackFaces);
   }
   std::vector<double> scratch(nc, 0.0);
-  // The later passes' histograms: with the analytic estimator each view's
-  // visibility bits (1/64 of a word per sample: 9 KB a view on the bunny,
-  // where its histogram takes 470 KB), from which Rebuild gives the same
-  // histogram again; with pixel counting the histograms themselves
-  // (HistogramCache). Past the budget, the views are rendered again.
-  const std::size_t visibilityWords = analytic ? estimator.GetNumberOfVisibilityWords() : 0;
+  // The later passes' histograms: with the analytic estimator on a fine
+  // mesh each view's visibility bits (1/64 of a word per sample: 9 KB a view
+  // on the bunny, where its histogram takes 470 KB), from which Rebuild gives
+  // the same histogram again; otherwise (pixel counting, or triangles large
+  // enough for several samples each, whose rebuilding would cost more than
+  // their short histograms) the histograms themselves (HistogramCache). Past
+  // the budget, the views are rendered again.
+  const bool useBits =
+    analytic && estimator.GetNumberOfSamples() <= 2 * input.Triangles.GetNumberOfTriangles();
+  const std::size_t visibilityWords = useBits ? estimator.GetNumberOfVisibilityWords() : 0;
   std::size_t cacheBytes = 0;
   bool cached = true;
-  if (analytic)
+  if (useBits)
   {
     cacheBytes = tracks.size() * nv * visibilityWords * sizeof(uint64_t);
     cached = cacheBytes <= opt.CacheLimitBytes;
@@ -416,7 +420,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     }
   }
   auto visibilityOf = [&](Track& t, std::size_t v) -> uint64_t* {
-    return analytic && cached ? t.Visibility.data() + v * visibilityWords : nullptr;
+    return useBits && cached ? t.Visibility.data() + v * visibilityWords : nullptr;
   };
   // a(o,v) of view v from its id image (with the analytic estimator also
   // into `bits` when not null).
@@ -526,7 +530,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     {
       histogram(v, t.Pending.data(), t.PendingDepth, h, visibilityOf(t, v));
       t.Channel.AddView(v, baseWeight(v, h), h);
-      if (cached && !analytic)
+      if (cached && !useBits)
       {
         cacheBytes += h.Cells.size() * (sizeof(uint32_t) + sizeof(double));
         if (cacheBytes > opt.CacheLimitBytes)
@@ -678,7 +682,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
 
   // A histogram for later passes: from the cache, or rendered again.
   auto fetch = [&](Track& t, std::size_t v, ViewHistogram& out) -> const ViewHistogram* {
-    if (cached && analytic)
+    if (cached && useBits)
     {
       estimator.Rebuild(camera(v), visibilityOf(t, v), scratch, out);
       return &out;
@@ -729,10 +733,10 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
         workers.emplace_back([&, k]() {
           // Each thread its own histogram and (zeroed) scratch for Rebuild.
           ViewHistogram rebuilt;
-          std::vector<double> own(analytic ? nc : 0, 0.0);
+          std::vector<double> own(useBits ? nc : 0, 0.0);
           for (std::size_t v = k; v < nv; v += nt)
           {
-            if (owns(v) && analytic)
+            if (owns(v) && useBits)
             {
               estimator.Rebuild(camera(v), visibilityOf(t, v), own, rebuilt);
               measure(v, rebuilt);

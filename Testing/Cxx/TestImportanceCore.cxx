@@ -427,6 +427,68 @@ SurfaceInput CupScene()
   return in;
 }
 
+/// The cup with every face an n x n grid of quads (two triangles each, one
+/// cell per quad, or per triangle with `cellPerTriangle`): most triangles are
+/// under a pixel at 64^2, so the analytic estimator keeps visibility bits.
+SurfaceInput FineCupScene(int n, bool cellPerTriangle)
+{
+  SurfaceInput in;
+  Scene& s = in.Triangles;
+  uint32_t cell = 0;
+  auto box = [&](const float lo[3], const float hi[3], bool open) {
+    // faces: axis, side; the two in-plane axes in the order that makes the
+    // normal point outwards
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      for (int side = 0; side < 2; ++side)
+      {
+        if (open && axis == 2 && side == 1)
+        {
+          continue;
+        }
+        const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+        const uint32_t base = static_cast<uint32_t>(s.GetNumberOfPoints());
+        for (int j = 0; j <= n; ++j)
+        {
+          for (int i = 0; i <= n; ++i)
+          {
+            float p[3];
+            p[axis] = side ? hi[axis] : lo[axis];
+            p[u] = lo[u] + (hi[u] - lo[u]) * i / n;
+            p[w] = lo[w] + (hi[w] - lo[w]) * j / n;
+            s.Points.insert(s.Points.end(), { p[0], p[1], p[2] });
+          }
+        }
+        for (int j = 0; j < n; ++j)
+        {
+          for (int i = 0; i < n; ++i)
+          {
+            const uint32_t a = base + j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+            if (side)
+            {
+              s.Triangles.insert(s.Triangles.end(), { a, b, c, a, c, d });
+            }
+            else
+            {
+              s.Triangles.insert(s.Triangles.end(), { a, c, b, a, d, c });
+            }
+            in.TriangleCell.push_back(cell);
+            cell += cellPerTriangle;
+            in.TriangleCell.push_back(cell);
+            ++cell;
+          }
+        }
+      }
+    }
+  };
+  const float lo[3] = { -0.5f, -0.5f, -0.5f }, hi[3] = { 0.5f, 0.5f, 0.5f };
+  const float lo2[3] = { -0.2f, -0.2f, -0.5f }, hi2[3] = { 0.1f, 0.2f, 0.0f };
+  box(lo, hi, true);
+  box(lo2, hi2, false);
+  in.NumberOfCells = cell;
+  return in;
+}
+
 class EngineBackends : public ::testing::TestWithParam<int>
 {
 protected:
@@ -554,6 +616,60 @@ TEST_P(EngineBackends, SelectionWithoutCacheMatchesCached)
       EXPECT_NEAR(a.ViewEntropy[v], b.ViewEntropy[v], 1e-12) << v;
     }
     EXPECT_EQ(a.BestViewpoint, b.BestViewpoint);
+  }
+}
+
+// On a fine mesh the later passes rebuild the histograms from visibility
+// bits: the same numbers as rendering every view again, for the selection,
+// the saliency and the per-view measures; and the bits fit a budget of 1 MB
+// where the histograms (about 8 MB here) would not.
+TEST_P(EngineBackends, VisibilityBitsMatchRenderingAgain)
+{
+  for (const bool cellPerTriangle : { true, false })
+  {
+    const SurfaceInput in = FineCupScene(36, cellPerTriangle);
+    ASSERT_GT(in.Triangles.GetNumberOfTriangles(), 20000u);
+    Options opt;
+    opt.ViewpointSubdivision = 1;
+    opt.Resolution = 64;
+    opt.NumberOfBestViews = 3;
+    for (ImportanceMode mode : { ImportanceMode::SalientViews, ImportanceMode::ProjectedArea })
+    {
+      opt.Importance = mode;
+      opt.CacheLimitBytes = std::size_t(1) << 20;
+      const Result a = this->Run(in, opt);
+      opt.CacheLimitBytes = 0;
+      const Result b = this->Run(in, opt);
+      EXPECT_TRUE(a.HistogramsCached);
+      EXPECT_FALSE(b.HistogramsCached);
+      EXPECT_EQ(a.BestViewRank, b.BestViewRank);
+      EXPECT_EQ(a.BestViewpoint, b.BestViewpoint);
+      ASSERT_EQ(a.VMI.size(), b.VMI.size());
+      for (std::size_t v = 0; v < a.VMI.size(); ++v)
+      {
+        EXPECT_NEAR(a.VMI[v], b.VMI[v], 1e-12) << v;
+        EXPECT_NEAR(a.ViewEntropy[v], b.ViewEntropy[v], 1e-12) << v;
+      }
+      ASSERT_EQ(a.PMI.size(), in.NumberOfCells);
+      std::size_t seen = 0;
+      for (std::size_t o = 0; o < in.NumberOfCells; ++o)
+      {
+        if (std::isfinite(a.PMI[o]))
+        {
+          ++seen;
+          EXPECT_NEAR(a.PMI[o], b.PMI[o], 1e-12) << o;
+        }
+        if (!a.Saliency.empty())
+        {
+          EXPECT_EQ(std::isnan(a.Saliency[o]), std::isnan(b.Saliency[o])) << o;
+          if (!std::isnan(a.Saliency[o]))
+          {
+            EXPECT_NEAR(a.Saliency[o], b.Saliency[o], 1e-12) << o;
+          }
+        }
+      }
+      EXPECT_GT(seen, in.NumberOfCells / 2);
+    }
   }
 }
 
