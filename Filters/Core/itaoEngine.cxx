@@ -395,32 +395,33 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       input.Triangles, input.TriangleCell, nc, camera(0), opt.SolidAngleWeighting, opt.CullBackFaces);
   }
   std::vector<double> scratch(nc, 0.0);
-  // The later passes' histograms: with the analytic estimator on a fine
-  // mesh each view's visibility bits (1/64 of a word per sample: 9 KB a view
-  // on the bunny, where its histogram takes 470 KB), from which Rebuild gives
-  // the same histogram again; otherwise (pixel counting, or triangles large
-  // enough for several samples each, whose rebuilding would cost more than
-  // their short histograms) the histograms themselves (HistogramCache). Past
-  // the budget, the views are rendered again.
+  // The later passes' histograms, in order of preference while they fit
+  // VisibilityCacheSize: the histograms themselves (HistogramCache, 12 bytes
+  // per visible cell: the fastest to read again); with the analytic
+  // estimator on a fine mesh each view's visibility bits (one per sample:
+  // 9 KB a view on the bunny, where its histogram takes 470 KB), from which
+  // Rebuild gives the same histogram again, kept from the start and used
+  // once the histograms outgrow the budget (from about 280k triangles);
+  // past both, the views are rendered again. On coarse meshes (several
+  // samples per triangle) rebuilding would cost more than rendering.
   const bool useBits =
     analytic && estimator.GetNumberOfSamples() <= 2 * input.Triangles.GetNumberOfTriangles();
   const std::size_t visibilityWords = useBits ? estimator.GetNumberOfVisibilityWords() : 0;
-  std::size_t cacheBytes = 0;
-  bool cached = true;
-  if (useBits)
+  const std::size_t bitsBytes = tracks.size() * nv * visibilityWords * sizeof(uint64_t);
+  const bool bitsCached = useBits && bitsBytes <= opt.CacheLimitBytes;
+  // what the histograms may take besides the bits
+  const std::size_t histogramBudget = opt.CacheLimitBytes - (bitsCached ? bitsBytes : 0);
+  std::size_t cacheBytes = 0, histogramsKept = 0;
+  bool histogramsCached = true;
+  for (auto& t : tracks)
   {
-    cacheBytes = tracks.size() * nv * visibilityWords * sizeof(uint64_t);
-    cached = cacheBytes <= opt.CacheLimitBytes;
-    for (auto& t : tracks)
+    if (bitsCached)
     {
-      if (cached)
-      {
-        t.Visibility.assign(nv * visibilityWords, 0);
-      }
+      t.Visibility.assign(nv * visibilityWords, 0);
     }
   }
   auto visibilityOf = [&](Track& t, std::size_t v) -> uint64_t* {
-    return useBits && cached ? t.Visibility.data() + v * visibilityWords : nullptr;
+    return bitsCached ? t.Visibility.data() + v * visibilityWords : nullptr;
   };
   // a(o,v) of view v from its id image (with the analytic estimator also
   // into `bits` when not null).
@@ -530,12 +531,18 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     {
       histogram(v, t.Pending.data(), t.PendingDepth, h, visibilityOf(t, v));
       t.Channel.AddView(v, baseWeight(v, h), h);
-      if (cached && !useBits)
+      if (histogramsCached)
       {
         cacheBytes += h.Cells.size() * (sizeof(uint32_t) + sizeof(double));
-        if (cacheBytes > opt.CacheLimitBytes)
+        ++histogramsKept;
+        // With the bits to fall back on, the histograms stop as soon as
+        // their first views say that all of them would not fit: filling the
+        // budget only to drop it costs the memory and its page faults.
+        const std::size_t expected = cacheBytes / histogramsKept * owned * tracks.size();
+        if (cacheBytes > histogramBudget ||
+          (bitsCached && histogramsKept >= 8 && expected > histogramBudget))
         {
-          cached = false;
+          histogramsCached = false;
           for (auto& u : tracks)
           {
             u.Cache->Clear();
@@ -682,12 +689,12 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
 
   // A histogram for later passes: from the cache, or rendered again.
   auto fetch = [&](Track& t, std::size_t v, ViewHistogram& out) -> const ViewHistogram* {
-    if (cached && useBits)
+    if (!histogramsCached && bitsCached)
     {
       estimator.Rebuild(camera(v), visibilityOf(t, v), scratch, out);
       return &out;
     }
-    if (cached)
+    if (histogramsCached)
     {
       t.Cache->Get(v, out);
       return &out;
@@ -722,7 +729,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       }
     };
     const bool reportsProgress = &t == &tracks[0];
-    if (cached)
+    if (histogramsCached || bitsCached)
     {
       // Read-only over the cache: split the views across the hardware threads.
       const std::size_t nt =
@@ -733,10 +740,10 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
         workers.emplace_back([&, k]() {
           // Each thread its own histogram and (zeroed) scratch for Rebuild.
           ViewHistogram rebuilt;
-          std::vector<double> own(useBits ? nc : 0, 0.0);
+          std::vector<double> own(histogramsCached ? 0 : nc, 0.0);
           for (std::size_t v = k; v < nv; v += nt)
           {
-            if (owns(v) && useBits)
+            if (owns(v) && !histogramsCached)
             {
               estimator.Rebuild(camera(v), visibilityOf(t, v), own, rebuilt);
               measure(v, rebuilt);
@@ -874,7 +881,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     r.ProjectedArea = c.GetViewAreas();
     r.MutualInformation = c.GetMutualInformation();
     r.GeneralizedMutualInformation = c.GetGeneralizedMutualInformation();
-    r.HistogramsCached = cached;
+    r.HistogramsCached = histogramsCached || bitsCached;
     r.SetupSeconds = setupSeconds;
     r.VisibilitySeconds = visibilitySeconds;
     r.ChannelSeconds = since(start) - setupSeconds - visibilitySeconds;
