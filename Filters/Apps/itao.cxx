@@ -41,6 +41,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <initializer_list>
 #include <string>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -516,6 +517,27 @@ int main(int argc, char* argv[])
     }
     return argv[++i];
   };
+  // A keyword value among `choices`, case-insensitive: its index; else the
+  // message "unknown <what> '<value>' (<choices>)" and exit status 2.
+  auto keyword = [&](int& i, const char* what, std::initializer_list<const char*> choices) {
+    const std::string m = Lower(need(i));
+    std::size_t k = 0;
+    for (const char* c : choices)
+    {
+      if (m == c)
+      {
+        return k;
+      }
+      ++k;
+    }
+    std::string list;
+    for (const char* c : choices)
+    {
+      list += (list.empty() ? "" : ", ") + std::string(c);
+    }
+    std::cerr << "itao: unknown " << what << " '" << m << "' (" << list << ")\n";
+    std::exit(2);
+  };
   auto number = [&](int& i) {
     const char* name = argv[i];
     const char* s = need(i);
@@ -556,16 +578,9 @@ int main(int argc, char* argv[])
       filter->SetPixelWeighting(vtkInformationAmbientOcclusion::PIXEL_COUNT);
     else if (a == "--area-estimator")
     {
-      const std::string e = Lower(need(i));
-      if (e == "analytic")
-        filter->SetAreaEstimatorToAnalytic();
-      else if (e == "pixels")
-        filter->SetAreaEstimatorToPixels();
-      else
-      {
-        std::cerr << "itao: unknown area estimator '" << e << "' (analytic, pixels)\n";
-        return 2;
-      }
+      const int estimators[] = { vtkInformationAmbientOcclusion::ANALYTIC,
+        vtkInformationAmbientOcclusion::PIXELS };
+      filter->SetAreaEstimator(estimators[keyword(i, "area estimator", { "analytic", "pixels" })]);
     }
     else if (a == "--cull-back-faces")
       filter->CullBackFacesOn();
@@ -619,18 +634,7 @@ int main(int argc, char* argv[])
     else if (a == "--toon")
       toonBands = std::max(1, std::min(64, static_cast<int>(number(i))));
     else if (a == "--texture-mapping")
-    {
-      const std::string m = Lower(need(i));
-      if (m == "equirectangular")
-        textureMapping = 0;
-      else if (m == "cubemap")
-        textureMapping = 1;
-      else
-      {
-        std::cerr << "itao: unknown texture mapping '" << m << "' (equirectangular, cubemap)\n";
-        return 2;
-      }
-    }
+      textureMapping = static_cast<int>(keyword(i, "texture mapping", { "equirectangular", "cubemap" }));
     else if (a == "--texture-up")
     {
       const std::string m = Lower(need(i));
@@ -647,40 +651,19 @@ int main(int argc, char* argv[])
     }
     else if (a == "--backend")
     {
-      const std::string b = Lower(need(i));
-      if (b == "osmesa")
-        filter->SetBackendToOSMesa();
-      else if (b == "embree")
-        filter->SetBackendToEmbree();
-      else if (b == "crosscheck")
-        filter->SetBackendToCrossCheck();
-      else if (b == "egl")
-        filter->SetBackendToEGL();
-      else
-      {
-        std::cerr << "itao: unknown backend '" << b << "' (osmesa, embree, crosscheck, egl)\n";
-        return 2;
-      }
+      const int backends[] = { vtkInformationAmbientOcclusion::OSMESA,
+        vtkInformationAmbientOcclusion::EMBREE, vtkInformationAmbientOcclusion::CROSS_CHECK,
+        vtkInformationAmbientOcclusion::EGL };
+      filter->SetBackend(
+        backends[keyword(i, "backend", { "osmesa", "embree", "crosscheck", "egl" })]);
     }
     else if (a == "--importance")
     {
-      const std::string m = Lower(need(i));
-      if (m == "projected-area")
-        filter->SetImportanceMode(vtkInformationAmbientOcclusion::PROJECTED_AREA);
-      else if (m == "uniform")
-        filter->SetImportanceMode(vtkInformationAmbientOcclusion::UNIFORM);
-      else if (m == "best-views")
-        filter->SetImportanceMode(vtkInformationAmbientOcclusion::BEST_VIEWS);
-      else if (m == "salient-views")
-        filter->SetImportanceMode(vtkInformationAmbientOcclusion::SALIENT_VIEWS);
-      else if (m == "custom")
-        filter->SetImportanceMode(vtkInformationAmbientOcclusion::CUSTOM);
-      else
-      {
-        std::cerr << "itao: unknown importance '" << m
-                  << "' (projected-area, uniform, best-views, salient-views, custom)\n";
-        return 2;
-      }
+      const int modes[] = { vtkInformationAmbientOcclusion::PROJECTED_AREA,
+        vtkInformationAmbientOcclusion::UNIFORM, vtkInformationAmbientOcclusion::BEST_VIEWS,
+        vtkInformationAmbientOcclusion::SALIENT_VIEWS, vtkInformationAmbientOcclusion::CUSTOM };
+      filter->SetImportanceMode(modes[keyword(i, "importance",
+        { "projected-area", "uniform", "best-views", "salient-views", "custom" })]);
     }
     else if (!a.empty() && a[0] == '-')
     {
