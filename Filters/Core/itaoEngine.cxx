@@ -93,9 +93,6 @@ public:
   HistogramCache& operator=(const HistogramCache&) = delete;
   ~HistogramCache() { this->Clear(); }
 
-  /// Bytes of the entries stored so far.
-  std::size_t GetBytes() const { return this->Bytes; }
-
   /// Stores view v (once).
   void Add(std::size_t v, const ViewHistogram& h)
   {
@@ -114,7 +111,6 @@ public:
     const std::size_t used = (need + 7) / 8 * 8;
     this->Next += std::min(used, this->Left);
     this->Left -= std::min(used, this->Left);
-    this->Bytes += need;
     View& view = this->Views[v];
     view.Cells = cells;
     view.Areas = areas;
@@ -148,7 +144,7 @@ public:
     this->Sizes.clear();
     this->Views.assign(this->Views.size(), View());
     this->Next = nullptr;
-    this->Left = this->Bytes = 0;
+    this->Left = 0;
   }
 
 private:
@@ -181,7 +177,7 @@ private:
   std::vector<void*> Blocks;
   std::vector<std::size_t> Sizes;
   unsigned char* Next = nullptr;
-  std::size_t Left = 0, Bytes = 0;
+  std::size_t Left = 0;
 };
 
 /// One backend's state through the passes.
@@ -415,10 +411,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   bool histogramsCached = true;
   for (auto& t : tracks)
   {
-    if (bitsCached)
-    {
-      t.Visibility.assign(nv * visibilityWords, 0);
-    }
+    t.Visibility.assign(bitsCached ? nv * visibilityWords : 0, 0);
   }
   auto visibilityOf = [&](Track& t, std::size_t v) -> uint64_t* {
     return bitsCached ? t.Visibility.data() + v * visibilityWords : nullptr;
@@ -472,11 +465,11 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   auto render = [&](Track& t, std::size_t v, const std::function<void()>& side,
                   const uint8_t* blocks) {
     const auto t0 = Clock::now();
+    // (the interface's defaults make this Render without a depth image, a
+    // job or blocks)
     float* depth = t.Depth.empty() ? nullptr : t.Depth.data();
-    const bool ok = side || blocks
-      ? t.Backend->RenderWithDepthAndJob(camera(v), t.Image.data(), depth, side, blocks, error)
-      : depth ? t.Backend->RenderWithDepth(camera(v), t.Image.data(), depth, error)
-              : t.Backend->Render(camera(v), t.Image.data(), error);
+    const bool ok =
+      t.Backend->RenderWithDepthAndJob(camera(v), t.Image.data(), depth, side, blocks, error);
     visibilitySeconds += since(t0);
     if (!ok)
     {
@@ -712,11 +705,13 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     r.VMI.assign(nv, 0.0);
     r.ViewEntropy.assign(nv, 0.0);
     r.GeneralizedVMI.assign(nv, 0.0);
-    auto measure = [&](std::size_t v, const ViewHistogram& hv) {
-      const ViewMeasures m = t.Channel.ComputeViewMeasures(v, hv);
+    auto store = [&](std::size_t v, const ViewMeasures& m) {
       r.VMI[v] = m.VMI;
       r.ViewEntropy[v] = m.Entropy;
       r.GeneralizedVMI[v] = m.GeneralizedMI;
+    };
+    auto measure = [&](std::size_t v, const ViewHistogram& hv) {
+      store(v, t.Channel.ComputeViewMeasures(v, hv));
     };
     // Distributed: each process measured its own views (the others are 0).
     auto combine = [&]() {
@@ -751,11 +746,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
             else if (owns(v))
             {
               const HistogramCache::View& hv = t.Cache->Get(v);
-              const ViewMeasures m =
-                t.Channel.ComputeViewMeasures(v, hv.Cells, hv.Areas, hv.Size, hv.Total);
-              r.VMI[v] = m.VMI;
-              r.ViewEntropy[v] = m.Entropy;
-              r.GeneralizedVMI[v] = m.GeneralizedMI;
+              store(v, t.Channel.ComputeViewMeasures(v, hv.Cells, hv.Areas, hv.Size, hv.Total));
             }
           }
         });
