@@ -278,10 +278,15 @@ ViewMeasures MeasuresFromPLogP(double plogp, const uint32_t* cells, const double
 }
 }
 
+bool InformationChannel::MeasuresFromPass1(std::size_t v, double total) const
+{
+  return v < this->HasViewPLogP.size() && this->HasViewPLogP[v] && this->TQ.empty() &&
+    total > 0.0 && !this->PO.empty();
+}
+
 ViewMeasures InformationChannel::ComputeViewMeasures(std::size_t v, const ViewHistogram& h) const
 {
-  if (v >= this->HasViewPLogP.size() || !this->HasViewPLogP[v] || !this->TQ.empty() ||
-    !(h.Total > 0.0) || this->PO.empty())
+  if (!this->MeasuresFromPass1(v, h.Total))
   {
     return this->ComputeViewMeasures(h);
   }
@@ -292,8 +297,7 @@ ViewMeasures InformationChannel::ComputeViewMeasures(std::size_t v, const ViewHi
 ViewMeasures InformationChannel::ComputeViewMeasures(std::size_t v, const uint32_t* cells,
   const double* areas, std::size_t n, double total) const
 {
-  if (v >= this->HasViewPLogP.size() || !this->HasViewPLogP[v] || !this->TQ.empty() ||
-    !(total > 0.0) || this->PO.empty())
+  if (!this->MeasuresFromPass1(v, total))
   {
     thread_local ViewHistogram h;
     h.Cells.assign(cells, cells + n);

@@ -136,6 +136,9 @@ public:
   const std::vector<double>& GetColorInformation() const { return this->ColorInfo; }
 
 private:
+  /// Whether view v's measures can come from AddView's sum p log2 p.
+  bool MeasuresFromPass1(std::size_t v, double total) const;
+
   double Q = 1.0;
   std::vector<double> Weights, ViewArea, PV;
   /// sum_o p(o|v) log2 p(o|v), from AddView (views with w(v) > 0).
