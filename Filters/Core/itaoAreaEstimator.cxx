@@ -7,16 +7,6 @@
 #include <cmath>
 #include <cstdint>
 
-#if defined(__GNUC__) || defined(__clang__)
-#define ITAO_ALWAYS_INLINE __attribute__((always_inline))
-#else
-#define ITAO_ALWAYS_INLINE
-#endif
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define ITAO_HAVE_AVX2_DISPATCH 1
-#else
-#define ITAO_HAVE_AVX2_DISPATCH 0
-#endif
 
 namespace itao
 {
@@ -203,31 +193,17 @@ struct ViewConstants
   uint32_t nt; ///< number of triangles
 };
 
-/// The constants of the projection to pixels, copied into the loops.
-struct PixelProjection
-{
-  float E0, E1, E2, F0, F1, F2, X0, X1, X2, Y0, Y1, Y2;
-  float invHalfExtent, toPixel, maxPixel;
-
-  explicit PixelProjection(const ViewConstants& c)
-    : E0(c.E[0]), E1(c.E[1]), E2(c.E[2]), F0(c.F[0]), F1(c.F[1]), F2(c.F[2]), X0(c.X[0]),
-      X1(c.X[1]), X2(c.X[2]), Y0(c.Y[0]), Y1(c.Y[1]), Y2(c.Y[2]),
-      invHalfExtent(c.invHalfExtent), toPixel(c.toPixel), maxPixel(c.maxPixel)
-  {
-  }
-};
-
 /**
  * The pixel (i, j) that the point at r from the eye falls in, and 1 / its
  * depth (perspective; 1 orthographic). The one definition for the sample
  * loop and for MarkBlocks, so that both find the same pixel to the bit.
  */
 template <int Mode>
-ITAO_ALWAYS_INLINE inline void ProjectToPixel(const PixelProjection& c, float r0, float r1,
+ITAO_ALWAYS_INLINE inline void ProjectToPixel(const ViewConstants& c, float r0, float r1,
   float r2, float& iz, int32_t& i, int32_t& j)
 {
-  const float x = r0 * c.X0 + r1 * c.X1 + r2 * c.X2;
-  const float y = r0 * c.Y0 + r1 * c.Y1 + r2 * c.Y2;
+  const float x = r0 * c.X[0] + r1 * c.X[1] + r2 * c.X[2];
+  const float y = r0 * c.Y[0] + r1 * c.Y[1] + r2 * c.Y[2];
   float u, v;
   if (Mode == Orthographic)
   {
@@ -237,7 +213,7 @@ ITAO_ALWAYS_INLINE inline void ProjectToPixel(const PixelProjection& c, float r0
   }
   else
   {
-    const float z = std::max(r0 * c.F0 + r1 * c.F1 + r2 * c.F2, 1e-6f);
+    const float z = std::max(r0 * c.F[0] + r1 * c.F[1] + r2 * c.F[2], 1e-6f);
     iz = 1.0f / z;
     u = x * iz * c.invHalfExtent;
     v = y * iz * c.invHalfExtent;
@@ -284,7 +260,7 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
   const float* __restrict pixelDepths, const uint64_t* __restrict bitsIn,
   uint64_t* __restrict bitsOut, float* __restrict visible)
 {
-  const PixelProjection projection(c);
+  const ViewConstants projection = c; // a local copy: nothing the loop stores can alias it
   const float E0 = c.E[0], E1 = c.E[1], E2 = c.E[2], F0 = c.F[0], F1 = c.F[1], F2 = c.F[2];
   const float X0 = c.X[0], X1 = c.X[1], X2 = c.X[2], Y0 = c.Y[0], Y1 = c.Y[1], Y2 = c.Y[2];
   const float halfExtent = c.halfExtent;
@@ -421,39 +397,16 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
   }
 }
 
-#define ITAO_SAMPLE_CALL(Mode, Identity, FromBits)                                            \
-  SampleLoop<Mode, Identity, FromBits>(c, a.ns, a.px, a.py, a.pz, a.nx, a.ny, a.nz, a.sn,     \
-    a.sampleTriangle, a.cellOf, a.image, a.pixelDepths, a.bitsIn, a.bitsOut, a.visible)
-
+/// The sample loop as a kernel of RunVectorised.
 template <int Mode, bool Identity, bool FromBits>
-void SamplesDefault(const ViewConstants& c, const SampleArrays& a)
+struct SampleKernel
 {
-  ITAO_SAMPLE_CALL(Mode, Identity, FromBits);
-}
-
-#if ITAO_HAVE_AVX2_DISPATCH
-// The same loop compiled for AVX2 (eight lanes and gathers), picked at run
-// time. Only the vector width differs (no FMA), so both give the same bits.
-template <int Mode, bool Identity, bool FromBits>
-__attribute__((target("avx2"))) void SamplesAVX2(const ViewConstants& c, const SampleArrays& a)
-{
-  ITAO_SAMPLE_CALL(Mode, Identity, FromBits);
-}
-#endif
-#undef ITAO_SAMPLE_CALL
-
-template <int Mode, bool Identity, bool FromBits>
-void Samples(const ViewConstants& c, const SampleArrays& a)
-{
-#if ITAO_HAVE_AVX2_DISPATCH
-  if (UseAVX2())
+  static ITAO_ALWAYS_INLINE inline void Run(const ViewConstants& c, const SampleArrays& a)
   {
-    SamplesAVX2<Mode, Identity, FromBits>(c, a);
-    return;
+    SampleLoop<Mode, Identity, FromBits>(c, a.ns, a.px, a.py, a.pz, a.nx, a.ny, a.nz, a.sn,
+      a.sampleTriangle, a.cellOf, a.image, a.pixelDepths, a.bitsIn, a.bitsOut, a.visible);
   }
-#endif
-  SamplesDefault<Mode, Identity, FromBits>(c, a);
-}
+};
 
 /// The camera as the floats the loops work in.
 ViewConstants MakeViewConstants(const Camera& cam, uint32_t nt, bool solidAngle, bool cull)
@@ -498,7 +451,7 @@ ITAO_ALWAYS_INLINE inline void MarkLoop(const ViewConstants& c, const MarkArrays
 {
   constexpr std::size_t Chunk = 1024;
   alignas(64) int32_t index[Chunk];
-  const PixelProjection projection(c);
+  const ViewConstants projection = c; // a local copy: the byte stores below may alias `c`
   const float E0 = c.E[0], E1 = c.E[1], E2 = c.E[2];
   const int shift = a.shift, perRow = a.perRow;
   const float* __restrict px = a.px;
@@ -522,32 +475,15 @@ ITAO_ALWAYS_INLINE inline void MarkLoop(const ViewConstants& c, const MarkArrays
   }
 }
 
+/// The marking loop as a kernel of RunVectorised.
 template <int Mode>
-void MarkDefault(const ViewConstants& c, const MarkArrays& a)
+struct MarkKernel
 {
-  MarkLoop<Mode>(c, a);
-}
-
-#if ITAO_HAVE_AVX2_DISPATCH
-template <int Mode>
-__attribute__((target("avx2"))) void MarkAVX2(const ViewConstants& c, const MarkArrays& a)
-{
-  MarkLoop<Mode>(c, a);
-}
-#endif
-
-template <int Mode>
-void Mark(const ViewConstants& c, const MarkArrays& a)
-{
-#if ITAO_HAVE_AVX2_DISPATCH
-  if (UseAVX2())
+  static ITAO_ALWAYS_INLINE inline void Run(const ViewConstants& c, const MarkArrays& a)
   {
-    MarkAVX2<Mode>(c, a);
-    return;
+    MarkLoop<Mode>(c, a);
   }
-#endif
-  MarkDefault<Mode>(c, a);
-}
+};
 
 template <int Mode>
 void Samples(const ViewConstants& c, const SampleArrays& a, bool identity)
@@ -555,15 +491,15 @@ void Samples(const ViewConstants& c, const SampleArrays& a, bool identity)
   // From bits the cells do not matter: one instance for both.
   if (a.bitsIn)
   {
-    Samples<Mode, true, true>(c, a);
+    RunVectorised<SampleKernel<Mode, true, true>>(c, a);
   }
   else if (identity)
   {
-    Samples<Mode, true, false>(c, a);
+    RunVectorised<SampleKernel<Mode, true, false>>(c, a);
   }
   else
   {
-    Samples<Mode, false, false>(c, a);
+    RunVectorised<SampleKernel<Mode, false, false>>(c, a);
   }
 }
 } // namespace
@@ -598,11 +534,11 @@ void AnalyticAreaEstimator::MarkBlocks(
   a.blocks = blocks.data();
   if (cam.Proj == Projection::Perspective)
   {
-    Mark<PerspectiveSolidAngle>(c, a); // the pixel does not depend on the weighting
+    RunVectorised<MarkKernel<PerspectiveSolidAngle>>(c, a); // the pixel does not depend on the weighting
   }
   else
   {
-    Mark<Orthographic>(c, a);
+    RunVectorised<MarkKernel<Orthographic>>(c, a);
   }
 }
 

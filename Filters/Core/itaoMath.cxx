@@ -7,16 +7,6 @@
 #include <cstdint>
 #include <cstring>
 
-#if defined(__GNUC__) || defined(__clang__)
-#define ITAO_MATH_INLINE __attribute__((always_inline)) inline
-#else
-#define ITAO_MATH_INLINE inline
-#endif
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define ITAO_MATH_AVX2 1
-#else
-#define ITAO_MATH_AVX2 0
-#endif
 
 namespace itao
 {
@@ -30,7 +20,12 @@ namespace
  * s = (m - 1) / (m + 1), |s| <= 0.1716: twelve terms reach 1e-19.
  * Integer compares only, so the loop vectorises.
  */
-ITAO_MATH_INLINE void Log2Body(const double* x, double* y, std::size_t n)
+struct Log2Kernel
+{
+  static ITAO_ALWAYS_INLINE inline void Run(const double* x, double* y, std::size_t n);
+};
+
+ITAO_ALWAYS_INLINE inline void Log2Kernel::Run(const double* x, double* y, std::size_t n)
 {
   constexpr uint64_t MantissaMask = 0x000FFFFFFFFFFFFFull;
   constexpr uint64_t Sqrt2Mantissa = 0x6A09E667F3BCDull; // mantissa bits of sqrt(2)
@@ -70,25 +65,12 @@ ITAO_MATH_INLINE void Log2Body(const double* x, double* y, std::size_t n)
   }
 }
 
-void Log2Default(const double* x, double* y, std::size_t n)
-{
-  Log2Body(x, y, n);
-}
-
-#if ITAO_MATH_AVX2
-__attribute__((target("avx2"))) void Log2AVX2(const double* x, double* y, std::size_t n)
-{
-  Log2Body(x, y, n);
-}
-
-#endif
-
 std::atomic<bool> AVX2Allowed{ true };
 } // namespace
 
 bool UseAVX2()
 {
-#if ITAO_MATH_AVX2
+#if ITAO_HAVE_AVX2_DISPATCH
   static const bool has = __builtin_cpu_supports("avx2");
   return has && AVX2Allowed.load(std::memory_order_relaxed);
 #else
@@ -117,14 +99,7 @@ void Log2(const double* x, double* y, std::size_t n)
     }
     return;
   }
-#if ITAO_MATH_AVX2
-  if (UseAVX2())
-  {
-    Log2AVX2(x, y, n);
-    return;
-  }
-#endif
-  Log2Default(x, y, n);
+  RunVectorised<Log2Kernel>(x, y, n);
 }
 
 } // namespace itao

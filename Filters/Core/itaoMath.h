@@ -8,6 +8,17 @@
 
 #include <cstddef>
 
+#if defined(__GNUC__) || defined(__clang__)
+#define ITAO_ALWAYS_INLINE __attribute__((always_inline))
+#else
+#define ITAO_ALWAYS_INLINE
+#endif
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define ITAO_HAVE_AVX2_DISPATCH 1
+#else
+#define ITAO_HAVE_AVX2_DISPATCH 0
+#endif
+
 namespace itao
 {
 
@@ -30,6 +41,41 @@ bool UseAVX2();
 
 /// Allows (default) or forbids the AVX2 code paths; returns the previous setting.
 bool SetAVX2Allowed(bool allowed);
+
+namespace detail
+{
+template <typename Kernel, typename... Args>
+void RunBaseline(const Args&... args)
+{
+  Kernel::Run(args...);
+}
+#if ITAO_HAVE_AVX2_DISPATCH
+template <typename Kernel, typename... Args>
+__attribute__((target("avx2"))) void RunAVX2(const Args&... args)
+{
+  Kernel::Run(args...);
+}
+#endif
+} // namespace detail
+
+/**
+ * Kernel::Run(args...), a loop declared ITAO_ALWAYS_INLINE, compiled for
+ * AVX2 when UseAVX2() (eight floats or four doubles per instruction, and
+ * gathers) and for the baseline otherwise. Only the vector width differs (no
+ * FMA), so both give the same bits.
+ */
+template <typename Kernel, typename... Args>
+void RunVectorised(const Args&... args)
+{
+#if ITAO_HAVE_AVX2_DISPATCH
+  if (UseAVX2())
+  {
+    detail::RunAVX2<Kernel>(args...);
+    return;
+  }
+#endif
+  detail::RunBaseline<Kernel>(args...);
+}
 
 } // namespace itao
 
