@@ -78,6 +78,28 @@ std::vector<uint32_t> Identity(std::size_t n)
   return cells;
 }
 
+/// Two consecutive triangles per cell.
+std::vector<uint32_t> Pairs(std::size_t n)
+{
+  std::vector<uint32_t> cells(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    cells[i] = static_cast<uint32_t>(i / 2);
+  }
+  return cells;
+}
+
+/// An icosphere of radius r over a square floor at z = -0.75 that it
+/// shadows, whose two triangles are larger than a pixel (several samples).
+Scene SphereOverFloor(double r)
+{
+  Scene scene = Sphere(4, r);
+  const double a[3] = { -0.9, -0.9, -0.75 }, b[3] = { 0.9, -0.9, -0.75 }, c[3] = { 0.9, 0.9, -0.75 },
+               d[3] = { -0.9, 0.9, -0.75 };
+  AddQuad(scene, a, b, c, d);
+  return scene;
+}
+
 /// a(o,v) of one view by the analytic estimator, as a dense vector over cells.
 std::vector<double> Analytic(itao::VisibilityBackend& backend, const Scene& scene,
   const std::vector<uint32_t>& cells, std::size_t nc, const Camera& cam, bool solidAngle,
@@ -377,16 +399,9 @@ TEST(EmbreeDepth, SignedDepthOfAPlane)
 // unit and cell mapping (on a CPU without AVX2 both runs take the same path).
 TEST(AnalyticAreaEstimator, VectorPathsAgreeBitForBit)
 {
-  Scene scene = Sphere(4, 0.7);
-  const double a[3] = { -0.9, -0.9, -0.75 }, b[3] = { 0.9, -0.9, -0.75 }, c[3] = { 0.9, 0.9, -0.75 },
-               d[3] = { -0.9, 0.9, -0.75 };
-  AddQuad(scene, a, b, c, d); // a floor the sphere shadows, larger than a pixel
+  const Scene scene = SphereOverFloor(0.7);
   const std::size_t nt = scene.GetNumberOfTriangles();
-  std::vector<uint32_t> pairs(nt);
-  for (std::size_t t = 0; t < nt; ++t)
-  {
-    pairs[t] = static_cast<uint32_t>(t / 2);
-  }
+  const std::vector<uint32_t> pairs = Pairs(nt);
   auto backend = Embree(scene, false);
   ASSERT_TRUE(backend);
   std::printf("AVX2 %s\n", itao::UseAVX2() ? "available: comparing AVX2 with SSE2" : "not available");
@@ -420,22 +435,15 @@ TEST(AnalyticAreaEstimator, VectorPathsAgreeBitForBit)
 // image's blocks are left out (the background around the silhouette).
 TEST(AnalyticAreaEstimator, MarkedBlocksGiveTheFullImagesAreas)
 {
-  Scene floorScene = Sphere(4, 0.5); // a floor the sphere shadows, larger than a pixel
-  const double a[3] = { -0.9, -0.9, -0.75 }, b[3] = { 0.9, -0.9, -0.75 }, c[3] = { 0.9, 0.9, -0.75 },
-               d[3] = { -0.9, 0.9, -0.75 };
-  AddQuad(floorScene, a, b, c, d);
+  const Scene floorScene = SphereOverFloor(0.5);
   const Scene fine = Sphere(5, 0.6); // 20480 triangles, most under a pixel at 48^2
   std::vector<double> dirs;
   std::vector<uint32_t> unused;
   itao::MakeIcosphere(1, dirs, unused);
-  for (const Scene* scene : { static_cast<const Scene*>(&floorScene), &fine })
+  for (const Scene* scene : { &floorScene, &fine })
   {
     const std::size_t nt = scene->GetNumberOfTriangles();
-    std::vector<uint32_t> pairs(nt);
-    for (std::size_t t = 0; t < nt; ++t)
-    {
-      pairs[t] = static_cast<uint32_t>(t / 2);
-    }
+    const std::vector<uint32_t> pairs = Pairs(nt);
     auto backend = Embree(*scene, false);
     ASSERT_TRUE(backend);
     const int bs = backend->GetBlockSize();
@@ -499,16 +507,9 @@ TEST(AnalyticAreaEstimator, MarkedBlocksGiveTheFullImagesAreas)
 // both vector paths, with the depths from the backend or from the planes.
 TEST(AnalyticAreaEstimator, RebuildFromBitsGivesBuildsHistogram)
 {
-  Scene scene = Sphere(4, 0.5);
-  const double a[3] = { -0.9, -0.9, -0.75 }, b[3] = { 0.9, -0.9, -0.75 }, c[3] = { 0.9, 0.9, -0.75 },
-               d[3] = { -0.9, 0.9, -0.75 };
-  AddQuad(scene, a, b, c, d); // large triangles: several samples each
+  const Scene scene = SphereOverFloor(0.5);
   const std::size_t nt = scene.GetNumberOfTriangles();
-  std::vector<uint32_t> pairs(nt);
-  for (std::size_t t = 0; t < nt; ++t)
-  {
-    pairs[t] = static_cast<uint32_t>(t / 2);
-  }
+  const std::vector<uint32_t> pairs = Pairs(nt);
   std::vector<double> dirs;
   std::vector<uint32_t> unused;
   itao::MakeIcosphere(1, dirs, unused);

@@ -489,6 +489,18 @@ SurfaceInput FineCupScene(int n, bool cellPerTriangle)
   return in;
 }
 
+/// Two runs' per-view measures, to 1e-12, and their best viewpoint.
+void ExpectSameViewMeasures(const Result& a, const Result& b)
+{
+  ASSERT_EQ(a.VMI.size(), b.VMI.size());
+  for (std::size_t v = 0; v < a.VMI.size(); ++v)
+  {
+    EXPECT_NEAR(a.VMI[v], b.VMI[v], 1e-12) << v;
+    EXPECT_NEAR(a.ViewEntropy[v], b.ViewEntropy[v], 1e-12) << v;
+  }
+  EXPECT_EQ(a.BestViewpoint, b.BestViewpoint);
+}
+
 class EngineBackends : public ::testing::TestWithParam<int>
 {
 protected:
@@ -609,13 +621,7 @@ TEST_P(EngineBackends, SelectionWithoutCacheMatchesCached)
     const Result a = this->Run(in, opt);
     opt.CacheLimitBytes = 0;
     const Result b = this->Run(in, opt);
-    ASSERT_EQ(a.VMI.size(), b.VMI.size());
-    for (std::size_t v = 0; v < a.VMI.size(); ++v)
-    {
-      EXPECT_NEAR(a.VMI[v], b.VMI[v], 1e-12) << v;
-      EXPECT_NEAR(a.ViewEntropy[v], b.ViewEntropy[v], 1e-12) << v;
-    }
-    EXPECT_EQ(a.BestViewpoint, b.BestViewpoint);
+    ExpectSameViewMeasures(a, b);
   }
 }
 
@@ -643,13 +649,7 @@ TEST_P(EngineBackends, VisibilityBitsMatchRenderingAgain)
       EXPECT_TRUE(a.HistogramsCached);
       EXPECT_FALSE(b.HistogramsCached);
       EXPECT_EQ(a.BestViewRank, b.BestViewRank);
-      EXPECT_EQ(a.BestViewpoint, b.BestViewpoint);
-      ASSERT_EQ(a.VMI.size(), b.VMI.size());
-      for (std::size_t v = 0; v < a.VMI.size(); ++v)
-      {
-        EXPECT_NEAR(a.VMI[v], b.VMI[v], 1e-12) << v;
-        EXPECT_NEAR(a.ViewEntropy[v], b.ViewEntropy[v], 1e-12) << v;
-      }
+      ExpectSameViewMeasures(a, b);
       ASSERT_EQ(a.PMI.size(), in.NumberOfCells);
       std::size_t seen = 0;
       for (std::size_t o = 0; o < in.NumberOfCells; ++o)
