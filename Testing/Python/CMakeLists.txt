@@ -2,8 +2,10 @@
 # python3-paraview and paraview), and of the installed tree.
 find_program(ITAO_PVPYTHON pvpython REQUIRED)
 find_program(ITAO_PVBATCH pvbatch REQUIRED)
-# Debian's ParaView renders only through X: the screenshot tests run under Xvfb.
-find_program(ITAO_XVFB_RUN xvfb-run REQUIRED)
+# Debian's ParaView renders only through X: the screenshot tests run under an
+# Xvfb of their own (run_under_xvfb.sh; xauth makes its cookie).
+find_program(ITAO_XVFB Xvfb REQUIRED)
+find_program(ITAO_XAUTH xauth REQUIRED)
 
 set(plugin "$<TARGET_FILE:ITAO>")
 set(data "${PROJECT_SOURCE_DIR}/Data")
@@ -33,11 +35,9 @@ itao_paraview_test(TestPluginPipelinePvbatch ${ITAO_PVBATCH} TestPluginPipeline.
   --reference "${CMAKE_CURRENT_BINARY_DIR}/cup-reference.vtp")
 set_tests_properties(TestPluginPipelinePvpython TestPluginPipelinePvbatch PROPERTIES
   FIXTURES_REQUIRED itao_python_reference)
-# Each X test starts its search for a free display at a number of its own:
-# an Xvfb that is still shutting down keeps its display busy for a moment, and
-# xvfb-run -a can hand that display to the next test.
+# Each X test gets a server of its own, which picks a free display itself.
 set(xvfb "${CMAKE_CURRENT_SOURCE_DIR}/run_under_xvfb.sh")
-set(xvfb_pvpython "${xvfb};91;${ITAO_PVPYTHON}")
+set(xvfb_pvpython "${xvfb};${ITAO_PVPYTHON}")
 itao_paraview_test(TestPluginScreenshot "${xvfb_pvpython}" TestPluginScreenshot.py
   --baseline "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/TestPluginScreenshot.png")
 
@@ -65,7 +65,7 @@ set_tests_properties(TestInstalledPlugin PROPERTIES
 
 # The pvpython example of the documentation runs as a user would run it.
 add_test(NAME TestExampleAmbientOcclusion
-  COMMAND ${xvfb} 94 ${ITAO_PVPYTHON} "${PROJECT_SOURCE_DIR}/Documentation/examples/ambient_occlusion.py"
+  COMMAND ${xvfb} ${ITAO_PVPYTHON} "${PROJECT_SOURCE_DIR}/Documentation/examples/ambient_occlusion.py"
     "${data}/cup.obj" "${out}/example/cup-ao.vtp" "${out}/example/cup-ao.png"
     --subdivision 2 --resolution 128 --size 200)
 set_tests_properties(TestExampleAmbientOcclusion PROPERTIES
@@ -75,14 +75,11 @@ set_tests_properties(TestExampleAmbientOcclusion PROPERTIES
 # GUI renders, and the GUI's pictures show the mesh.
 find_program(ITAO_PARAVIEW paraview REQUIRED)
 add_test(NAME TestPluginGUI
-  COMMAND ${xvfb} 97 ${ITAO_PARAVIEW}
+  COMMAND ${xvfb} ${ITAO_PARAVIEW}
     "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestPluginGUI.py")
 set_tests_properties(TestPluginGUI PROPERTIES
   ENVIRONMENT "${common_env};ITAO_PLUGIN=${plugin};ITAO_DATA=${data};ITAO_OUTPUT=${out}/TestPluginGUI"
   LABELS "paraview;fast" TIMEOUT 300)
-# xvfb-run -a also races for a display number when two start at once.
-set_tests_properties(TestPluginScreenshot TestPluginGUI TestExampleAmbientOcclusion
-  PROPERTIES RESOURCE_LOCK itao_xvfb)
 
 # Parallel ParaView: mpirun -np 2 and 3 pvbatch, pieces from RedistributeDataSet
 # (3 ranks, 5 partitions: unequal pieces), against the serial itao result.

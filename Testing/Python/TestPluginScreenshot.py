@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""A ParaView screenshot after the filter ran in the same process (run under xvfb-run).
+"""A ParaView screenshot after the filter ran in the same process (run under Xvfb: run_under_xvfb.sh).
 
 ParaView renders first (its own OpenGL context), then the filter runs (OSMesa
 on a thread of its own) and ParaView renders again: the picture must show the
