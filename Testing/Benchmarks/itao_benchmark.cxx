@@ -3,7 +3,7 @@
 //
 //   itao_benchmark MESH [--backend osmesa|embree|egl] [--subdivision S] [--resolution R]
 //                       [--threads N] [--refine K] [--decimate N]
-//                       [--mode filter|bare|bare-depth|accuracy]
+//                       [--mode filter|bare|bare-depth|stages|accuracy]
 //                       [--estimator analytic|pixels] [--reference-resolution R2]
 //                       [--reference-estimator analytic|pixels]
 //
@@ -13,12 +13,18 @@
 // runs only the visibility loop of the same backend and cameras (one
 // Render per viewpoint into the same target, no histogram; bare-depth: with
 // the depth image too, for backends that return one). run_benchmarks.sh
-// runs both and prints filter / bare. --mode accuracy prints the RMS
+// runs both and prints filter / bare. --mode stages times the analytic
+// estimator's per-view work on one thread, stage by stage (the block marking,
+// the histogram, the channel's sums, the copy into a cache, and the second
+// pass's view measures), on the views rendered beforehand: the minimum over
+// five rounds of each stage's sum over the views. --mode accuracy prints the RMS
 // difference of InformationAO between the resolution and a reference run
 // (by default 4x the resolution with the same estimator). --refine K splits every triangle into 4,
 // K times (vtkLinearSubdivisionFilter); --decimate N reduces to about N triangles.
 #include "vtkInformationAmbientOcclusion.h"
 
+#include "itaoAreaEstimator.h"
+#include "itaoChannel.h"
 #include "itaoTypes.h"
 #include "itaoVisibility.h"
 
@@ -38,6 +44,7 @@
 #include "vtkTriangleFilter.h"
 #include "vtkXMLPolyDataReader.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -91,6 +98,120 @@ vtkSmartPointer<vtkPolyData> Load(const std::string& file)
   vtkSmartPointer<vtkPolyData> pd = tri->GetOutput();
   return pd;
 }
+
+/*
+ * --mode stages: the analytic estimator's per-view work of the filter's
+ * default path, on this thread, each stage timed on its own. The views are
+ * rendered first (with depth, as the filter does), and every round runs both
+ * passes over all of them.
+ */
+int Stages(const itao::Scene& scene, itao::VisibilityBackend& be, const std::vector<double>& dirs,
+  int views, int resolution)
+{
+  const std::size_t nt = scene.GetNumberOfTriangles();
+  const std::size_t pixels = static_cast<std::size_t>(resolution) * resolution;
+  auto camera = [&](int v) {
+    return itao::MakeCamera(&dirs[3 * v], 3.0, itao::Projection::Perspective, resolution);
+  };
+  // The depth images of backends that have them (the estimator computes the
+  // others' from the triangles' planes).
+  const bool withDepth = be.ProvidesDepth();
+  std::vector<uint32_t> images(pixels * views);
+  std::vector<float> depths(withDepth ? pixels * views : 0);
+  auto depthOf = [&](int v) { return withDepth ? &depths[pixels * v] : nullptr; };
+  std::string error;
+  for (int v = 0; v < views; ++v)
+  {
+    if (!be.RenderWithDepth(camera(v), &images[pixels * v], depthOf(v), error))
+    {
+      std::fprintf(stderr, "itao_benchmark: %s\n", error.c_str());
+      return 1;
+    }
+  }
+  std::vector<uint32_t> identity(nt);
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    identity[t] = static_cast<uint32_t>(t);
+  }
+  itao::AnalyticAreaEstimator estimator;
+  estimator.Initialize(scene, identity, nt, camera(0), true, false);
+  const std::size_t words = estimator.GetNumberOfVisibilityWords();
+  std::vector<uint64_t> bits(words * views);
+  std::vector<double> scratch(nt, 0.0);
+  std::vector<uint8_t> blocks;
+  itao::ViewHistogram h;
+  itao::InformationChannel channel;
+  // the cache: every view's areas and cells, one after the other
+  std::vector<double> areas;
+  std::vector<uint32_t> cells;
+  std::vector<std::size_t> offset(views + 1, 0);
+  std::vector<double> totals(views, 0.0);
+  const char* names[] = { "mark", "build", "add_view", "cache_copy", "finish_cells",
+    "view_measures" };
+  constexpr int Stages = 6;
+  double best[Stages];
+  std::fill(best, best + Stages, 1e300);
+  double checksum = 0.0;
+  for (int round = 0; round < 5; ++round)
+  {
+    double sum[Stages] = { 0, 0, 0, 0, 0, 0 };
+    channel.Initialize(nt, views);
+    for (int v = 0; v < views; ++v)
+    {
+      const itao::Camera cam = camera(v);
+      double t = Now();
+      estimator.MarkBlocks(cam, be.GetBlockSize() > 0 ? be.GetBlockSize() : 4, blocks);
+      double u = Now();
+      sum[0] += u - t;
+      estimator.Build(cam, &images[pixels * v], depthOf(v), scratch, h, &bits[words * v]);
+      t = Now();
+      sum[1] += t - u;
+      channel.AddView(v, h.Total, h);
+      u = Now();
+      sum[2] += u - t;
+      if (round == 0)
+      {
+        areas.insert(areas.end(), h.Areas.begin(), h.Areas.end());
+        cells.insert(cells.end(), h.Cells.begin(), h.Cells.end());
+        offset[v + 1] = areas.size();
+        totals[v] = h.Total;
+      }
+      else
+      {
+        std::copy(h.Areas.begin(), h.Areas.end(), areas.begin() + offset[v]);
+        std::copy(h.Cells.begin(), h.Cells.end(), cells.begin() + offset[v]);
+      }
+      sum[3] += Now() - u;
+    }
+    double t = Now();
+    channel.FinishCells();
+    double u = Now();
+    sum[4] += u - t;
+    for (int v = 0; v < views; ++v)
+    {
+      checksum += channel
+                    .ComputeViewMeasures(v, &cells[offset[v]], &areas[offset[v]],
+                      offset[v + 1] - offset[v], totals[v])
+                    .VMI;
+    }
+    sum[5] += Now() - u;
+    for (int k = 0; k < Stages; ++k)
+    {
+      best[k] = std::min(best[k], sum[k]);
+    }
+  }
+  double all = 0.0;
+  std::printf("stages cells=%zu views=%d res=%d samples=%zu entries=%zu", nt, views, resolution,
+    estimator.GetNumberOfSamples(), areas.size());
+  for (int k = 0; k < Stages; ++k)
+  {
+    std::printf(" %s=%.4f", names[k], best[k]);
+    all += best[k];
+  }
+  std::printf(" sum=%.4f I(V,O)=%.6f (checksum %.6g)\n", all, channel.GetMutualInformation(),
+    checksum);
+  return 0;
+}
 }
 
 int main(int argc, char* argv[])
@@ -99,7 +220,7 @@ int main(int argc, char* argv[])
   {
     std::fprintf(stderr, "usage: itao_benchmark MESH [--backend osmesa|embree|egl] [--subdivision S] "
                          "[--resolution R] [--threads N] [--refine K] [--decimate N] "
-                         "[--mode filter|bare|bare-depth|accuracy] [--estimator analytic|pixels] "
+                         "[--mode filter|bare|bare-depth|stages|accuracy] [--estimator analytic|pixels] "
                          "[--reference-resolution R2] [--reference-estimator analytic|pixels]\n");
     return 2;
   }
@@ -168,7 +289,7 @@ int main(int argc, char* argv[])
     return f;
   };
 
-  if (mode == "bare" || mode == "bare-depth")
+  if (mode == "bare" || mode == "bare-depth" || mode == "stages")
   {
     // The same normalised scene and cameras as the filter, no histogram.
     const double t0 = Now();
@@ -220,6 +341,10 @@ int main(int argc, char* argv[])
     // bare-depth: also the depth image that the analytic estimator reads
     // (backends with ProvidesDepth; the others compute it in the estimator).
     const bool depth = mode == "bare-depth" && be->ProvidesDepth();
+    if (mode == "stages")
+    {
+      return Stages(scene, *be, dirs, views, resolution);
+    }
     std::vector<float> depths(depth ? image.size() : 0);
     for (int v = 0; v < views; ++v)
     {

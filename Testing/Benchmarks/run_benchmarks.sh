@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # On-demand benchmarks (see README.md here). Usage:
 #   Testing/Benchmarks/run_benchmarks.sh [BUILD_DIR] [what...]
-# what: ratio sweep threads accuracy estimators meshlab (default: all but estimators, which
+# what: ratio stages sweep threads accuracy estimators meshlab (default: all but estimators, which
 # takes minutes); PYTHON names an interpreter with
 # pymeshlab for the meshlab part (default python3). Prints one line per
 # measurement; copy the results into RESULTS.md with the date and CPU model.
 set -uo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${1:-$here/build}"; shift || true
-what="${*:-ratio sweep threads accuracy meshlab}"
+what="${*:-ratio stages sweep threads accuracy meshlab}"
 bench="$build/bin/itao_benchmark"
 bunny="$here/Data/bunny.obj"
 if [ ! -x "$bench" ]; then
@@ -45,6 +45,8 @@ for w in $what; do
   case $w in
     ratio)
       for be in embree osmesa egl; do ratio "$bunny" --backend $be; done ;;
+    stages) # the per-view work on one thread, stage by stage
+      "$bench" "$bunny" --backend embree --mode stages ;;
     sweep) # about 10k, 70k, 280k, 1.1M, 4.4M triangles
       "$bench" "$bunny" --backend embree --decimate 10000 --mode filter
       for k in 0 1 2 3; do "$bench" "$bunny" --backend embree --refine $k --mode filter; done ;;
