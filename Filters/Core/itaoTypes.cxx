@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <utility>
 
@@ -118,6 +119,23 @@ std::size_t IcosphereSize(int level)
     n *= 4;
   }
   return n + 2;
+}
+
+std::size_t NearestDirection(const std::vector<double>& directions, const double d[3])
+{
+  std::size_t best = 0;
+  double bestDot = -std::numeric_limits<double>::infinity();
+  for (std::size_t v = 0; 3 * v + 2 < directions.size(); ++v)
+  {
+    const double dot =
+      directions[3 * v] * d[0] + directions[3 * v + 1] * d[1] + directions[3 * v + 2] * d[2];
+    if (dot > bestDot)
+    {
+      bestDot = dot;
+      best = v;
+    }
+  }
+  return best;
 }
 
 void MakeIcosphere(int level, std::vector<double>& points, std::vector<uint32_t>& triangles)

@@ -109,6 +109,13 @@ void MakeIcosphere(int level, std::vector<double>& points, std::vector<uint32_t>
 /// Number of icosphere vertices for a subdivision level: 10 * 4^level + 2.
 std::size_t IcosphereSize(int level);
 
+/**
+ * The index of the direction of `directions` (3 values each) nearest to `d`:
+ * the largest dot product (the first of equal ones), so with unit
+ * `directions` the smallest angle, whatever the length of `d`. 0 when empty.
+ */
+std::size_t NearestDirection(const std::vector<double>& directions, const double d[3]);
+
 } // namespace itao
 
 #endif

@@ -1,5 +1,6 @@
 // Colour AO, VTK-free part: the environment texture (both mappings, every up
-// axis, file formats and bad files) and the per-channel sums of the channel.
+// axis, file formats and bad files), the per-channel sums of the channel, and
+// the viewpoint colours from coloured points.
 #include "ITAOColorTestImages.h"
 
 #include "itaoChannel.h"
@@ -335,4 +336,92 @@ TEST(ColorChannel, CommonScale)
   }
   (void)ao;
   (void)lo;
+}
+
+// Viewpoint colours from coloured points: a point goes to its nearest
+// viewpoint (whatever its distance from the centre), a viewpoint takes the
+// mean of its points, and one without points the colour of the nearest point.
+TEST(ViewColors, FromPoints)
+{
+  std::vector<double> dirs;
+  std::vector<uint32_t> tris;
+  itao::MakeIcosphere(2, dirs, tris);
+  const std::size_t nv = dirs.size() / 3;
+  ASSERT_EQ(nv, 162u);
+
+  // One point at every viewpoint, at distances 0.5..5: c(v) is its colour exactly.
+  std::vector<double> points, rgb, c;
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    const double r = 0.5 + 4.5 * double(v) / double(nv);
+    for (int k = 0; k < 3; ++k)
+    {
+      points.push_back(r * dirs[3 * v + k]);
+      rgb.push_back(double((v * 7 + 3 * k) % 11) / 10.0);
+    }
+  }
+  std::string error;
+  ASSERT_TRUE(itao::ViewColorsFromPoints(dirs, points, rgb, c, error)) << error;
+  EXPECT_EQ(c, rgb);
+
+  // Two points near viewpoint 5 (tilted a little towards different
+  // neighbours): their mean there. Every other viewpoint takes the colour of
+  // the nearer of the two, by the angle (checked by brute force).
+  auto tilted = [&](std::size_t v, std::size_t towards, double t) {
+    std::vector<double> p(3);
+    for (int k = 0; k < 3; ++k)
+    {
+      p[k] = 2.0 * ((1.0 - t) * dirs[3 * v + k] + t * dirs[3 * towards + k]);
+    }
+    return p;
+  };
+  const std::vector<double> a = tilted(5, 0, 0.05), b = tilted(5, 100, 0.05);
+  points = a;
+  points.insert(points.end(), b.begin(), b.end());
+  rgb = { 1.0, 0.0, 0.25, 0.0, 1.0, 0.75 };
+  ASSERT_EQ(itao::NearestDirection(dirs, a.data()), 5u);
+  ASSERT_EQ(itao::NearestDirection(dirs, b.data()), 5u);
+  ASSERT_TRUE(itao::ViewColorsFromPoints(dirs, points, rgb, c, error)) << error;
+  ASSERT_EQ(c.size(), 3 * nv);
+  EXPECT_EQ(c[15], 0.5);
+  EXPECT_EQ(c[16], 0.5);
+  EXPECT_EQ(c[17], 0.5);
+  int fromA = 0, fromB = 0;
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    if (v == 5)
+    {
+      continue;
+    }
+    const double* d = &dirs[3 * v];
+    auto cosine = [d](const std::vector<double>& p) {
+      return (p[0] * d[0] + p[1] * d[1] + p[2] * d[2]) /
+        std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    };
+    const bool nearA = cosine(a) >= cosine(b);
+    fromA += nearA;
+    fromB += !nearA;
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_EQ(c[3 * v + k], rgb[(nearA ? 0 : 3) + k]) << v;
+    }
+  }
+  EXPECT_GT(fromA, 20);
+  EXPECT_GT(fromB, 20);
+
+  // Errors: no points, a point at the centre or not finite, a colour outside
+  // [0, 1] or NaN, sizes that do not match. The output is left empty.
+  const double nan = std::nan("");
+  const std::vector<std::vector<double>> badPoints = { {}, { 0, 0, 0 }, { nan, 0, 1 },
+    { 1, 0, 0 }, { 1, 0, 0 }, { 1, 0, 0 } };
+  const std::vector<std::vector<double>> badColours = { {}, { 0, 0, 0 }, { 0, 0, 0 },
+    { 0, 1.5, 0 }, { 0, nan, 0 }, { 0, 0 } };
+  for (std::size_t i = 0; i < badPoints.size(); ++i)
+  {
+    c.assign(3, 1.0);
+    error.clear();
+    EXPECT_FALSE(itao::ViewColorsFromPoints(dirs, badPoints[i], badColours[i], c, error)) << i;
+    EXPECT_TRUE(c.empty()) << i;
+    EXPECT_FALSE(error.empty()) << i;
+  }
 }
