@@ -2,6 +2,7 @@
 #include "vtkInformationAmbientOcclusion.h"
 
 #include "itaoClassicAO.h"
+#include "itaoColorAO.h"
 #include "itaoEngine.h"
 #include "itaoTexture.h"
 #include "itaoImportance.h"
@@ -355,9 +356,40 @@ std::vector<double> CellToPoint(vtkPolyData* pd, const std::vector<double>& cell
 }
 
 /**
+ * The directions of the viewpoint input's points: from the bounding-sphere
+ * centre when `absolute`, else the positions themselves (3 per point).
+ * Returns false with `error` set when a point has none.
+ */
+bool PointDirections(vtkPointSet* ps, const double centre[3], bool absolute,
+  std::vector<double>& directions, std::string& error)
+{
+  const vtkIdType n = ps->GetNumberOfPoints();
+  directions.assign(3 * static_cast<std::size_t>(n), 0.0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double* x = &directions[3 * static_cast<std::size_t>(i)];
+    ps->GetPoint(i, x);
+    if (absolute)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        x[k] -= centre[k];
+      }
+    }
+    const double len = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    if (!(len > 0.0) || !std::isfinite(len))
+    {
+      error = "point " + std::to_string(i) +
+        " of the viewpoint input has no direction (at the centre, or not finite)";
+      return false;
+    }
+  }
+  return true;
+}
+
+/**
  * Custom importance from points with a point array `Importance`: each point's
- * direction from the bounding-sphere centre (or from the origin when the
- * points are already relative) goes to its nearest viewpoint, whose weight
+ * direction (PointDirections) goes to its nearest viewpoint, whose weight
  * sums the importances.
  */
 bool CustomWeightsFromPoints(vtkPointSet* ps, const double centre[3], bool absolute, int level,
@@ -381,43 +413,72 @@ bool CustomWeightsFromPoints(vtkPointSet* ps, const double centre[3], bool absol
     error += " (viewpoint input, port 1)";
     return false;
   }
+  std::vector<double> directions;
+  if (!PointDirections(ps, centre, absolute, directions, error))
+  {
+    error = "Custom importance: " + error;
+    return false;
+  }
   std::vector<double> dirs;
   std::vector<uint32_t> tris;
   itao::MakeIcosphere(level, dirs, tris);
-  const std::size_t nv = dirs.size() / 3;
-  weights.assign(nv, 0.0);
+  weights.assign(dirs.size() / 3, 0.0);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    double x[3];
-    ps->GetPoint(i, x);
-    if (absolute)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        x[k] -= centre[k];
-      }
-    }
-    const double len = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
-    if (!(len > 0.0) || !std::isfinite(len))
-    {
-      error = "Custom importance: point " + std::to_string(i) +
-        " of the viewpoint input has no direction (at the centre, or not finite)";
-      return false;
-    }
-    std::size_t best = 0;
-    double bestDot = -2.0;
-    for (std::size_t v = 0; v < nv; ++v)
-    {
-      const double d = (x[0] * dirs[3 * v] + x[1] * dirs[3 * v + 1] + x[2] * dirs[3 * v + 2]) / len;
-      if (d > bestDot)
-      {
-        bestDot = d;
-        best = v;
-      }
-    }
-    weights[best] += values[i];
+    weights[itao::NearestDirection(dirs, &directions[3 * static_cast<std::size_t>(i)])] +=
+      values[i];
   }
   return true;
+}
+
+/**
+ * c(v) from the viewpoint input's point array `Color` (itao::ViewColorsFromPoints):
+ * 3 or 4 components (alpha ignored), unsigned char 0..255, unsigned short
+ * 0..65535, or float/double in [0, 1]. Returns false with `error` set.
+ */
+bool ViewColorsFromInput(vtkPointSet* ps, vtkDataArray* color, const double centre[3],
+  bool absolute, int level, std::vector<double>& viewColors, std::string& error)
+{
+  const int nc = color->GetNumberOfComponents();
+  double scale = 1.0;
+  switch (color->GetDataType())
+  {
+    case VTK_UNSIGNED_CHAR:
+      scale = 1.0 / 255.0;
+      break;
+    case VTK_UNSIGNED_SHORT:
+      scale = 1.0 / 65535.0;
+      break;
+    case VTK_FLOAT:
+    case VTK_DOUBLE:
+      break;
+    default:
+      error = std::string("its type is ") + color->GetDataTypeAsString() +
+        " (unsigned char 0..255, unsigned short 0..65535 or float/double 0..1)";
+      return false;
+  }
+  if (nc != 3 && nc != 4)
+  {
+    error = "it has " + std::to_string(nc) + " components (3: RGB, or 4: RGBA, alpha ignored)";
+    return false;
+  }
+  const vtkIdType n = ps->GetNumberOfPoints();
+  std::vector<double> rgb(3 * static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      rgb[3 * static_cast<std::size_t>(i) + k] = color->GetComponent(i, k) * scale;
+    }
+  }
+  std::vector<double> directions, dirs;
+  std::vector<uint32_t> tris;
+  if (!PointDirections(ps, centre, absolute, directions, error))
+  {
+    return false;
+  }
+  itao::MakeIcosphere(level, dirs, tris);
+  return itao::ViewColorsFromPoints(dirs, directions, rgb, viewColors, error);
 }
 
 } // namespace
@@ -824,7 +885,31 @@ int vtkInformationAmbientOcclusion::RequestData(
         controller->AllReduce(mine.data(), data, static_cast<vtkIdType>(n), vtkCommunicator::SUM_OP);
       };
     }
-    if (!this->ColorTextureFileName.empty())
+    vtkPointSet* viewpointInput = inputVector[1]->GetNumberOfInformationObjects() > 0
+      ? vtkPointSet::GetData(inputVector[1], 0)
+      : nullptr;
+    vtkDataArray* viewpointColor =
+      viewpointInput ? viewpointInput->GetPointData()->GetArray("Color") : nullptr;
+    if (viewpointColor)
+    {
+      // Colour AO: c(v) from the colours of the viewpoint input's points.
+      if (!this->ColorTextureFileName.empty())
+      {
+        vtkWarningMacro(<< "ColorTextureFileName " << this->ColorTextureFileName
+                        << " is not used: the viewpoint input's point array 'Color' gives the "
+                           "viewpoint colours.");
+      }
+      std::string why;
+      if (!ViewColorsFromInput(viewpointInput, viewpointColor, centre,
+            this->CustomViewpointPositionsAbsolute, this->ViewpointSubdivision, opt.ViewColors,
+            why))
+      {
+        vtkErrorMacro(<< "The viewpoint input's point array 'Color' (port 1): " << why
+                      << " (no colour AO; the other arrays are computed).");
+        opt.ViewColors.clear();
+      }
+    }
+    else if (!this->ColorTextureFileName.empty())
     {
       // Colour AO: c(v) from the texture at every viewpoint direction.
       itao::EnvironmentTexture texture;

@@ -35,7 +35,9 @@
  * cells) and its point interpolation. Input port 1 (optional) feeds Custom
  * importance: points whose direction from the bounding-sphere centre is a view
  * direction, with a point array `Importance` (see SetViewpointWeight for the
- * alternative, a list of per-viewpoint weights).
+ * alternative, a list of per-viewpoint weights). A point array `Color` there
+ * gives the viewpoint colours of the colour AO, in any ImportanceMode, in
+ * place of ColorTextureFileName.
  *
  * Polygons, quads and triangle strips are triangulated internally and their
  * results mapped back to the original cells; vertices and lines get NaN `PMI`,
@@ -302,6 +304,15 @@ public:
    * `Color` (3 x double, the c(v) used). Empty (default) = no colour AO. A
    * missing or unreadable file is an error that names it; everything else is
    * still output.
+   *
+   * The colours may instead come from input port 1: a point array `Color`
+   * (3 or 4 components, alpha ignored; unsigned char 0..255, unsigned short
+   * 0..65535, or float/double in [0, 1]) on points placed as for Custom
+   * importance (CustomViewpointPositionsAbsolute), in any ImportanceMode. Each
+   * point goes to its nearest viewpoint, which takes the mean colour of its
+   * points; a viewpoint with none takes the colour of the nearest point. It
+   * overrides the texture (a warning says so when both are set); a bad
+   * array is an error, and everything else is still output.
    */
   vtkSetStdStringFromCharMacro(ColorTextureFileName);
   vtkGetCharFromStdStringMacro(ColorTextureFileName);
@@ -366,7 +377,7 @@ public:
    * or a position relative to the centre); on, the points are absolute
    * positions (for example the filter's own viewpoint output) and the
    * bounding-sphere centre is subtracted first. Each point's `Importance` is
-   * added to its nearest viewpoint.
+   * added to its nearest viewpoint (and its `Color`, if any, goes there too).
    */
   vtkSetMacro(CustomViewpointPositionsAbsolute, bool);
   vtkGetMacro(CustomViewpointPositionsAbsolute, bool);
@@ -409,7 +420,10 @@ public:
   vtkGetMacro(ClassicAOMaxDistance, double);
   ///@}
 
-  /** Input port 1 (optional): points with the point array `Importance` for Custom. */
+  /**
+   * Input port 1 (optional): points with the point array `Importance` for
+   * Custom importance, and/or `Color` for the colour AO.
+   */
   void SetViewpointImportanceConnection(vtkAlgorithmOutput* output)
   {
     this->SetInputConnection(1, output);

@@ -76,7 +76,10 @@ vertices and lines get NaN PMI. Apply Extract Surface first to other data sets.
           view direction (or, with CustomViewpointPositionsAbsolute, absolute positions such as the
           filter's own viewpoint output), with a one-component point array named Importance. Each
           point's importance is added to its nearest viewpoint. Used when ImportanceMode is Custom;
-          takes precedence over ViewpointWeights.
+          takes precedence over ViewpointWeights. A point array Color (RGB or RGBA; unsigned char
+          0..255 or float 0..1) on the points gives the viewpoint colours of the colour AO instead
+          of the Color Texture, in any ImportanceMode: each viewpoint takes the mean colour of the
+          points nearest to it, or the colour of its nearest point.
         </Documentation>
         <Hints>
           <Optional/>
@@ -407,7 +410,8 @@ visible cells, below 1 the rarely seen ones.
           ColorAO = InformationAO). Adds the cell and point arrays ColorAO (RGB, 0..255: colour by
           it with Map Scalars off) and ColorAOFloat, the cell array ColorPMI and the viewpoint
           array Color. Empty: no colour AO. An unreadable file is reported and the other arrays
-          are still computed. Default empty: no colour AO.
+          are still computed. A point array Color on the Viewpoint Importance input overrides the
+          texture. Default empty: no colour AO.
         </Documentation>
       </StringVectorProperty>
 

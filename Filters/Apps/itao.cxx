@@ -73,7 +73,9 @@ const char* Usage =
   "  --importance-floor F  weight of the views not selected, relative to a selected one (1e-3)\n"
   "  --weights FILE        custom importance: one weight per line (one per viewpoint, in the\n"
   "                        order of the viewpoint output), or 'x y z w' per line (a view\n"
-  "                        direction and its importance, added to the nearest viewpoint)\n"
+  "                        direction and its importance, added to the nearest viewpoint),\n"
+  "                        or 'x y z w r g b' (also a colour in [0, 1]: colour AO from these\n"
+  "                        colours, in any importance mode, in place of --texture)\n"
   "  --saliency            also output the polygonal saliency (cell and point 'Saliency')\n"
   "  --png-view V          picture from viewpoint V (0-based) instead of the best one\n"
   "  --clip P              percentile clipped at both ends before normalising (default 0)\n"
@@ -366,7 +368,8 @@ bool WriteAOPicture(vtkPolyData* mesh, vtkPolyData* viewpoints, int bestView, do
 
 /**
  * Reads --weights: one number per line (per-viewpoint weights), or four
- * (direction x y z and importance, given to the filter's input port 1).
+ * (direction x y z and importance, given to the filter's input port 1), or
+ * seven (also the colour r g b in [0, 1] there, as the point array Color).
  * Blank lines and lines starting with '#' are skipped.
  */
 bool ReadWeights(const std::string& file, vtkInformationAmbientOcclusion* filter,
@@ -411,16 +414,26 @@ bool ReadWeights(const std::string& file, vtkInformationAmbientOcclusion* filter
       row.push_back(v); // NaN and negative values are reported by the filter
       c = end;
     }
-    if (row.size() != 1 && row.size() != 4)
+    if (row.size() != 1 && row.size() != 4 && row.size() != 7)
     {
-      std::cerr << "itao: " << file << ":" << lineNo << ": expected 1 number (a weight) or 4 "
-                << "(x y z importance), got " << row.size() << "\n";
+      std::cerr << "itao: " << file << ":" << lineNo << ": expected 1 number (a weight), 4 "
+                << "(x y z importance) or 7 (x y z importance r g b), got " << row.size() << "\n";
       return false;
     }
     if (!rows.empty() && row.size() != rows[0].size())
     {
-      std::cerr << "itao: " << file << ":" << lineNo << ": mixes weights and directions\n";
+      std::cerr << "itao: " << file << ":" << lineNo
+                << ": mixes lines of different kinds (weights, directions, colours)\n";
       return false;
+    }
+    for (std::size_t k = 4; k < row.size(); ++k)
+    {
+      if (!(row[k] >= 0.0 && row[k] <= 1.0))
+      {
+        std::cerr << "itao: " << file << ":" << lineNo << ": colour " << row[k]
+                  << " is not in [0, 1]\n";
+        return false;
+      }
     }
     rows.push_back(row);
   }
@@ -441,14 +454,25 @@ bool ReadWeights(const std::string& file, vtkInformationAmbientOcclusion* filter
   vtkNew<vtkPoints> pts;
   vtkNew<vtkDoubleArray> imp;
   imp->SetName("Importance");
+  vtkNew<vtkDoubleArray> color;
+  color->SetName("Color");
+  color->SetNumberOfComponents(3);
   for (const auto& r : rows)
   {
     pts->InsertNextPoint(r[0], r[1], r[2]);
     imp->InsertNextValue(r[3]);
+    if (r.size() == 7)
+    {
+      color->InsertNextTuple(&r[4]);
+    }
   }
   points = vtkSmartPointer<vtkPolyData>::New();
   points->SetPoints(pts);
   points->GetPointData()->AddArray(imp);
+  if (rows[0].size() == 7)
+  {
+    points->GetPointData()->AddArray(color);
+  }
   return true;
 }
 

@@ -1,5 +1,6 @@
 // itao --texture / --toon: a colour picture and ColorAO in the output; bad
-// textures: exit status 1, one line naming the file, nothing written.
+// textures: exit status 1, one line naming the file, nothing written. Colours
+// from a --weights file.
 #include "ITAOColorTestImages.h"
 #include "ITAOTestUtilities.h"
 
@@ -7,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -86,4 +88,70 @@ TEST(ColorCLI, BadTexturesFailWithOneLineAndWriteNothing)
   }
   std::string err;
   EXPECT_EQ(Itao(itaotest::DataFile("cup.obj") + " -o " + vtp + " --texture-mapping sphere", err), 2);
+}
+
+// --weights with 'x y z w r g b' lines: the colours of the two directions +Z
+// (red) and -Z (blue) give every viewpoint above the equator red and every one
+// below blue (each takes its nearest point's colour), and the colour AO; a
+// colour outside [0, 1] fails with the line named and nothing written.
+TEST(ColorCLI, ColoursFromTheWeightsFile)
+{
+  std::system(("mkdir -p " + Out).c_str());
+  const std::string weights = Out + "/cli-colour-weights.txt", vtp = Out + "/cli-weights.vtp",
+                    views = Out + "/cli-weights-views.vtp";
+  {
+    std::ofstream w(weights);
+    w << "# x y z importance r g b\n0 0 1  1  1 0 0\n0 0 -1  1  0 0 1\n";
+  }
+  std::remove(vtp.c_str());
+  std::remove(views.c_str());
+  std::string err;
+  ASSERT_EQ(Itao(itaotest::DataFile("cup.obj") + " -o " + vtp + " --viewpoints " + views +
+                  " --subdivision 1 --resolution 64 -q --weights " + weights,
+              err),
+    0)
+    << err;
+  vtkNew<vtkXMLPolyDataReader> r;
+  r->SetFileName(vtp.c_str());
+  r->Update();
+  EXPECT_NE(r->GetOutput()->GetPointData()->GetArray("ColorAO"), nullptr);
+  vtkNew<vtkXMLPolyDataReader> rv;
+  rv->SetFileName(views.c_str());
+  rv->Update();
+  vtkPolyData* vp = rv->GetOutput();
+  vtkDataArray* c = vp->GetPointData()->GetArray("Color");
+  ASSERT_NE(c, nullptr);
+  ASSERT_EQ(c->GetNumberOfTuples(), 42);
+  // The viewpoints sit at centre + distance * direction: their z against the
+  // centre's (the cup's bounding-sphere centre, the mean of the 42 positions).
+  double zc = 0.0;
+  for (vtkIdType v = 0; v < 42; ++v)
+    zc += vp->GetPoint(v)[2] / 42.0;
+  int red = 0, blue = 0;
+  for (vtkIdType v = 0; v < 42; ++v)
+  {
+    const double z = vp->GetPoint(v)[2] - zc;
+    if (std::fabs(z) < 1e-6)
+      continue; // on the equator: a tie, the first point (red)
+    const bool up = z > 0;
+    EXPECT_EQ(c->GetComponent(v, 0), up ? 1.0 : 0.0) << v;
+    EXPECT_EQ(c->GetComponent(v, 1), 0.0) << v;
+    EXPECT_EQ(c->GetComponent(v, 2), up ? 0.0 : 1.0) << v;
+    red += up;
+    blue += !up;
+  }
+  EXPECT_GT(red, 15);
+  EXPECT_GT(blue, 15);
+
+  {
+    std::ofstream w(weights);
+    w << "0 0 1  1  1 0 0\n0 0 -1  1  0 0 1.5\n";
+  }
+  std::remove(vtp.c_str());
+  EXPECT_EQ(Itao(itaotest::DataFile("cup.obj") + " -o " + vtp + " --subdivision 1 --resolution 32 "
+                "--weights " + weights, err),
+    2);
+  EXPECT_NE(err.find(weights + ":2:"), std::string::npos) << err;
+  EXPECT_NE(err.find("[0, 1]"), std::string::npos) << err;
+  EXPECT_FALSE(Exists(vtp));
 }

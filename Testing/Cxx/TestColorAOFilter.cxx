@@ -1,5 +1,6 @@
 // Colour AO through vtkInformationAmbientOcclusion: the grey case, a uniform
-// colour, a red sky over a blue ground on a sphere, the two mappings, bad files.
+// colour, a red sky over a blue ground on a sphere, the two mappings, bad files,
+// and the colours of the viewpoint input's points in place of a texture.
 // Every test runs with both visibility backends.
 #include "ITAOColorTestImages.h"
 #include "ITAOTestUtilities.h"
@@ -9,7 +10,10 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
+#include "vtkDoubleArray.h"
+#include "vtkIntArray.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <gtest/gtest.h>
@@ -53,20 +57,34 @@ std::vector<double> Component(vtkDataArray* a, int k)
   return v;
 }
 
-/// Collects the filter's error messages.
+/// Collects the filter's error (or warning) messages.
 struct Errors
 {
   std::vector<std::string> Texts;
   vtkNew<vtkCallbackCommand> Command;
-  explicit Errors(vtkObject* o)
+  explicit Errors(vtkObject* o, unsigned long event = vtkCommand::ErrorEvent)
   {
     this->Command->SetClientData(this);
     this->Command->SetCallback([](vtkObject*, unsigned long, void* cd, void* data) {
       static_cast<Errors*>(cd)->Texts.push_back(data ? static_cast<const char*>(data) : "");
     });
-    o->AddObserver(vtkCommand::ErrorEvent, this->Command);
+    o->AddObserver(event, this->Command);
   }
 };
+
+/// Every component of every tuple of an array.
+std::vector<double> Values(vtkDataArray* a)
+{
+  std::vector<double> v;
+  for (vtkIdType i = 0; a && i < a->GetNumberOfTuples(); ++i)
+  {
+    for (int k = 0; k < a->GetNumberOfComponents(); ++k)
+    {
+      v.push_back(a->GetComponent(i, k));
+    }
+  }
+  return v;
+}
 } // namespace
 
 // The grey case: c = 0 everywhere gives I_a = PMI for every a (the same sums,
@@ -317,6 +335,125 @@ TEST_P(ColorAO, BadTextureFiles)
     EXPECT_EQ(f->GetOutput(1)->GetNumberOfPoints(), 162) << file;
     EXPECT_NE(f->GetOutput(1)->GetPointData()->GetArray("VMI"), nullptr) << file;
     EXPECT_EQ(f->GetOutput(1)->GetPointData()->GetArray("Color"), nullptr) << file;
+  }
+}
+
+// The viewpoint input's point array Color in place of a texture. The filter's
+// own viewpoint output of a texture run holds the c(v) it used at the
+// viewpoint positions: fed back through port 1 (absolute positions, each its
+// own nearest viewpoint) it gives that run's c(v) and ColorPMI to the bit,
+// with a warning when the texture is still set. As unsigned char 0..255,
+// black gives the grey case (ColorAOFloat = InformationAO).
+TEST_P(ColorAO, ViewpointInputColours)
+{
+  const std::string tex = this->File("red-blue-input.png");
+  ASSERT_TRUE(itaotest::WriteRedBlue(tex, 64, 32));
+  auto sphere = itaotest::Icosphere(3);
+  auto byTexture = this->Make(tex);
+  byTexture->SetInputData(sphere);
+  byTexture->Update();
+  vtkNew<vtkPolyData> viewpoints;
+  viewpoints->DeepCopy(byTexture->GetOutput(1));
+  ASSERT_NE(viewpoints->GetPointData()->GetArray("Color"), nullptr);
+  const auto reference = Values(byTexture->GetOutput(0)->GetCellData()->GetArray("ColorPMI"));
+  ASSERT_FALSE(reference.empty());
+  for (const bool withTexture : { false, true })
+  {
+    auto f = this->Make(withTexture ? tex : "");
+    f->SetInputData(sphere);
+    f->SetViewpointImportanceData(viewpoints);
+    f->CustomViewpointPositionsAbsoluteOn();
+    Errors warnings(f, vtkCommand::WarningEvent);
+    Errors errors(f);
+    f->Update();
+    EXPECT_TRUE(errors.Texts.empty());
+    ASSERT_EQ(warnings.Texts.size(), withTexture ? 1u : 0u);
+    if (withTexture)
+    {
+      EXPECT_NE(warnings.Texts[0].find("'Color'"), std::string::npos) << warnings.Texts[0];
+      EXPECT_NE(warnings.Texts[0].find(tex), std::string::npos) << warnings.Texts[0];
+    }
+    EXPECT_EQ(Values(f->GetOutput(1)->GetPointData()->GetArray("Color")),
+      Values(viewpoints->GetPointData()->GetArray("Color")));
+    EXPECT_EQ(Values(f->GetOutput(0)->GetCellData()->GetArray("ColorPMI")), reference);
+  }
+
+  // Black as unsigned char on 12 directions (not the viewpoints): the grey case.
+  auto cup = itaotest::ReadOBJ("cup.obj");
+  vtkNew<vtkPolyData> black;
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkUnsignedCharArray> rgba;
+  rgba->SetName("Color");
+  rgba->SetNumberOfComponents(4);
+  for (int i = 0; i < 12; ++i)
+  {
+    const double z = -1.0 + (i + 0.5) / 6.0, phi = 2.4 * i, r = std::sqrt(1 - z * z);
+    pts->InsertNextPoint(3 * r * std::cos(phi), 3 * r * std::sin(phi), 3 * z);
+    const unsigned char c[4] = { 0, 0, 0, 255 };
+    rgba->InsertNextTypedTuple(c);
+  }
+  black->SetPoints(pts);
+  black->GetPointData()->AddArray(rgba);
+  auto f = this->Make("");
+  f->SetInputData(cup);
+  f->SetViewpointImportanceData(black);
+  f->Update();
+  vtkDataArray* ao = f->GetOutput(0)->GetCellData()->GetArray("InformationAO");
+  vtkDataArray* cf = f->GetOutput(0)->GetCellData()->GetArray("ColorAOFloat");
+  ASSERT_TRUE(ao && cf);
+  double maxDiff = 0.0;
+  for (vtkIdType i = 0; i < ao->GetNumberOfTuples(); ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      maxDiff = std::max(maxDiff, std::fabs(cf->GetComponent(i, k) - ao->GetComponent(i, 0)));
+    }
+  }
+  EXPECT_LE(maxDiff, 1e-6);
+  EXPECT_EQ(f->GetOutput(1)->GetPointData()->GetArray("Color")->GetRange(-1)[1], 0.0);
+}
+
+// A bad Color array on the viewpoint input (2 components, an int type, a
+// float colour above 1, a point at the centre): one error naming the array,
+// no colour arrays, everything else output.
+TEST_P(ColorAO, BadViewpointInputColours)
+{
+  const double lo[3] = { -1, -1, -1 }, hi[3] = { 1, 1, 1 };
+  auto box = itaotest::Box(lo, hi, 2);
+  for (int bad = 0; bad < 4; ++bad)
+  {
+    vtkNew<vtkPolyData> points;
+    vtkNew<vtkPoints> pts;
+    pts->InsertNextPoint(0, 0, bad == 3 ? 0 : 1);
+    pts->InsertNextPoint(1, 0, 0);
+    vtkSmartPointer<vtkDataArray> color;
+    if (bad == 1)
+    {
+      color = vtkSmartPointer<vtkIntArray>::New();
+    }
+    else
+    {
+      color = vtkSmartPointer<vtkDoubleArray>::New();
+    }
+    color->SetName("Color");
+    color->SetNumberOfComponents(bad == 0 ? 2 : 3);
+    color->SetNumberOfTuples(2);
+    color->Fill(bad == 2 ? 1.5 : 0.5);
+    points->SetPoints(pts);
+    points->GetPointData()->AddArray(color);
+    auto f = this->Make("");
+    f->SetResolution(32);
+    f->SetInputData(box);
+    f->SetViewpointImportanceData(points);
+    Errors errors(f);
+    f->Update();
+    ASSERT_EQ(errors.Texts.size(), 1u) << bad;
+    EXPECT_NE(errors.Texts[0].find("'Color'"), std::string::npos) << errors.Texts[0];
+    vtkPolyData* out = f->GetOutput(0);
+    EXPECT_NE(out->GetCellData()->GetArray("InformationAO"), nullptr) << bad;
+    EXPECT_EQ(out->GetCellData()->GetArray("ColorAO"), nullptr) << bad;
+    EXPECT_EQ(f->GetOutput(1)->GetPointData()->GetArray("Color"), nullptr) << bad;
+    EXPECT_NE(f->GetOutput(1)->GetPointData()->GetArray("VMI"), nullptr) << bad;
   }
 }
 

@@ -99,4 +99,23 @@ t.check(sm.Fetch(ao, idx=1).GetNumberOfPoints() == 642, "ViewpointSubdivision 3 
 mi3 = sm.Fetch(ao).GetFieldData().GetArray("MutualInformation").GetValue(0)
 t.check(math.isfinite(mi3) and mi3 != mi, "I(V,O) with 642 views %r vs %r" % (mi3, mi))
 print("ok I(V,O) = %.6f bits with 162 viewpoints, %.6f with 642" % (mi, mi3))
+
+# Colour AO from a texture, then from the Viewpoint Importance input's Color
+# array: the first run's viewpoint output (positions and the c(v) it used),
+# fed back with absolute positions, gives the same colours and ColorPMI.
+by_texture = InformationAmbientOcclusion(Input=mesh, ViewpointSubdivision=1, Resolution=64,
+                                         ColorTexture=args.data + "/palettes/red-blue.png")
+by_points = InformationAmbientOcclusion(Input=mesh, ViewpointSubdivision=1, Resolution=64,
+                                        ViewpointImportance=OutputPort(by_texture, 1),
+                                        CustomViewpointPositionsAbsolute=1)
+colours = [t.to_numpy(sm.Fetch(a, idx=1).GetPointData().GetArray("Color"))
+           for a in (by_texture, by_points)]
+color_pmi = [t.to_numpy(sm.Fetch(a).GetCellData().GetArray("ColorPMI"))
+             for a in (by_texture, by_points)]
+t.check(colours[0].shape == (42, 3) and np.ptp(colours[0]) > 0.5,
+        "texture colours %r" % (colours[0].shape,))
+t.check(np.array_equal(colours[0], colours[1]), "the input's colours are not the texture's")
+t.check(np.array_equal(color_pmi[0], color_pmi[1], equal_nan=True),
+        "ColorPMI from the input's colours differs from the texture's")
+print("ok colour AO from the Viewpoint Importance input's Color array equals the texture's")
 print("TestPluginPipeline: passed")
