@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sys/stat.h>
+#include <vector>
 #include <sys/wait.h>
 
 namespace
@@ -29,6 +30,26 @@ int Itao(const std::string& args, std::string& err)
 {
   return itaotest::RunItao(args, err, Out + "/color-stderr.txt");
 }
+
+/// Removes `outputs`, then runs itao with `args` and expects it to succeed.
+void ItaoSucceeds(const std::string& args, const std::vector<std::string>& outputs)
+{
+  for (const std::string& o : outputs)
+  {
+    std::remove(o.c_str());
+  }
+  std::string err;
+  ASSERT_EQ(Itao(args, err), 0) << err;
+}
+
+/// The polydata of a .vtp file that itao wrote.
+vtkSmartPointer<vtkPolyData> ReadVTP(const std::string& file)
+{
+  vtkNew<vtkXMLPolyDataReader> r;
+  r->SetFileName(file.c_str());
+  r->Update();
+  return r->GetOutput();
+}
 }
 
 TEST(ColorCLI, TextureAndToonPicture)
@@ -37,18 +58,10 @@ TEST(ColorCLI, TextureAndToonPicture)
   const std::string tex = Out + "/cli-red-blue.png", vtp = Out + "/cli-colour.vtp",
                     png = Out + "/cli-colour.png";
   ASSERT_TRUE(itaotest::WriteRedBlue(tex, 64, 32));
-  std::remove(vtp.c_str());
-  std::remove(png.c_str());
-  std::string err;
-  ASSERT_EQ(Itao(itaotest::DataFile("cup.obj") + " -o " + vtp + " --png " + png +
-                  " --png-size 160 --subdivision 1 --resolution 64 -q --toon 3 --texture " + tex,
-              err),
-    0)
-    << err;
-  vtkNew<vtkXMLPolyDataReader> r;
-  r->SetFileName(vtp.c_str());
-  r->Update();
-  vtkDataArray* c = r->GetOutput()->GetPointData()->GetArray("ColorAO");
+  ItaoSucceeds(itaotest::DataFile("cup.obj") + " -o " + vtp + " --png " + png +
+      " --png-size 160 --subdivision 1 --resolution 64 -q --toon 3 --texture " + tex,
+    { vtp, png });
+  vtkDataArray* c = ReadVTP(vtp)->GetPointData()->GetArray("ColorAO");
   ASSERT_NE(c, nullptr);
   EXPECT_EQ(c->GetNumberOfComponents(), 3);
   // The picture is coloured: some mesh pixel has red and blue differing by
@@ -103,22 +116,11 @@ TEST(ColorCLI, ColoursFromTheWeightsFile)
     std::ofstream w(weights);
     w << "# x y z importance r g b\n0 0 1  1  1 0 0\n0 0 -1  1  0 0 1\n";
   }
-  std::remove(vtp.c_str());
-  std::remove(views.c_str());
-  std::string err;
-  ASSERT_EQ(Itao(itaotest::DataFile("cup.obj") + " -o " + vtp + " --viewpoints " + views +
-                  " --subdivision 1 --resolution 64 -q --weights " + weights,
-              err),
-    0)
-    << err;
-  vtkNew<vtkXMLPolyDataReader> r;
-  r->SetFileName(vtp.c_str());
-  r->Update();
-  EXPECT_NE(r->GetOutput()->GetPointData()->GetArray("ColorAO"), nullptr);
-  vtkNew<vtkXMLPolyDataReader> rv;
-  rv->SetFileName(views.c_str());
-  rv->Update();
-  vtkPolyData* vp = rv->GetOutput();
+  ItaoSucceeds(itaotest::DataFile("cup.obj") + " -o " + vtp + " --viewpoints " + views +
+      " --subdivision 1 --resolution 64 -q --weights " + weights,
+    { vtp, views });
+  EXPECT_NE(ReadVTP(vtp)->GetPointData()->GetArray("ColorAO"), nullptr);
+  vtkSmartPointer<vtkPolyData> vp = ReadVTP(views);
   vtkDataArray* c = vp->GetPointData()->GetArray("Color");
   ASSERT_NE(c, nullptr);
   ASSERT_EQ(c->GetNumberOfTuples(), 42);
@@ -148,6 +150,7 @@ TEST(ColorCLI, ColoursFromTheWeightsFile)
     w << "0 0 1  1  1 0 0\n0 0 -1  1  0 0 1.5\n";
   }
   std::remove(vtp.c_str());
+  std::string err;
   EXPECT_EQ(Itao(itaotest::DataFile("cup.obj") + " -o " + vtp + " --subdivision 1 --resolution 32 "
                 "--weights " + weights, err),
     2);

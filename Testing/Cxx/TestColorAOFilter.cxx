@@ -43,6 +43,19 @@ protected:
   {
     return Out + "/" + vtkInformationAmbientOcclusion::GetBackendName(this->GetParam()) + "-" + name;
   }
+  /// A run on an icosphere (level 3) under a red (+Z) / blue (-Z) texture
+  /// written as `name`; `sphere` gets the mesh.
+  vtkSmartPointer<vtkInformationAmbientOcclusion> RedSky(
+    const std::string& name, vtkSmartPointer<vtkPolyData>& sphere)
+  {
+    const std::string tex = this->File(name);
+    EXPECT_TRUE(itaotest::WriteRedBlue(tex, 64, 32));
+    sphere = itaotest::Icosphere(3);
+    auto f = this->Make(tex);
+    f->SetInputData(sphere);
+    f->Update();
+    return f;
+  }
 };
 
 
@@ -201,12 +214,8 @@ TEST_P(ColorAO, UniformColourScalesEachChannel)
 //   the same strength.
 TEST_P(ColorAO, RedSkyBlueGround)
 {
-  const std::string tex = this->File("red-blue.png");
-  ASSERT_TRUE(itaotest::WriteRedBlue(tex, 64, 32));
-  auto sphere = itaotest::Icosphere(3);
-  auto f = this->Make(tex);
-  f->SetInputData(sphere);
-  f->Update();
+  vtkSmartPointer<vtkPolyData> sphere;
+  auto f = this->RedSky("red-blue.png", sphere);
   vtkPolyData* out = f->GetOutput(0);
   vtkDataArray* cf = out->GetCellData()->GetArray("ColorAOFloat");
   vtkDataArray* cp = out->GetCellData()->GetArray("ColorPMI");
@@ -346,12 +355,9 @@ TEST_P(ColorAO, BadTextureFiles)
 // black gives the grey case (ColorAOFloat = InformationAO).
 TEST_P(ColorAO, ViewpointInputColours)
 {
-  const std::string tex = this->File("red-blue-input.png");
-  ASSERT_TRUE(itaotest::WriteRedBlue(tex, 64, 32));
-  auto sphere = itaotest::Icosphere(3);
-  auto byTexture = this->Make(tex);
-  byTexture->SetInputData(sphere);
-  byTexture->Update();
+  vtkSmartPointer<vtkPolyData> sphere;
+  auto byTexture = this->RedSky("red-blue-input.png", sphere);
+  const std::string tex = byTexture->GetColorTextureFileName();
   vtkNew<vtkPolyData> viewpoints;
   viewpoints->DeepCopy(byTexture->GetOutput(1));
   ASSERT_NE(viewpoints->GetPointData()->GetArray("Color"), nullptr);
