@@ -403,6 +403,12 @@ bool CustomWeightsFromPoints(vtkPointSet* ps, const double centre[3], bool absol
             "'Importance'";
     return false;
   }
+  if (imp->GetNumberOfTuples() != n)
+  {
+    error = "Custom importance: the viewpoint input's (port 1) point array 'Importance' has " +
+      std::to_string(imp->GetNumberOfTuples()) + " values for " + std::to_string(n) + " points";
+    return false;
+  }
   std::vector<double> values(n);
   for (vtkIdType i = 0; i < n; ++i)
   {
@@ -463,6 +469,12 @@ bool ViewColorsFromInput(vtkPointSet* ps, vtkDataArray* color, const double cent
     return false;
   }
   const vtkIdType n = ps->GetNumberOfPoints();
+  if (color->GetNumberOfTuples() != n)
+  {
+    error = "it has " + std::to_string(color->GetNumberOfTuples()) + " tuples for " +
+      std::to_string(n) + " points";
+    return false;
+  }
   std::vector<double> rgb(3 * static_cast<std::size_t>(n));
   for (vtkIdType i = 0; i < n; ++i)
   {

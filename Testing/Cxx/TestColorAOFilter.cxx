@@ -420,13 +420,13 @@ TEST_P(ColorAO, ViewpointInputColours)
 }
 
 // A bad Color array on the viewpoint input (2 components, an int type, a
-// float colour above 1, a point at the centre): one error naming the array,
-// no colour arrays, everything else output.
+// float colour above 1, a point at the centre, fewer tuples than points): one
+// error naming the array, no colour arrays, everything else output.
 TEST_P(ColorAO, BadViewpointInputColours)
 {
   const double lo[3] = { -1, -1, -1 }, hi[3] = { 1, 1, 1 };
   auto box = itaotest::Box(lo, hi, 2);
-  for (int bad = 0; bad < 4; ++bad)
+  for (int bad = 0; bad < 5; ++bad)
   {
     vtkNew<vtkPolyData> points;
     vtkNew<vtkPoints> pts;
@@ -443,7 +443,7 @@ TEST_P(ColorAO, BadViewpointInputColours)
     }
     color->SetName("Color");
     color->SetNumberOfComponents(bad == 0 ? 2 : 3);
-    color->SetNumberOfTuples(2);
+    color->SetNumberOfTuples(bad == 4 ? 1 : 2);
     color->Fill(bad == 2 ? 1.5 : 0.5);
     points->SetPoints(pts);
     points->GetPointData()->AddArray(color);

@@ -450,13 +450,14 @@ TEST_P(Importance, IdentityInEveryMode)
   }
 }
 
-// Negative, NaN and all-zero weights, a wrong count, no weights at all and a
-// port-1 input without `Importance`: an error, and the mesh passes through.
+// Negative, NaN and all-zero weights, a wrong count, no weights at all, a
+// port-1 input without `Importance` and one whose `Importance` is shorter than
+// its points: an error, and the mesh passes through.
 TEST_P(Importance, BadCustomWeightsAreAnError)
 {
   const double lo[3] = { -1, -1, -1 }, hi[3] = { 1, 1, 1 };
   auto cube = itaotest::Box(lo, hi, 1);
-  for (int k = 0; k < 6; ++k)
+  for (int k = 0; k < 7; ++k)
   {
     auto f = this->Make(0, 32);
     f->SetImportanceMode(vtkInformationAmbientOcclusion::CUSTOM);
@@ -473,10 +474,18 @@ TEST_P(Importance, BadCustomWeightsAreAnError)
       }
     }
     vtkNew<vtkPolyData> points;
-    if (k == 5)
+    if (k >= 5)
     {
       points->SetPoints(cube->GetPoints());
       f->SetViewpointImportanceData(points);
+    }
+    if (k == 6)
+    {
+      vtkNew<vtkDoubleArray> shorter;
+      shorter->SetName("Importance");
+      shorter->SetNumberOfTuples(3);
+      shorter->Fill(1.0);
+      points->GetPointData()->AddArray(shorter);
     }
     ErrorCounter errors(f); // the observer also keeps the message off the terminal
     f->SetInputData(cube);
