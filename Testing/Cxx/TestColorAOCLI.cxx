@@ -42,7 +42,8 @@ void ItaoSucceeds(const std::string& args, const std::vector<std::string>& outpu
   ASSERT_EQ(Itao(args, err), 0) << err;
 }
 
-/// The polydata of a .vtp file that itao wrote.
+/// The polydata of a .vtp file that itao wrote (keep the pointer while its
+/// arrays are in use: the reader is gone).
 vtkSmartPointer<vtkPolyData> ReadVTP(const std::string& file)
 {
   vtkNew<vtkXMLPolyDataReader> r;
@@ -61,7 +62,8 @@ TEST(ColorCLI, TextureAndToonPicture)
   ItaoSucceeds(itaotest::DataFile("cup.obj") + " -o " + vtp + " --png " + png +
       " --png-size 160 --subdivision 1 --resolution 64 -q --toon 3 --texture " + tex,
     { vtp, png });
-  vtkDataArray* c = ReadVTP(vtp)->GetPointData()->GetArray("ColorAO");
+  vtkSmartPointer<vtkPolyData> result = ReadVTP(vtp);
+  vtkDataArray* c = result->GetPointData()->GetArray("ColorAO");
   ASSERT_NE(c, nullptr);
   EXPECT_EQ(c->GetNumberOfComponents(), 3);
   // The picture is coloured: some mesh pixel has red and blue differing by
@@ -119,7 +121,8 @@ TEST(ColorCLI, ColoursFromTheWeightsFile)
   ItaoSucceeds(itaotest::DataFile("cup.obj") + " -o " + vtp + " --viewpoints " + views +
       " --subdivision 1 --resolution 64 -q --weights " + weights,
     { vtp, views });
-  EXPECT_NE(ReadVTP(vtp)->GetPointData()->GetArray("ColorAO"), nullptr);
+  vtkSmartPointer<vtkPolyData> result = ReadVTP(vtp);
+  EXPECT_NE(result->GetPointData()->GetArray("ColorAO"), nullptr);
   vtkSmartPointer<vtkPolyData> vp = ReadVTP(views);
   vtkDataArray* c = vp->GetPointData()->GetArray("Color");
   ASSERT_NE(c, nullptr);
