@@ -4,6 +4,8 @@
 
 #include "vtkInformationAmbientOcclusion.h"
 
+#include "ITAOTestBoxGrid.h"
+
 #include "itaoTypes.h"
 
 #include "vtkAppendPolyData.h"
@@ -52,36 +54,14 @@ inline vtkSmartPointer<vtkPolyData> ReadOBJ(const std::string& name)
 inline void AddBoxQuads(vtkPoints* pts, vtkCellArray* polys, const double lo[3],
   const double hi[3], int n)
 {
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-    for (int side = 0; side < 2; ++side)
-    {
-      const vtkIdType base = pts->GetNumberOfPoints();
-      for (int j = 0; j <= n; ++j)
-      {
-        for (int i = 0; i <= n; ++i)
-        {
-          double x[3];
-          x[axis] = side ? hi[axis] : lo[axis];
-          x[u] = lo[u] + (hi[u] - lo[u]) * i / n;
-          x[v] = lo[v] + (hi[v] - lo[v]) * j / n;
-          pts->InsertNextPoint(x);
-        }
-      }
-      for (int j = 0; j < n; ++j)
-      {
-        for (int i = 0; i < n; ++i)
-        {
-          const vtkIdType a = base + j * (n + 1) + i, b = a + 1, c = b + n + 1, d = a + n + 1;
-          // u x v = +axis: (a, b, c, d) faces +axis; reverse it on the low side.
-          const vtkIdType q[4] = { a, b, c, d };
-          const vtkIdType r[4] = { a, d, c, b };
-          polys->InsertNextCell(4, side ? q : r);
-        }
-      }
-    }
-  }
+  BoxFaceGrids(
+    lo, hi, n, false, static_cast<std::size_t>(pts->GetNumberOfPoints()),
+    [pts](const double* x) { pts->InsertNextPoint(x); },
+    [polys](const std::size_t* q) {
+      const vtkIdType ids[4] = { vtkIdType(q[0]), vtkIdType(q[1]), vtkIdType(q[2]),
+        vtkIdType(q[3]) };
+      polys->InsertNextCell(4, ids);
+    });
 }
 
 inline vtkSmartPointer<vtkPolyData> Box(const double lo[3], const double hi[3], int n)

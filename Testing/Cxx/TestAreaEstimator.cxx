@@ -89,6 +89,39 @@ std::vector<uint32_t> Pairs(std::size_t n)
   return cells;
 }
 
+/// Allows or forbids the AVX2 path while it lives, and restores the previous
+/// setting when it goes out of scope (also when an assertion returns early).
+class AVX2Setting
+{
+public:
+  explicit AVX2Setting(bool allowed)
+    : Previous(itao::SetAVX2Allowed(allowed))
+  {
+  }
+  ~AVX2Setting() { itao::SetAVX2Allowed(this->Previous); }
+  AVX2Setting(const AVX2Setting&) = delete;
+  AVX2Setting& operator=(const AVX2Setting&) = delete;
+
+private:
+  bool Previous;
+};
+
+/// Calls body(cells, numberOfCells) with one cell per triangle and with two
+/// triangles per cell (Pairs), each on both vector paths (AVX2 allowed, not).
+template <typename Body>
+void ForEachMappingAndPath(std::size_t nt, Body body)
+{
+  const std::vector<uint32_t> identity = Identity(nt), pairs = Pairs(nt);
+  for (const bool one : { true, false })
+  {
+    for (const bool avx2 : { true, false })
+    {
+      AVX2Setting setting(avx2);
+      body(one ? identity : pairs, one ? nt : (nt + 1) / 2);
+    }
+  }
+}
+
 /// An icosphere of radius r over a square floor at z = -0.75 that it
 /// shadows, whose two triangles are larger than a pixel (several samples).
 Scene SphereOverFloor(double r)
@@ -418,9 +451,8 @@ TEST(AnalyticAreaEstimator, VectorPathsAgreeBitForBit)
         std::vector<double> runs[2];
         for (int k = 0; k < 2; ++k)
         {
-          const bool previous = itao::SetAVX2Allowed(k == 0);
+          AVX2Setting setting(k == 0);
           runs[k] = Analytic(*backend, scene, cells, nc, cam, solidAngle, false, true);
-          itao::SetAVX2Allowed(previous);
         }
         EXPECT_EQ(runs[0], runs[1]) << "projection " << int(proj) << " solid angle " << solidAngle
                                     << " identity " << identity;
@@ -443,7 +475,6 @@ TEST(AnalyticAreaEstimator, MarkedBlocksGiveTheFullImagesAreas)
   for (const Scene* scene : { &floorScene, &fine })
   {
     const std::size_t nt = scene->GetNumberOfTriangles();
-    const std::vector<uint32_t> pairs = Pairs(nt);
     auto backend = Embree(*scene, false);
     ASSERT_TRUE(backend);
     const int bs = backend->GetBlockSize();
@@ -458,39 +489,31 @@ TEST(AnalyticAreaEstimator, MarkedBlocksGiveTheFullImagesAreas)
       std::vector<float> dfull(n), dpart(n);
       std::string error;
       ASSERT_TRUE(backend->RenderWithDepth(cam, full.data(), dfull.data(), error)) << error;
-      for (const bool identity : { true, false })
-      {
-        const auto cells = identity ? Identity(nt) : pairs;
-        const std::size_t nc = identity ? nt : (nt + 1) / 2;
-        for (const bool avx2 : { true, false })
+      ForEachMappingAndPath(nt, [&](const std::vector<uint32_t>& cells, std::size_t nc) {
+        AnalyticAreaEstimator estimator;
+        estimator.Initialize(*scene, cells, nc, cam, v % 3 != 0, false);
+        std::vector<uint8_t> blocks;
+        estimator.MarkBlocks(cam, bs, blocks);
+        const int perRow = (R + bs - 1) / bs;
+        ASSERT_EQ(blocks.size(), static_cast<std::size_t>(perRow) * perRow);
+        std::size_t set = 0;
+        for (uint8_t m : blocks)
         {
-          const bool previous = itao::SetAVX2Allowed(avx2);
-          AnalyticAreaEstimator estimator;
-          estimator.Initialize(*scene, cells, nc, cam, v % 3 != 0, false);
-          std::vector<uint8_t> blocks;
-          estimator.MarkBlocks(cam, bs, blocks);
-          const int perRow = (R + bs - 1) / bs;
-          ASSERT_EQ(blocks.size(), static_cast<std::size_t>(perRow) * perRow);
-          std::size_t set = 0;
-          for (uint8_t m : blocks)
-          {
-            set += m != 0;
-          }
-          EXPECT_LT(set, scene == &fine ? blocks.size() / 2 : blocks.size());
-          EXPECT_GT(set, 0u);
-          ASSERT_TRUE(backend->RenderWithDepthAndJob(
-            cam, part.data(), dpart.data(), nullptr, blocks.data(), error)) << error;
-          std::vector<double> scratch(nc, 0.0);
-          ViewHistogram hFull, hPart;
-          estimator.Build(cam, full.data(), dfull.data(), scratch, hFull);
-          estimator.Build(cam, part.data(), dpart.data(), scratch, hPart);
-          EXPECT_EQ(hFull.Cells, hPart.Cells) << v;
-          EXPECT_EQ(hFull.Areas, hPart.Areas) << v;
-          EXPECT_EQ(hFull.Total, hPart.Total) << v;
-          EXPECT_GT(hFull.Total, 0.0);
-          itao::SetAVX2Allowed(previous);
+          set += m != 0;
         }
-      }
+        EXPECT_LT(set, scene == &fine ? blocks.size() / 2 : blocks.size());
+        EXPECT_GT(set, 0u);
+        ASSERT_TRUE(backend->RenderWithDepthAndJob(
+          cam, part.data(), dpart.data(), nullptr, blocks.data(), error)) << error;
+        std::vector<double> scratch(nc, 0.0);
+        ViewHistogram hFull, hPart;
+        estimator.Build(cam, full.data(), dfull.data(), scratch, hFull);
+        estimator.Build(cam, part.data(), dpart.data(), scratch, hPart);
+        EXPECT_EQ(hFull.Cells, hPart.Cells) << v;
+        EXPECT_EQ(hFull.Areas, hPart.Areas) << v;
+        EXPECT_EQ(hFull.Total, hPart.Total) << v;
+        EXPECT_GT(hFull.Total, 0.0);
+      });
     }
     // Block sizes that are not powers of two mark every block.
     const Camera cam = itao::MakeCamera(&dirs[0], 3.0, Projection::Perspective, 30);
@@ -509,7 +532,6 @@ TEST(AnalyticAreaEstimator, RebuildFromBitsGivesBuildsHistogram)
 {
   const Scene scene = SphereOverFloor(0.5);
   const std::size_t nt = scene.GetNumberOfTriangles();
-  const std::vector<uint32_t> pairs = Pairs(nt);
   std::vector<double> dirs;
   std::vector<uint32_t> unused;
   itao::MakeIcosphere(1, dirs, unused);
@@ -526,43 +548,35 @@ TEST(AnalyticAreaEstimator, RebuildFromBitsGivesBuildsHistogram)
       std::vector<float> depth(n);
       std::string error;
       ASSERT_TRUE(backend->RenderWithDepth(cam, image.data(), depth.data(), error)) << error;
-      for (const bool identity : { true, false })
-      {
-        const auto cells = identity ? Identity(nt) : pairs;
-        const std::size_t nc = identity ? nt : (nt + 1) / 2;
+      ForEachMappingAndPath(nt, [&](const std::vector<uint32_t>& cells, std::size_t nc) {
         for (const bool solidAngle : { true, false })
         {
-          for (const bool avx2 : { true, false })
+          AnalyticAreaEstimator estimator;
+          estimator.Initialize(scene, cells, nc, cam, solidAngle, cull);
+          const std::size_t words = estimator.GetNumberOfVisibilityWords();
+          ASSERT_EQ(words, (estimator.GetNumberOfSamples() + 63) / 64);
+          std::vector<uint64_t> bits(words, 0xA5A5A5A5A5A5A5A5ull);
+          std::vector<double> scratch(nc, 0.0);
+          ViewHistogram built, rebuilt;
+          estimator.Build(cam, image.data(), (v / 7) % 2 ? nullptr : depth.data(), scratch, built,
+            bits.data());
+          estimator.Rebuild(cam, bits.data(), scratch, rebuilt);
+          EXPECT_EQ(built.Cells, rebuilt.Cells) << v;
+          EXPECT_EQ(built.Areas, rebuilt.Areas) << v;
+          EXPECT_EQ(built.Total, rebuilt.Total) << v;
+          std::size_t set = 0;
+          for (uint64_t w : bits)
           {
-            const bool previous = itao::SetAVX2Allowed(avx2);
-            AnalyticAreaEstimator estimator;
-            estimator.Initialize(scene, cells, nc, cam, solidAngle, cull);
-            const std::size_t words = estimator.GetNumberOfVisibilityWords();
-            ASSERT_EQ(words, (estimator.GetNumberOfSamples() + 63) / 64);
-            std::vector<uint64_t> bits(words, 0xA5A5A5A5A5A5A5A5ull);
-            std::vector<double> scratch(nc, 0.0);
-            ViewHistogram built, rebuilt;
-            estimator.Build(cam, image.data(), (v / 7) % 2 ? nullptr : depth.data(), scratch,
-              built, bits.data());
-            estimator.Rebuild(cam, bits.data(), scratch, rebuilt);
-            EXPECT_EQ(built.Cells, rebuilt.Cells) << v;
-            EXPECT_EQ(built.Areas, rebuilt.Areas) << v;
-            EXPECT_EQ(built.Total, rebuilt.Total) << v;
-            std::size_t set = 0;
-            for (uint64_t w : bits)
-            {
-              set += static_cast<std::size_t>(__builtin_popcountll(w));
-            }
-            EXPECT_GT(set, 0u);
-            EXPECT_LT(set, estimator.GetNumberOfSamples()); // the far side is hidden
-            for (double x : scratch)
-            {
-              ASSERT_EQ(x, 0.0);
-            }
-            itao::SetAVX2Allowed(previous);
+            set += static_cast<std::size_t>(__builtin_popcountll(w));
+          }
+          EXPECT_GT(set, 0u);
+          EXPECT_LT(set, estimator.GetNumberOfSamples()); // the far side is hidden
+          for (double x : scratch)
+          {
+            ASSERT_EQ(x, 0.0);
           }
         }
-      }
+      });
     }
   }
 }

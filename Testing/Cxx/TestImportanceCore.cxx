@@ -2,6 +2,8 @@
 // direct (dense, brute-force) evaluations on synthetic channels, and the
 // engine's identity sum_v p(v) VMI(v) = sum_o p(o) PMI(o) in every importance
 // mode on a rendered concave scene.
+#include "ITAOTestBoxGrid.h"
+
 #include "itaoChannel.h"
 #include "itaoEngine.h"
 #include "itaoImportance.h"
@@ -13,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 #include <limits>
 #include <memory>
 #include <set>
@@ -436,50 +439,18 @@ SurfaceInput FineCupScene(int n, bool cellPerTriangle)
   Scene& s = in.Triangles;
   uint32_t cell = 0;
   auto box = [&](const float lo[3], const float hi[3], bool open) {
-    // faces: axis, side; the two in-plane axes in the order that makes the
-    // normal point outwards
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      for (int side = 0; side < 2; ++side)
-      {
-        if (open && axis == 2 && side == 1)
-        {
-          continue;
-        }
-        const int u = (axis + 1) % 3, w = (axis + 2) % 3;
-        const uint32_t base = static_cast<uint32_t>(s.GetNumberOfPoints());
-        for (int j = 0; j <= n; ++j)
-        {
-          for (int i = 0; i <= n; ++i)
-          {
-            float p[3];
-            p[axis] = side ? hi[axis] : lo[axis];
-            p[u] = lo[u] + (hi[u] - lo[u]) * i / n;
-            p[w] = lo[w] + (hi[w] - lo[w]) * j / n;
-            s.Points.insert(s.Points.end(), { p[0], p[1], p[2] });
-          }
-        }
-        for (int j = 0; j < n; ++j)
-        {
-          for (int i = 0; i < n; ++i)
-          {
-            const uint32_t a = base + j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
-            if (side)
-            {
-              s.Triangles.insert(s.Triangles.end(), { a, b, c, a, c, d });
-            }
-            else
-            {
-              s.Triangles.insert(s.Triangles.end(), { a, c, b, a, d, c });
-            }
-            in.TriangleCell.push_back(cell);
-            cell += cellPerTriangle;
-            in.TriangleCell.push_back(cell);
-            ++cell;
-          }
-        }
-      }
-    }
+    itaotest::BoxFaceGrids(
+      lo, hi, n, open, s.GetNumberOfPoints(),
+      [&s](const float* x) { s.Points.insert(s.Points.end(), { x[0], x[1], x[2] }); },
+      [&](const std::size_t* q) {
+        const uint32_t a = uint32_t(q[0]), b = uint32_t(q[1]), c = uint32_t(q[2]),
+                       d = uint32_t(q[3]);
+        s.Triangles.insert(s.Triangles.end(), { a, b, c, a, c, d });
+        in.TriangleCell.push_back(cell);
+        cell += cellPerTriangle;
+        in.TriangleCell.push_back(cell);
+        ++cell;
+      });
   };
   const float lo[3] = { -0.5f, -0.5f, -0.5f }, hi[3] = { 0.5f, 0.5f, 0.5f };
   const float lo2[3] = { -0.2f, -0.2f, -0.5f }, hi2[3] = { 0.1f, 0.2f, 0.0f };
@@ -521,6 +492,16 @@ protected:
                        aborted, error))
       << error;
     return r;
+  }
+  /// `opt` with a cache budget of `budget` bytes, then with none (every later
+  /// pass renders the views again).
+  std::pair<Result, Result> CachedAndRendered(
+    const SurfaceInput& in, Options opt, std::size_t budget)
+  {
+    opt.CacheLimitBytes = budget;
+    Result cached = this->Run(in, opt);
+    opt.CacheLimitBytes = 0;
+    return { std::move(cached), this->Run(in, opt) };
   }
 };
 
@@ -601,9 +582,8 @@ TEST_P(EngineBackends, SelectionWithoutCacheMatchesCached)
   opt.Resolution = 64;
   opt.Importance = ImportanceMode::SalientViews;
   opt.NumberOfBestViews = 2;
-  const Result cached = this->Run(in, opt);
-  opt.CacheLimitBytes = 0;
-  const Result rendered = this->Run(in, opt);
+  const auto runs = this->CachedAndRendered(in, opt, opt.CacheLimitBytes);
+  const Result &cached = runs.first, &rendered = runs.second;
   EXPECT_TRUE(cached.HistogramsCached);
   EXPECT_FALSE(rendered.HistogramsCached);
   EXPECT_EQ(cached.BestViewRank, rendered.BestViewRank);
@@ -617,11 +597,8 @@ TEST_P(EngineBackends, SelectionWithoutCacheMatchesCached)
   for (ImportanceMode mode : { ImportanceMode::SalientViews, ImportanceMode::ProjectedArea })
   {
     opt.Importance = mode;
-    opt.CacheLimitBytes = std::size_t(512) << 20;
-    const Result a = this->Run(in, opt);
-    opt.CacheLimitBytes = 0;
-    const Result b = this->Run(in, opt);
-    ExpectSameViewMeasures(a, b);
+    const auto modeRuns = this->CachedAndRendered(in, opt, std::size_t(512) << 20);
+    ExpectSameViewMeasures(modeRuns.first, modeRuns.second);
   }
 }
 
@@ -642,10 +619,8 @@ TEST_P(EngineBackends, VisibilityBitsMatchRenderingAgain)
     for (ImportanceMode mode : { ImportanceMode::SalientViews, ImportanceMode::ProjectedArea })
     {
       opt.Importance = mode;
-      opt.CacheLimitBytes = std::size_t(1) << 20;
-      const Result a = this->Run(in, opt);
-      opt.CacheLimitBytes = 0;
-      const Result b = this->Run(in, opt);
+      const auto runs = this->CachedAndRendered(in, opt, std::size_t(1) << 20);
+      const Result &a = runs.first, &b = runs.second;
       EXPECT_TRUE(a.HistogramsCached);
       EXPECT_FALSE(b.HistogramsCached);
       EXPECT_EQ(a.BestViewRank, b.BestViewRank);
