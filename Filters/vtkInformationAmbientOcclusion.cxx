@@ -9,6 +9,7 @@
 #include "itaoVisibility.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
@@ -51,6 +52,7 @@ namespace
 /// Triangles of the input in original (double) coordinates, before normalisation.
 struct SurfaceBuilder
 {
+  std::vector<double> Points;       ///< the input's points, x, y, z each
   std::vector<vtkIdType> Tris;      ///< point ids, 3 per triangle
   std::vector<uint32_t> TriCell;    ///< cell of each triangle
   std::vector<double> CellArea;     ///< geometric area per cell
@@ -59,24 +61,74 @@ struct SurfaceBuilder
   vtkIdType SurfaceCells = 0;       ///< polygonal cells
 };
 
-bool FinitePoint(vtkPoints* pts, vtkIdType id)
+/// The points of `pts` as doubles, 3 per point (read once: GetPoint per
+/// corner of every triangle was most of the conversion's time).
+void ReadPoints(vtkPoints* pts, std::vector<double>& out)
 {
-  double x[3];
-  pts->GetPoint(id, x);
-  return std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]);
+  const vtkIdType n = pts ? pts->GetNumberOfPoints() : 0;
+  out.resize(3 * static_cast<std::size_t>(n));
+  if (n == 0)
+  {
+    return;
+  }
+  vtkDataArray* data = pts->GetData();
+  if (vtkFloatArray* f = vtkFloatArray::FastDownCast(data))
+  {
+    const float* x = f->GetPointer(0);
+    std::copy(x, x + 3 * n, out.begin());
+  }
+  else if (vtkDoubleArray* d = vtkDoubleArray::FastDownCast(data))
+  {
+    const double* x = d->GetPointer(0);
+    std::copy(x, x + 3 * n, out.begin());
+  }
+  else
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      pts->GetPoint(i, &out[3 * static_cast<std::size_t>(i)]);
+    }
+  }
 }
 
-double TriangleArea(vtkPoints* pts, vtkIdType a, vtkIdType b, vtkIdType c)
+/**
+ * Calls f(cell, type, n, ids) for every polygon and triangle strip of `pd`,
+ * in cell-id order (polydata numbers its verts, lines, polys, then strips),
+ * straight from the cell arrays: vtkPolyData::GetCellType and
+ * GetCellPoints would build the cell map first and look every cell up in it.
+ * Where the map exists already, its type is used, so that cells marked
+ * deleted (DeleteCell) stay out.
+ */
+template <class F>
+void ForEachSurfaceCell(vtkPolyData* pd, F&& f)
 {
-  double p[3], q[3], r[3];
-  pts->GetPoint(a, p);
-  pts->GetPoint(b, q);
-  pts->GetPoint(c, r);
-  const double u[3] = { q[0] - p[0], q[1] - p[1], q[2] - p[2] };
-  const double v[3] = { r[0] - p[0], r[1] - p[1], r[2] - p[2] };
-  const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-    u[0] * v[1] - u[1] * v[0] };
-  return 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  const bool haveTypes = !pd->NeedToBuildCells();
+  vtkIdType cell = pd->GetNumberOfVerts() + pd->GetNumberOfLines();
+  for (int strips = 0; strips < 2; ++strips)
+  {
+    vtkCellArray* cells = strips ? pd->GetStrips() : pd->GetPolys();
+    if (!cells)
+    {
+      continue;
+    }
+    vtkSmartPointer<vtkCellArrayIterator> it;
+    it.TakeReference(cells->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+    {
+      vtkIdType n = 0;
+      const vtkIdType* ids = nullptr;
+      it->GetCurrentCell(n, ids);
+      int type = strips ? VTK_TRIANGLE_STRIP
+        : n == 3         ? VTK_TRIANGLE
+        : n == 4         ? VTK_QUAD
+                         : VTK_POLYGON;
+      if (haveTypes)
+      {
+        type = pd->GetCellType(cell);
+      }
+      f(cell, type, n, ids);
+    }
+  }
 }
 
 /**
@@ -89,26 +141,41 @@ void Triangulate(vtkPolyData* pd, SurfaceBuilder& s)
   const vtkIdType nc = pd->GetNumberOfCells();
   s.CellArea.assign(nc, 0.0);
   vtkPoints* pts = pd->GetPoints();
+  ReadPoints(pts, s.Points);
   if (!pts || nc == 0)
   {
     return;
   }
-  vtkNew<vtkIdList> cellPts;
+  const double* x = s.Points.data();
+  const vtkIdType np = pts->GetNumberOfPoints();
+  std::vector<char> finitePoint(np);
+  for (vtkIdType p = 0; p < np; ++p)
+  {
+    finitePoint[p] =
+      std::isfinite(x[3 * p]) && std::isfinite(x[3 * p + 1]) && std::isfinite(x[3 * p + 2]);
+  }
   vtkNew<vtkIdList> local;
   vtkNew<vtkPolygon> polygon;
   auto addTri = [&](vtkIdType cell, vtkIdType a, vtkIdType b, vtkIdType c) {
     // Zero-area triangles (repeated or collinear points) are dropped: once
     // normalised to float and projected, the rasteriser may give such a
     // sliver a few pixels, stealing them from the real surface.
-    const double area = TriangleArea(pts, a, b, c);
-    double e2 = 0.0, p[3], q[3];
-    const vtkIdType v[3] = { a, b, c };
+    const double* p = x + 3 * a;
+    const double* q = x + 3 * b;
+    const double* r = x + 3 * c;
+    const double u[3] = { q[0] - p[0], q[1] - p[1], q[2] - p[2] };
+    const double v[3] = { r[0] - p[0], r[1] - p[1], r[2] - p[2] };
+    const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+      u[0] * v[1] - u[1] * v[0] };
+    const double area = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    double e2 = 0.0;
+    const double* corner[3] = { p, q, r };
     for (int k = 0; k < 3; ++k)
     {
-      pts->GetPoint(v[k], p);
-      pts->GetPoint(v[(k + 1) % 3], q);
-      e2 = std::max(e2, (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-          (p[2] - q[2]) * (p[2] - q[2]));
+      const double* e = corner[k];
+      const double* f = corner[(k + 1) % 3];
+      e2 = std::max(e2, (e[0] - f[0]) * (e[0] - f[0]) + (e[1] - f[1]) * (e[1] - f[1]) +
+          (e[2] - f[2]) * (e[2] - f[2]));
     }
     if (!(area > 1e-12 * e2))
     {
@@ -120,43 +187,37 @@ void Triangulate(vtkPolyData* pd, SurfaceBuilder& s)
     s.TriCell.push_back(static_cast<uint32_t>(cell));
     s.CellArea[cell] += area;
   };
-  for (vtkIdType cell = 0; cell < nc; ++cell)
-  {
-    const int type = pd->GetCellType(cell);
+  ForEachSurfaceCell(pd, [&](vtkIdType cell, int type, vtkIdType n, const vtkIdType* ids) {
     if (type != VTK_TRIANGLE && type != VTK_QUAD && type != VTK_POLYGON &&
       type != VTK_TRIANGLE_STRIP && type != VTK_PIXEL)
     {
-      continue;
+      return;
     }
-    pd->GetCellPoints(cell, cellPts);
-    const vtkIdType n = cellPts->GetNumberOfIds();
     if (n < 3)
     {
-      continue;
+      return;
     }
     ++s.SurfaceCells;
-    const vtkIdType np = pts->GetNumberOfPoints();
     bool inRange = true;
     for (vtkIdType k = 0; k < n && inRange; ++k)
     {
-      inRange = cellPts->GetId(k) >= 0 && cellPts->GetId(k) < np;
+      inRange = ids[k] >= 0 && ids[k] < np;
     }
     if (!inRange)
     {
       ++s.InvalidCells;
-      continue;
+      return;
     }
     bool finite = true;
     for (vtkIdType k = 0; k < n && finite; ++k)
     {
-      finite = FinitePoint(pts, cellPts->GetId(k));
+      finite = finitePoint[ids[k]] != 0;
     }
     if (!finite)
     {
       ++s.SkippedCells;
-      continue;
+      return;
     }
-    const vtkIdType* ids = cellPts->GetPointer(0);
     switch (type)
     {
       case VTK_TRIANGLE:
@@ -209,7 +270,7 @@ void Triangulate(vtkPolyData* pd, SurfaceBuilder& s)
         }
         break;
     }
-  }
+  });
 }
 
 /// One polydata leaf of the input (the whole input when it is polydata) and its output.
@@ -322,28 +383,26 @@ void AddScalarField(vtkFieldData* fd, const char* name, double value)
   fd->AddArray(a);
 }
 
-/// Point values: area-weighted average of the adjacent cells with a finite value.
+/// Point values: area-weighted average of the adjacent cells with a finite
+/// value. Only polygons and strips have an area: verts and lines add nothing.
 std::vector<double> CellToPoint(vtkPolyData* pd, const std::vector<double>& cellValues,
   const std::vector<double>& cellArea)
 {
   const vtkIdType np = pd->GetNumberOfPoints();
   std::vector<double> sum(np, 0.0), wsum(np, 0.0);
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType cell = 0; cell < pd->GetNumberOfCells(); ++cell)
-  {
+  ForEachSurfaceCell(pd, [&](vtkIdType cell, int, vtkIdType n, const vtkIdType* ids) {
     const double v = cellValues[cell];
     const double w = cellArea[cell];
     if (!std::isfinite(v) || !(w > 0.0))
     {
-      continue;
+      return;
     }
-    pd->GetCellPoints(cell, ids);
-    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    for (vtkIdType k = 0; k < n; ++k)
     {
-      sum[ids->GetId(k)] += w * v;
-      wsum[ids->GetId(k)] += w;
+      sum[ids[k]] += w * v;
+      wsum[ids[k]] += w;
     }
-  }
+  });
   std::vector<double> out(np, std::numeric_limits<double>::quiet_NaN());
   for (vtkIdType p = 0; p < np; ++p)
   {
@@ -758,14 +817,7 @@ int vtkInformationAmbientOcclusion::RequestData(
   scene.Points.reserve(3 * static_cast<std::size_t>(np));
   for (const Block& b : blocks)
   {
-    vtkPoints* pts = b.Input->GetPoints();
-    const vtkIdType bnp = b.Input->GetNumberOfPoints();
-    double x[3];
-    for (vtkIdType p = 0; p < bnp; ++p)
-    {
-      pts->GetPoint(p, x);
-      scene.Points.insert(scene.Points.end(), x, x + 3);
-    }
+    scene.Points.insert(scene.Points.end(), b.Surface.Points.begin(), b.Surface.Points.end());
     for (vtkIdType id : b.Surface.Tris)
     {
       scene.Tris.push_back(id + b.PointOffset);

@@ -7,6 +7,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkIdList.h"
 #include "vtkPolyData.h"
 
 #include <gtest/gtest.h>
@@ -319,6 +320,81 @@ TEST_P(Backends, VerticesAndLinesAreNotSurface)
     EXPECT_GT(va[c], 0.0);
   }
   EXPECT_EQ(PointArray(out, "InformationAO").size(), static_cast<std::size_t>(box->GetNumberOfPoints()));
+}
+
+// Verts, lines, polys and strips in one polydata: the filter reads the cell
+// arrays directly (not the cell map), so the arrays must land on VTK's cell
+// ids either way; with the map built, cells marked deleted are not surface.
+TEST_P(Backends, MixedCellArraysKeepTheirIds)
+{
+  const double lo[3] = { -1, -1, -1 }, hi[3] = { 1, 1, 0 };
+  const double slo[3] = { -0.3, -0.3, 0 }, shi[3] = { 0.3, 0.3, 0.8 };
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> quads, small, strips, verts, lines;
+  itaotest::AddBoxQuads(pts, quads, lo, hi, 3);
+  itaotest::AddBoxQuads(pts, small, slo, shi, 2);
+  // The small box as strips b c a d: triangles (b,c,a), (a,c,d) of quad a b c d.
+  vtkNew<vtkIdList> q;
+  for (vtkIdType c = 0; c < small->GetNumberOfCells(); ++c)
+  {
+    small->GetCellAtId(c, q);
+    const vtkIdType s[4] = { q->GetId(1), q->GetId(2), q->GetId(0), q->GetId(3) };
+    strips->InsertNextCell(4, s);
+  }
+  const vtkIdType v0 = 0, l[2] = { 1, 2 };
+  verts->InsertNextCell(1, &v0);
+  lines->InsertNextCell(2, l);
+  auto make = [&]() {
+    vtkNew<vtkPolyData> pd;
+    pd->SetPoints(pts);
+    pd->SetVerts(verts);
+    pd->SetLines(lines);
+    pd->SetPolys(quads);
+    pd->SetStrips(strips);
+    return vtkSmartPointer<vtkPolyData>(pd);
+  };
+  auto run = [this](vtkPolyData* pd) {
+    auto f = this->Make(1, 96);
+    this->Run(f, pd);
+    vtkSmartPointer<vtkPolyData> out = vtkSmartPointer<vtkPolyData>::New();
+    out->ShallowCopy(f->GetOutput(0));
+    return out;
+  };
+  auto fresh = make();
+  ASSERT_TRUE(fresh->NeedToBuildCells());
+  auto withMap = make();
+  withMap->BuildCells();
+  const auto a = run(fresh), b = run(withMap);
+  const auto pmiA = CellArray(a, "PMI"), pmiB = CellArray(b, "PMI");
+  const auto vaA = CellArray(a, "VisibleArea"), vaB = CellArray(b, "VisibleArea");
+  const vtkIdType nq = quads->GetNumberOfCells(), ns = strips->GetNumberOfCells();
+  ASSERT_EQ(pmiA.size(), static_cast<std::size_t>(2 + nq + ns));
+  ASSERT_EQ(pmiB.size(), pmiA.size());
+  EXPECT_TRUE(std::isnan(pmiA[0]) && std::isnan(pmiA[1])) << "the vert and the line";
+  int seenStrips = 0;
+  for (std::size_t c = 0; c < pmiA.size(); ++c)
+  {
+    EXPECT_EQ(vaA[c], vaB[c]) << c;
+    EXPECT_TRUE(std::isnan(pmiA[c]) ? std::isnan(pmiB[c]) : pmiA[c] == pmiB[c]) << c;
+    seenStrips += c >= static_cast<std::size_t>(2 + nq) && vaA[c] > 0.0;
+  }
+  EXPECT_GT(seenStrips, ns / 2) << "the strips (the small box, on top) are mostly visible";
+  // The point arrays average the same cells.
+  const auto pointA = PointArray(a, "InformationAO"), pointB = PointArray(b, "InformationAO");
+  ASSERT_EQ(pointA.size(), static_cast<std::size_t>(pts->GetNumberOfPoints()));
+  EXPECT_EQ(pointA, pointB);
+
+  // A deleted cell (the big box's last quad, a visible one) is no longer
+  // surface: no value, no area.
+  const vtkIdType top = 2 + nq - 1;
+  ASSERT_GT(vaA[top], 0.0);
+  withMap->DeleteCell(top);
+  const auto d = run(withMap);
+  const auto pmiD = CellArray(d, "PMI"), vaD = CellArray(d, "VisibleArea");
+  ASSERT_EQ(pmiD.size(), pmiA.size());
+  EXPECT_TRUE(std::isnan(pmiD[top]));
+  EXPECT_EQ(vaD[top], 0.0);
+  EXPECT_TRUE(std::isfinite(pmiD[top - 1]));
 }
 
 INSTANTIATE_TEST_SUITE_P(ITAO, Backends,
