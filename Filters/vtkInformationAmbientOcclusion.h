@@ -265,7 +265,7 @@ public:
    * Budget in MiB for what the second pass (per-view measures) reads of
    * each view: its visibility bits (Analytic estimator, triangles mostly
    * under two samples: 1 bit per sample, 5.7 MB for the bunny's 642 views)
-   * or its sparse histogram (12 bytes per visible cell: 300 MB for the
+   * or its sparse histogram (4 to 12 bytes per visible cell: 72 MB for the
    * bunny); past it the views are rendered again. 0..65536, default 512.
    */
   vtkSetClampMacro(VisibilityCacheSize, int, 0, 65536);

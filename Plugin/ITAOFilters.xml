@@ -246,7 +246,7 @@ Lower it to leave cores to other work.
 Memory budget in MiB (0 to 65536) for what the second pass (the per-view
 measures, which need the final p(o)) keeps of each view: one bit per sample
 point with the Analytic estimator on a fine mesh (the histograms are rebuilt
-from them exactly: 5.7 MB for the bunny), else the sparse histogram (300 MB for
+from them exactly: 5.7 MB for the bunny), else the sparse histogram (72 MB for
 the bunny); past it the views are rendered a second time. Default 512. Raise it
 for very large meshes if memory allows, to avoid the second rendering.
         </Documentation>

@@ -83,7 +83,7 @@ public:
    * each sample's visibility in one bit; Rebuild gives the same `h` again
    * from those bits, to the bit, without the images: the areas come from the
    * geometry. 71,000 samples per view on the bunny take 9 KB, where its
-   * histogram takes 470 KB.
+   * histogram takes 112 KB in the engine's cache.
    */
   void Rebuild(const Camera& cam, const uint64_t* visibility, std::vector<double>& scratch,
     ViewHistogram& h) const;

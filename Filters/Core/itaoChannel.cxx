@@ -262,20 +262,31 @@ namespace
 {
 /// VMI and H of a view from its sum p log2 p (a view with w(v) > 0 raises p(o)
 /// above 0 for every cell it shows).
-ViewMeasures MeasuresFromPLogP(double plogp, const uint32_t* cells, const double* areas,
-  std::size_t n, double total, const double* lpo)
+ViewMeasures FromPLogPAndDot(double plogp, double dot, double total)
 {
   ViewMeasures m;
-  double dot = 0.0;
-  for (std::size_t k = 0; k < n; ++k)
-  {
-    dot += areas[k] * lpo[cells[k]];
-  }
   m.Entropy = -plogp;
   m.VMI = plogp - dot / total;
   m.GeneralizedMI = m.VMI;
   return m;
 }
+
+ViewMeasures MeasuresFromPLogP(double plogp, const uint32_t* cells, const double* areas,
+  std::size_t n, double total, const double* lpo)
+{
+  double dot = 0.0;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    dot += areas[k] * lpo[cells[k]];
+  }
+  return FromPLogPAndDot(plogp, dot, total);
+}
+}
+
+ViewMeasures InformationChannel::ComputeViewMeasuresFromDot(
+  std::size_t v, double dot, double total) const
+{
+  return FromPLogPAndDot(this->ViewPLogP[v], dot, total);
 }
 
 bool InformationChannel::MeasuresFromPass1(std::size_t v, double total) const

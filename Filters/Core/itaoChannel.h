@@ -98,6 +98,18 @@ public:
   ViewMeasures ComputeViewMeasures(std::size_t v, const uint32_t* cells, const double* areas,
     std::size_t n, double total) const;
 
+  /**
+   * Whether view `v` (total a(v) = `total`) gets its measures from
+   * ComputeViewMeasuresFromDot: Shannon, w(v) > 0, after FinishCells. Then
+   * only dot = sum_o a(o,v) log2 p(o) (GetLog2CellProbabilities) is needed,
+   * which a store of the histograms can compute without unpacking them.
+   */
+  bool MeasuresFromDot(std::size_t v, double total) const { return this->MeasuresFromPass1(v, total); }
+  /// The measures of view `v` from dot = sum_o a(o,v) log2 p(o) (MeasuresFromDot).
+  ViewMeasures ComputeViewMeasuresFromDot(std::size_t v, double dot, double total) const;
+  /// log2 p(o) (0 for never-seen cells). Valid after FinishCells.
+  const std::vector<double>& GetLog2CellProbabilities() const { return this->LPO; }
+
   std::size_t GetNumberOfCells() const { return this->S0.size(); }
   std::size_t GetNumberOfViews() const { return this->Weights.size(); }
   double GetEntropicIndex() const { return this->Q; }

@@ -66,22 +66,35 @@ namespace
 {
 
 /**
- * The histograms of pass 1 for the later passes: each view's cells and
- * areas, packed into blocks of 16 MiB or more rather than two vectors per
- * view (each of which the allocator mapped and unmapped on its own), mapped
- * with their pages at once on Linux.
+ * The histograms of pass 1 for the later passes, packed into blocks of 16 MiB
+ * or more rather than two vectors per view (each of which the allocator
+ * mapped and unmapped on its own), mapped with their pages at once on Linux.
  * Transparent huge pages were tried for the blocks: on this project's
  * virtual machines their zeroing cost more kernel time than the faults of
  * 4 KiB pages they saved.
+ *
+ * Each view is stored in two parts, and read back exactly as it was given:
+ * - the longest first run of entries whose cells ascend and whose areas are
+ *   floats exactly (the analytic estimator's one-sample triangles: their
+ *   areas are its float sample weights; most entries on fine meshes): 4-byte
+ *   areas, and the cells as a bitmap when that is smaller than 4 bytes each;
+ * - the rest (sums of several samples or pixels): 4-byte cells, 8-byte areas.
+ * On the bunny that is 4.4 bytes per entry rather than 12 (72 MB for its 642
+ * views against 196 MB): fewer pages to map, fault and free (the kernel's
+ * share of a run), and to read in the later passes.
  */
 class HistogramCache
 {
 public:
   struct View
   {
-    const uint32_t* Cells = nullptr;
-    const double* Areas = nullptr;
-    std::size_t Size = 0;
+    std::size_t Size = 0;      ///< entries
+    std::size_t Compact = 0;   ///< the first run: float areas, ascending cells
+    std::size_t Words = 0;     ///< 64-bit words of its bitmap; 0: its cells listed
+    const uint64_t* Bitmap = nullptr;
+    const float* CompactAreas = nullptr;
+    const uint32_t* Cells = nullptr; ///< the first run's (without a bitmap), then the rest's
+    const double* Areas = nullptr;   ///< the rest's
     double Total = 0.0;
   };
 
@@ -93,39 +106,138 @@ public:
   HistogramCache& operator=(const HistogramCache&) = delete;
   ~HistogramCache() { this->Clear(); }
 
-  /// Stores view v (once).
-  void Add(std::size_t v, const ViewHistogram& h)
+  /// Stores view v (once); returns the bytes it takes.
+  std::size_t Add(std::size_t v, const ViewHistogram& h)
   {
     const std::size_t n = h.Cells.size();
-    // the areas first: doubles stay 8-byte aligned
-    const std::size_t need = n * (sizeof(double) + sizeof(uint32_t));
-    if (need > this->Left)
+    const uint32_t* cells = h.Cells.data();
+    const double* areas = h.Areas.data();
+    std::size_t k = 0;
+    for (; k < n; ++k)
     {
-      this->NewBlock(need);
+      if ((k > 0 && cells[k] <= cells[k - 1]) ||
+        static_cast<double>(static_cast<float>(areas[k])) != areas[k])
+      {
+        break;
+      }
     }
-    double* areas = reinterpret_cast<double*>(this->Next);
-    uint32_t* cells = reinterpret_cast<uint32_t*>(this->Next + n * sizeof(double));
-    std::copy(h.Areas.begin(), h.Areas.end(), areas);
-    std::copy(h.Cells.begin(), h.Cells.end(), cells);
-    // the next view's areas start 8-byte aligned
+    const std::size_t words = k > 0 ? (cells[k - 1] >> 6) + 1 : 0;
+    const bool bitmap = k > 0 && words * sizeof(uint64_t) < k * sizeof(uint32_t);
+    const std::size_t rest = n - k;
+    const std::size_t listed = bitmap ? rest : n;
+    // 8-byte parts first, so that every part is aligned
+    const std::size_t need = rest * sizeof(double) + (bitmap ? words * sizeof(uint64_t) : 0) +
+      k * sizeof(float) + listed * sizeof(uint32_t);
     const std::size_t used = (need + 7) / 8 * 8;
-    this->Next += std::min(used, this->Left);
-    this->Left -= std::min(used, this->Left);
+    if (used > this->Left)
+    {
+      this->NewBlock(used);
+    }
+    unsigned char* p = this->Next;
     View& view = this->Views[v];
-    view.Cells = cells;
-    view.Areas = areas;
+    view = View();
     view.Size = n;
+    view.Compact = k;
     view.Total = h.Total;
+    double* restAreas = reinterpret_cast<double*>(p);
+    std::copy(areas + k, areas + n, restAreas);
+    p += rest * sizeof(double);
+    uint64_t* bits = nullptr;
+    if (bitmap)
+    {
+      bits = reinterpret_cast<uint64_t*>(p);
+      std::fill(bits, bits + words, uint64_t(0));
+      for (std::size_t e = 0; e < k; ++e)
+      {
+        bits[cells[e] >> 6] |= uint64_t(1) << (cells[e] & 63);
+      }
+      p += words * sizeof(uint64_t);
+      view.Words = words;
+    }
+    float* compactAreas = reinterpret_cast<float*>(p);
+    for (std::size_t e = 0; e < k; ++e)
+    {
+      compactAreas[e] = static_cast<float>(areas[e]);
+    }
+    p += k * sizeof(float);
+    uint32_t* listedCells = reinterpret_cast<uint32_t*>(p);
+    std::copy(cells + (bitmap ? k : 0), cells + n, listedCells);
+    view.Bitmap = bits;
+    view.CompactAreas = compactAreas;
+    view.Cells = listedCells;
+    view.Areas = restAreas;
+    this->Next += used;
+    this->Left -= used;
+    return used;
+  }
+
+  /// sum over view v's entries of area x perCell[cell], in their order.
+  double Dot(std::size_t v, const double* perCell) const
+  {
+    const View& view = this->Views[v];
+    const std::size_t k = view.Compact;
+    double dot = 0.0;
+    const uint32_t* listed = view.Cells;
+    if (view.Words > 0)
+    {
+      std::size_t e = 0;
+      for (std::size_t w = 0; w < view.Words; ++w)
+      {
+        for (uint64_t bits = view.Bitmap[w]; bits; bits &= bits - 1)
+        {
+          dot += view.CompactAreas[e++] * perCell[64 * w + __builtin_ctzll(bits)];
+        }
+      }
+    }
+    else
+    {
+      for (std::size_t e = 0; e < k; ++e)
+      {
+        dot += view.CompactAreas[e] * perCell[listed[e]];
+      }
+      listed += k;
+    }
+    for (std::size_t e = 0; e < view.Size - k; ++e)
+    {
+      dot += view.Areas[e] * perCell[listed[e]];
+    }
+    return dot;
   }
 
   const View& Get(std::size_t v) const { return this->Views[v]; }
 
-  /// View v as a ViewHistogram (in `out`).
+  /// View v as a ViewHistogram (in `out`): the one Add was given, to the bit.
   void Get(std::size_t v, ViewHistogram& out) const
   {
     const View& view = this->Views[v];
-    out.Cells.assign(view.Cells, view.Cells + view.Size);
-    out.Areas.assign(view.Areas, view.Areas + view.Size);
+    out.Cells.resize(view.Size);
+    out.Areas.resize(view.Size);
+    uint32_t* cells = out.Cells.data();
+    double* areas = out.Areas.data();
+    const std::size_t k = view.Compact;
+    for (std::size_t e = 0; e < k; ++e)
+    {
+      areas[e] = view.CompactAreas[e];
+    }
+    const uint32_t* listed = view.Cells;
+    if (view.Words > 0)
+    {
+      std::size_t e = 0;
+      for (std::size_t w = 0; w < view.Words; ++w)
+      {
+        for (uint64_t bits = view.Bitmap[w]; bits; bits &= bits - 1)
+        {
+          cells[e++] = static_cast<uint32_t>(64 * w + __builtin_ctzll(bits));
+        }
+      }
+    }
+    else
+    {
+      std::copy(listed, listed + k, cells);
+      listed += k;
+    }
+    std::copy(listed, listed + (view.Size - k), cells + k);
+    std::copy(view.Areas, view.Areas + (view.Size - k), areas + k);
     out.Total = view.Total;
   }
 
@@ -392,12 +504,12 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   }
   std::vector<double> scratch(nc, 0.0);
   // The later passes' histograms, in order of preference while they fit
-  // VisibilityCacheSize: the histograms themselves (HistogramCache, 12 bytes
-  // per visible cell: the fastest to read again); with the analytic
+  // VisibilityCacheSize: the histograms themselves (HistogramCache, 4 to 12
+  // bytes per visible cell: the fastest to read again); with the analytic
   // estimator on a fine mesh each view's visibility bits (one per sample:
-  // 9 KB a view on the bunny, where its histogram takes 470 KB), from which
+  // 9 KB a view on the bunny, where its histogram takes 112 KB), from which
   // Rebuild gives the same histogram again, kept from the start and used
-  // once the histograms outgrow the budget (from about 280k triangles);
+  // once the histograms outgrow the budget (from about 450k triangles);
   // past both, the views are rendered again. On coarse meshes (several
   // samples per triangle) rebuilding would cost more than rendering.
   const bool useBits =
@@ -526,7 +638,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       t.Channel.AddView(v, baseWeight(v, h), h);
       if (histogramsCached)
       {
-        cacheBytes += h.Cells.size() * (sizeof(uint32_t) + sizeof(double));
+        cacheBytes += t.Cache->Add(v, h);
         ++histogramsKept;
         // With the bits to fall back on, the histograms stop as soon as
         // their first views say that all of them would not fit: filling the
@@ -540,10 +652,6 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
           {
             u.Cache->Clear();
           }
-        }
-        else
-        {
-          t.Cache->Add(v, h);
         }
       }
     }
@@ -745,8 +853,17 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
             }
             else if (owns(v))
             {
-              const HistogramCache::View& hv = t.Cache->Get(v);
-              store(v, t.Channel.ComputeViewMeasures(v, hv.Cells, hv.Areas, hv.Size, hv.Total));
+              const double total = t.Cache->Get(v).Total;
+              if (t.Channel.MeasuresFromDot(v, total))
+              {
+                const double dot = t.Cache->Dot(v, t.Channel.GetLog2CellProbabilities().data());
+                store(v, t.Channel.ComputeViewMeasuresFromDot(v, dot, total));
+              }
+              else
+              {
+                t.Cache->Get(v, rebuilt);
+                measure(v, rebuilt);
+              }
             }
           }
         });

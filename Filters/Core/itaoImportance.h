@@ -21,8 +21,8 @@
  * on the cells it sees, so it costs O(its visible cells): one step costs one
  * pass over the views' sparse histograms (from the cache, or rendered again
  * past the cache budget). Memory: A and t, 16 bytes per cell (16 MB per
- * million cells) on top of the histogram cache, whose sparse entries take 12
- * bytes per (view, visible cell) pair.
+ * million cells) on top of the histogram cache, whose sparse entries take 4
+ * to 12 bytes per (view, visible cell) pair.
  * The selected views get weight 1, every other view that sees something
  * `ImportanceFloor`; the channel then normalises.
  */

@@ -221,13 +221,15 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "usage: itao_benchmark MESH [--backend osmesa|embree|egl] [--subdivision S] "
                          "[--resolution R] [--threads N] [--refine K] [--decimate N] "
                          "[--mode filter|bare|bare-depth|stages|accuracy] [--estimator analytic|pixels] "
-                         "[--reference-resolution R2] [--reference-estimator analytic|pixels]\n");
+                         "[--reference-resolution R2] [--reference-estimator analytic|pixels] "
+                         "[--cache-mib MB]\n");
     return 2;
   }
   std::string mesh = argv[1], backend = "embree", mode = "filter";
   std::string estimator = "analytic", referenceEstimator;
   int subdivision = 3, resolution = 256, threads = 0, refine = 0, decimate = 0;
   int referenceResolution = 0;
+  int cacheMiB = -1; // the filter's default VisibilityCacheSize
   for (int i = 2; i + 1 < argc; i += 2)
   {
     const std::string a = argv[i], v = argv[i + 1];
@@ -251,6 +253,8 @@ int main(int argc, char* argv[])
       refine = std::atoi(v.c_str());
     else if (a == "--decimate")
       decimate = std::atoi(v.c_str());
+    else if (a == "--cache-mib")
+      cacheMiB = std::atoi(v.c_str());
   }
 
   vtkSmartPointer<vtkPolyData> pd = Load(mesh);
@@ -283,6 +287,10 @@ int main(int argc, char* argv[])
     f->SetAreaEstimator(est == "pixels" ? vtkInformationAmbientOcclusion::PIXELS
                                         : vtkInformationAmbientOcclusion::ANALYTIC);
     f->SetNumberOfThreads(threads);
+    if (cacheMiB >= 0)
+    {
+      f->SetVisibilityCacheSize(cacheMiB);
+    }
     f->SetBackend(backend == "osmesa" ? vtkInformationAmbientOcclusion::OSMESA
         : backend == "egl"            ? vtkInformationAmbientOcclusion::EGL
                                       : vtkInformationAmbientOcclusion::EMBREE);

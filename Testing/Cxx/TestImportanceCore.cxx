@@ -605,9 +605,12 @@ TEST_P(EngineBackends, SelectionWithoutCacheMatchesCached)
 // On a fine mesh the later passes rebuild the histograms from visibility
 // bits: the same numbers as rendering every view again, for the selection,
 // the saliency and the per-view measures; and the bits fit a budget of 1 MB
-// where the histograms (about 8 MB here) would not.
+// where the histograms (a few MB here) would not. With the default budget the
+// histograms are kept, packed (one-sample triangles: float areas, cells as a
+// bitmap): the same numbers again.
 TEST_P(EngineBackends, VisibilityBitsMatchRenderingAgain)
 {
+  for (const std::size_t budget : { std::size_t(1) << 20, std::size_t(512) << 20 })
   for (const bool cellPerTriangle : { true, false })
   {
     const SurfaceInput in = FineCupScene(36, cellPerTriangle);
@@ -619,7 +622,7 @@ TEST_P(EngineBackends, VisibilityBitsMatchRenderingAgain)
     for (ImportanceMode mode : { ImportanceMode::SalientViews, ImportanceMode::ProjectedArea })
     {
       opt.Importance = mode;
-      const auto runs = this->CachedAndRendered(in, opt, std::size_t(1) << 20);
+      const auto runs = this->CachedAndRendered(in, opt, budget);
       const Result &a = runs.first, &b = runs.second;
       EXPECT_TRUE(a.HistogramsCached);
       EXPECT_FALSE(b.HistogramsCached);
