@@ -47,6 +47,7 @@ void InformationChannel::Initialize(std::size_t numberOfCells, std::size_t numbe
   this->ViewPLogP.assign(numberOfViews, 0.0);
   this->HasViewPLogP.assign(numberOfViews, 0);
   this->S0.assign(numberOfCells, 0.0);
+  this->S0IsVisibleArea = true;
   this->S1.assign(numberOfCells, 0.0);
   this->TQ.assign(this->Q == 1.0 ? 0 : numberOfCells, 0.0);
   this->VisibleArea.assign(numberOfCells, 0.0);
@@ -88,6 +89,14 @@ void InformationChannel::AddView(std::size_t v, double weight, const ViewHistogr
   const double inv = 1.0 / h.Total;
   const bool generalized = !this->TQ.empty();
   const std::size_t n = h.Cells.size();
+  // With w(v) = a(v) (ProjectedArea importance) q(o,v) = a(o,v) in every
+  // path, so that all give the same S0 and S1 to the bit; then S0 is the
+  // visible area, and the common case adds to one of the two only.
+  const bool areaWeighted = w == h.Total;
+  if (!areaWeighted || generalized || !this->Colors.empty())
+  {
+    this->SeparateS0();
+  }
   if (!(w > 0.0))
   {
     for (std::size_t k = 0; k < n; ++k)
@@ -115,13 +124,26 @@ void InformationChannel::AddView(std::size_t v, double weight, const ViewHistogr
         p[k] = areas[k0 + k] * inv;
       }
       Log2(p, lp, m);
-      for (std::size_t k = 0; k < m; ++k)
+      if (this->S0IsVisibleArea) // then areaWeighted
       {
-        const uint32_t o = cells[k0 + k];
-        va[o] += areas[k0 + k];
-        const double qov = w * p[k];
-        s0[o] += qov;
-        s1[o] += qov * lp[k];
+        for (std::size_t k = 0; k < m; ++k)
+        {
+          const uint32_t o = cells[k0 + k];
+          const double a = areas[k0 + k];
+          va[o] += a;
+          s1[o] += a * lp[k];
+        }
+      }
+      else
+      {
+        for (std::size_t k = 0; k < m; ++k)
+        {
+          const uint32_t o = cells[k0 + k];
+          va[o] += areas[k0 + k];
+          const double qov = areaWeighted ? areas[k0 + k] : w * p[k];
+          s0[o] += qov;
+          s1[o] += qov * lp[k];
+        }
       }
       // In four partial sums: one accumulator would make every addition
       // wait for the one before.
@@ -152,7 +174,7 @@ void InformationChannel::AddView(std::size_t v, double weight, const ViewHistogr
   {
     const uint32_t o = h.Cells[k];
     this->VisibleArea[o] += h.Areas[k];
-    const double qov = w * pov[k];
+    const double qov = areaWeighted ? h.Areas[k] : w * pov[k];
     this->S0[o] += qov;
     this->S1[o] += qov * lpov[k];
   }
@@ -168,7 +190,7 @@ void InformationChannel::AddView(std::size_t v, double weight, const ViewHistogr
     for (std::size_t k = 0; k < n; ++k)
     {
       const uint32_t o = h.Cells[k];
-      const double qov = w * pov[k];
+      const double qov = areaWeighted ? h.Areas[k] : w * pov[k];
       for (int c = 0; c < 3; ++c)
       {
         const double qc = qov * (1.0 - this->Colors[3 * v + c]);
@@ -179,9 +201,20 @@ void InformationChannel::AddView(std::size_t v, double weight, const ViewHistogr
   }
 }
 
+void InformationChannel::SeparateS0()
+{
+  if (this->S0IsVisibleArea)
+  {
+    this->S0 = this->VisibleArea;
+    this->S0IsVisibleArea = false;
+  }
+}
+
 void InformationChannel::SumAcrossProcesses(
   const std::function<void(double*, std::size_t)>& sum)
 {
+  // Every process sums the same arrays, whatever its views' weights were.
+  this->SeparateS0();
   for (std::vector<double>* a :
     { &this->Weights, &this->ViewArea, &this->S0, &this->S1, &this->TQ, &this->VisibleArea,
       &this->C0, &this->C1 })
@@ -195,6 +228,7 @@ void InformationChannel::SumAcrossProcesses(
 
 void InformationChannel::FinishCells()
 {
+  this->SeparateS0();
   const std::size_t nv = this->Weights.size();
   const std::size_t nc = this->S0.size();
   this->W = 0.0;

@@ -150,6 +150,8 @@ public:
 private:
   /// Whether view v's measures can come from AddView's sum p log2 p.
   bool MeasuresFromPass1(std::size_t v, double total) const;
+  /// S0 from VisibleArea, which it equals while every view had w(v) = a(v).
+  void SeparateS0();
 
   double Q = 1.0;
   std::vector<double> Weights, ViewArea, PV;
@@ -157,6 +159,8 @@ private:
   std::vector<double> ViewPLogP;
   std::vector<char> HasViewPLogP;
   std::vector<double> S0, S1, TQ, VisibleArea;
+  /// S0 is not kept apart (yet): it equals VisibleArea (see SeparateS0).
+  bool S0IsVisibleArea = true;
   std::vector<double> PO, LPO, PMI, IQ; ///< LPO = log2 p(o)
   double W = 0.0, MI = 0.0, MIQ = 0.0;
   std::vector<double> Colors;         ///< 3 per view, or empty

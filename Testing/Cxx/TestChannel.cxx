@@ -150,6 +150,86 @@ TEST(Channel, ViewMeasuresFromPass1)
   EXPECT_NEAR(viaViews, c.GetMutualInformation(), 1e-12);
 }
 
+// Projected-area importance (w(v) = a(v)) takes a shortcut: S0 is the visible
+// area until a view with another weight comes. Against the definitions,
+// computed directly, with such a view first, in the middle, or none.
+TEST(Channel, AreaWeightedViewsMatchTheDefinition)
+{
+  const std::size_t nc = 700, nv = 9;
+  std::vector<itao::ViewHistogram> views(nv);
+  uint64_t state = 777;
+  auto next = [&state]() {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    std::vector<uint32_t> cells;
+    std::vector<double> areas;
+    for (uint32_t o = 0; o < nc; ++o)
+    {
+      if (next() < 0.5)
+      {
+        cells.push_back(o);
+        areas.push_back(std::pow(10.0, -4.0 * next()));
+      }
+    }
+    views[v] = Hist(cells, areas);
+  }
+  for (int other = -1; other < static_cast<int>(nv); other += 4) // none, views 3 and 7
+  {
+    for (const double factor : { 0.0, 0.5 })
+    {
+      std::vector<double> w(nv);
+      for (std::size_t v = 0; v < nv; ++v)
+      {
+        w[v] = static_cast<int>(v) == other ? factor * views[v].Total : views[v].Total;
+      }
+      itao::InformationChannel c;
+      c.Initialize(nc, nv);
+      for (std::size_t v = 0; v < nv; ++v)
+      {
+        c.AddView(v, w[v], views[v]);
+      }
+      c.FinishCells();
+      // p(v) = w/W; p(o) = sum_v p(v) p(o|v); PMI = sum_v p(v|o) log2(p(v|o)/p(v)).
+      double W = 0.0;
+      for (double x : w)
+      {
+        W += x;
+      }
+      std::vector<double> po(nc, 0.0), va(nc, 0.0), pmi(nc, 0.0);
+      for (std::size_t v = 0; v < nv; ++v)
+      {
+        for (std::size_t k = 0; k < views[v].Cells.size(); ++k)
+        {
+          const uint32_t o = views[v].Cells[k];
+          po[o] += w[v] / W * views[v].Areas[k] / views[v].Total;
+          va[o] += views[v].Areas[k];
+        }
+      }
+      for (std::size_t v = 0; v < nv; ++v)
+      {
+        for (std::size_t k = 0; k < views[v].Cells.size() && w[v] > 0.0; ++k)
+        {
+          const uint32_t o = views[v].Cells[k];
+          const double pvo = w[v] / W * views[v].Areas[k] / views[v].Total / po[o];
+          pmi[o] += pvo * std::log2(pvo / (w[v] / W));
+        }
+      }
+      for (std::size_t o = 0; o < nc; ++o)
+      {
+        EXPECT_NEAR(c.GetVisibleArea()[o], va[o], 1e-13 * va[o]) << o;
+        if (po[o] > 0.0)
+        {
+          EXPECT_NEAR(c.GetCellProbabilities()[o], po[o], 1e-12 * po[o]) << other << " " << o;
+          EXPECT_NEAR(c.GetPMI()[o], pmi[o], 1e-11) << other << " " << factor << " " << o;
+        }
+      }
+    }
+  }
+}
+
 TEST(Channel, UniformIgnoresViewArea)
 {
   // Uniform importance with view 1's areas doubled: p(O|v) and p(v) are unchanged.
