@@ -516,7 +516,8 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     analytic && estimator.GetNumberOfSamples() <= 2 * input.Triangles.GetNumberOfTriangles();
   const std::size_t visibilityWords = useBits ? estimator.GetNumberOfVisibilityWords() : 0;
   const std::size_t bitsBytes = tracks.size() * nv * visibilityWords * sizeof(uint64_t);
-  const bool bitsCached = useBits && bitsBytes <= opt.CacheLimitBytes;
+  // (dropped once the histograms are sure to fit: see `process`)
+  bool bitsCached = useBits && bitsBytes <= opt.CacheLimitBytes;
   // what the histograms may take besides the bits
   const std::size_t histogramBudget = opt.CacheLimitBytes - (bitsCached ? bitsBytes : 0);
   std::size_t cacheBytes = 0, histogramsKept = 0;
@@ -651,6 +652,18 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
           for (auto& u : tracks)
           {
             u.Cache->Clear();
+          }
+        }
+        else if (bitsCached && histogramsKept == 8 && expected <= histogramBudget / 10 * 7)
+        {
+          // Conversely, when the first views say that the histograms fit
+          // with room to spare, the bits stop: recording them costs Build
+          // about 5 %, for nothing. Should the histograms still outgrow the
+          // budget, the later passes render the views again.
+          bitsCached = false;
+          for (auto& u : tracks)
+          {
+            std::vector<uint64_t>().swap(u.Visibility);
           }
         }
       }
