@@ -7,6 +7,10 @@
 #include <cmath>
 #include <cstdint>
 
+#if ITAO_HAVE_AVX2_DISPATCH
+#include <immintrin.h>
+#endif
+
 
 namespace itao
 {
@@ -485,6 +489,69 @@ struct MarkKernel
   }
 };
 
+#if ITAO_HAVE_AVX2_DISPATCH
+/// For each 8-bit mask, the lanes whose bit is set, first (then the others).
+struct CompressTable
+{
+  alignas(32) uint32_t Lanes[256][8];
+  CompressTable()
+  {
+    for (int m = 0; m < 256; ++m)
+    {
+      int k = 0;
+      for (int b = 0; b < 8; ++b)
+      {
+        if (m & (1 << b))
+        {
+          this->Lanes[m][k++] = static_cast<uint32_t>(b);
+        }
+      }
+      for (int b = 0; k < 8; ++b)
+      {
+        if (!(m & (1 << b)))
+        {
+          this->Lanes[m][k++] = static_cast<uint32_t>(b);
+        }
+      }
+    }
+  }
+};
+
+/*
+ * The one-sample triangles' entries, eight samples at a time: the visible
+ * ones (weight > 0) packed to the front with a lane permutation, as the
+ * scalar loop appends them (it stores every sample and advances past the
+ * visible ones), and the weights summed into partial[s % 4] in the same
+ * order. Writes up to eight entries past the last visible one (the buffers
+ * hold `count` entries). Returns the samples done, a multiple of eight.
+ */
+__attribute__((target("avx2"))) std::size_t AppendSinglesAVX2(const float* visible,
+  const uint32_t* triangle, std::size_t count, uint32_t* cells, double* areas, std::size_t& out,
+  double partial[4])
+{
+  static const CompressTable table;
+  __m256d sum = _mm256_loadu_pd(partial);
+  std::size_t s = 0;
+  for (; s + 8 <= count; s += 8)
+  {
+    const __m256 w = _mm256_loadu_ps(visible + s);
+    const int mask = _mm256_movemask_ps(_mm256_cmp_ps(w, _mm256_setzero_ps(), _CMP_GT_OQ));
+    const __m256i lanes = _mm256_load_si256(reinterpret_cast<const __m256i*>(table.Lanes[mask]));
+    const __m256i t = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(triangle + s));
+    _mm256_storeu_si256(
+      reinterpret_cast<__m256i*>(cells + out), _mm256_permutevar8x32_epi32(t, lanes));
+    const __m256 packed = _mm256_permutevar8x32_ps(w, lanes);
+    _mm256_storeu_pd(areas + out, _mm256_cvtps_pd(_mm256_castps256_ps128(packed)));
+    _mm256_storeu_pd(areas + out + 4, _mm256_cvtps_pd(_mm256_extractf128_ps(packed, 1)));
+    out += static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(mask)));
+    sum = _mm256_add_pd(sum, _mm256_cvtps_pd(_mm256_castps256_ps128(w)));
+    sum = _mm256_add_pd(sum, _mm256_cvtps_pd(_mm256_extractf128_ps(w, 1)));
+  }
+  _mm256_storeu_pd(partial, sum);
+  return s;
+}
+#endif
+
 template <int Mode>
 void Samples(const ViewConstants& c, const SampleArrays& a, bool identity)
 {
@@ -662,7 +729,14 @@ void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, 
     // addition wait for the last).
     const std::size_t singles = this->NumberOfSingles;
     double partial[4] = { 0.0, 0.0, 0.0, 0.0 };
-    for (std::size_t s = 0; s < singles; ++s)
+    std::size_t first = 0;
+#if ITAO_HAVE_AVX2_DISPATCH
+    if (UseAVX2())
+    {
+      first = AppendSinglesAVX2(visibleWeights, sampleTriangle, singles, outCells, outAreas, out, partial);
+    }
+#endif
+    for (std::size_t s = first; s < singles; ++s)
     {
       const double a = visibleWeights[s];
       outCells[out] = sampleTriangle[s];

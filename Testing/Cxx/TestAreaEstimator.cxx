@@ -449,13 +449,15 @@ TEST(AnalyticAreaEstimator, VectorPathsAgreeBitForBit)
         const double dir[3] = { 0.2, -0.4, 0.9 };
         const Camera cam = itao::MakeCamera(dir, 3.0, proj, 80);
         std::vector<double> runs[2];
+        double totals[2];
         for (int k = 0; k < 2; ++k)
         {
           AVX2Setting setting(k == 0);
-          runs[k] = Analytic(*backend, scene, cells, nc, cam, solidAngle, false, true);
+          runs[k] = Analytic(*backend, scene, cells, nc, cam, solidAngle, false, true, &totals[k]);
         }
         EXPECT_EQ(runs[0], runs[1]) << "projection " << int(proj) << " solid angle " << solidAngle
                                     << " identity " << identity;
+        EXPECT_EQ(totals[0], totals[1]);
         EXPECT_GT(Sum(runs[0]), 0.0);
       }
     }
