@@ -239,6 +239,8 @@ struct SampleArrays
   const uint64_t* bitsIn; ///< not null: the visibility from a previous Build
   uint64_t* bitsOut;      ///< not null: where Build writes the visibility
   float* visible;
+  /// Not null: each sample's pixel (i | j << 16), as MarkBlocks found it
+  const uint32_t* given;
 };
 
 /*
@@ -255,14 +257,14 @@ struct SampleArrays
  * would be branches. The arrays are passed as restrict parameters, which is
  * what lets the compiler drop its aliasing checks.
  */
-template <int Mode, bool Identity, bool FromBits>
+template <int Mode, bool Identity, bool FromBits, bool Given>
 ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns,
   const float* __restrict px, const float* __restrict py, const float* __restrict pz,
   const float* __restrict nx, const float* __restrict ny, const float* __restrict nz,
   const float* __restrict sn, const uint32_t* __restrict sampleTriangle,
   const uint32_t* __restrict cellOf, const uint32_t* __restrict image,
   const float* __restrict pixelDepths, const uint64_t* __restrict bitsIn,
-  uint64_t* __restrict bitsOut, float* __restrict visible)
+  uint64_t* __restrict bitsOut, float* __restrict visible, const uint32_t* __restrict given)
 {
   const ViewConstants projection = c; // a local copy: nothing the loop stores can alias it
   const float E0 = c.E[0], E1 = c.E[1], E2 = c.E[2], F0 = c.F[0], F1 = c.F[1], F2 = c.F[2];
@@ -298,7 +300,20 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
       // The pixel the point falls in.
       float iz;
       int32_t i, j;
-      ProjectToPixel<Mode>(projection, r0, r1, r2, iz, i, j);
+      if (Given)
+      {
+        // MarkBlocks' pixel (ProjectToPixel's, to the bit), and 1 / depth
+        // as ProjectToPixel has it where the weight needs it
+        i = static_cast<int32_t>(given[s] & 0xFFFFu);
+        j = static_cast<int32_t>(given[s] >> 16);
+        iz = Mode == PerspectivePixels
+          ? 1.0f / std::max(r0 * F0 + r1 * F1 + r2 * F2, 1e-6f)
+          : 1.0f;
+      }
+      else
+      {
+        ProjectToPixel<Mode>(projection, r0, r1, r2, iz, i, j);
+      }
       const float anr = std::fabs(nr), norm = sn[s];
       const bool front = nr < 0.0f;
       pixel[k] = static_cast<uint32_t>(j * R + i);
@@ -402,13 +417,13 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
 }
 
 /// The sample loop as a kernel of RunVectorised.
-template <int Mode, bool Identity, bool FromBits>
+template <int Mode, bool Identity, bool FromBits, bool Given>
 struct SampleKernel
 {
   static ITAO_ALWAYS_INLINE inline void Run(const ViewConstants& c, const SampleArrays& a)
   {
-    SampleLoop<Mode, Identity, FromBits>(c, a.ns, a.px, a.py, a.pz, a.nx, a.ny, a.nz, a.sn,
-      a.sampleTriangle, a.cellOf, a.image, a.pixelDepths, a.bitsIn, a.bitsOut, a.visible);
+    SampleLoop<Mode, Identity, FromBits, Given>(c, a.ns, a.px, a.py, a.pz, a.nx, a.ny, a.nz, a.sn,
+      a.sampleTriangle, a.cellOf, a.image, a.pixelDepths, a.bitsIn, a.bitsOut, a.visible, a.given);
   }
 };
 
@@ -444,13 +459,14 @@ struct MarkArrays
   const float *px, *py, *pz;
   int shift, perRow;
   uint8_t* blocks;
+  uint32_t* pixels; ///< not null: each sample's pixel, i | j << 16
 };
 
 /*
  * The block of each sample's pixel, a chunk at a time: the projection
  * vectorises into an index array, the stores (which would not) follow.
  */
-template <int Mode>
+template <int Mode, bool Keep>
 ITAO_ALWAYS_INLINE inline void MarkLoop(const ViewConstants& c, const MarkArrays& a)
 {
   constexpr std::size_t Chunk = 1024;
@@ -461,6 +477,7 @@ ITAO_ALWAYS_INLINE inline void MarkLoop(const ViewConstants& c, const MarkArrays
   const float* __restrict px = a.px;
   const float* __restrict py = a.py;
   const float* __restrict pz = a.pz;
+  uint32_t* __restrict pixels = a.pixels;
   for (std::size_t s0 = 0; s0 < a.ns; s0 += Chunk)
   {
     const std::size_t m = std::min(Chunk, a.ns - s0);
@@ -471,6 +488,10 @@ ITAO_ALWAYS_INLINE inline void MarkLoop(const ViewConstants& c, const MarkArrays
       int32_t i, j;
       ProjectToPixel<Mode>(projection, px[s] - E0, py[s] - E1, pz[s] - E2, iz, i, j);
       index[k] = (j >> shift) * perRow + (i >> shift);
+      if (Keep)
+      {
+        pixels[s] = static_cast<uint32_t>(i) | (static_cast<uint32_t>(j) << 16);
+      }
     }
     for (std::size_t k = 0; k < m; ++k)
     {
@@ -485,7 +506,14 @@ struct MarkKernel
 {
   static ITAO_ALWAYS_INLINE inline void Run(const ViewConstants& c, const MarkArrays& a)
   {
-    MarkLoop<Mode>(c, a);
+    if (a.pixels)
+    {
+      MarkLoop<Mode, true>(c, a);
+    }
+    else
+    {
+      MarkLoop<Mode, false>(c, a);
+    }
   }
 };
 
@@ -558,23 +586,35 @@ void Samples(const ViewConstants& c, const SampleArrays& a, bool identity)
   // From bits the cells do not matter: one instance for both.
   if (a.bitsIn)
   {
-    RunVectorised<SampleKernel<Mode, true, true>>(c, a);
+    RunVectorised<SampleKernel<Mode, true, true, false>>(c, a);
+  }
+  else if (identity && a.given)
+  {
+    RunVectorised<SampleKernel<Mode, true, false, true>>(c, a);
   }
   else if (identity)
   {
-    RunVectorised<SampleKernel<Mode, true, false>>(c, a);
+    RunVectorised<SampleKernel<Mode, true, false, false>>(c, a);
+  }
+  else if (a.given)
+  {
+    RunVectorised<SampleKernel<Mode, false, false, true>>(c, a);
   }
   else
   {
-    RunVectorised<SampleKernel<Mode, false, false>>(c, a);
+    RunVectorised<SampleKernel<Mode, false, false, false>>(c, a);
   }
 }
 } // namespace
 
-void AnalyticAreaEstimator::MarkBlocks(
-  const Camera& cam, int blockSize, std::vector<uint8_t>& blocks) const
+void AnalyticAreaEstimator::MarkBlocks(const Camera& cam, int blockSize,
+  std::vector<uint8_t>& blocks, std::vector<uint32_t>* pixels) const
 {
   const int R = cam.Resolution;
+  if (pixels)
+  {
+    pixels->clear(); // filled below, unless every block is set
+  }
   int shift = 0;
   while (shift < 16 && (1 << shift) < blockSize)
   {
@@ -599,6 +639,12 @@ void AnalyticAreaEstimator::MarkBlocks(
   a.shift = shift;
   a.perRow = perRow;
   a.blocks = blocks.data();
+  a.pixels = nullptr;
+  if (pixels)
+  {
+    pixels->resize(a.ns);
+    a.pixels = pixels->data();
+  }
   if (cam.Proj == Projection::Perspective)
   {
     RunVectorised<MarkKernel<PerspectiveSolidAngle>>(c, a); // the pixel does not depend on the weighting
@@ -610,19 +656,21 @@ void AnalyticAreaEstimator::MarkBlocks(
 }
 
 void AnalyticAreaEstimator::Build(const Camera& cam, const uint32_t* image, const float* depth,
-  std::vector<double>& scratch, ViewHistogram& h, uint64_t* visibility) const
+  std::vector<double>& scratch, ViewHistogram& h, uint64_t* visibility,
+  const uint32_t* pixels) const
 {
-  this->BuildFrom(cam, image, depth, nullptr, visibility, scratch, h);
+  this->BuildFrom(cam, image, depth, nullptr, visibility, pixels, scratch, h);
 }
 
 void AnalyticAreaEstimator::Rebuild(const Camera& cam, const uint64_t* visibility,
   std::vector<double>& scratch, ViewHistogram& h) const
 {
-  this->BuildFrom(cam, nullptr, nullptr, visibility, nullptr, scratch, h);
+  this->BuildFrom(cam, nullptr, nullptr, visibility, nullptr, nullptr, scratch, h);
 }
 
 void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, const float* depth,
-  const uint64_t* bitsIn, uint64_t* bitsOut, std::vector<double>& scratch, ViewHistogram& h) const
+  const uint64_t* bitsIn, uint64_t* bitsOut, const uint32_t* pixels, std::vector<double>& scratch,
+  ViewHistogram& h) const
 {
   thread_local BuildBuffers buffers;
   const std::size_t ns = this->SampleTriangle.size();
@@ -696,6 +744,7 @@ void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, 
   arrays.bitsIn = bitsIn;
   arrays.bitsOut = bitsOut;
   arrays.visible = buffers.Visible.data();
+  arrays.given = bitsIn ? nullptr : pixels;
   const bool identity = this->IdentityCells;
   if (!perspective)
   {

@@ -72,11 +72,14 @@ public:
    * a(o,v) of the view `cam` from its id image and, when not null, the
    * backend's signed depth image (VisibilityBackend::RenderWithDepth; without
    * it the depths come from the planes of the triangles the pixels show).
-   * `scratch` (size = cells, zeroed) is left zeroed. Thread-safe for
-   * distinct scratch arrays.
+   * `scratch` (size = cells, zeroed) is left zeroed. `pixels`, when not
+   * null, are the samples' pixels that MarkBlocks found for this same camera:
+   * Build then does not project the samples again (the same areas to the
+   * bit). Thread-safe for distinct scratch arrays.
    */
   void Build(const Camera& cam, const uint32_t* image, const float* depth,
-    std::vector<double>& scratch, ViewHistogram& h, uint64_t* visibility = nullptr) const;
+    std::vector<double>& scratch, ViewHistogram& h, uint64_t* visibility = nullptr,
+    const uint32_t* pixels = nullptr) const;
 
   /**
    * With `visibility` (GetNumberOfVisibilityWords() words) Build also keeps
@@ -98,17 +101,20 @@ public:
    * of a sample, 0 elsewhere. Build then gives the same areas from an image
    * whose other blocks were never rendered
    * (VisibilityBackend::RenderWithDepthAndJob). With a block size that is not
-   * a power of two every block is set. Thread-safe.
+   * a power of two every block is set. With `pixels`, also each sample's
+   * pixel (i | j << 16, GetNumberOfSamples() of them) for Build; left empty
+   * when every block is set without projecting. Thread-safe.
    */
-  void MarkBlocks(const Camera& cam, int blockSize, std::vector<uint8_t>& blocks) const;
+  void MarkBlocks(const Camera& cam, int blockSize, std::vector<uint8_t>& blocks,
+    std::vector<uint32_t>* pixels = nullptr) const;
 
   /// Number of sample points (>= number of non-degenerate triangles).
   std::size_t GetNumberOfSamples() const { return this->SampleTriangle.size(); }
 
 private:
   void BuildFrom(const Camera& cam, const uint32_t* image, const float* depth,
-    const uint64_t* bitsIn, uint64_t* bitsOut, std::vector<double>& scratch,
-    ViewHistogram& h) const;
+    const uint64_t* bitsIn, uint64_t* bitsOut, const uint32_t* pixels,
+    std::vector<double>& scratch, ViewHistogram& h) const;
 
   // Per triangle: area vector N = (b - a) x (c - a) / 2 and D = N . centroid.
   std::vector<float> Planes;      // 4 per triangle

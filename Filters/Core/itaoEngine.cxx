@@ -531,11 +531,15 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   };
   // a(o,v) of view v from its id image (with the analytic estimator also
   // into `bits` when not null).
+  // The samples' pixels of the view the running job builds, when the block
+  // marking found them (see `pipeline`); null otherwise.
+  const uint32_t* jobPixels = nullptr;
   auto histogram = [&](std::size_t v, const uint32_t* image, const std::vector<float>& depth,
                      ViewHistogram& out, uint64_t* bits) {
     if (analytic)
     {
-      estimator.Build(camera(v), image, depth.empty() ? nullptr : depth.data(), scratch, out, bits);
+      estimator.Build(
+        camera(v), image, depth.empty() ? nullptr : depth.data(), scratch, out, bits, jobPixels);
     }
     else
     {
@@ -692,6 +696,14 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     // one (the mask of view v is made while view v - 1 renders).
     const int blockSize = shared && analytic ? ts[0]->Backend->GetBlockSize() : 0;
     std::vector<uint8_t> blocks, nextBlocks;
+    // The samples' pixels that the marking found, for Build (which then does
+    // not project the samples again): those of view v go with its blocks.
+    std::vector<uint32_t> pixels, nextPixels;
+    auto runJob = [&](std::size_t v, const std::vector<uint32_t>& found) {
+      jobPixels = found.empty() ? nullptr : found.data();
+      job(v);
+      jobPixels = nullptr;
+    };
     auto nextOwned = [&](std::size_t v) {
       for (++v; v < nv && !owns(v); ++v)
       {
@@ -703,7 +715,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       const std::size_t first = owns(0) ? 0 : nextOwned(0);
       if (first < nv)
       {
-        estimator.MarkBlocks(camera(first), blockSize, blocks);
+        estimator.MarkBlocks(camera(first), blockSize, blocks, &pixels);
       }
     }
     bool ok = true;
@@ -725,16 +737,17 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
           side = [&, pending, pendingView, marks, next]() {
             if (pending)
             {
-              job(pendingView);
+              runJob(pendingView, nextPixels); // the pending view's (swapped there)
             }
             if (marks)
             {
-              estimator.MarkBlocks(camera(next), blockSize, nextBlocks);
+              estimator.MarkBlocks(camera(next), blockSize, nextBlocks, &nextPixels);
             }
           };
         }
         ok = render(*ts[0], v, side, blockSize > 0 ? blocks.data() : nullptr);
         blocks.swap(nextBlocks);
+        pixels.swap(nextPixels);
         pending = false;
       }
       else
@@ -770,7 +783,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     }
     if (ok && pending)
     {
-      job(pendingView);
+      runJob(pendingView, nextPixels);
     }
     finishProcessing();
     for (Track* t : ts)

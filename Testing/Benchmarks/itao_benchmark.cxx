@@ -139,6 +139,7 @@ int Stages(const itao::Scene& scene, itao::VisibilityBackend& be, const std::vec
   std::vector<uint64_t> bits(words * views);
   std::vector<double> scratch(nt, 0.0);
   std::vector<uint8_t> blocks;
+  std::vector<uint32_t> samplePixels; // as in the filter: the marking's pixels go to Build
   itao::ViewHistogram h;
   itao::InformationChannel channel;
   // the cache: every view's areas and cells, one after the other
@@ -160,10 +161,11 @@ int Stages(const itao::Scene& scene, itao::VisibilityBackend& be, const std::vec
     {
       const itao::Camera cam = camera(v);
       double t = Now();
-      estimator.MarkBlocks(cam, be.GetBlockSize() > 0 ? be.GetBlockSize() : 4, blocks);
+      estimator.MarkBlocks(cam, be.GetBlockSize() > 0 ? be.GetBlockSize() : 4, blocks, &samplePixels);
       double u = Now();
       sum[0] += u - t;
-      estimator.Build(cam, &images[pixels * v], depthOf(v), scratch, h, &bits[words * v]);
+      estimator.Build(cam, &images[pixels * v], depthOf(v), scratch, h, &bits[words * v],
+        samplePixels.empty() ? nullptr : samplePixels.data());
       t = Now();
       sum[1] += t - u;
       channel.AddView(v, h.Total, h);

@@ -494,8 +494,12 @@ TEST(AnalyticAreaEstimator, MarkedBlocksGiveTheFullImagesAreas)
       ForEachMappingAndPath(nt, [&](const std::vector<uint32_t>& cells, std::size_t nc) {
         AnalyticAreaEstimator estimator;
         estimator.Initialize(*scene, cells, nc, cam, v % 3 != 0, false);
-        std::vector<uint8_t> blocks;
-        estimator.MarkBlocks(cam, bs, blocks);
+        std::vector<uint8_t> blocks, again;
+        std::vector<uint32_t> pixels;
+        estimator.MarkBlocks(cam, bs, blocks, &pixels);
+        estimator.MarkBlocks(cam, bs, again);
+        EXPECT_EQ(blocks, again);
+        ASSERT_EQ(pixels.size(), estimator.GetNumberOfSamples());
         const int perRow = (R + bs - 1) / bs;
         ASSERT_EQ(blocks.size(), static_cast<std::size_t>(perRow) * perRow);
         std::size_t set = 0;
@@ -514,6 +518,18 @@ TEST(AnalyticAreaEstimator, MarkedBlocksGiveTheFullImagesAreas)
         EXPECT_EQ(hFull.Cells, hPart.Cells) << v;
         EXPECT_EQ(hFull.Areas, hPart.Areas) << v;
         EXPECT_EQ(hFull.Total, hPart.Total) << v;
+        // With the marking's pixels Build does not project the samples
+        // again: the same histogram and visibility bits to the bit.
+        ViewHistogram hGiven;
+        const std::size_t words = estimator.GetNumberOfVisibilityWords();
+        std::vector<uint64_t> bitsFull(words), bitsGiven(words);
+        estimator.Build(cam, full.data(), dfull.data(), scratch, hFull, bitsFull.data());
+        estimator.Build(
+          cam, part.data(), dpart.data(), scratch, hGiven, bitsGiven.data(), pixels.data());
+        EXPECT_EQ(hFull.Cells, hGiven.Cells) << v;
+        EXPECT_EQ(hFull.Areas, hGiven.Areas) << v;
+        EXPECT_EQ(hFull.Total, hGiven.Total) << v;
+        EXPECT_EQ(bitsFull, bitsGiven) << v;
         EXPECT_GT(hFull.Total, 0.0);
       });
     }
@@ -522,8 +538,10 @@ TEST(AnalyticAreaEstimator, MarkedBlocksGiveTheFullImagesAreas)
     AnalyticAreaEstimator estimator;
     estimator.Initialize(*scene, Identity(nt), nt, cam, true, false);
     std::vector<uint8_t> blocks;
-    estimator.MarkBlocks(cam, 3, blocks);
+    std::vector<uint32_t> pixels(5, 7u);
+    estimator.MarkBlocks(cam, 3, blocks, &pixels);
     EXPECT_EQ(blocks, std::vector<uint8_t>(100, 1));
+    EXPECT_TRUE(pixels.empty()) << "no pixels where nothing was projected";
   }
 }
 
