@@ -120,9 +120,11 @@ void AnalyticAreaEstimator::Initialize(const Scene& scene,
   // The triangles with one sample first (most of them on fine meshes: their
   // areas need no summing), then the others, each one's samples together.
   this->NumberOfSingles = 0;
+  this->NumberOfMultiples = 0;
   for (std::size_t t = 0; t < nt; ++t)
   {
     this->NumberOfSingles += m[t] == 1;
+    this->NumberOfMultiples += m[t] > 1;
   }
   std::vector<uint32_t> order;
   order.reserve(nt);
@@ -765,10 +767,9 @@ void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, 
   // The samples of a triangle are consecutive; sum them, then add the
   // triangle to its cell. With one cell per triangle every cell comes once
   // and needs no scratch.
-  h.Cells.resize(std::min(ns, std::max<std::size_t>(nt, this->NumberOfCells)));
-  h.Areas.resize(h.Cells.size());
-  uint32_t* __restrict outCells = h.Cells.data();
-  double* __restrict outAreas = h.Areas.data();
+  // The histogram is sized to what it may hold before it is filled, not to
+  // every triangle: growing a vector zeroes its new elements, and the
+  // histogram shrinks to the visible cells after each view.
   std::size_t out = 0;
   double total = 0.0;
   if (identity)
@@ -777,6 +778,16 @@ void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, 
     // branch; the total in four partial sums (a single one would make each
     // addition wait for the last).
     const std::size_t singles = this->NumberOfSingles;
+    std::size_t visibleSingles = 0;
+    for (std::size_t s = 0; s < singles; ++s)
+    {
+      visibleSingles += visibleWeights[s] > 0.0f;
+    }
+    // (plus eight: AppendSinglesAVX2 stores eight entries at a time)
+    h.Cells.resize(visibleSingles + this->NumberOfMultiples + 8);
+    h.Areas.resize(h.Cells.size());
+    uint32_t* __restrict outCells = h.Cells.data();
+    double* __restrict outAreas = h.Areas.data();
     double partial[4] = { 0.0, 0.0, 0.0, 0.0 };
     std::size_t first = 0;
 #if ITAO_HAVE_AVX2_DISPATCH
@@ -839,6 +850,10 @@ void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, 
       run += visibleWeights[s];
     }
     flush(runCell, run);
+    h.Cells.resize(n);
+    h.Areas.resize(n);
+    uint32_t* __restrict outCells = h.Cells.data();
+    double* __restrict outAreas = h.Areas.data();
     for (std::size_t k = 0; k < n; ++k)
     {
       double& slot = sums[cells[k]];

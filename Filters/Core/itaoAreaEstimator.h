@@ -126,6 +126,7 @@ private:
   std::vector<float> X, Y, Z, NX, NY, NZ, SN;
   std::vector<uint32_t> SampleTriangle;
   std::size_t NumberOfSingles = 0; ///< the first samples, of one-sample triangles
+  std::size_t NumberOfMultiples = 0; ///< triangles of several samples (after the singles)
   std::vector<uint32_t> TriangleCell;
   std::size_t NumberOfCells = 0;
   bool IdentityCells = true; ///< triangle t is cell t
