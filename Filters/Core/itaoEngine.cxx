@@ -147,10 +147,23 @@ public:
     {
       bits = reinterpret_cast<uint64_t*>(p);
       std::fill(bits, bits + words, uint64_t(0));
+      // The cells ascend: each word is put together in a register and stored
+      // once (setting bits in memory one by one made every entry wait for
+      // the store before it).
+      std::size_t current = cells[0] >> 6;
+      uint64_t word = 0;
       for (std::size_t e = 0; e < k; ++e)
       {
-        bits[cells[e] >> 6] |= uint64_t(1) << (cells[e] & 63);
+        const std::size_t w = cells[e] >> 6;
+        if (w != current)
+        {
+          bits[current] = word;
+          word = 0;
+          current = w;
+        }
+        word |= uint64_t(1) << (cells[e] & 63);
       }
+      bits[current] = word;
       p += words * sizeof(uint64_t);
       view.Words = words;
     }
