@@ -480,6 +480,9 @@ ITAO_ALWAYS_INLINE inline void MarkLoop(const ViewConstants& c, const MarkArrays
   const float* __restrict py = a.py;
   const float* __restrict pz = a.pz;
   uint32_t* __restrict pixels = a.pixels;
+  // A local copy: through `a`, every byte stored below could have changed
+  // the pointer, which was then loaded again for each store.
+  uint8_t* __restrict blocks = a.blocks;
   for (std::size_t s0 = 0; s0 < a.ns; s0 += Chunk)
   {
     const std::size_t m = std::min(Chunk, a.ns - s0);
@@ -497,7 +500,7 @@ ITAO_ALWAYS_INLINE inline void MarkLoop(const ViewConstants& c, const MarkArrays
     }
     for (std::size_t k = 0; k < m; ++k)
     {
-      a.blocks[index[k]] = 1;
+      blocks[index[k]] = 1;
     }
   }
 }
