@@ -282,7 +282,8 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
   // emulated gather, test) that the out-of-order window could not overlap
   // with the next one's.
   constexpr std::size_t Chunk = 256;
-  alignas(64) uint32_t pixel[Chunk];
+  alignas(64) uint32_t pixel[Chunk], shownId[Chunk];
+  alignas(64) float shownDepth[Chunk];
   static_assert(Chunk % 64 == 0, "whole words of visibility bits per chunk");
   alignas(64) float weight[Chunk], numerator[Chunk], denominator[Chunk], sheet[Chunk],
     facing[Chunk];
@@ -373,15 +374,22 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
       }
       continue;
     }
+    // The look-ups on their own: vectorised together with the test below,
+    // the emulated gathers ran out of registers and spilled most of the loop.
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      const uint32_t p = pixel[k];
+      shownId[k] = image[p];
+      shownDepth[k] = pixelDepths[p]; // undefined on background, then unused
+    }
     for (std::size_t k = 0; k < m; ++k)
     {
       const std::size_t s = s0 + k;
-      const uint32_t p = pixel[k];
       const bool front = facing[k] > 0.0f;
       const float tolerance = sheet[k];
       const uint32_t t = sampleTriangle[s];
-      const uint32_t q = image[p] - 1u; // background (0) wraps to 2^32 - 1
-      const float dq = pixelDepths[p];  // undefined on background, then unused
+      const uint32_t q = shownId[k] - 1u; // background (0) wraps to 2^32 - 1
+      const float dq = shownDepth[k];
       const bool hit = q < nt;
       bool shown = (q == t) | (!hit & front);
       if (!Identity)
