@@ -317,7 +317,10 @@ struct Track
   std::unique_ptr<HistogramCache> Cache;
   /// Analytic estimator: each view's visibility bits (AnalyticAreaEstimator::
   /// Rebuild), in place of the histograms, when they fit the cache budget.
-  std::vector<uint64_t> Visibility;
+  /// Not zeroed: Build writes every word of the views it records, and the
+  /// pages of the others are never touched (on the bunny the bits stop
+  /// after eight views: see `process`).
+  std::unique_ptr<uint64_t[]> Visibility;
   InformationChannel Channel;
 };
 
@@ -537,10 +540,10 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   bool histogramsCached = true;
   for (auto& t : tracks)
   {
-    t.Visibility.assign(bitsCached ? nv * visibilityWords : 0, 0);
+    t.Visibility.reset(bitsCached ? new uint64_t[nv * visibilityWords] : nullptr);
   }
   auto visibilityOf = [&](Track& t, std::size_t v) -> uint64_t* {
-    return bitsCached ? t.Visibility.data() + v * visibilityWords : nullptr;
+    return bitsCached ? t.Visibility.get() + v * visibilityWords : nullptr;
   };
   // a(o,v) of view v from its id image (with the analytic estimator also
   // into `bits` when not null).
@@ -680,7 +683,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
           bitsCached = false;
           for (auto& u : tracks)
           {
-            std::vector<uint64_t>().swap(u.Visibility);
+            u.Visibility.reset();
           }
         }
       }
