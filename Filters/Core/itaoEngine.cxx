@@ -133,6 +133,11 @@ public:
     {
       this->NewBlock(used);
     }
+    if (!this->FirstView.empty()) // (no block yet: an empty view, which takes no room)
+    {
+      this->FirstView.back() = std::min(this->FirstView.back(), v);
+      this->LastView.back() = std::max(this->LastView.back(), v);
+    }
     unsigned char* p = this->Next;
     View& view = this->Views[v];
     view = View();
@@ -254,25 +259,53 @@ public:
     out.Total = view.Total;
   }
 
+  /**
+   * Frees the blocks that hold only views in [first, last), which must not
+   * be read again. Threads may release disjoint ranges at once (not while
+   * views are added): unmapping takes the kernel longer than most of what
+   * the last pass does, so the pass's threads do it as they finish.
+   */
+  void Release(std::size_t first, std::size_t last)
+  {
+    for (std::size_t b = 0; b < this->Blocks.size(); ++b)
+    {
+      if (this->Blocks[b] && this->FirstView[b] >= first && this->LastView[b] < last)
+      {
+        this->Free(b);
+      }
+    }
+  }
+
   /// Frees everything.
   void Clear()
   {
     for (std::size_t b = 0; b < this->Blocks.size(); ++b)
     {
-#if defined(__linux__)
-      munmap(this->Blocks[b], this->Sizes[b]);
-#else
-      std::free(this->Blocks[b]);
-#endif
+      if (this->Blocks[b])
+      {
+        this->Free(b);
+      }
     }
     this->Blocks.clear();
     this->Sizes.clear();
+    this->FirstView.clear();
+    this->LastView.clear();
     this->Views.assign(this->Views.size(), View());
     this->Next = nullptr;
     this->Left = 0;
   }
 
 private:
+  void Free(std::size_t b)
+  {
+#if defined(__linux__)
+    munmap(this->Blocks[b], this->Sizes[b]);
+#else
+    std::free(this->Blocks[b]);
+#endif
+    this->Blocks[b] = nullptr;
+  }
+
   void NewBlock(std::size_t need)
   {
     constexpr std::size_t Page = 4096;
@@ -294,6 +327,8 @@ private:
 #endif
     this->Sizes.push_back(size);
     this->Blocks.push_back(block);
+    this->FirstView.push_back(std::numeric_limits<std::size_t>::max());
+    this->LastView.push_back(0);
     this->Next = static_cast<unsigned char*>(block);
     this->Left = size;
   }
@@ -301,6 +336,7 @@ private:
   std::vector<View> Views;
   std::vector<void*> Blocks;
   std::vector<std::size_t> Sizes;
+  std::vector<std::size_t> FirstView, LastView; ///< of the views each block holds
   unsigned char* Next = nullptr;
   std::size_t Left = 0;
 };
@@ -879,6 +915,9 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       // Read-only over the cache: split the views across the hardware threads.
       const std::size_t nt =
         std::max<std::size_t>(1, std::min<std::size_t>(std::thread::hardware_concurrency(), nv));
+      // When nothing reads the histograms after this pass, each thread takes
+      // a range of views and frees the cache's blocks it is done with.
+      const bool lastRead = histogramsCached && !needsSelection && !opt.ComputeSaliency;
       std::vector<std::thread> workers;
       for (std::size_t k = 0; k < nt; ++k)
       {
@@ -886,7 +925,8 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
           // Each thread its own histogram and (zeroed) scratch for Rebuild.
           ViewHistogram rebuilt;
           std::vector<double> own(histogramsCached ? 0 : nc, 0.0);
-          for (std::size_t v = k; v < nv; v += nt)
+          const std::size_t begin = k * nv / nt, end = (k + 1) * nv / nt;
+          for (std::size_t v = begin; v < end; ++v)
           {
             if (owns(v) && !histogramsCached)
             {
@@ -907,6 +947,10 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
                 measure(v, rebuilt);
               }
             }
+          }
+          if (lastRead)
+          {
+            t.Cache->Release(begin, end);
           }
         });
       }
