@@ -41,6 +41,40 @@ itao::ViewHistogram Hist(std::vector<uint32_t> cells, std::vector<double> areas)
 const std::vector<itao::ViewHistogram> Views = { Hist({ 0, 1 }, { 2, 2 }),
   Hist({ 1, 2 }, { 1, 3 }), Hist({}, {}) };
 
+/// A linear congruential generator of doubles in [0, 1), for reproducible random views.
+struct Random
+{
+  uint64_t State;
+  double operator()()
+  {
+    this->State = this->State * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(this->State >> 11) / 9007199254740992.0;
+  }
+};
+
+/// `nv` views of `nc` cells, each cell seen with probability `density`,
+/// with areas spread over `decades` powers of ten.
+std::vector<itao::ViewHistogram> RandomViews(
+  Random& next, std::size_t nc, std::size_t nv, double density, double decades)
+{
+  std::vector<itao::ViewHistogram> views(nv);
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    std::vector<uint32_t> cells;
+    std::vector<double> areas;
+    for (uint32_t o = 0; o < nc; ++o)
+    {
+      if (next() < density)
+      {
+        cells.push_back(o);
+        areas.push_back(std::pow(10.0, -decades * next()));
+      }
+    }
+    views[v] = Hist(cells, areas);
+  }
+  return views;
+}
+
 itao::InformationChannel Build(const std::vector<double>& weights, double q = 1.0)
 {
   itao::InformationChannel c;
@@ -110,26 +144,8 @@ TEST(Channel, ViewMeasuresFromPass1)
     }
   }
   const std::size_t nc = 2000, nv = 12;
-  std::vector<itao::ViewHistogram> views(nv);
-  uint64_t state = 12345;
-  auto next = [&state]() {
-    state = state * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<double>(state >> 11) / 9007199254740992.0;
-  };
-  for (std::size_t v = 0; v < nv; ++v)
-  {
-    std::vector<uint32_t> cells;
-    std::vector<double> areas;
-    for (uint32_t o = 0; o < nc; ++o)
-    {
-      if (next() < 0.6)
-      {
-        cells.push_back(o);
-        areas.push_back(std::pow(10.0, -6.0 * next()));
-      }
-    }
-    views[v] = Hist(cells, areas);
-  }
+  Random next{ 12345 };
+  const std::vector<itao::ViewHistogram> views = RandomViews(next, nc, nv, 0.6, 6.0);
   itao::InformationChannel c;
   c.Initialize(nc, nv);
   for (std::size_t v = 0; v < nv; ++v)
@@ -156,26 +172,8 @@ TEST(Channel, ViewMeasuresFromPass1)
 TEST(Channel, AreaWeightedViewsMatchTheDefinition)
 {
   const std::size_t nc = 700, nv = 9;
-  std::vector<itao::ViewHistogram> views(nv);
-  uint64_t state = 777;
-  auto next = [&state]() {
-    state = state * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<double>(state >> 11) / 9007199254740992.0;
-  };
-  for (std::size_t v = 0; v < nv; ++v)
-  {
-    std::vector<uint32_t> cells;
-    std::vector<double> areas;
-    for (uint32_t o = 0; o < nc; ++o)
-    {
-      if (next() < 0.5)
-      {
-        cells.push_back(o);
-        areas.push_back(std::pow(10.0, -4.0 * next()));
-      }
-    }
-    views[v] = Hist(cells, areas);
-  }
+  Random next{ 777 };
+  const std::vector<itao::ViewHistogram> views = RandomViews(next, nc, nv, 0.5, 4.0);
   for (int other = -1; other < static_cast<int>(nv); other += 4) // none, views 3 and 7
   {
     for (const double factor : { 0.0, 0.5 })
