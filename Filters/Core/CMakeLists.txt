@@ -25,10 +25,10 @@ target_include_directories(ITAOCore PUBLIC
 target_link_libraries(ITAOCore
   PUBLIC Threads::Threads
   PRIVATE ${CMAKE_DL_LIBS} ITAO::embree ITAO::opencv)
-# The estimator's and Log2's loops vectorise only when the compiler may
-# assume that sqrt sets no errno and that float operations do not trap
+# The estimator's and Log2's loops vectorise fully only when the compiler may
+# assume that sqrt sets no errno and that float compares do not trap
 # (neither changes a result: ITAO never reads errno or floating-point
-# exception flags). Without them GCC left Log2 scalar (3.2 ns a value).
+# exception flags).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(itaoAreaEstimator.cxx itaoMath.cxx PROPERTIES
     COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
