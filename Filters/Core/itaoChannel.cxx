@@ -323,7 +323,7 @@ ViewMeasures InformationChannel::ComputeViewMeasuresFromDot(
   return FromPLogPAndDot(this->ViewPLogP[v], dot, total);
 }
 
-bool InformationChannel::MeasuresFromPass1(std::size_t v, double total) const
+bool InformationChannel::MeasuresFromDot(std::size_t v, double total) const
 {
   return v < this->HasViewPLogP.size() && this->HasViewPLogP[v] && this->TQ.empty() &&
     total > 0.0 && !this->PO.empty();
@@ -331,7 +331,7 @@ bool InformationChannel::MeasuresFromPass1(std::size_t v, double total) const
 
 ViewMeasures InformationChannel::ComputeViewMeasures(std::size_t v, const ViewHistogram& h) const
 {
-  if (!this->MeasuresFromPass1(v, h.Total))
+  if (!this->MeasuresFromDot(v, h.Total))
   {
     return this->ComputeViewMeasures(h);
   }
@@ -342,7 +342,7 @@ ViewMeasures InformationChannel::ComputeViewMeasures(std::size_t v, const ViewHi
 ViewMeasures InformationChannel::ComputeViewMeasures(std::size_t v, const uint32_t* cells,
   const double* areas, std::size_t n, double total) const
 {
-  if (!this->MeasuresFromPass1(v, total))
+  if (!this->MeasuresFromDot(v, total))
   {
     thread_local ViewHistogram h;
     h.Cells.assign(cells, cells + n);

@@ -104,7 +104,7 @@ public:
    * only dot = sum_o a(o,v) log2 p(o) (GetLog2CellProbabilities) is needed,
    * which a store of the histograms can compute without unpacking them.
    */
-  bool MeasuresFromDot(std::size_t v, double total) const { return this->MeasuresFromPass1(v, total); }
+  bool MeasuresFromDot(std::size_t v, double total) const;
   /// The measures of view `v` from dot = sum_o a(o,v) log2 p(o) (MeasuresFromDot).
   ViewMeasures ComputeViewMeasuresFromDot(std::size_t v, double dot, double total) const;
   /// log2 p(o) (0 for never-seen cells). Valid after FinishCells.
@@ -148,8 +148,6 @@ public:
   const std::vector<double>& GetColorInformation() const { return this->ColorInfo; }
 
 private:
-  /// Whether view v's measures can come from AddView's sum p log2 p.
-  bool MeasuresFromPass1(std::size_t v, double total) const;
   /// S0 from VisibleArea, which it equals while every view had w(v) = a(v).
   void SeparateS0();
 

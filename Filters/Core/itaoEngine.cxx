@@ -189,12 +189,12 @@ public:
     return used;
   }
 
-  /// sum over view v's entries of area x perCell[cell], in their order.
-  double Dot(std::size_t v, const double* perCell) const
+  /// Calls f(cell, area) for each of view v's entries, in the order Add was given them.
+  template <class F>
+  void ForEachEntry(std::size_t v, F&& f) const
   {
     const View& view = this->Views[v];
     const std::size_t k = view.Compact;
-    double dot = 0.0;
     const uint32_t* listed = view.Cells;
     if (view.Words > 0)
     {
@@ -203,7 +203,8 @@ public:
       {
         for (uint64_t bits = view.Bitmap[w]; bits; bits &= bits - 1)
         {
-          dot += view.CompactAreas[e++] * perCell[64 * w + __builtin_ctzll(bits)];
+          f(static_cast<uint32_t>(64 * w + __builtin_ctzll(bits)),
+            static_cast<double>(view.CompactAreas[e++]));
         }
       }
     }
@@ -211,14 +212,21 @@ public:
     {
       for (std::size_t e = 0; e < k; ++e)
       {
-        dot += view.CompactAreas[e] * perCell[listed[e]];
+        f(listed[e], static_cast<double>(view.CompactAreas[e]));
       }
       listed += k;
     }
     for (std::size_t e = 0; e < view.Size - k; ++e)
     {
-      dot += view.Areas[e] * perCell[listed[e]];
+      f(listed[e], view.Areas[e]);
     }
+  }
+
+  /// sum over view v's entries of area x perCell[cell], in their order.
+  double Dot(std::size_t v, const double* perCell) const
+  {
+    double dot = 0.0;
+    this->ForEachEntry(v, [&dot, perCell](uint32_t cell, double area) { dot += area * perCell[cell]; });
     return dot;
   }
 
@@ -232,30 +240,12 @@ public:
     out.Areas.resize(view.Size);
     uint32_t* cells = out.Cells.data();
     double* areas = out.Areas.data();
-    const std::size_t k = view.Compact;
-    for (std::size_t e = 0; e < k; ++e)
-    {
-      areas[e] = view.CompactAreas[e];
-    }
-    const uint32_t* listed = view.Cells;
-    if (view.Words > 0)
-    {
-      std::size_t e = 0;
-      for (std::size_t w = 0; w < view.Words; ++w)
-      {
-        for (uint64_t bits = view.Bitmap[w]; bits; bits &= bits - 1)
-        {
-          cells[e++] = static_cast<uint32_t>(64 * w + __builtin_ctzll(bits));
-        }
-      }
-    }
-    else
-    {
-      std::copy(listed, listed + k, cells);
-      listed += k;
-    }
-    std::copy(listed, listed + (view.Size - k), cells + k);
-    std::copy(view.Areas, view.Areas + (view.Size - k), areas + k);
+    std::size_t e = 0;
+    this->ForEachEntry(v, [&](uint32_t cell, double area) {
+      cells[e] = cell;
+      areas[e] = area;
+      ++e;
+    });
     out.Total = view.Total;
   }
 
