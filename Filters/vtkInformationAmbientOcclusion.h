@@ -263,10 +263,12 @@ public:
   ///@{
   /**
    * Budget in MiB for what the second pass (per-view measures) reads of
-   * each view: its visibility bits (Analytic estimator, triangles mostly
-   * under two samples: 1 bit per sample, 5.7 MB for the bunny's 642 views)
-   * or its sparse histogram (4 to 12 bytes per visible cell: 72 MB for the
-   * bunny); past it the views are rendered again. 0..65536, default 512.
+   * each view: its sparse histogram (12 bytes per visible cell; with the
+   * Analytic estimator one bit per one-sample triangle instead: 6.9 MB for
+   * the bunny's 642 views, 89 MB for 1.1M triangles) or, past that, its
+   * visibility bits (Analytic estimator, triangles mostly under two
+   * samples: 1 bit per sample); past both the views are rendered again.
+   * 0..65536, default 512.
    */
   vtkSetClampMacro(VisibilityCacheSize, int, 0, 65536);
   vtkGetMacro(VisibilityCacheSize, int);

@@ -244,11 +244,12 @@ Lower it to leave cores to other work.
         <IntRangeDomain name="range" min="0" max="65536" />
         <Documentation>
 Memory budget in MiB (0 to 65536) for what the second pass (the per-view
-measures, which need the final p(o)) keeps of each view: one bit per sample
-point with the Analytic estimator on a fine mesh (the histograms are rebuilt
-from them exactly: 5.7 MB for the bunny), else the sparse histogram (72 MB for
-the bunny); past it the views are rendered a second time. Default 512. Raise it
-for very large meshes if memory allows, to avoid the second rendering.
+measures, which need the final p(o)) keeps of each view: its sparse histogram,
+with the Analytic estimator one bit per one-sample triangle (6.9 MB for the
+bunny, 89 MB for 1.1 million triangles); past that, on a fine mesh, one bit
+per sample point (the histograms are rebuilt from them exactly); past both the
+views are rendered a second time. Default 512. Raise it for very large meshes
+if memory allows, to avoid the second rendering.
         </Documentation>
       </IntVectorProperty>
 

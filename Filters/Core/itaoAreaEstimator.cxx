@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #if ITAO_HAVE_AVX2_DISPATCH
 #include <immintrin.h>
@@ -259,6 +260,25 @@ struct SampleArrays
  * would be branches. The arrays are passed as restrict parameters, which is
  * what lets the compiler drop its aliasing checks.
  */
+/// For each byte, its eight bits as eight bytes of 0 or 1 (bit b: byte b).
+struct ByteLanesTable
+{
+  uint64_t Lanes[256];
+  ByteLanesTable()
+  {
+    for (int v = 0; v < 256; ++v)
+    {
+      unsigned char lanes[8];
+      for (int b = 0; b < 8; ++b)
+      {
+        lanes[b] = static_cast<unsigned char>((v >> b) & 1);
+      }
+      std::memcpy(&this->Lanes[v], lanes, 8);
+    }
+  }
+};
+const ByteLanesTable ByteToLanes;
+
 template <int Mode, bool Identity, bool FromBits, bool Given>
 ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns,
   const float* __restrict px, const float* __restrict py, const float* __restrict pz,
@@ -365,12 +385,18 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
     if (FromBits)
     {
       // Visibility from a previous Build: only the weights are computed
-      // (the rest of the loop above is dead code here), the same bits.
+      // (the rest of the loop above is dead code here), the same bits. The
+      // chunk's words are spread to one byte per sample first, eight at a
+      // time: testing each sample's bit in its word vectorised into
+      // emulated gathers, half of this loop's time.
+      const uint8_t* bytes = reinterpret_cast<const uint8_t*>(bitsIn + (s0 >> 6));
+      for (std::size_t b = 0; b * 8 < m; ++b)
+      {
+        std::memcpy(seen + 8 * b, &ByteToLanes.Lanes[bytes[b]], 8);
+      }
       for (std::size_t k = 0; k < m; ++k)
       {
-        const std::size_t s = s0 + k;
-        const bool bit = (bitsIn[s >> 6] >> (s & 63)) & 1u;
-        visible[s] = bit ? weight[k] : 0.0f;
+        visible[s0 + k] = seen[k] ? weight[k] : 0.0f;
       }
       continue;
     }
@@ -564,11 +590,13 @@ struct CompressTable
  * scalar loop appends them (it stores every sample and advances past the
  * visible ones), and the weights summed into partial[s % 4] in the same
  * order. Writes up to eight entries past the last visible one (the buffers
- * hold `count` entries). Returns the samples done, a multiple of eight.
+ * hold `count` entries). With `bitBytes`, byte s / 8 gets the eight
+ * samples' visible lanes (bit s % 8: sample s), as the bytes of a
+ * little-endian bitmap. Returns the samples done, a multiple of eight.
  */
 __attribute__((target("avx2"))) std::size_t AppendSinglesAVX2(const float* visible,
   const uint32_t* triangle, std::size_t count, uint32_t* cells, double* areas, std::size_t& out,
-  double partial[4])
+  double partial[4], uint8_t* bitBytes)
 {
   static const CompressTable table;
   __m256d sum = _mm256_loadu_pd(partial);
@@ -585,6 +613,10 @@ __attribute__((target("avx2"))) std::size_t AppendSinglesAVX2(const float* visib
     _mm256_storeu_pd(areas + out, _mm256_cvtps_pd(_mm256_castps256_ps128(packed)));
     _mm256_storeu_pd(areas + out + 4, _mm256_cvtps_pd(_mm256_extractf128_ps(packed, 1)));
     out += static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(mask)));
+    if (bitBytes)
+    {
+      bitBytes[s >> 3] = static_cast<uint8_t>(mask);
+    }
     sum = _mm256_add_pd(sum, _mm256_cvtps_pd(_mm256_castps256_ps128(w)));
     sum = _mm256_add_pd(sum, _mm256_cvtps_pd(_mm256_extractf128_ps(w, 1)));
   }
@@ -592,6 +624,39 @@ __attribute__((target("avx2"))) std::size_t AppendSinglesAVX2(const float* visib
   return s;
 }
 #endif
+
+/// acc[k] += w[s] * lp[s] over s = k mod 8: eight independent sums, so
+/// that the loop vectorises without reordering any one of them.
+struct SingleDotKernel
+{
+  static ITAO_ALWAYS_INLINE inline void Run(
+    const float* const& w, const double* const& lp, const std::size_t& n, double* const& acc)
+  {
+    const float* __restrict wr = w;
+    const double* __restrict lr = lp;
+    double sum[8];
+    for (int k = 0; k < 8; ++k)
+    {
+      sum[k] = acc[k];
+    }
+    std::size_t s = 0;
+    for (; s + 8 <= n; s += 8)
+    {
+      for (int k = 0; k < 8; ++k)
+      {
+        sum[k] += static_cast<double>(wr[s + k]) * lr[s + k];
+      }
+    }
+    for (; s < n; ++s)
+    {
+      sum[s & 7] += static_cast<double>(wr[s]) * lr[s];
+    }
+    for (int k = 0; k < 8; ++k)
+    {
+      acc[k] = sum[k];
+    }
+  }
+};
 
 template <int Mode>
 void Samples(const ViewConstants& c, const SampleArrays& a, bool identity)
@@ -669,21 +734,106 @@ void AnalyticAreaEstimator::MarkBlocks(const Camera& cam, int blockSize,
 }
 
 void AnalyticAreaEstimator::Build(const Camera& cam, const uint32_t* image, const float* depth,
-  std::vector<double>& scratch, ViewHistogram& h, uint64_t* visibility,
-  const uint32_t* pixels) const
+  std::vector<double>& scratch, ViewHistogram& h, uint64_t* visibility, const uint32_t* pixels,
+  uint64_t* singles) const
 {
-  this->BuildFrom(cam, image, depth, nullptr, visibility, pixels, scratch, h);
+  this->BuildFrom(cam, image, depth, nullptr, visibility, pixels, singles, scratch, h);
 }
 
 void AnalyticAreaEstimator::Rebuild(const Camera& cam, const uint64_t* visibility,
   std::vector<double>& scratch, ViewHistogram& h) const
 {
-  this->BuildFrom(cam, nullptr, nullptr, visibility, nullptr, nullptr, scratch, h);
+  this->BuildFrom(cam, nullptr, nullptr, visibility, nullptr, nullptr, nullptr, scratch, h);
+}
+
+void AnalyticAreaEstimator::SingleWeights(
+  const Camera& cam, const uint64_t* singles, std::vector<float>& weights) const
+{
+  const std::size_t n = this->GetNumberOfSingles();
+  weights.resize(n);
+  if (n == 0)
+  {
+    return;
+  }
+  // The sample loop from bits over the singles only: the weights as Build
+  // computed them, 0 where the bit is not set.
+  const ViewConstants c = MakeViewConstants(
+    cam, static_cast<uint32_t>(this->TriangleCell.size()), this->SolidAngle, this->CullBackFaces);
+  SampleArrays a;
+  a.ns = n;
+  a.px = this->X.data();
+  a.py = this->Y.data();
+  a.pz = this->Z.data();
+  a.nx = this->NX.data();
+  a.ny = this->NY.data();
+  a.nz = this->NZ.data();
+  a.sn = this->SN.data();
+  a.sampleTriangle = this->SampleTriangle.data();
+  a.cellOf = this->TriangleCell.data();
+  a.image = nullptr;
+  a.pixelDepths = nullptr;
+  a.bitsIn = singles;
+  a.bitsOut = nullptr;
+  a.visible = weights.data();
+  a.given = nullptr;
+  if (cam.Proj != Projection::Perspective)
+  {
+    Samples<Orthographic>(c, a, true);
+  }
+  else if (this->SolidAngle)
+  {
+    Samples<PerspectiveSolidAngle>(c, a, true);
+  }
+  else
+  {
+    Samples<PerspectivePixels>(c, a, true);
+  }
+}
+
+std::size_t AnalyticAreaEstimator::ExpandSingles(
+  const Camera& cam, const uint64_t* singles, uint32_t* cells, double* areas) const
+{
+  thread_local std::vector<float> weights;
+  this->SingleWeights(cam, singles, weights);
+  std::size_t out = 0;
+  for (std::size_t s = 0; s < weights.size(); ++s)
+  {
+    if (weights[s] > 0.0f)
+    {
+      cells[out] = this->SampleTriangle[s];
+      areas[out] = weights[s];
+      ++out;
+    }
+  }
+  return out;
+}
+
+double AnalyticAreaEstimator::DotSingles(
+  const Camera& cam, const uint64_t* singles, const double* perSingle) const
+{
+  thread_local std::vector<float> weights;
+  this->SingleWeights(cam, singles, weights);
+  double acc[8] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+  const float* w = weights.data();
+  const std::size_t n = weights.size();
+  RunVectorised<SingleDotKernel>(w, perSingle, n, &acc[0]);
+  return ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
+}
+
+void AnalyticAreaEstimator::GatherSingles(
+  const double* perCell, std::vector<double>& perSingle) const
+{
+  const std::size_t n = this->GetNumberOfSingles();
+  perSingle.resize(n);
+  for (std::size_t s = 0; s < n; ++s)
+  {
+    perSingle[s] = perCell[this->SampleTriangle[s]];
+  }
 }
 
 void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, const float* depth,
-  const uint64_t* bitsIn, uint64_t* bitsOut, const uint32_t* pixels, std::vector<double>& scratch,
-  ViewHistogram& h) const
+  const uint64_t* bitsIn, uint64_t* bitsOut, const uint32_t* pixels, uint64_t* singlesOut,
+  std::vector<double>& scratch, ViewHistogram& h) const
 {
   thread_local BuildBuffers buffers;
   const std::size_t ns = this->SampleTriangle.size();
@@ -789,6 +939,7 @@ void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, 
     // branch; the total in four partial sums (a single one would make each
     // addition wait for the last).
     const std::size_t singles = this->NumberOfSingles;
+    uint64_t* const singleBits = singlesOut;
     std::size_t visibleSingles = 0;
     for (std::size_t s = 0; s < singles; ++s)
     {
@@ -801,10 +952,15 @@ void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, 
     double* __restrict outAreas = h.Areas.data();
     double partial[4] = { 0.0, 0.0, 0.0, 0.0 };
     std::size_t first = 0;
+    if (singleBits)
+    {
+      std::fill(singleBits, singleBits + (singles + 63) / 64, uint64_t(0));
+    }
 #if ITAO_HAVE_AVX2_DISPATCH
     if (UseAVX2())
     {
-      first = AppendSinglesAVX2(visibleWeights, sampleTriangle, singles, outCells, outAreas, out, partial);
+      first = AppendSinglesAVX2(visibleWeights, sampleTriangle, singles, outCells, outAreas, out,
+        partial, reinterpret_cast<uint8_t*>(singleBits));
     }
 #endif
     for (std::size_t s = first; s < singles; ++s)
@@ -814,6 +970,10 @@ void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, 
       outAreas[out] = a;
       out += (a > 0.0);
       partial[s & 3] += a;
+      if (singleBits && a > 0.0)
+      {
+        singleBits[s >> 6] |= uint64_t(1) << (s & 63);
+      }
     }
     total = (partial[0] + partial[1]) + (partial[2] + partial[3]);
     double run = 0.0;

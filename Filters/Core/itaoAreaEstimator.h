@@ -79,7 +79,45 @@ public:
    */
   void Build(const Camera& cam, const uint32_t* image, const float* depth,
     std::vector<double>& scratch, ViewHistogram& h, uint64_t* visibility = nullptr,
-    const uint32_t* pixels = nullptr) const;
+    const uint32_t* pixels = nullptr, uint64_t* singles = nullptr) const;
+
+  /**
+   * The one-sample triangles ("singles") with one cell per triangle: the
+   * first GetNumberOfSingles() samples, whose entries come first in every
+   * histogram Build gives, in sample order: single s is cell
+   * GetSingleCell(s), with its float sample weight as the area. With
+   * `singles` (GetNumberOfSingleWords() words) Build also sets bit s for
+   * each single in `h` (its area > 0): those bits and the camera give its
+   * first entries again (ExpandSingles, DotSingles) from the geometry, to
+   * the bit, in 1 bit per single where the entries take 12 bytes. 0 singles
+   * when the cells are not the triangles.
+   */
+  std::size_t GetNumberOfSingles() const
+  {
+    return this->IdentityCells ? this->NumberOfSingles : 0;
+  }
+  std::size_t GetNumberOfSingleWords() const { return (this->GetNumberOfSingles() + 63) / 64; }
+  uint32_t GetSingleCell(std::size_t s) const { return this->SampleTriangle[s]; }
+
+  /**
+   * The entries of the singles whose bit is set in `singles` (from Build
+   * for the view `cam`): their cells and areas, as Build gave them (to the
+   * bit), into `cells` and `areas` (room for as many as there are bits set);
+   * returns their number.
+   */
+  std::size_t ExpandSingles(
+    const Camera& cam, const uint64_t* singles, uint32_t* cells, double* areas) const;
+
+  /**
+   * sum over the singles whose bit is set of area x perSingle[s] (from
+   * Build for the view `cam`), with perSingle = GatherSingles(perCell): the
+   * entries' sum of area x perCell[cell], summed in another order.
+   * Thread-safe.
+   */
+  double DotSingles(const Camera& cam, const uint64_t* singles, const double* perSingle) const;
+
+  /// perSingle[s] = perCell[GetSingleCell(s)] for every single.
+  void GatherSingles(const double* perCell, std::vector<double>& perSingle) const;
 
   /**
    * With `visibility` (GetNumberOfVisibilityWords() words) Build also keeps
@@ -113,8 +151,10 @@ public:
 
 private:
   void BuildFrom(const Camera& cam, const uint32_t* image, const float* depth,
-    const uint64_t* bitsIn, uint64_t* bitsOut, const uint32_t* pixels,
+    const uint64_t* bitsIn, uint64_t* bitsOut, const uint32_t* pixels, uint64_t* singlesOut,
     std::vector<double>& scratch, ViewHistogram& h) const;
+  /// The singles' weights (0 where their bit is not set) into `weights`.
+  void SingleWeights(const Camera& cam, const uint64_t* singles, std::vector<float>& weights) const;
 
   // Per triangle: area vector N = (b - a) x (c - a) / 2 and D = N . centroid.
   std::vector<float> Planes;      // 4 per triangle

@@ -74,60 +74,62 @@ namespace
  * 4 KiB pages they saved.
  *
  * Each view is stored in two parts, and read back exactly as it was given:
- * - the longest first run of entries whose cells ascend and whose areas are
- *   floats exactly (the analytic estimator's one-sample triangles: their
- *   areas are its float sample weights; most entries on fine meshes): 4-byte
- *   areas, and the cells as a bitmap when that is smaller than 4 bytes each;
+ * - with the analytic estimator's one-sample triangles ("singles", most
+ *   entries on fine meshes: AnalyticAreaEstimator::GetNumberOfSingles), its
+ *   first entries are kept as one bit per single, the bitmap Build gave: the
+ *   camera and the geometry give their cells and areas again, to the bit
+ *   (AnalyticAreaEstimator::ExpandSingles, DotSingles);
  * - the rest (sums of several samples or pixels): 4-byte cells, 8-byte areas.
- * On the bunny that is 4.4 bytes per entry rather than 12 (72 MB for its 642
- * views against 196 MB): fewer pages to map, fault and free (the kernel's
- * share of a run), and to read in the later passes.
+ * On the bunny that is about 11 KB a view instead of 300 KB as plain
+ * entries (7 MB for its 642 views): fewer pages to map, fault and free (the
+ * kernel's share of a run), to write in pass 1 and to read in the later
+ * passes, for the singles' areas computed again in the second pass (their
+ * arithmetic without the look-ups, vectorised).
  */
 class HistogramCache
 {
 public:
   struct View
   {
-    std::size_t Size = 0;      ///< entries
-    std::size_t Compact = 0;   ///< the first run: float areas, ascending cells
-    std::size_t Words = 0;     ///< 64-bit words of its bitmap; 0: its cells listed
-    const uint64_t* Bitmap = nullptr;
-    const float* CompactAreas = nullptr;
-    const uint32_t* Cells = nullptr; ///< the first run's (without a bitmap), then the rest's
+    std::size_t Size = 0;        ///< entries
+    std::size_t Singles = 0;     ///< the first ones, from the bitmap
+    const uint64_t* SingleBits = nullptr;
+    const uint32_t* Cells = nullptr; ///< the rest's
     const double* Areas = nullptr;   ///< the rest's
     double Total = 0.0;
   };
 
-  explicit HistogramCache(std::size_t numberOfViews)
+  /// With `estimator` (not null), views may come with singles' bits; `camera(v)`
+  /// is view v's camera.
+  HistogramCache(std::size_t numberOfViews, const AnalyticAreaEstimator* estimator,
+    std::function<Camera(std::size_t)> camera)
     : Views(numberOfViews)
+    , Estimator(estimator)
+    , CameraOf(std::move(camera))
   {
   }
   HistogramCache(const HistogramCache&) = delete;
   HistogramCache& operator=(const HistogramCache&) = delete;
   ~HistogramCache() { this->Clear(); }
 
-  /// Stores view v (once); returns the bytes it takes.
-  std::size_t Add(std::size_t v, const ViewHistogram& h)
+  /**
+   * Stores view v (once); returns the bytes it takes. `singles`, when not
+   * null, are the bits Build set for h's singles (its first entries).
+   */
+  std::size_t Add(std::size_t v, const ViewHistogram& h, const uint64_t* singles)
   {
     const std::size_t n = h.Cells.size();
-    const uint32_t* cells = h.Cells.data();
-    const double* areas = h.Areas.data();
+    const std::size_t words =
+      singles && this->Estimator ? this->Estimator->GetNumberOfSingleWords() : 0;
     std::size_t k = 0;
-    for (; k < n; ++k)
+    for (std::size_t w = 0; w < words; ++w)
     {
-      if ((k > 0 && cells[k] <= cells[k - 1]) ||
-        static_cast<double>(static_cast<float>(areas[k])) != areas[k])
-      {
-        break;
-      }
+      k += static_cast<std::size_t>(__builtin_popcountll(singles[w]));
     }
-    const std::size_t words = k > 0 ? (cells[k - 1] >> 6) + 1 : 0;
-    const bool bitmap = k > 0 && words * sizeof(uint64_t) < k * sizeof(uint32_t);
     const std::size_t rest = n - k;
-    const std::size_t listed = bitmap ? rest : n;
     // 8-byte parts first, so that every part is aligned
-    const std::size_t need = rest * sizeof(double) + (bitmap ? words * sizeof(uint64_t) : 0) +
-      k * sizeof(float) + listed * sizeof(uint32_t);
+    const std::size_t need =
+      rest * sizeof(double) + words * sizeof(uint64_t) + rest * sizeof(uint32_t);
     const std::size_t used = (need + 7) / 8 * 8;
     if (used > this->Left)
     {
@@ -142,91 +144,56 @@ public:
     View& view = this->Views[v];
     view = View();
     view.Size = n;
-    view.Compact = k;
+    view.Singles = k;
     view.Total = h.Total;
     double* restAreas = reinterpret_cast<double*>(p);
-    std::copy(areas + k, areas + n, restAreas);
+    std::copy(h.Areas.data() + k, h.Areas.data() + n, restAreas);
     p += rest * sizeof(double);
-    uint64_t* bits = nullptr;
-    if (bitmap)
+    if (words > 0)
     {
-      bits = reinterpret_cast<uint64_t*>(p);
-      std::fill(bits, bits + words, uint64_t(0));
-      // The cells ascend: each word is put together in a register and stored
-      // once (setting bits in memory one by one made every entry wait for
-      // the store before it).
-      std::size_t current = cells[0] >> 6;
-      uint64_t word = 0;
-      for (std::size_t e = 0; e < k; ++e)
-      {
-        const std::size_t w = cells[e] >> 6;
-        if (w != current)
-        {
-          bits[current] = word;
-          word = 0;
-          current = w;
-        }
-        word |= uint64_t(1) << (cells[e] & 63);
-      }
-      bits[current] = word;
+      uint64_t* bits = reinterpret_cast<uint64_t*>(p);
+      std::copy(singles, singles + words, bits);
+      view.SingleBits = bits;
       p += words * sizeof(uint64_t);
-      view.Words = words;
     }
-    float* compactAreas = reinterpret_cast<float*>(p);
-    for (std::size_t e = 0; e < k; ++e)
-    {
-      compactAreas[e] = static_cast<float>(areas[e]);
-    }
-    p += k * sizeof(float);
-    uint32_t* listedCells = reinterpret_cast<uint32_t*>(p);
-    std::copy(cells + (bitmap ? k : 0), cells + n, listedCells);
-    view.Bitmap = bits;
-    view.CompactAreas = compactAreas;
-    view.Cells = listedCells;
+    uint32_t* restCells = reinterpret_cast<uint32_t*>(p);
+    std::copy(h.Cells.data() + k, h.Cells.data() + n, restCells);
+    view.Cells = restCells;
     view.Areas = restAreas;
     this->Next += used;
     this->Left -= used;
     return used;
   }
 
-  /// Calls f(cell, area) for each of view v's entries, in the order Add was given them.
-  template <class F>
-  void ForEachEntry(std::size_t v, F&& f) const
+  /// Before Dot: the weights of the cells that it sums (kept, not copied).
+  void PrepareDot(const double* perCell)
   {
-    const View& view = this->Views[v];
-    const std::size_t k = view.Compact;
-    const uint32_t* listed = view.Cells;
-    if (view.Words > 0)
+    this->PerCell = perCell;
+    if (this->Estimator)
     {
-      std::size_t e = 0;
-      for (std::size_t w = 0; w < view.Words; ++w)
-      {
-        for (uint64_t bits = view.Bitmap[w]; bits; bits &= bits - 1)
-        {
-          f(static_cast<uint32_t>(64 * w + __builtin_ctzll(bits)),
-            static_cast<double>(view.CompactAreas[e++]));
-        }
-      }
-    }
-    else
-    {
-      for (std::size_t e = 0; e < k; ++e)
-      {
-        f(listed[e], static_cast<double>(view.CompactAreas[e]));
-      }
-      listed += k;
-    }
-    for (std::size_t e = 0; e < view.Size - k; ++e)
-    {
-      f(listed[e], view.Areas[e]);
+      this->Estimator->GatherSingles(perCell, this->PerSingle);
     }
   }
 
-  /// sum over view v's entries of area x perCell[cell], in their order.
-  double Dot(std::size_t v, const double* perCell) const
+  /**
+   * sum over view v's entries of area x perCell[cell] (PrepareDot's
+   * perCell): the singles' in eight partial sums, then the rest's in order.
+   * Thread-safe.
+   */
+  double Dot(std::size_t v) const
   {
+    const View& view = this->Views[v];
     double dot = 0.0;
-    this->ForEachEntry(v, [&dot, perCell](uint32_t cell, double area) { dot += area * perCell[cell]; });
+    if (view.SingleBits)
+    {
+      dot = this->Estimator->DotSingles(
+        this->CameraOf(v), view.SingleBits, this->PerSingle.data());
+    }
+    const double* perCell = this->PerCell;
+    for (std::size_t e = 0; e < view.Size - view.Singles; ++e)
+    {
+      dot += view.Areas[e] * perCell[view.Cells[e]];
+    }
     return dot;
   }
 
@@ -238,14 +205,14 @@ public:
     const View& view = this->Views[v];
     out.Cells.resize(view.Size);
     out.Areas.resize(view.Size);
-    uint32_t* cells = out.Cells.data();
-    double* areas = out.Areas.data();
-    std::size_t e = 0;
-    this->ForEachEntry(v, [&](uint32_t cell, double area) {
-      cells[e] = cell;
-      areas[e] = area;
-      ++e;
-    });
+    std::size_t k = 0;
+    if (view.SingleBits)
+    {
+      k = this->Estimator->ExpandSingles(
+        this->CameraOf(v), view.SingleBits, out.Cells.data(), out.Areas.data());
+    }
+    std::copy(view.Cells, view.Cells + (view.Size - k), out.Cells.data() + k);
+    std::copy(view.Areas, view.Areas + (view.Size - k), out.Areas.data() + k);
     out.Total = view.Total;
   }
 
@@ -324,6 +291,10 @@ private:
   }
 
   std::vector<View> Views;
+  const AnalyticAreaEstimator* Estimator;
+  std::function<Camera(std::size_t)> CameraOf;
+  const double* PerCell = nullptr;
+  std::vector<double> PerSingle;
   std::vector<void*> Blocks;
   std::vector<std::size_t> Sizes;
   std::vector<std::size_t> FirstView, LastView; ///< of the views each block holds
@@ -341,6 +312,7 @@ struct Track
   /// The backend's depth images (analytic estimator, backends with ProvidesDepth).
   std::vector<float> Depth, PendingDepth;
   std::unique_ptr<HistogramCache> Cache;
+  std::vector<uint64_t> SingleBits; ///< Build's bits of the view being histogrammed
   /// Analytic estimator: each view's visibility bits (AnalyticAreaEstimator::
   /// Rebuild), in place of the histograms, when they fit the cache budget.
   /// Not zeroed: Build writes every word of the views it records, and the
@@ -529,7 +501,6 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     {
       t.Depth.assign(pixels, 0.0f);
     }
-    t.Cache = std::make_unique<HistogramCache>(nv);
   }
 
   auto camera = [&](std::size_t v) {
@@ -545,15 +516,21 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       input.Triangles, input.TriangleCell, nc, camera(0), opt.SolidAngleWeighting, opt.CullBackFaces);
   }
   std::vector<double> scratch(nc, 0.0);
+  for (auto& t : tracks)
+  {
+    t.Cache = std::make_unique<HistogramCache>(nv, analytic ? &estimator : nullptr, camera);
+    // Build's bits of the singles, for the cache (see HistogramCache).
+    t.SingleBits.assign(analytic ? estimator.GetNumberOfSingleWords() : 0, 0);
+  }
   // The later passes' histograms, in order of preference while they fit
-  // VisibilityCacheSize: the histograms themselves (HistogramCache, 4 to 12
-  // bytes per visible cell: the fastest to read again); with the analytic
-  // estimator on a fine mesh each view's visibility bits (one per sample:
-  // 9 KB a view on the bunny, where its histogram takes 112 KB), from which
+  // VisibilityCacheSize: the histograms themselves (HistogramCache: one bit
+  // per one-sample triangle, 12 bytes per other visible cell; 11 KB a view
+  // on the bunny, 139 KB for 1.1M triangles); with the analytic estimator on
+  // a fine mesh each view's visibility bits (one per sample), from which
   // Rebuild gives the same histogram again, kept from the start and used
-  // once the histograms outgrow the budget (from about 450k triangles);
-  // past both, the views are rendered again. On coarse meshes (several
-  // samples per triangle) rebuilding would cost more than rendering.
+  // once the histograms outgrow the budget; past both, the views are
+  // rendered again. On coarse meshes (several samples per triangle)
+  // rebuilding would cost more than rendering.
   const bool useBits =
     analytic && estimator.GetNumberOfSamples() <= 2 * input.Triangles.GetNumberOfTriangles();
   const std::size_t visibilityWords = useBits ? estimator.GetNumberOfVisibilityWords() : 0;
@@ -577,11 +554,11 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
   // marking found them (see `pipeline`); null otherwise.
   const uint32_t* jobPixels = nullptr;
   auto histogram = [&](std::size_t v, const uint32_t* image, const std::vector<float>& depth,
-                     ViewHistogram& out, uint64_t* bits) {
+                     ViewHistogram& out, uint64_t* bits, uint64_t* singles) {
     if (analytic)
     {
-      estimator.Build(
-        camera(v), image, depth.empty() ? nullptr : depth.data(), scratch, out, bits, jobPixels);
+      estimator.Build(camera(v), image, depth.empty() ? nullptr : depth.data(), scratch, out, bits,
+        jobPixels, singles);
     }
     else
     {
@@ -681,11 +658,13 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     }
     for (auto& t : tracks)
     {
-      histogram(v, t.Pending.data(), t.PendingDepth, h, visibilityOf(t, v));
+      uint64_t* singles =
+        histogramsCached && !t.SingleBits.empty() ? t.SingleBits.data() : nullptr;
+      histogram(v, t.Pending.data(), t.PendingDepth, h, visibilityOf(t, v), singles);
       t.Channel.AddView(v, baseWeight(v, h), h);
       if (histogramsCached)
       {
-        cacheBytes += t.Cache->Add(v, h);
+        cacheBytes += t.Cache->Add(v, h, singles);
         ++histogramsKept;
         // With the bits to fall back on, the histograms stop as soon as
         // their first views say that all of them would not fit: filling the
@@ -872,7 +851,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     {
       return nullptr;
     }
-    histogram(v, t.Image.data(), t.Depth, out, nullptr);
+    histogram(v, t.Image.data(), t.Depth, out, nullptr, nullptr);
     return &out;
   };
 
@@ -908,6 +887,10 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
       // When nothing reads the histograms after this pass, each thread takes
       // a range of views and frees the cache's blocks it is done with.
       const bool lastRead = histogramsCached && !needsSelection && !opt.ComputeSaliency;
+      if (histogramsCached)
+      {
+        t.Cache->PrepareDot(t.Channel.GetLog2CellProbabilities().data());
+      }
       std::vector<std::thread> workers;
       for (std::size_t k = 0; k < nt; ++k)
       {
@@ -928,7 +911,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
               const double total = t.Cache->Get(v).Total;
               if (t.Channel.MeasuresFromDot(v, total))
               {
-                const double dot = t.Cache->Dot(v, t.Channel.GetLog2CellProbabilities().data());
+                const double dot = t.Cache->Dot(v);
                 store(v, t.Channel.ComputeViewMeasuresFromDot(v, dot, total));
               }
               else
@@ -962,7 +945,7 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     // measures on the worker while the next one renders (as in pass 1).
     ViewHistogram hw;
     auto job = [&t, &hw, &histogram, &measure](std::size_t v) {
-      histogram(v, t.Pending.data(), t.PendingDepth, hw, nullptr);
+      histogram(v, t.Pending.data(), t.PendingDepth, hw, nullptr, nullptr);
       measure(v, hw);
     };
     if (!pipeline({ &t }, job, reportsProgress))

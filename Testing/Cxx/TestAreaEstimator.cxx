@@ -601,4 +601,110 @@ TEST(AnalyticAreaEstimator, RebuildFromBitsGivesBuildsHistogram)
   }
 }
 
+// The singles' bits (Build's `singles`) give back the histogram's first
+// entries to the bit (ExpandSingles), and their sum of area x weight
+// (DotSingles) to rounding, in every weighting, projection and culling, on
+// both vector paths, with and without the marking's pixels; with cells that
+// are not the triangles there are no singles.
+TEST(AnalyticAreaEstimator, SingleBitsGiveBuildsFirstEntries)
+{
+  const Scene floorScene = SphereOverFloor(0.5); // sphere triangles: singles at 64^2
+  const Scene fine = Sphere(5, 0.6);
+  std::vector<double> dirs;
+  std::vector<uint32_t> unused;
+  itao::MakeIcosphere(1, dirs, unused);
+  for (const Scene* scene : { &floorScene, &fine })
+  for (const bool cull : { false, true })
+  {
+    const std::size_t nt = scene->GetNumberOfTriangles();
+    auto backend = Embree(*scene, cull);
+    ASSERT_TRUE(backend);
+    for (std::size_t v = 0; v < dirs.size() / 3; v += 6)
+    {
+      const Projection proj = v % 2 ? Projection::Orthographic : Projection::Perspective;
+      const int R = 64;
+      const Camera cam = itao::MakeCamera(&dirs[3 * v], 3.0, proj, R);
+      std::vector<uint32_t> image(R * R);
+      std::vector<float> depth(R * R);
+      std::string error;
+      ASSERT_TRUE(backend->RenderWithDepth(cam, image.data(), depth.data(), error)) << error;
+      ForEachMappingAndPath(nt, [&](const std::vector<uint32_t>& cells, std::size_t nc) {
+        const bool identity = nc == nt;
+        AnalyticAreaEstimator estimator;
+        estimator.Initialize(*scene, cells, nc, cam, v % 3 != 0, cull);
+        const std::size_t singles = estimator.GetNumberOfSingles();
+        if (!identity)
+        {
+          EXPECT_EQ(singles, 0u);
+          EXPECT_EQ(estimator.GetNumberOfSingleWords(), 0u);
+          return;
+        }
+        ASSERT_GT(singles, nt / 2);
+        ASSERT_LT(singles, estimator.GetNumberOfSamples() + 1);
+        std::vector<uint8_t> blocks;
+        std::vector<uint32_t> pixels;
+        estimator.MarkBlocks(cam, backend->GetBlockSize(), blocks, &pixels);
+        std::vector<double> scratch(nc, 0.0);
+        for (const bool given : { false, true })
+        {
+          const std::size_t words = estimator.GetNumberOfSingleWords();
+          ASSERT_EQ(words, (singles + 63) / 64);
+          std::vector<uint64_t> bits(words, 0xA5A5A5A5A5A5A5A5ull);
+          ViewHistogram h;
+          estimator.Build(cam, image.data(), depth.data(), scratch, h, nullptr,
+            given ? pixels.data() : nullptr, bits.data());
+          std::size_t k = 0;
+          for (uint64_t w : bits)
+          {
+            k += static_cast<std::size_t>(__builtin_popcountll(w));
+          }
+          ASSERT_GT(k, 0u);
+          ASSERT_LE(k, h.Cells.size());
+          if (singles % 64)
+          {
+            EXPECT_EQ(bits.back() >> (singles % 64), 0u) << "no bits past the singles";
+          }
+          // The first k entries are the singles of the set bits, in order;
+          // the others are triangles of several samples.
+          std::vector<uint32_t> cellsBack(k + 1, 0u);
+          std::vector<double> areasBack(k + 1, -1.0);
+          ASSERT_EQ(estimator.ExpandSingles(cam, bits.data(), cellsBack.data(), areasBack.data()), k);
+          for (std::size_t e = 0; e < k; ++e)
+          {
+            ASSERT_EQ(cellsBack[e], h.Cells[e]) << e;
+            ASSERT_EQ(areasBack[e], h.Areas[e]) << e;
+            ASSERT_GT(h.Areas[e], 0.0);
+          }
+          EXPECT_EQ(areasBack[k], -1.0) << "nothing written past the singles";
+          std::vector<bool> isSingle(nt, false);
+          for (std::size_t s = 0; s < singles; ++s)
+          {
+            isSingle[estimator.GetSingleCell(s)] = true;
+          }
+          for (std::size_t e = k; e < h.Cells.size(); ++e)
+          {
+            ASSERT_FALSE(isSingle[h.Cells[e]]) << e;
+          }
+          // The dot product against arbitrary weights of the cells.
+          std::vector<double> perCell(nc), perSingle;
+          for (std::size_t o = 0; o < nc; ++o)
+          {
+            perCell[o] = std::sin(0.37 * static_cast<double>(o)) - 0.2;
+          }
+          estimator.GatherSingles(perCell.data(), perSingle);
+          ASSERT_EQ(perSingle.size(), singles);
+          double expected = 0.0, scale = 0.0;
+          for (std::size_t e = 0; e < k; ++e)
+          {
+            expected += h.Areas[e] * perCell[h.Cells[e]];
+            scale += std::fabs(h.Areas[e] * perCell[h.Cells[e]]);
+          }
+          EXPECT_NEAR(
+            estimator.DotSingles(cam, bits.data(), perSingle.data()), expected, 1e-13 * scale);
+        }
+      });
+    }
+  }
+}
+
 } // namespace
