@@ -66,7 +66,7 @@ namespace
 {
 
 /**
- * The histograms of pass 1 for the later passes, packed into blocks of 16 MiB
+ * The histograms of pass 1 for the later passes, packed into blocks of 4 MiB
  * or more rather than two vectors per view (each of which the allocator
  * mapped and unmapped on its own), mapped with their pages at once on Linux.
  * Transparent huge pages were tried for the blocks: on this project's
@@ -266,7 +266,7 @@ private:
   void NewBlock(std::size_t need)
   {
     constexpr std::size_t Page = 4096;
-    const std::size_t size = (std::max(need, std::size_t(16) << 20) + Page - 1) / Page * Page;
+    const std::size_t size = (std::max(need, std::size_t(4) << 20) + Page - 1) / Page * Page;
 #if defined(__linux__)
     // Mapped with its pages: one call instead of a page fault per 4 KiB.
     void* block = mmap(nullptr, size, PROT_READ | PROT_WRITE,
