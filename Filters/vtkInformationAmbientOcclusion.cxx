@@ -812,19 +812,39 @@ int vtkInformationAmbientOcclusion::RequestData(
   }
 
   // The scene as flat arrays: this rank's blocks, block after block.
+  // (The blocks' points and triangles are not needed after this.)
   FlatScene scene;
   scene.NumberOfCells = nc;
-  scene.Points.reserve(3 * static_cast<std::size_t>(np));
-  for (const Block& b : blocks)
+  if (blocks.size() == 1 && blocks[0].PointOffset == 0 && blocks[0].CellOffset == 0)
   {
-    scene.Points.insert(scene.Points.end(), b.Surface.Points.begin(), b.Surface.Points.end());
-    for (vtkIdType id : b.Surface.Tris)
+    scene.Points = std::move(blocks[0].Surface.Points);
+    scene.Tris = std::move(blocks[0].Surface.Tris);
+    scene.TriCell.assign(blocks[0].Surface.TriCell.begin(), blocks[0].Surface.TriCell.end());
+  }
+  else
+  {
+    std::size_t points = 0, triangles = 0;
+    for (const Block& b : blocks)
     {
-      scene.Tris.push_back(id + b.PointOffset);
+      points += b.Surface.Points.size();
+      triangles += b.Surface.TriCell.size();
     }
-    for (uint32_t cell : b.Surface.TriCell)
+    scene.Points.reserve(points);
+    scene.Tris.reserve(3 * triangles);
+    scene.TriCell.reserve(triangles);
+    for (Block& b : blocks)
     {
-      scene.TriCell.push_back(cell + b.CellOffset);
+      scene.Points.insert(scene.Points.end(), b.Surface.Points.begin(), b.Surface.Points.end());
+      for (vtkIdType id : b.Surface.Tris)
+      {
+        scene.Tris.push_back(id + b.PointOffset);
+      }
+      for (uint32_t cell : b.Surface.TriCell)
+      {
+        scene.TriCell.push_back(cell + b.CellOffset);
+      }
+      std::vector<double>().swap(b.Surface.Points);
+      std::vector<vtkIdType>().swap(b.Surface.Tris);
     }
   }
 
@@ -889,10 +909,15 @@ int vtkInformationAmbientOcclusion::RequestData(
     // Normalise in double (bounding sphere -> unit sphere), then store floats,
     // so that huge offsets and scales keep full float precision.
     in.Triangles.Points.resize(scene.Points.size());
-    for (std::size_t i = 0; i < scene.Points.size(); ++i)
+    const double* xyz = scene.Points.data();
+    float* normalised = in.Triangles.Points.data();
+    for (std::size_t p = 0; p + 2 < scene.Points.size(); p += 3)
     {
-      const double t = (scene.Points[i] - centre[i % 3]) / radius;
-      in.Triangles.Points[i] = std::isfinite(t) ? static_cast<float>(t) : 0.0f;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double t = (xyz[p + k] - centre[k]) / radius;
+        normalised[p + k] = std::isfinite(t) ? static_cast<float>(t) : 0.0f;
+      }
     }
     in.Triangles.Triangles.assign(scene.Tris.begin(), scene.Tris.end());
     in.TriangleCell.assign(scene.TriCell.begin(), scene.TriCell.end());
