@@ -112,63 +112,66 @@ void AnalyticAreaEstimator::Initialize(const Scene& scene,
     footprint *= 2.0;
   }
 
-  for (std::vector<float>* a :
-    { &this->X, &this->Y, &this->Z, &this->NX, &this->NY, &this->NZ, &this->SN })
-  {
-    a->clear();
-  }
-  this->SampleTriangle.clear();
   // The triangles with one sample first (most of them on fine meshes: their
   // areas need no summing), then the others, each one's samples together.
+  // The arrays are sized first and filled in place (growing eight vectors
+  // sample by sample was most of this function's time).
   this->NumberOfSingles = 0;
   this->NumberOfMultiples = 0;
+  std::size_t samples = 0;
   for (std::size_t t = 0; t < nt; ++t)
   {
     this->NumberOfSingles += m[t] == 1;
     this->NumberOfMultiples += m[t] > 1;
+    samples += static_cast<std::size_t>(m[t]) * m[t];
   }
-  std::vector<uint32_t> order;
-  order.reserve(nt);
+  for (std::vector<float>* a :
+    { &this->X, &this->Y, &this->Z, &this->NX, &this->NY, &this->NZ, &this->SN })
+  {
+    a->resize(samples);
+  }
+  this->SampleTriangle.resize(samples);
+  float* position[3] = { this->X.data(), this->Y.data(), this->Z.data() };
+  float* normal[3] = { this->NX.data(), this->NY.data(), this->NZ.data() };
+  float* sn = this->SN.data();
+  uint32_t* sampleTriangle = this->SampleTriangle.data();
+  std::size_t next = 0;
   for (int pass = 0; pass < 2; ++pass)
   {
     for (std::size_t t = 0; t < nt; ++t)
     {
-      if ((pass == 0) == (m[t] == 1) && m[t] > 0)
+      if ((pass == 0) != (m[t] == 1) || m[t] == 0)
       {
-        order.push_back(static_cast<uint32_t>(t));
+        continue;
       }
-    }
-  }
-  for (const uint32_t t : order)
-  {
-    const uint32_t* tri = &scene.Triangles[3 * t];
-    const float* a = pts + 3 * tri[0];
-    const float* b = pts + 3 * tri[1];
-    const float* c = pts + 3 * tri[2];
-    const int k = m[t];
-    const float fraction = 1.0f / (float(k) * float(k));
-    std::vector<float>* position[3] = { &this->X, &this->Y, &this->Z };
-    std::vector<float>* normal[3] = { &this->NX, &this->NY, &this->NZ };
-    auto add = [&](double u, double v) {
-      // barycentric (1 - u - v, u, v) of (a, b, c)
-      for (int d = 0; d < 3; ++d)
-      {
-        position[d]->push_back(
-          static_cast<float>((1.0 - u - v) * a[d] + u * double(b[d]) + v * double(c[d])));
-        normal[d]->push_back(this->Planes[4 * t + d] * fraction);
-      }
-      this->SN.push_back(static_cast<float>(area[t]) * fraction);
-      this->SampleTriangle.push_back(static_cast<uint32_t>(t));
-    };
-    // The centroids of the k^2 sub-triangles: k(k+1)/2 upright, k(k-1)/2 inverted.
-    for (int i = 0; i < k; ++i)
-    {
-      for (int j = 0; i + j < k; ++j)
-      {
-        add((i + 1.0 / 3.0) / k, (j + 1.0 / 3.0) / k);
-        if (i + j < k - 1)
+      const uint32_t* tri = &scene.Triangles[3 * t];
+      const float* a = pts + 3 * tri[0];
+      const float* b = pts + 3 * tri[1];
+      const float* c = pts + 3 * tri[2];
+      const int k = m[t];
+      const float fraction = 1.0f / (float(k) * float(k));
+      auto add = [&](double u, double v) {
+        // barycentric (1 - u - v, u, v) of (a, b, c)
+        for (int d = 0; d < 3; ++d)
         {
-          add((i + 2.0 / 3.0) / k, (j + 2.0 / 3.0) / k);
+          position[d][next] =
+            static_cast<float>((1.0 - u - v) * a[d] + u * double(b[d]) + v * double(c[d]));
+          normal[d][next] = this->Planes[4 * t + d] * fraction;
+        }
+        sn[next] = static_cast<float>(area[t]) * fraction;
+        sampleTriangle[next] = static_cast<uint32_t>(t);
+        ++next;
+      };
+      // The centroids of the k^2 sub-triangles: k(k+1)/2 upright, k(k-1)/2 inverted.
+      for (int i = 0; i < k; ++i)
+      {
+        for (int j = 0; i + j < k; ++j)
+        {
+          add((i + 1.0 / 3.0) / k, (j + 1.0 / 3.0) / k);
+          if (i + j < k - 1)
+          {
+            add((i + 2.0 / 3.0) / k, (j + 2.0 / 3.0) / k);
+          }
         }
       }
     }
