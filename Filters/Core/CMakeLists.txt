@@ -28,8 +28,9 @@ target_link_libraries(ITAOCore
 # The estimator's and Log2's loops vectorise fully only when the compiler may
 # assume that sqrt sets no errno and that float compares do not trap
 # (neither changes a result: ITAO never reads errno or floating-point
-# exception flags).
+# exception flags). -ffp-contract=off keeps the AVX-512 clones (whose ISA
+# has fused multiply-adds) to the same bits as the SSE2 and AVX2 ones.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(itaoAreaEstimator.cxx itaoMath.cxx PROPERTIES
-    COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+    COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 endif()

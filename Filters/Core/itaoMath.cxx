@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "itaoMath.h"
 
+#include <cstdlib>
+#include <string>
+
 #include <algorithm>
 #include <atomic>
 #include <cfloat>
@@ -74,12 +77,25 @@ ITAO_ALWAYS_INLINE inline void Log2Kernel::Run(
 }
 
 std::atomic<bool> AVX2Allowed{ true };
+std::atomic<bool> AVX512Allowed{ true };
+
+/// The widest instruction set that ITAO_VECTOR_ISA (sse2, avx2 or avx512;
+/// unset or anything else: no limit) allows: 0, 1 or 2.
+int EnvironmentISALimit()
+{
+  static const int limit = [] {
+    const char* v = std::getenv("ITAO_VECTOR_ISA");
+    const std::string isa = v ? v : "";
+    return isa == "sse2" ? 0 : isa == "avx2" ? 1 : 2;
+  }();
+  return limit;
+}
 } // namespace
 
 bool UseAVX2()
 {
 #if ITAO_HAVE_AVX2_DISPATCH
-  static const bool has = __builtin_cpu_supports("avx2");
+  static const bool has = __builtin_cpu_supports("avx2") && EnvironmentISALimit() >= 1;
   return has && AVX2Allowed.load(std::memory_order_relaxed);
 #else
   return false;
@@ -89,6 +105,22 @@ bool UseAVX2()
 bool SetAVX2Allowed(bool allowed)
 {
   return AVX2Allowed.exchange(allowed);
+}
+
+bool UseAVX512()
+{
+#if ITAO_HAVE_AVX2_DISPATCH
+  static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+    __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq") && EnvironmentISALimit() >= 2;
+  return has && UseAVX2() && AVX512Allowed.load(std::memory_order_relaxed);
+#else
+  return false;
+#endif
+}
+
+bool SetAVX512Allowed(bool allowed)
+{
+  return AVX512Allowed.exchange(allowed);
 }
 
 void Log2(const double* x, double* y, std::size_t n)

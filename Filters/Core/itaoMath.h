@@ -42,6 +42,23 @@ bool UseAVX2();
 /// Allows (default) or forbids the AVX2 code paths; returns the previous setting.
 bool SetAVX2Allowed(bool allowed);
 
+/**
+ * Whether the loops may use AVX-512: true when UseAVX2() and the CPU has
+ * AVX-512 F, VL, BW and DQ, unless turned off with SetAVX512Allowed(false).
+ * The vectors stay 256 bits wide (on the 2-core Xeon of
+ * Testing/Benchmarks/RESULTS.md, 512-bit ones made the block marking slower);
+ * what AVX-512 adds is mask registers and 32 vector registers. The same bits
+ * as the other paths: the files that hold the loops are compiled with
+ * -ffp-contract=off, so no multiply-add is fused.
+ *
+ * The environment variable ITAO_VECTOR_ISA (sse2, avx2 or avx512), read once,
+ * caps the widest path for the whole process, e.g. to compare them.
+ */
+bool UseAVX512();
+
+/// Allows (default) or forbids the AVX-512 code paths; returns the previous setting.
+bool SetAVX512Allowed(bool allowed);
+
 namespace detail
 {
 template <typename Kernel, typename... Args>
@@ -55,19 +72,36 @@ __attribute__((target("avx2"))) void RunAVX2(const Args&... args)
 {
   Kernel::Run(args...);
 }
+#if defined(__clang__)
+#define ITAO_AVX512_TARGET "avx512f,avx512vl,avx512bw,avx512dq"
+#else
+// GCC's generic tuning would use 512-bit vectors.
+#define ITAO_AVX512_TARGET "avx512f,avx512vl,avx512bw,avx512dq,prefer-vector-width=256"
+#endif
+template <typename Kernel, typename... Args>
+__attribute__((target(ITAO_AVX512_TARGET))) void RunAVX512(const Args&... args)
+{
+  Kernel::Run(args...);
+}
 #endif
 } // namespace detail
 
 /**
  * Kernel::Run(args...), a loop declared ITAO_ALWAYS_INLINE, compiled for
- * AVX2 when UseAVX2() (eight floats or four doubles per instruction, and
- * gathers) and for the baseline otherwise. Only the vector width differs (no
- * FMA), so both give the same bits.
+ * AVX-512 when UseAVX512(), for AVX2 when UseAVX2() (eight floats or four
+ * doubles per instruction) and for the baseline otherwise. Only the
+ * instructions differ (no FMA, the same order of operations), so all give the
+ * same bits.
  */
 template <typename Kernel, typename... Args>
 void RunVectorised(const Args&... args)
 {
 #if ITAO_HAVE_AVX2_DISPATCH
+  if (UseAVX512())
+  {
+    detail::RunAVX512<Kernel>(args...);
+    return;
+  }
   if (UseAVX2())
   {
     detail::RunAVX2<Kernel>(args...);

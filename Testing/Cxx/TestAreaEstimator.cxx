@@ -89,34 +89,40 @@ std::vector<uint32_t> Pairs(std::size_t n)
   return cells;
 }
 
-/// Allows or forbids the AVX2 path while it lives, and restores the previous
-/// setting when it goes out of scope (also when an assertion returns early).
-class AVX2Setting
+/// Allows the vector paths up to `widest` (0: SSE2 only, 1: AVX2, 2:
+/// AVX-512) while it lives, and restores the previous settings when it goes
+/// out of scope (also when an assertion returns early).
+class VectorSetting
 {
 public:
-  explicit AVX2Setting(bool allowed)
-    : Previous(itao::SetAVX2Allowed(allowed))
+  explicit VectorSetting(int widest)
+    : PreviousAVX2(itao::SetAVX2Allowed(widest >= 1))
+    , PreviousAVX512(itao::SetAVX512Allowed(widest >= 2))
   {
   }
-  ~AVX2Setting() { itao::SetAVX2Allowed(this->Previous); }
-  AVX2Setting(const AVX2Setting&) = delete;
-  AVX2Setting& operator=(const AVX2Setting&) = delete;
+  ~VectorSetting()
+  {
+    itao::SetAVX2Allowed(this->PreviousAVX2);
+    itao::SetAVX512Allowed(this->PreviousAVX512);
+  }
+  VectorSetting(const VectorSetting&) = delete;
+  VectorSetting& operator=(const VectorSetting&) = delete;
 
 private:
-  bool Previous;
+  bool PreviousAVX2, PreviousAVX512;
 };
 
 /// Calls body(cells, numberOfCells) with one cell per triangle and with two
-/// triangles per cell (Pairs), each on both vector paths (AVX2 allowed, not).
+/// triangles per cell (Pairs), each on every vector path (AVX-512, AVX2, SSE2).
 template <typename Body>
 void ForEachMappingAndPath(std::size_t nt, Body body)
 {
   const std::vector<uint32_t> identity = Identity(nt), pairs = Pairs(nt);
   for (const bool one : { true, false })
   {
-    for (const bool avx2 : { true, false })
+    for (const int widest : { 2, 1, 0 })
     {
-      AVX2Setting setting(avx2);
+      VectorSetting setting(widest);
       body(one ? identity : pairs, one ? nt : (nt + 1) / 2);
     }
   }
@@ -428,8 +434,9 @@ TEST(EmbreeDepth, SignedDepthOfAPlane)
   }
 }
 
-// The AVX2 and the SSE2 code paths give the same bits, for every projection,
-// unit and cell mapping (on a CPU without AVX2 both runs take the same path).
+// The AVX-512, AVX2 and SSE2 code paths give the same bits, for every
+// projection, unit and cell mapping (on a CPU without AVX-512 or AVX2 some
+// runs take the same path).
 TEST(AnalyticAreaEstimator, VectorPathsAgreeBitForBit)
 {
   const Scene scene = SphereOverFloor(0.7);
@@ -437,7 +444,8 @@ TEST(AnalyticAreaEstimator, VectorPathsAgreeBitForBit)
   const std::vector<uint32_t> pairs = Pairs(nt);
   auto backend = Embree(scene, false);
   ASSERT_TRUE(backend);
-  std::printf("AVX2 %s\n", itao::UseAVX2() ? "available: comparing AVX2 with SSE2" : "not available");
+  std::printf("AVX2 %s, AVX-512 %s\n", itao::UseAVX2() ? "available" : "not available",
+    itao::UseAVX512() ? "available" : "not available");
   for (Projection proj : { Projection::Perspective, Projection::Orthographic })
   {
     for (bool solidAngle : { true, false })
@@ -448,16 +456,19 @@ TEST(AnalyticAreaEstimator, VectorPathsAgreeBitForBit)
         const std::size_t nc = identity ? nt : (nt + 1) / 2;
         const double dir[3] = { 0.2, -0.4, 0.9 };
         const Camera cam = itao::MakeCamera(dir, 3.0, proj, 80);
-        std::vector<double> runs[2];
-        double totals[2];
-        for (int k = 0; k < 2; ++k)
+        std::vector<double> runs[3];
+        double totals[3];
+        for (int k = 0; k < 3; ++k)
         {
-          AVX2Setting setting(k == 0);
+          VectorSetting setting(k);
           runs[k] = Analytic(*backend, scene, cells, nc, cam, solidAngle, false, true, &totals[k]);
         }
-        EXPECT_EQ(runs[0], runs[1]) << "projection " << int(proj) << " solid angle " << solidAngle
-                                    << " identity " << identity;
-        EXPECT_EQ(totals[0], totals[1]);
+        for (int k = 1; k < 3; ++k)
+        {
+          EXPECT_EQ(runs[k], runs[0]) << "path " << k << " projection " << int(proj)
+                                      << " solid angle " << solidAngle << " identity " << identity;
+          EXPECT_EQ(totals[k], totals[0]);
+        }
         EXPECT_GT(Sum(runs[0]), 0.0);
       }
     }

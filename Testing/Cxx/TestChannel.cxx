@@ -374,11 +374,16 @@ TEST(Log2, MatchesTheLibrary)
   itao::Log2(z.data(), z.data(), z.size());
   EXPECT_EQ(z, y);
 
-  // The AVX2 and SSE2 paths: the same bits.
+  // The AVX-512, AVX2 and SSE2 paths: the same bits (y came from the widest).
+  const bool previous512 = itao::SetAVX512Allowed(false);
+  std::vector<double> avx2(x.size());
+  itao::Log2(x.data(), avx2.data(), x.size());
   const bool previous = itao::SetAVX2Allowed(false);
   std::vector<double> sse(x.size());
   itao::Log2(x.data(), sse.data(), x.size());
   itao::SetAVX2Allowed(previous);
+  itao::SetAVX512Allowed(previous512);
+  EXPECT_EQ(avx2, y);
   EXPECT_EQ(sse, y);
 
   // Zero, negative, subnormal, infinite and NaN: as std::log2.
