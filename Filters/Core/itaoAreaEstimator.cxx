@@ -760,10 +760,17 @@ void AnalyticAreaEstimator::SingleWeights(
   }
   // The sample loop from bits over the singles only: the weights as Build
   // computed them, 0 where the bit is not set.
+  this->RunSampleLoop(cam, n, nullptr, nullptr, singles, nullptr, weights.data(), nullptr, true);
+}
+
+void AnalyticAreaEstimator::RunSampleLoop(const Camera& cam, std::size_t ns,
+  const uint32_t* image, const float* depths, const uint64_t* bitsIn, uint64_t* bitsOut,
+  float* visible, const uint32_t* given, bool identity) const
+{
   const ViewConstants c = MakeViewConstants(
     cam, static_cast<uint32_t>(this->TriangleCell.size()), this->SolidAngle, this->CullBackFaces);
   SampleArrays a;
-  a.ns = n;
+  a.ns = ns;
   a.px = this->X.data();
   a.py = this->Y.data();
   a.pz = this->Z.data();
@@ -773,23 +780,23 @@ void AnalyticAreaEstimator::SingleWeights(
   a.sn = this->SN.data();
   a.sampleTriangle = this->SampleTriangle.data();
   a.cellOf = this->TriangleCell.data();
-  a.image = nullptr;
-  a.pixelDepths = nullptr;
-  a.bitsIn = singles;
-  a.bitsOut = nullptr;
-  a.visible = weights.data();
-  a.given = nullptr;
+  a.image = image;
+  a.pixelDepths = depths;
+  a.bitsIn = bitsIn;
+  a.bitsOut = bitsOut;
+  a.visible = visible;
+  a.given = given;
   if (cam.Proj != Projection::Perspective)
   {
-    Samples<Orthographic>(c, a, true);
+    Samples<Orthographic>(c, a, identity);
   }
   else if (this->SolidAngle)
   {
-    Samples<PerspectiveSolidAngle>(c, a, true);
+    Samples<PerspectiveSolidAngle>(c, a, identity);
   }
   else
   {
-    Samples<PerspectivePixels>(c, a, true);
+    Samples<PerspectivePixels>(c, a, identity);
   }
 }
 
@@ -894,36 +901,9 @@ void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, 
   }
 
   // The samples: each one's visible share of its triangle's area.
-  SampleArrays arrays;
-  arrays.ns = ns;
-  arrays.px = this->X.data();
-  arrays.py = this->Y.data();
-  arrays.pz = this->Z.data();
-  arrays.nx = this->NX.data();
-  arrays.ny = this->NY.data();
-  arrays.nz = this->NZ.data();
-  arrays.sn = this->SN.data();
-  arrays.sampleTriangle = this->SampleTriangle.data();
-  arrays.cellOf = this->TriangleCell.data();
-  arrays.image = image;
-  arrays.pixelDepths = depth ? depth : buffers.PixelDepths.data();
-  arrays.bitsIn = bitsIn;
-  arrays.bitsOut = bitsOut;
-  arrays.visible = buffers.Visible.data();
-  arrays.given = bitsIn ? nullptr : pixels;
+  this->RunSampleLoop(cam, ns, image, depth ? depth : buffers.PixelDepths.data(), bitsIn, bitsOut,
+    buffers.Visible.data(), bitsIn ? nullptr : pixels, this->IdentityCells);
   const bool identity = this->IdentityCells;
-  if (!perspective)
-  {
-    Samples<Orthographic>(c, arrays, identity);
-  }
-  else if (this->SolidAngle)
-  {
-    Samples<PerspectiveSolidAngle>(c, arrays, identity);
-  }
-  else
-  {
-    Samples<PerspectivePixels>(c, arrays, identity);
-  }
   const float* __restrict visibleWeights = buffers.Visible.data();
   const uint32_t* __restrict sampleTriangle = this->SampleTriangle.data();
   const uint32_t* __restrict cellOf = this->TriangleCell.data();
