@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # On-demand benchmarks (see README.md here). Usage:
 #   Testing/Benchmarks/run_benchmarks.sh [BUILD_DIR] [what...]
-# what: ratio stages sweep threads accuracy estimators meshlab (default: all but estimators, which
-# takes minutes); PYTHON names an interpreter with
+# what: ratio stages isa sweep threads accuracy estimators meshlab (default: all but isa and
+# estimators, which take minutes); PYTHON names an interpreter with
 # pymeshlab for the meshlab part (default python3). Prints one line per
 # measurement; copy the results into RESULTS.md with the date and CPU model.
 set -uo pipefail
@@ -47,6 +47,13 @@ for w in $what; do
       for be in embree osmesa egl; do ratio "$bunny" --backend $be; done ;;
     stages) # the per-view work on one thread, stage by stage
       "$bench" "$bunny" --backend embree --mode stages ;;
+    isa) # the vector paths (ITAO_VECTOR_ISA caps them), interleaved: stages, then the filter
+      for i in $(seq "${REPEAT:-5}"); do
+        for isa in avx512 avx2 sse2; do
+          echo "ITAO_VECTOR_ISA=$isa $(ITAO_VECTOR_ISA=$isa "$bench" "$bunny" --backend embree --mode stages)"
+          echo "ITAO_VECTOR_ISA=$isa $(ITAO_VECTOR_ISA=$isa "$bench" "$bunny" --backend embree --mode filter)"
+        done
+      done ;;
     sweep) # about 10k, 70k, 280k, 1.1M, 4.4M triangles
       "$bench" "$bunny" --backend embree --decimate 10000 --mode filter
       for k in 0 1 2 3; do "$bench" "$bunny" --backend embree --refine $k --mode filter; done ;;
