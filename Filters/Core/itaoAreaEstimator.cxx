@@ -901,9 +901,9 @@ void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, 
   }
 
   // The samples: each one's visible share of its triangle's area.
-  this->RunSampleLoop(cam, ns, image, depth ? depth : buffers.PixelDepths.data(), bitsIn, bitsOut,
-    buffers.Visible.data(), bitsIn ? nullptr : pixels, this->IdentityCells);
   const bool identity = this->IdentityCells;
+  this->RunSampleLoop(cam, ns, image, depth ? depth : buffers.PixelDepths.data(), bitsIn, bitsOut,
+    buffers.Visible.data(), bitsIn ? nullptr : pixels, identity);
   const float* __restrict visibleWeights = buffers.Visible.data();
   const uint32_t* __restrict sampleTriangle = this->SampleTriangle.data();
   const uint32_t* __restrict cellOf = this->TriangleCell.data();

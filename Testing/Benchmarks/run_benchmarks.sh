@@ -50,8 +50,9 @@ for w in $what; do
     isa) # the vector paths (ITAO_VECTOR_ISA caps them), interleaved: stages, then the filter
       for i in $(seq "${REPEAT:-5}"); do
         for isa in avx512 avx2 sse2; do
-          echo "ITAO_VECTOR_ISA=$isa $(ITAO_VECTOR_ISA=$isa "$bench" "$bunny" --backend embree --mode stages)"
-          echo "ITAO_VECTOR_ISA=$isa $(ITAO_VECTOR_ISA=$isa "$bench" "$bunny" --backend embree --mode filter)"
+          for m in stages filter; do
+            echo "ITAO_VECTOR_ISA=$isa $(ITAO_VECTOR_ISA=$isa "$bench" "$bunny" --backend embree --mode $m)"
+          done
         done
       done ;;
     sweep) # about 10k, 70k, 280k, 1.1M, 4.4M triangles
