@@ -439,9 +439,142 @@ double Pearson(const std::vector<double>& a, const std::vector<double>& b)
   return cov / std::sqrt(va * vb);
 }
 
+/// The low 21 bits of x, spread to every third bit (of 63).
+uint64_t SpreadBits(uint64_t x)
+{
+  x &= 0x1FFFFFu;
+  x = (x | x << 32) & 0x1F00000000FFFFull;
+  x = (x | x << 16) & 0x1F0000FF0000FFull;
+  x = (x | x << 8) & 0x100F00F00F00F00Full;
+  x = (x | x << 4) & 0x10C30C30C30C30C3ull;
+  x = (x | x << 2) & 0x1249249249249249ull;
+  return x;
+}
+
+/// Puts per-cell values (`components` per cell) back in the input's cell
+/// order: a[oldCell[c]] = reordered a[c]. Arrays of another size are left.
+template <typename T>
+void RestoreCellOrder(
+  std::vector<T>& a, const std::vector<uint32_t>& oldCell, std::size_t components = 1)
+{
+  if (a.size() != oldCell.size() * components)
+  {
+    return;
+  }
+  std::vector<T> b(a.size());
+  for (std::size_t c = 0; c < oldCell.size(); ++c)
+  {
+    std::copy(&a[c * components], &a[c * components] + components, &b[oldCell[c] * components]);
+  }
+  a.swap(b);
+}
+
 } // namespace
 
-bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, VisibilityBackend* primary,
+bool ReorderSpatially(const SurfaceInput& in, SurfaceInput& out, std::vector<uint32_t>& oldCell)
+{
+  const Scene& scene = in.Triangles;
+  const std::size_t nt = scene.GetNumberOfTriangles();
+  const std::size_t np = scene.GetNumberOfPoints();
+  const std::size_t nc = in.NumberOfCells;
+  if (in.TriangleCell.size() != nt || nc > std::numeric_limits<uint32_t>::max())
+  {
+    return false;
+  }
+  for (const uint32_t c : in.TriangleCell)
+  {
+    if (c >= nc)
+    {
+      return false;
+    }
+  }
+  const float* pts = scene.Points.data();
+  double lo[3] = { 0.0, 0.0, 0.0 }, hi[3] = { 0.0, 0.0, 0.0 };
+  bool seen[3] = { false, false, false };
+  for (std::size_t p = 0; p < np; ++p)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const double x = pts[3 * p + k];
+      if (std::isfinite(x))
+      {
+        lo[k] = seen[k] ? std::min(lo[k], x) : x;
+        hi[k] = seen[k] ? std::max(hi[k], x) : x;
+        seen[k] = true;
+      }
+    }
+  }
+  // Each cell's key, from the centroid of its first triangle; cells without
+  // a triangle get the largest key (and so come last).
+  std::vector<uint64_t> key(nc, std::numeric_limits<uint64_t>::max());
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    const uint32_t cell = in.TriangleCell[t];
+    if (key[cell] != std::numeric_limits<uint64_t>::max())
+    {
+      continue;
+    }
+    const uint32_t* tri = &scene.Triangles[3 * t];
+    uint64_t code = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      double c = 0.0;
+      for (int q = 0; q < 3; ++q)
+      {
+        c += tri[q] < np ? pts[3 * tri[q] + k] : 0.0f;
+      }
+      const double extent = hi[k] - lo[k];
+      double u = extent > 0.0 ? (c / 3.0 - lo[k]) / extent : 0.0;
+      u = std::isfinite(u) ? std::min(1.0, std::max(0.0, u)) : 0.0;
+      code |= SpreadBits(static_cast<uint64_t>(u * 2097151.0)) << k;
+    }
+    key[cell] = code;
+  }
+  // Ties (the same key) keep the old order: deterministic.
+  std::vector<std::pair<uint64_t, uint32_t>> order(nc);
+  for (std::size_t c = 0; c < nc; ++c)
+  {
+    order[c] = { key[c], static_cast<uint32_t>(c) };
+  }
+  std::vector<uint64_t>().swap(key);
+  std::sort(order.begin(), order.end());
+  oldCell.resize(nc);
+  for (std::size_t c = 0; c < nc; ++c)
+  {
+    oldCell[c] = order[c].second;
+  }
+  std::vector<std::pair<uint64_t, uint32_t>>().swap(order);
+  std::vector<uint32_t> newCell(nc);
+  for (std::size_t c = 0; c < nc; ++c)
+  {
+    newCell[oldCell[c]] = static_cast<uint32_t>(c);
+  }
+  // The triangles by new cell, each cell's in their old order (a counting sort).
+  std::vector<std::size_t> first(nc + 1, 0);
+  for (const uint32_t c : in.TriangleCell)
+  {
+    ++first[newCell[c] + 1];
+  }
+  for (std::size_t c = 0; c < nc; ++c)
+  {
+    first[c + 1] += first[c];
+  }
+  out.Triangles.Points = scene.Points;
+  out.Triangles.Triangles.resize(scene.Triangles.size());
+  out.TriangleCell.resize(nt);
+  out.NumberOfCells = nc;
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    const uint32_t c = newCell[in.TriangleCell[t]];
+    const std::size_t to = first[c]++;
+    std::copy(&scene.Triangles[3 * t], &scene.Triangles[3 * t] + 3, &out.Triangles.Triangles[3 * to]);
+    out.TriangleCell[to] = c;
+  }
+  return true;
+}
+
+
+bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, VisibilityBackend* primary,
   VisibilityBackend* secondary, const ProgressCallback& progress, Result& result,
   Result* secondaryResult, CrossCheckStats* stats, bool& aborted, std::string& error)
 {
@@ -457,6 +590,12 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
     error = "no visibility backend";
     return false;
   }
+  // The run works on the cells and triangles in a spatial order (see
+  // ReorderSpatially); the per-cell results go back to the given order.
+  SurfaceInput reordered;
+  std::vector<uint32_t> oldCell;
+  const bool isReordered = ReorderSpatially(given, reordered, oldCell);
+  const SurfaceInput& input = isReordered ? reordered : given;
   const int level = std::max(0, std::min(opt.ViewpointSubdivision, 5));
   const int R = std::max(16, std::min(opt.Resolution, 4096));
   const std::size_t nc = input.NumberOfCells;
@@ -1068,6 +1207,22 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& opt, Visibili
         best = r.VMI[v];
         r.BestViewpoint = static_cast<int>(v);
       }
+    }
+  }
+
+  if (isReordered)
+  {
+    for (auto& t : tracks)
+    {
+      Result& r = *t.Out;
+      RestoreCellOrder(r.PMI, oldCell);
+      RestoreCellOrder(r.GeneralizedPMI, oldCell);
+      RestoreCellOrder(r.VisibleArea, oldCell);
+      RestoreCellOrder(r.AmbientOcclusion, oldCell);
+      RestoreCellOrder(r.CellProbability, oldCell);
+      RestoreCellOrder(r.Saliency, oldCell);
+      RestoreCellOrder(r.ColorInformation, oldCell, 3);
+      RestoreCellOrder(r.ColorAmbientOcclusion, oldCell, 3);
     }
   }
 

@@ -127,6 +127,26 @@ struct SurfaceInput
 using ProgressCallback = std::function<bool(double)>;
 
 /**
+ * `in` with its cells numbered along a Morton (Z-order) curve through their
+ * first triangles' centroids, and its triangles in the order of their new
+ * cells (each cell's in their own order); the points are `in`'s.
+ * oldCell[c] is new cell c's number in `in`. Cells without a triangle come
+ * last. One cell per triangle stays one cell per triangle (t = cell).
+ *
+ * Neighbours on the surface then have nearby numbers: the analytic
+ * estimator's samples, in triangle order, fall on nearby pixels of every
+ * view, and the channel's per-cell sums run through memory in order. The
+ * meshes' own orders can be about as scattered as random ones (the bunny's
+ * is): in them the filter took 1-5 % longer on the bunny and 10-25 % longer
+ * on the bunny refined to 1.1M triangles (Testing/Benchmarks/RESULTS.md).
+ *
+ * RunAmbientOcclusion works in this order and gives its per-cell results
+ * in `in`'s. Returns false (and leaves `out` alone) when a triangle's cell
+ * is out of range: the input goes on as it is.
+ */
+bool ReorderSpatially(const SurfaceInput& in, SurfaceInput& out, std::vector<uint32_t>& oldCell);
+
+/**
  * Runs the whole computation. `primary` is required; `secondary` (may be
  * null) turns on the cross-check, filling `secondaryResult` and `stats`.
  * Returns false with `error` set on failure or abort (then `aborted` is true).

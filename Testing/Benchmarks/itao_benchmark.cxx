@@ -25,6 +25,7 @@
 
 #include "itaoAreaEstimator.h"
 #include "itaoChannel.h"
+#include "itaoEngine.h"
 #include "itaoTypes.h"
 #include "itaoVisibility.h"
 
@@ -50,6 +51,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <numeric>
 #include <string>
 #include <sys/resource.h>
 #include <vector>
@@ -330,6 +332,21 @@ int main(int argc, char* argv[])
       for (int k = 0; k < 3; ++k)
       {
         scene.Triangles.push_back(static_cast<uint32_t>(ids->GetId(k)));
+      }
+    }
+    if (mode == "stages")
+    {
+      // The per-view work as the filter does it: on the triangles in the
+      // engine's spatial order (RunAmbientOcclusion's ReorderSpatially).
+      itao::SurfaceInput given, reordered;
+      given.Triangles = scene;
+      given.NumberOfCells = scene.GetNumberOfTriangles();
+      given.TriangleCell.resize(given.NumberOfCells);
+      std::iota(given.TriangleCell.begin(), given.TriangleCell.end(), 0u);
+      std::vector<uint32_t> oldCell;
+      if (itao::ReorderSpatially(given, reordered, oldCell))
+      {
+        scene = reordered.Triangles;
       }
     }
     std::string error;

@@ -15,6 +15,7 @@ itao_core_test(TestEmbreeBackend)
 itao_core_test(TestEGLBackend)
 itao_core_test(TestImportanceCore)
 itao_core_test(TestDistributedCore)
+itao_core_test(TestCellOrderCore)
 
 # Tests of the VTK filter and the itao program.
 function(itao_filter_test name)
