@@ -314,6 +314,21 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
   for (std::size_t s0 = 0; s0 < ns; s0 += Chunk)
   {
     const std::size_t m = std::min(Chunk, ns - s0);
+    if (FromBits)
+    {
+      // A chunk with no visible sample weighs nothing: its arithmetic is
+      // skipped (the weights are the same bits either way).
+      uint64_t any = 0;
+      for (std::size_t w = 0; w * 64 < m; ++w)
+      {
+        any |= bitsIn[(s0 >> 6) + w];
+      }
+      if (any == 0)
+      {
+        std::fill(visible + s0, visible + s0 + m, 0.0f);
+        continue;
+      }
+    }
     for (std::size_t k = 0; k < m; ++k)
     {
       const std::size_t s = s0 + k;
