@@ -6,6 +6,7 @@
 #include "itaoSaliency.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <cmath>
@@ -97,7 +98,9 @@ public:
     const uint32_t* Cells = nullptr; ///< the rest's
     const double* Areas = nullptr;   ///< the rest's
     double Total = 0.0;
+    std::size_t Block = NoBlock; ///< the block that holds it (none: an empty view)
   };
+  static constexpr std::size_t NoBlock = std::numeric_limits<std::size_t>::max();
 
   /// With `estimator` (not null), views may come with singles' bits; `camera(v)`
   /// is view v's camera.
@@ -135,14 +138,11 @@ public:
     {
       this->NewBlock(used);
     }
-    if (!this->FirstView.empty()) // (no block yet: an empty view, which takes no room)
-    {
-      this->FirstView.back() = std::min(this->FirstView.back(), v);
-      this->LastView.back() = std::max(this->LastView.back(), v);
-    }
     unsigned char* p = this->Next;
     View& view = this->Views[v];
     view = View();
+    // (no block yet: an empty view, which takes no room)
+    view.Block = this->Blocks.empty() ? NoBlock : this->Blocks.size() - 1;
     view.Size = n;
     view.Singles = k;
     view.Total = h.Total;
@@ -217,19 +217,37 @@ public:
   }
 
   /**
-   * Frees the blocks that hold only views in [first, last), which must not
-   * be read again. Threads may release disjoint ranges at once (not while
-   * views are added): unmapping takes the kernel longer than most of what
-   * the last pass does, so the pass's threads do it as they finish.
+   * Before the last read of the views (which may then run on several
+   * threads): counts each block's views, for FinishedReading.
    */
-  void Release(std::size_t first, std::size_t last)
+  void PrepareLastRead()
   {
+    this->Unread.reset(new std::atomic<std::size_t>[this->Blocks.size()]);
     for (std::size_t b = 0; b < this->Blocks.size(); ++b)
     {
-      if (this->Blocks[b] && this->FirstView[b] >= first && this->LastView[b] < last)
+      this->Unread[b].store(0, std::memory_order_relaxed);
+    }
+    for (const View& view : this->Views)
+    {
+      if (view.Block != NoBlock)
       {
-        this->Free(b);
+        this->Unread[view.Block].fetch_add(1, std::memory_order_relaxed);
       }
+    }
+  }
+
+  /**
+   * View v has been read for the last time (after PrepareLastRead): the
+   * block that holds it is freed when it was the block's last view. Thread-
+   * safe for distinct views. Unmapping takes the kernel longer than most of
+   * what the last pass does, so the pass's threads do it as they go.
+   */
+  void FinishedReading(std::size_t v)
+  {
+    const std::size_t b = this->Views[v].Block;
+    if (b != NoBlock && this->Unread[b].fetch_sub(1, std::memory_order_acq_rel) == 1)
+    {
+      this->Free(b);
     }
   }
 
@@ -245,8 +263,7 @@ public:
     }
     this->Blocks.clear();
     this->Sizes.clear();
-    this->FirstView.clear();
-    this->LastView.clear();
+    this->Unread.reset();
     this->Views.assign(this->Views.size(), View());
     this->Next = nullptr;
     this->Left = 0;
@@ -284,8 +301,6 @@ private:
 #endif
     this->Sizes.push_back(size);
     this->Blocks.push_back(block);
-    this->FirstView.push_back(std::numeric_limits<std::size_t>::max());
-    this->LastView.push_back(0);
     this->Next = static_cast<unsigned char*>(block);
     this->Left = size;
   }
@@ -297,7 +312,7 @@ private:
   std::vector<double> PerSingle;
   std::vector<void*> Blocks;
   std::vector<std::size_t> Sizes;
-  std::vector<std::size_t> FirstView, LastView; ///< of the views each block holds
+  std::unique_ptr<std::atomic<std::size_t>[]> Unread; ///< per block (PrepareLastRead)
   unsigned char* Next = nullptr;
   std::size_t Left = 0;
 };
@@ -1023,46 +1038,59 @@ bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, Visibili
       // Read-only over the cache: split the views across the hardware threads.
       const std::size_t nt =
         std::max<std::size_t>(1, std::min<std::size_t>(std::thread::hardware_concurrency(), nv));
-      // When nothing reads the histograms after this pass, each thread takes
-      // a range of views and frees the cache's blocks it is done with.
+      // When nothing reads the histograms after this pass, the threads free
+      // the cache's blocks as they are done with them.
       const bool lastRead = histogramsCached && !needsSelection && !opt.ComputeSaliency;
       if (histogramsCached)
       {
         t.Cache->PrepareDot(t.Channel.GetLog2CellProbabilities().data());
       }
+      if (lastRead)
+      {
+        t.Cache->PrepareLastRead();
+      }
+      // The views go out in runs of eight, in order, to whichever thread is
+      // free: on a shared machine one thread can stall for a while, and
+      // fixed halves left the other one waiting at the end.
+      constexpr std::size_t RunOfViews = 8;
+      std::atomic<std::size_t> nextView(0);
       std::vector<std::thread> workers;
       for (std::size_t k = 0; k < nt; ++k)
       {
-        workers.emplace_back([&, k]() {
+        workers.emplace_back([&]() {
           // Each thread its own histogram and (zeroed) scratch for Rebuild.
           ViewHistogram rebuilt;
           std::vector<double> own(histogramsCached ? 0 : nc, 0.0);
-          const std::size_t begin = k * nv / nt, end = (k + 1) * nv / nt;
-          for (std::size_t v = begin; v < end; ++v)
+          for (std::size_t first = nextView.fetch_add(RunOfViews); first < nv;
+               first = nextView.fetch_add(RunOfViews))
           {
-            if (owns(v) && !histogramsCached)
+            const std::size_t last = std::min(nv, first + RunOfViews);
+            for (std::size_t v = first; v < last; ++v)
             {
-              estimator.Rebuild(camera(v), visibilityOf(t, v), own, rebuilt);
-              measure(v, rebuilt);
-            }
-            else if (owns(v))
-            {
-              const double total = t.Cache->Get(v).Total;
-              if (t.Channel.MeasuresFromDot(v, total))
+              if (owns(v) && !histogramsCached)
               {
-                const double dot = t.Cache->Dot(v);
-                store(v, t.Channel.ComputeViewMeasuresFromDot(v, dot, total));
-              }
-              else
-              {
-                t.Cache->Get(v, rebuilt);
+                estimator.Rebuild(camera(v), visibilityOf(t, v), own, rebuilt);
                 measure(v, rebuilt);
               }
+              else if (owns(v))
+              {
+                const double total = t.Cache->Get(v).Total;
+                if (t.Channel.MeasuresFromDot(v, total))
+                {
+                  const double dot = t.Cache->Dot(v);
+                  store(v, t.Channel.ComputeViewMeasuresFromDot(v, dot, total));
+                }
+                else
+                {
+                  t.Cache->Get(v, rebuilt);
+                  measure(v, rebuilt);
+                }
+              }
+              if (lastRead)
+              {
+                t.Cache->FinishedReading(v);
+              }
             }
-          }
-          if (lastRead)
-          {
-            t.Cache->Release(begin, end);
           }
         });
       }
