@@ -492,9 +492,10 @@ bool ReorderSpatially(const SurfaceInput& in, SurfaceInput& out, std::vector<uin
   const std::size_t nt = scene.GetNumberOfTriangles();
   const std::size_t np = scene.GetNumberOfPoints();
   const std::size_t nc = in.NumberOfCells;
-  if (in.TriangleCell.size() != nt || nc > std::numeric_limits<uint32_t>::max())
+  if (scene.Points.size() % 3 != 0 || scene.Triangles.size() % 3 != 0 ||
+    in.TriangleCell.size() != nt || nc > std::numeric_limits<uint32_t>::max())
   {
-    return false;
+    return false; // (the backends report what is wrong with the arrays)
   }
   for (const uint32_t c : in.TriangleCell)
   {

@@ -142,7 +142,8 @@ using ProgressCallback = std::function<bool(double)>;
  *
  * RunAmbientOcclusion works in this order and gives its per-cell results
  * in `in`'s. Returns false (and leaves `out` alone) when a triangle's cell
- * is out of range: the input goes on as it is.
+ * is out of range or an array's length is not a multiple of 3: the input
+ * goes on as it is.
  */
 bool ReorderSpatially(const SurfaceInput& in, SurfaceInput& out, std::vector<uint32_t>& oldCell);
 
