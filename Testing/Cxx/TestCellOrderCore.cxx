@@ -2,6 +2,9 @@
 // for speed and puts every per-cell result back in the given order: the same
 // surface with its cells and triangles shuffled must give the same numbers,
 // cell for cell, as the surface in its own order.
+#include "ITAOTestBoxGrid.h"
+
+#include "ITAOTestEngine.h"
 #include "itaoEngine.h"
 #include "itaoVisibility.h"
 
@@ -17,26 +20,19 @@ namespace
 {
 
 /**
- * A half-open box of quads with a block on its floor (occlusion), one cell
- * per quad (two triangles) or per triangle, and `unused` cells without a
- * triangle after the first 20 cells.
+ * A cup (a box without its top, 4 x 4 quads a face) with a closed block on
+ * its floor (occlusion), one cell per quad (two triangles) or per triangle,
+ * and `unused` cells without a triangle after the first 20 cells.
  */
 itao::SurfaceInput Box(bool cellPerTriangle, std::size_t unused)
 {
   itao::SurfaceInput in;
-  auto addQuad = [&](double x0, double y0, double z0, double ux, double uy, double uz, double vx,
-                   double vy, double vz) {
-    const uint32_t b = static_cast<uint32_t>(in.Triangles.Points.size() / 3);
-    const double c[4][3] = { { x0, y0, z0 }, { x0 + ux, y0 + uy, z0 + uz },
-      { x0 + ux + vx, y0 + uy + vy, z0 + uz + vz }, { x0 + vx, y0 + vy, z0 + vz } };
-    for (const auto& q : c)
-    {
-      for (double x : q)
-      {
-        in.Triangles.Points.push_back(static_cast<float>(x));
-      }
-    }
-    const uint32_t tris[6] = { b, b + 1, b + 2, b, b + 2, b + 3 };
+  auto point = [&](const float* x) {
+    in.Triangles.Points.insert(in.Triangles.Points.end(), x, x + 3);
+  };
+  auto quad = [&](const std::size_t* q) {
+    const uint32_t tris[6] = { uint32_t(q[0]), uint32_t(q[1]), uint32_t(q[2]), uint32_t(q[0]),
+      uint32_t(q[2]), uint32_t(q[3]) };
     in.Triangles.Triangles.insert(in.Triangles.Triangles.end(), tris, tris + 6);
     for (int k = 0; k < 2; ++k)
     {
@@ -51,18 +47,10 @@ itao::SurfaceInput Box(bool cellPerTriangle, std::size_t unused)
       }
     }
   };
-  for (int i = 0; i < 4; ++i)
-  {
-    for (int j = 0; j < 4; ++j)
-    {
-      addQuad(-0.5 + 0.25 * i, -0.5 + 0.25 * j, -0.4, 0.25, 0, 0, 0, 0.25, 0);
-      addQuad(-0.5 + 0.25 * i, -0.5, -0.4 + 0.2 * j, 0.25, 0, 0, 0, 0, 0.2);
-      addQuad(-0.5, -0.5 + 0.25 * i, -0.4 + 0.2 * j, 0, 0, 0.2, 0, 0.25, 0);
-    }
-  }
-  addQuad(-0.1, -0.1, -0.2, 0.2, 0, 0, 0, 0.2, 0);
-  addQuad(-0.1, -0.1, -0.4, 0, 0, 0.2, 0.2, 0, 0);
-  addQuad(-0.1, -0.1, -0.4, 0, 0.2, 0, 0, 0, 0.2);
+  const float lo[3] = { -0.5f, -0.5f, -0.4f }, hi[3] = { 0.5f, 0.5f, 0.4f };
+  itaotest::BoxFaceGrids(lo, hi, 4, true, 0, point, quad);
+  const float blockLo[3] = { -0.1f, -0.1f, -0.4f }, blockHi[3] = { 0.1f, 0.1f, -0.2f };
+  itaotest::BoxFaceGrids(blockLo, blockHi, 1, false, in.Triangles.GetNumberOfPoints(), point, quad);
   return in;
 }
 
@@ -92,18 +80,7 @@ itao::SurfaceInput Shuffle(const itao::SurfaceInput& in, std::vector<uint32_t>& 
   return out;
 }
 
-itao::Result RunEngine(const itao::SurfaceInput& in, const itao::Options& opt)
-{
-  std::string error;
-  auto backend = itao::CreateEmbreeBackend(1, error);
-  EXPECT_TRUE(backend) << error;
-  itao::Result r;
-  bool aborted = false;
-  EXPECT_TRUE(itao::RunAmbientOcclusion(
-    in, opt, backend.get(), nullptr, nullptr, r, nullptr, nullptr, aborted, error))
-    << error;
-  return r;
-}
+using itaotest::RunEngine;
 
 /// b (in the shuffled numbering) against a, `components` values per cell.
 template <typename T>
@@ -195,8 +172,9 @@ TEST_P(CellOrder, ShuffledInputGivesTheSameResultsPerCell)
     EXPECT_TRUE(std::isnan(b.PMI[newOf[c]])) << c;
     EXPECT_EQ(b.VisibleArea[newOf[c]], 0.0) << c;
   }
-  // The block's hidden faces are darker than the open floor's corner.
-  EXPECT_LT(a.AmbientOcclusion[in.TriangleCell.back()], a.AmbientOcclusion[0]);
+  // The scene has occlusion to compare: its AO spans much of [0, 1].
+  const auto range = std::minmax_element(a.AmbientOcclusion.begin(), a.AmbientOcclusion.end());
+  EXPECT_GT(*range.second - *range.first, 0.5f);
 }
 
 INSTANTIATE_TEST_SUITE_P(ITAO, CellOrder,

@@ -1,6 +1,7 @@
 // The distributed algebra of the engine without MPI: the views are split
 // across "processes" (threads here) and the sums combined with an
 // all-reduce; the result must equal the serial one.
+#include "ITAOTestEngine.h"
 #include "itaoEngine.h"
 #include "itaoVisibility.h"
 
@@ -96,18 +97,7 @@ itao::SurfaceInput Scene()
   return in;
 }
 
-itao::Result RunEngine(const itao::SurfaceInput& in, itao::Options opt)
-{
-  std::string error;
-  auto backend = itao::CreateEmbreeBackend(1, error);
-  EXPECT_TRUE(backend) << error;
-  itao::Result r;
-  bool aborted = false;
-  EXPECT_TRUE(itao::RunAmbientOcclusion(
-    in, opt, backend.get(), nullptr, nullptr, r, nullptr, nullptr, aborted, error))
-    << error;
-  return r;
-}
+using itaotest::RunEngine;
 
 void ExpectSame(const std::vector<double>& a, const std::vector<double>& b, const char* what)
 {
