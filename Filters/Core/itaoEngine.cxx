@@ -505,22 +505,9 @@ bool ReorderSpatially(const SurfaceInput& in, SurfaceInput& out, std::vector<uin
     }
   }
   const float* pts = scene.Points.data();
-  double lo[3] = { 0.0, 0.0, 0.0 }, hi[3] = { 0.0, 0.0, 0.0 };
-  bool seen[3] = { false, false, false };
-  for (std::size_t p = 0; p < np; ++p)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const double x = pts[3 * p + k];
-      if (std::isfinite(x))
-      {
-        lo[k] = seen[k] ? std::min(lo[k], x) : x;
-        hi[k] = seen[k] ? std::max(hi[k], x) : x;
-        seen[k] = true;
-      }
-    }
-  }
-  // Each cell's key, from the centroid of its first triangle; cells without
+  // Each cell's key, from the centroid of its first triangle in the cube
+  // [-1, 1]^3 around the scene's unit sphere (points outside it, which a
+  // normalised scene has none of, are clamped to its faces); cells without
   // a triangle get the largest key (and so come last).
   std::vector<uint64_t> key(nc, std::numeric_limits<uint64_t>::max());
   for (std::size_t t = 0; t < nt; ++t)
@@ -539,8 +526,7 @@ bool ReorderSpatially(const SurfaceInput& in, SurfaceInput& out, std::vector<uin
       {
         c += tri[q] < np ? pts[3 * tri[q] + k] : 0.0f;
       }
-      const double extent = hi[k] - lo[k];
-      double u = extent > 0.0 ? (c / 3.0 - lo[k]) / extent : 0.0;
+      double u = 0.5 * (c / 3.0 + 1.0);
       u = std::isfinite(u) ? std::min(1.0, std::max(0.0, u)) : 0.0;
       code |= SpreadBits(static_cast<uint64_t>(u * 2097151.0)) << k;
     }

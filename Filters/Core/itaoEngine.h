@@ -128,7 +128,8 @@ using ProgressCallback = std::function<bool(double)>;
 
 /**
  * `in` with its cells numbered along a Morton (Z-order) curve through their
- * first triangles' centroids, and its triangles in the order of their new
+ * first triangles' centroids (over the cube [-1, 1]^3 that holds a
+ * normalised Scene), and its triangles in the order of their new
  * cells (each cell's in their own order); the points are `in`'s.
  * oldCell[c] is new cell c's number in `in`. Cells without a triangle come
  * last. One cell per triangle stays one cell per triangle (t = cell).
