@@ -836,13 +836,82 @@ std::size_t AnalyticAreaEstimator::ExpandSingles(
 double AnalyticAreaEstimator::DotSingles(
   const Camera& cam, const uint64_t* singles, const double* perSingle) const
 {
-  thread_local std::vector<float> weights;
-  this->SingleWeights(cam, singles, weights);
-  double acc[8] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
-  const float* w = weights.data();
-  const std::size_t n = weights.size();
-  RunVectorised<SingleDotKernel>(w, perSingle, n, &acc[0]);
-  return ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
+  double dot = 0.0;
+  this->DotSinglesBatch(1, &cam, &singles, perSingle, &dot);
+  return dot;
+}
+
+void AnalyticAreaEstimator::DotSinglesBatch(std::size_t n, const Camera* cams,
+  const uint64_t* const* singles, const double* perSingle, double* dots) const
+{
+  const std::size_t ns = this->GetNumberOfSingles();
+  // Eight partial sums per view, each one over the samples s = k mod 8 in
+  // order, chunk after chunk: the same sums whatever the number of views.
+  thread_local std::vector<double> acc;
+  acc.assign(8 * n, 0.0);
+  // One chunk of samples (whole words of bits) at a time, for every view.
+  constexpr std::size_t Chunk = 512;
+  static_assert(Chunk % 64 == 0, "whole words of bits per chunk");
+  alignas(64) float weights[Chunk];
+  const uint32_t nt = static_cast<uint32_t>(this->TriangleCell.size());
+  for (std::size_t s0 = 0; s0 < ns; s0 += Chunk)
+  {
+    const std::size_t m = std::min(Chunk, ns - s0);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      // A chunk without a visible single adds nothing (0 x a finite
+      // weight); the sample loop would skip its arithmetic as well.
+      const uint64_t* bits = singles[k] + (s0 >> 6);
+      uint64_t any = 0;
+      for (std::size_t w = 0; w * 64 < m; ++w)
+      {
+        any |= bits[w];
+      }
+      if (any == 0)
+      {
+        continue;
+      }
+      const ViewConstants c = MakeViewConstants(cams[k], nt, this->SolidAngle, this->CullBackFaces);
+      SampleArrays a;
+      a.ns = m;
+      a.px = this->X.data() + s0;
+      a.py = this->Y.data() + s0;
+      a.pz = this->Z.data() + s0;
+      a.nx = this->NX.data() + s0;
+      a.ny = this->NY.data() + s0;
+      a.nz = this->NZ.data() + s0;
+      a.sn = this->SN.data() + s0;
+      a.sampleTriangle = this->SampleTriangle.data() + s0;
+      a.cellOf = this->TriangleCell.data();
+      a.image = nullptr;
+      a.pixelDepths = nullptr;
+      a.bitsIn = bits;
+      a.bitsOut = nullptr;
+      a.visible = weights;
+      a.given = nullptr;
+      if (cams[k].Proj != Projection::Perspective)
+      {
+        Samples<Orthographic>(c, a, true);
+      }
+      else if (this->SolidAngle)
+      {
+        Samples<PerspectiveSolidAngle>(c, a, true);
+      }
+      else
+      {
+        Samples<PerspectivePixels>(c, a, true);
+      }
+      // (s0 is a multiple of 8: sample s0 + i goes to partial sum i mod 8)
+      const float* w = weights;
+      const double* lp = perSingle + s0;
+      RunVectorised<SingleDotKernel>(w, lp, m, &acc[8 * k]);
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const double* p = &acc[8 * k];
+    dots[k] = ((p[0] + p[1]) + (p[2] + p[3])) + ((p[4] + p[5]) + (p[6] + p[7]));
+  }
 }
 
 void AnalyticAreaEstimator::GatherSingles(

@@ -116,6 +116,16 @@ public:
    */
   double DotSingles(const Camera& cam, const uint64_t* singles, const double* perSingle) const;
 
+  /**
+   * DotSingles of `n` views at once: dots[k] = DotSingles(cams[k],
+   * singles[k], perSingle), the same sums to the bit, in one sweep over the
+   * samples (each chunk of them is read once for all n views, where one view
+   * at a time read every sample's 28 bytes from memory for each view).
+   * Thread-safe.
+   */
+  void DotSinglesBatch(std::size_t n, const Camera* cams, const uint64_t* const* singles,
+    const double* perSingle, double* dots) const;
+
   /// perSingle[s] = perCell[GetSingleCell(s)] for every single.
   void GatherSingles(const double* perCell, std::vector<double>& perSingle) const;
 

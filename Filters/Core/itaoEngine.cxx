@@ -165,7 +165,7 @@ public:
     return used;
   }
 
-  /// Before Dot: the weights of the cells that it sums (kept, not copied).
+  /// Before DotBatch: the weights of the cells that it sums (kept, not copied).
   void PrepareDot(const double* perCell)
   {
     this->PerCell = perCell;
@@ -176,25 +176,52 @@ public:
   }
 
   /**
-   * sum over view v's entries of area x perCell[cell] (PrepareDot's
-   * perCell): the singles' in eight partial sums, then the rest's in order.
-   * Thread-safe.
+   * For each of the `n` views `views`: the sum over its entries of area x
+   * perCell[cell] (PrepareDot's perCell), into `dots`: the singles' in eight
+   * partial sums, all the views' in one sweep over the samples
+   * (DotSinglesBatch), then the rest's in order. Thread-safe.
    */
-  double Dot(std::size_t v) const
+  void DotBatch(const std::size_t* views, std::size_t n, double* dots) const
   {
-    const View& view = this->Views[v];
-    double dot = 0.0;
-    if (view.SingleBits)
+    thread_local std::vector<Camera> cams;
+    thread_local std::vector<const uint64_t*> bits;
+    thread_local std::vector<std::size_t> which;
+    cams.clear();
+    bits.clear();
+    which.clear();
+    for (std::size_t k = 0; k < n; ++k)
     {
-      dot = this->Estimator->DotSingles(
-        this->CameraOf(v), view.SingleBits, this->PerSingle.data());
+      dots[k] = 0.0;
+      const View& view = this->Views[views[k]];
+      if (view.SingleBits)
+      {
+        cams.push_back(this->CameraOf(views[k]));
+        bits.push_back(view.SingleBits);
+        which.push_back(k);
+      }
+    }
+    if (!which.empty())
+    {
+      thread_local std::vector<double> singles;
+      singles.resize(which.size());
+      this->Estimator->DotSinglesBatch(
+        which.size(), cams.data(), bits.data(), this->PerSingle.data(), singles.data());
+      for (std::size_t i = 0; i < which.size(); ++i)
+      {
+        dots[which[i]] = singles[i];
+      }
     }
     const double* perCell = this->PerCell;
-    for (std::size_t e = 0; e < view.Size - view.Singles; ++e)
+    for (std::size_t k = 0; k < n; ++k)
     {
-      dot += view.Areas[e] * perCell[view.Cells[e]];
+      const View& view = this->Views[views[k]];
+      double dot = dots[k];
+      for (std::size_t e = 0; e < view.Size - view.Singles; ++e)
+      {
+        dot += view.Areas[e] * perCell[view.Cells[e]];
+      }
+      dots[k] = dot;
     }
-    return dot;
   }
 
   const View& Get(std::size_t v) const { return this->Views[v]; }
@@ -1052,6 +1079,11 @@ bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, Visibili
                first = nextView.fetch_add(RunOfViews))
           {
             const std::size_t last = std::min(nv, first + RunOfViews);
+            // The run's views whose measures come from a dot product, all
+            // dotted in one sweep over the samples.
+            std::size_t dotted[RunOfViews];
+            double dots[RunOfViews];
+            std::size_t nd = 0;
             for (std::size_t v = first; v < last; ++v)
             {
               if (owns(v) && !histogramsCached)
@@ -1061,11 +1093,9 @@ bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, Visibili
               }
               else if (owns(v))
               {
-                const double total = t.Cache->Get(v).Total;
-                if (t.Channel.MeasuresFromDot(v, total))
+                if (t.Channel.MeasuresFromDot(v, t.Cache->Get(v).Total))
                 {
-                  const double dot = t.Cache->Dot(v);
-                  store(v, t.Channel.ComputeViewMeasuresFromDot(v, dot, total));
+                  dotted[nd++] = v;
                 }
                 else
                 {
@@ -1073,10 +1103,19 @@ bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, Visibili
                   measure(v, rebuilt);
                 }
               }
-              if (lastRead)
+            }
+            if (nd > 0)
+            {
+              t.Cache->DotBatch(dotted, nd, dots);
+              for (std::size_t k = 0; k < nd; ++k)
               {
-                t.Cache->FinishedReading(v);
+                const std::size_t v = dotted[k];
+                store(v, t.Channel.ComputeViewMeasuresFromDot(v, dots[k], t.Cache->Get(v).Total));
               }
+            }
+            for (std::size_t v = first; v < last && lastRead; ++v)
+            {
+              t.Cache->FinishedReading(v);
             }
           }
         });

@@ -719,3 +719,89 @@ TEST(AnalyticAreaEstimator, SingleBitsGiveBuildsFirstEntries)
 }
 
 } // namespace
+
+// DotSinglesBatch over several views (perspective and orthographic, in
+// every weighting, with and without culling) gives each view's DotSingles
+// to the bit, and the sum over Build's entries to rounding; a batch of none
+// writes nothing.
+TEST(AnalyticAreaEstimator, BatchedDotsAreEachViewsDot)
+{
+  const Scene scene = Sphere(5, 0.6); // 20480 triangles: singles in many chunks
+  std::vector<double> dirs;
+  std::vector<uint32_t> unused;
+  itao::MakeIcosphere(1, dirs, unused);
+  const std::size_t nt = scene.GetNumberOfTriangles();
+  std::vector<double> perCell(nt), perSingle;
+  for (std::size_t o = 0; o < nt; ++o)
+  {
+    perCell[o] = std::cos(0.61 * static_cast<double>(o)) - 0.3;
+  }
+  for (const bool cull : { false, true })
+  for (const bool solidAngle : { false, true })
+  {
+    auto backend = Embree(scene, cull);
+    ASSERT_TRUE(backend);
+    const int R = 64;
+    AnalyticAreaEstimator estimator;
+    estimator.Initialize(scene, Identity(nt), nt,
+      itao::MakeCamera(&dirs[0], 3.0, Projection::Perspective, R), solidAngle, cull);
+    ASSERT_GT(estimator.GetNumberOfSingles(), 2048u) << "several chunks of singles";
+    estimator.GatherSingles(perCell.data(), perSingle);
+    std::vector<Camera> cams;
+    std::vector<std::vector<uint64_t>> bits;
+    std::vector<double> expected, scale;
+    for (std::size_t v = 0; v < dirs.size() / 3; v += 5)
+    {
+      const Projection proj = v % 2 ? Projection::Orthographic : Projection::Perspective;
+      cams.push_back(itao::MakeCamera(&dirs[3 * v], 3.0, proj, R));
+      std::vector<uint32_t> image(R * R);
+      std::vector<float> depth(R * R);
+      std::string error;
+      ASSERT_TRUE(backend->RenderWithDepth(cams.back(), image.data(), depth.data(), error))
+        << error;
+      std::vector<double> scratch(nt, 0.0);
+      ViewHistogram h;
+      bits.emplace_back(estimator.GetNumberOfSingleWords(), 0);
+      estimator.Build(
+        cams.back(), image.data(), depth.data(), scratch, h, nullptr, nullptr, bits.back().data());
+      std::size_t k = 0;
+      for (uint64_t w : bits.back())
+      {
+        k += static_cast<std::size_t>(__builtin_popcountll(w));
+      }
+      ASSERT_GT(k, 0u);
+      double sum = 0.0, abs = 0.0;
+      for (std::size_t e = 0; e < k; ++e)
+      {
+        sum += h.Areas[e] * perCell[h.Cells[e]];
+        abs += std::fabs(h.Areas[e] * perCell[h.Cells[e]]);
+      }
+      expected.push_back(sum);
+      scale.push_back(abs);
+    }
+    const std::size_t n = cams.size();
+    ASSERT_GE(n, 8u);
+    std::vector<const uint64_t*> pointers;
+    for (const auto& b : bits)
+    {
+      pointers.push_back(b.data());
+    }
+    std::vector<double> dots(n + 1, -7.0);
+    estimator.DotSinglesBatch(n, cams.data(), pointers.data(), perSingle.data(), dots.data());
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      EXPECT_EQ(dots[k], estimator.DotSingles(cams[k], pointers[k], perSingle.data())) << k;
+      EXPECT_NEAR(dots[k], expected[k], 1e-13 * scale[k]) << k;
+    }
+    EXPECT_EQ(dots[n], -7.0) << "nothing written past the batch";
+    // A batch of the last three views alone: the same dots.
+    std::vector<double> tail(3, 0.0);
+    estimator.DotSinglesBatch(3, cams.data() + n - 3, pointers.data() + n - 3, perSingle.data(),
+      tail.data());
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+      EXPECT_EQ(tail[k], dots[n - 3 + k]) << k;
+    }
+    estimator.DotSinglesBatch(0, nullptr, nullptr, perSingle.data(), nullptr);
+  }
+}
