@@ -22,6 +22,7 @@
 
 #include <memory>
 #include <new>
+#include <numeric>
 
 namespace itao
 {
@@ -534,13 +535,16 @@ bool ReorderSpatially(const SurfaceInput& in, SurfaceInput& out, std::vector<uin
   const float* pts = scene.Points.data();
   // Each cell's key, from the centroid of its first triangle in the cube
   // [-1, 1]^3 around the scene's unit sphere (points outside it, which a
-  // normalised scene has none of, are clamped to its faces); cells without
-  // a triangle get the largest key (and so come last).
-  std::vector<uint64_t> key(nc, std::numeric_limits<uint64_t>::max());
+  // normalised scene has none of, are clamped to its faces), on a grid of
+  // 1024^3 (finer than the triangles of a few million); cells without a
+  // triangle get the largest key (and so come last).
+  constexpr int Bits = 10;
+  constexpr uint32_t NoTriangle = uint32_t(1) << (3 * Bits);
+  std::vector<uint32_t> key(nc, NoTriangle);
   for (std::size_t t = 0; t < nt; ++t)
   {
     const uint32_t cell = in.TriangleCell[t];
-    if (key[cell] != std::numeric_limits<uint64_t>::max())
+    if (key[cell] != NoTriangle)
     {
       continue;
     }
@@ -555,24 +559,41 @@ bool ReorderSpatially(const SurfaceInput& in, SurfaceInput& out, std::vector<uin
       }
       double u = 0.5 * (c / 3.0 + 1.0);
       u = std::isfinite(u) ? std::min(1.0, std::max(0.0, u)) : 0.0;
-      code |= SpreadBits(static_cast<uint64_t>(u * 2097151.0)) << k;
+      code |= SpreadBits(static_cast<uint64_t>(u * ((1 << Bits) - 1))) << k;
     }
-    key[cell] = code;
+    key[cell] = static_cast<uint32_t>(code);
   }
-  // Ties (the same key) keep the old order: deterministic.
-  std::vector<std::pair<uint64_t, uint32_t>> order(nc);
-  for (std::size_t c = 0; c < nc; ++c)
-  {
-    order[c] = { key[c], static_cast<uint32_t>(c) };
-  }
-  std::vector<uint64_t>().swap(key);
-  std::sort(order.begin(), order.end());
+  // The cells by key, ties in their old order (deterministic): a stable
+  // radix sort, three digits of 11 bits (the 31 bits of the keys).
   oldCell.resize(nc);
-  for (std::size_t c = 0; c < nc; ++c)
+  std::iota(oldCell.begin(), oldCell.end(), 0u);
   {
-    oldCell[c] = order[c].second;
+    constexpr int Digit = 11;
+    constexpr std::size_t Buckets = std::size_t(1) << Digit;
+    std::vector<uint32_t> from(nc);
+    std::vector<std::size_t> count(Buckets);
+    for (int shift = 0; shift < 3 * Bits + 1; shift += Digit)
+    {
+      from.swap(oldCell);
+      std::fill(count.begin(), count.end(), std::size_t(0));
+      for (const uint32_t c : from)
+      {
+        ++count[(key[c] >> shift) & (Buckets - 1)];
+      }
+      std::size_t sum = 0;
+      for (std::size_t& x : count)
+      {
+        const std::size_t n = x;
+        x = sum;
+        sum += n;
+      }
+      for (const uint32_t c : from)
+      {
+        oldCell[count[(key[c] >> shift) & (Buckets - 1)]++] = c;
+      }
+    }
   }
-  std::vector<std::pair<uint64_t, uint32_t>>().swap(order);
+  std::vector<uint32_t>().swap(key);
   std::vector<uint32_t> newCell(nc);
   for (std::size_t c = 0; c < nc; ++c)
   {
