@@ -640,15 +640,8 @@ bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, Visibili
     error = "no visibility backend";
     return false;
   }
-  // The run works on the cells and triangles in a spatial order (see
-  // ReorderSpatially); the per-cell results go back to the given order.
-  SurfaceInput reordered;
-  std::vector<uint32_t> oldCell;
-  const bool isReordered = ReorderSpatially(given, reordered, oldCell);
-  const SurfaceInput& input = isReordered ? reordered : given;
   const int level = std::max(0, std::min(opt.ViewpointSubdivision, 5));
   const int R = std::max(16, std::min(opt.Resolution, 4096));
-  const std::size_t nc = input.NumberOfCells;
   const std::size_t pixels = static_cast<std::size_t>(R) * R;
 
   std::vector<double> dirs;
@@ -666,6 +659,14 @@ bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, Visibili
       std::to_string(opt.ViewColors.size());
     return false;
   }
+
+  // The run works on the cells and triangles in a spatial order (see
+  // ReorderSpatially); the per-cell results go back to the given order.
+  SurfaceInput reordered;
+  std::vector<uint32_t> oldCell;
+  const bool isReordered = ReorderSpatially(given, reordered, oldCell);
+  const SurfaceInput& input = isReordered ? reordered : given;
+  const std::size_t nc = input.NumberOfCells;
 
   std::vector<Track> tracks(secondary ? 2 : 1);
   tracks[0].Backend = primary;
