@@ -775,10 +775,10 @@ void AnalyticAreaEstimator::SingleWeights(
   }
   // The sample loop from bits over the singles only: the weights as Build
   // computed them, 0 where the bit is not set.
-  this->RunSampleLoop(cam, n, nullptr, nullptr, singles, nullptr, weights.data(), nullptr, true);
+  this->RunSampleLoop(cam, 0, n, nullptr, nullptr, singles, nullptr, weights.data(), nullptr, true);
 }
 
-void AnalyticAreaEstimator::RunSampleLoop(const Camera& cam, std::size_t ns,
+void AnalyticAreaEstimator::RunSampleLoop(const Camera& cam, std::size_t first, std::size_t ns,
   const uint32_t* image, const float* depths, const uint64_t* bitsIn, uint64_t* bitsOut,
   float* visible, const uint32_t* given, bool identity) const
 {
@@ -786,14 +786,14 @@ void AnalyticAreaEstimator::RunSampleLoop(const Camera& cam, std::size_t ns,
     cam, static_cast<uint32_t>(this->TriangleCell.size()), this->SolidAngle, this->CullBackFaces);
   SampleArrays a;
   a.ns = ns;
-  a.px = this->X.data();
-  a.py = this->Y.data();
-  a.pz = this->Z.data();
-  a.nx = this->NX.data();
-  a.ny = this->NY.data();
-  a.nz = this->NZ.data();
-  a.sn = this->SN.data();
-  a.sampleTriangle = this->SampleTriangle.data();
+  a.px = this->X.data() + first;
+  a.py = this->Y.data() + first;
+  a.pz = this->Z.data() + first;
+  a.nx = this->NX.data() + first;
+  a.ny = this->NY.data() + first;
+  a.nz = this->NZ.data() + first;
+  a.sn = this->SN.data() + first;
+  a.sampleTriangle = this->SampleTriangle.data() + first;
   a.cellOf = this->TriangleCell.data();
   a.image = image;
   a.pixelDepths = depths;
@@ -853,7 +853,6 @@ void AnalyticAreaEstimator::DotSinglesBatch(std::size_t n, const Camera* cams,
   constexpr std::size_t Chunk = 512;
   static_assert(Chunk % 64 == 0, "whole words of bits per chunk");
   alignas(64) float weights[Chunk];
-  const uint32_t nt = static_cast<uint32_t>(this->TriangleCell.size());
   for (std::size_t s0 = 0; s0 < ns; s0 += Chunk)
   {
     const std::size_t m = std::min(Chunk, ns - s0);
@@ -871,36 +870,7 @@ void AnalyticAreaEstimator::DotSinglesBatch(std::size_t n, const Camera* cams,
       {
         continue;
       }
-      const ViewConstants c = MakeViewConstants(cams[k], nt, this->SolidAngle, this->CullBackFaces);
-      SampleArrays a;
-      a.ns = m;
-      a.px = this->X.data() + s0;
-      a.py = this->Y.data() + s0;
-      a.pz = this->Z.data() + s0;
-      a.nx = this->NX.data() + s0;
-      a.ny = this->NY.data() + s0;
-      a.nz = this->NZ.data() + s0;
-      a.sn = this->SN.data() + s0;
-      a.sampleTriangle = this->SampleTriangle.data() + s0;
-      a.cellOf = this->TriangleCell.data();
-      a.image = nullptr;
-      a.pixelDepths = nullptr;
-      a.bitsIn = bits;
-      a.bitsOut = nullptr;
-      a.visible = weights;
-      a.given = nullptr;
-      if (cams[k].Proj != Projection::Perspective)
-      {
-        Samples<Orthographic>(c, a, true);
-      }
-      else if (this->SolidAngle)
-      {
-        Samples<PerspectiveSolidAngle>(c, a, true);
-      }
-      else
-      {
-        Samples<PerspectivePixels>(c, a, true);
-      }
+      this->RunSampleLoop(cams[k], s0, m, nullptr, nullptr, bits, nullptr, weights, nullptr, true);
       // (s0 is a multiple of 8: sample s0 + i goes to partial sum i mod 8)
       const float* w = weights;
       const double* lp = perSingle + s0;
@@ -986,7 +956,7 @@ void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, 
 
   // The samples: each one's visible share of its triangle's area.
   const bool identity = this->IdentityCells;
-  this->RunSampleLoop(cam, ns, image, depth ? depth : buffers.PixelDepths.data(), bitsIn, bitsOut,
+  this->RunSampleLoop(cam, 0, ns, image, depth ? depth : buffers.PixelDepths.data(), bitsIn, bitsOut,
     buffers.Visible.data(), bitsIn ? nullptr : pixels, identity);
   const float* __restrict visibleWeights = buffers.Visible.data();
   const uint32_t* __restrict sampleTriangle = this->SampleTriangle.data();

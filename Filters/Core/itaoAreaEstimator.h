@@ -165,13 +165,15 @@ private:
     std::vector<double>& scratch, ViewHistogram& h) const;
   /// The singles' weights (0 where their bit is not set) into `weights`.
   void SingleWeights(const Camera& cam, const uint64_t* singles, std::vector<float>& weights) const;
-  /// The sample loop over the first `ns` samples, for this camera's
-  /// projection and units: each one's visible weight into `visible`, from the
-  /// image and depths or, with `bitsIn`, from earlier bits (written to
-  /// `bitsOut` where not null); `given`: the samples' pixels, or null.
-  void RunSampleLoop(const Camera& cam, std::size_t ns, const uint32_t* image, const float* depths,
-    const uint64_t* bitsIn, uint64_t* bitsOut, float* visible, const uint32_t* given,
-    bool identity) const;
+  /// The sample loop over the `ns` samples from `first` on (a multiple of
+  /// 64), for this camera's projection and units: each one's visible weight
+  /// into `visible`, from the image and depths or, with `bitsIn`, from
+  /// earlier bits (written to `bitsOut` where not null); `given`: the
+  /// samples' pixels, or null. `visible`, the bits and `given` start at
+  /// sample `first`.
+  void RunSampleLoop(const Camera& cam, std::size_t first, std::size_t ns, const uint32_t* image,
+    const float* depths, const uint64_t* bitsIn, uint64_t* bitsOut, float* visible,
+    const uint32_t* given, bool identity) const;
 
   // Per triangle: area vector N = (b - a) x (c - a) / 2 and D = N . centroid.
   std::vector<float> Planes;      // 4 per triangle
