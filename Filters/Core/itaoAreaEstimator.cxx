@@ -263,6 +263,18 @@ struct SampleArrays
  * would be branches. The arrays are passed as restrict parameters, which is
  * what lets the compiler drop its aliasing checks.
  */
+/// Whether any of the bits of `samples` samples (from the first bit of
+/// `words` on) is set.
+ITAO_ALWAYS_INLINE inline bool AnyBitSet(const uint64_t* words, std::size_t samples)
+{
+  uint64_t any = 0;
+  for (std::size_t w = 0; w * 64 < samples; ++w)
+  {
+    any |= words[w];
+  }
+  return any != 0;
+}
+
 /// For each byte, its eight bits as eight bytes of 0 or 1 (bit b: byte b).
 struct ByteLanesTable
 {
@@ -318,12 +330,7 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
     {
       // A chunk with no visible sample weighs nothing: its arithmetic is
       // skipped (the weights are the same bits either way).
-      uint64_t any = 0;
-      for (std::size_t w = 0; w * 64 < m; ++w)
-      {
-        any |= bitsIn[(s0 >> 6) + w];
-      }
-      if (any == 0)
+      if (!AnyBitSet(bitsIn + (s0 >> 6), m))
       {
         std::fill(visible + s0, visible + s0 + m, 0.0f);
         continue;
@@ -861,12 +868,7 @@ void AnalyticAreaEstimator::DotSinglesBatch(std::size_t n, const Camera* cams,
       // A chunk without a visible single adds nothing (0 x a finite
       // weight); the sample loop would skip its arithmetic as well.
       const uint64_t* bits = singles[k] + (s0 >> 6);
-      uint64_t any = 0;
-      for (std::size_t w = 0; w * 64 < m; ++w)
-      {
-        any |= bits[w];
-      }
-      if (any == 0)
+      if (!AnyBitSet(bits, m))
       {
         continue;
       }
