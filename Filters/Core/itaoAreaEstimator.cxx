@@ -178,6 +178,26 @@ void AnalyticAreaEstimator::Initialize(const Scene& scene,
   }
 }
 
+/**
+ * Where Build's sample loop puts the one-sample triangles' entries (with one
+ * cell per triangle), a chunk of samples at a time while its weights are in
+ * L1: appended to H from entry Out on where visible (weight > 0), their
+ * weights summed into Partial[s % 4] in order, and with BitWords each one's
+ * bit set where visible. The sample loop's first Count samples are singles.
+ */
+struct SingleSink
+{
+  std::size_t Count = 0;
+  ViewHistogram* H = nullptr;
+  std::size_t Out = 0;
+  double Partial[4] = { 0.0, 0.0, 0.0, 0.0 };
+  uint64_t* BitWords = nullptr; ///< zeroed by the caller
+  bool Vector = false;          ///< AppendSinglesAVX2 may run
+  /// Appends samples [first, first + n) of the loop (`first` a multiple of
+  /// eight): their weights `w` and triangles `triangle`.
+  void Append(const float* w, const uint32_t* triangle, std::size_t first, std::size_t n);
+};
+
 namespace
 {
 enum WeighMode
@@ -247,6 +267,8 @@ struct SampleArrays
   float* visible;
   /// Not null: each sample's pixel (i | j << 16), as MarkBlocks found it
   const uint32_t* given;
+  /// Not null: where the first sink->Count samples' weights go (not to `visible`)
+  SingleSink* sink;
 };
 
 /*
@@ -294,6 +316,18 @@ struct ByteLanesTable
 };
 const ByteLanesTable ByteToLanes;
 
+/// The weights of a chunk of m samples from s0 on: the first `singles` of
+/// them to the sink, the others to `visible`.
+ITAO_ALWAYS_INLINE inline void EmitChunk(const float* chunkVisible, std::size_t s0, std::size_t m,
+  std::size_t singles, const uint32_t* sampleTriangle, float* visible, SingleSink* sink)
+{
+  if (singles > 0)
+  {
+    sink->Append(chunkVisible, sampleTriangle + s0, s0, singles);
+  }
+  std::copy(chunkVisible + singles, chunkVisible + m, visible + s0 + singles);
+}
+
 template <int Mode, bool Identity, bool FromBits, bool Given>
 ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns,
   const float* __restrict px, const float* __restrict py, const float* __restrict pz,
@@ -301,7 +335,8 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
   const float* __restrict sn, const uint32_t* __restrict sampleTriangle,
   const uint32_t* __restrict cellOf, const uint32_t* __restrict image,
   const float* __restrict pixelDepths, const uint64_t* __restrict bitsIn,
-  uint64_t* __restrict bitsOut, float* __restrict visible, const uint32_t* __restrict given)
+  uint64_t* __restrict bitsOut, float* __restrict visible, const uint32_t* __restrict given,
+  SingleSink* sink)
 {
   const ViewConstants projection = c; // a local copy: nothing the loop stores can alias it
   const float E0 = c.E[0], E1 = c.E[1], E2 = c.E[2], F0 = c.F[0], F1 = c.F[1], F2 = c.F[2];
@@ -323,16 +358,23 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
   alignas(64) float weight[Chunk], numerator[Chunk], denominator[Chunk], sheet[Chunk],
     facing[Chunk];
   alignas(64) uint8_t seen[Chunk];
+  // The chunk's weights, before they go to the sink (singles) or `visible`.
+  alignas(64) float chunkVisible[Chunk];
+  const std::size_t sinkCount = sink ? sink->Count : 0;
   for (std::size_t s0 = 0; s0 < ns; s0 += Chunk)
   {
     const std::size_t m = std::min(Chunk, ns - s0);
+    // the chunk's first `singles` samples go to the sink
+    const std::size_t singles = s0 < sinkCount ? std::min(m, sinkCount - s0) : 0;
     if (FromBits)
     {
       // A chunk with no visible sample weighs nothing: its arithmetic is
-      // skipped (the weights are the same bits either way).
+      // skipped (the weights are the same bits either way), and so is the
+      // sink, which would add nothing (a sum of non-negative weights plus
+      // zero is the same sum).
       if (!AnyBitSet(bitsIn + (s0 >> 6), m))
       {
-        std::fill(visible + s0, visible + s0 + m, 0.0f);
+        std::fill(visible + s0 + singles, visible + s0 + m, 0.0f);
         continue;
       }
     }
@@ -421,8 +463,9 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
       }
       for (std::size_t k = 0; k < m; ++k)
       {
-        visible[s0 + k] = seen[k] ? weight[k] : 0.0f;
+        chunkVisible[k] = seen[k] ? weight[k] : 0.0f;
       }
+      EmitChunk(chunkVisible, s0, m, singles, sampleTriangle, visible, sink);
       continue;
     }
     // The look-ups on their own: vectorised together with the test below,
@@ -459,7 +502,7 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
         (negative & (numerator[k] >= bound)) | (!negative & (numerator[k] <= bound));
       const bool isVisible = shown | (hit & notInFront);
       seen[k] = isVisible;
-      visible[s] = isVisible ? weight[k] : 0.0f;
+      chunkVisible[k] = isVisible ? weight[k] : 0.0f;
     }
     if (bitsOut)
     {
@@ -474,6 +517,7 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
         bitsOut[(s0 >> 6) + w] = word;
       }
     }
+    EmitChunk(chunkVisible, s0, m, singles, sampleTriangle, visible, sink);
   }
 }
 
@@ -484,7 +528,8 @@ struct SampleKernel
   static ITAO_ALWAYS_INLINE inline void Run(const ViewConstants& c, const SampleArrays& a)
   {
     SampleLoop<Mode, Identity, FromBits, Given>(c, a.ns, a.px, a.py, a.pz, a.nx, a.ny, a.nz, a.sn,
-      a.sampleTriangle, a.cellOf, a.image, a.pixelDepths, a.bitsIn, a.bitsOut, a.visible, a.given);
+      a.sampleTriangle, a.cellOf, a.image, a.pixelDepths, a.bitsIn, a.bitsOut, a.visible, a.given,
+      a.sink);
   }
 };
 
@@ -710,6 +755,47 @@ void Samples(const ViewConstants& c, const SampleArrays& a, bool identity)
 }
 } // namespace
 
+void SingleSink::Append(
+  const float* w, const uint32_t* triangle, std::size_t first, std::size_t n)
+{
+  // Room for n more entries, plus the eight that AppendSinglesAVX2 may store
+  // past the last one. The histogram only grows to what it needs: growing a
+  // vector zeroes its new elements.
+  const std::size_t need = this->Out + n + 8;
+  if (this->H->Cells.size() < need)
+  {
+    this->H->Cells.resize(need);
+    this->H->Areas.resize(need);
+  }
+  uint32_t* __restrict cells = this->H->Cells.data();
+  double* __restrict areas = this->H->Areas.data();
+  std::size_t s = 0;
+#if ITAO_HAVE_AVX2_DISPATCH
+  if (this->Vector)
+  {
+    s = AppendSinglesAVX2(w, triangle, n, cells, areas, this->Out, this->Partial,
+      this->BitWords ? reinterpret_cast<uint8_t*>(this->BitWords) + (first >> 3) : nullptr);
+  }
+#endif
+  // The rest one at a time, without a branch: every sample is stored, the
+  // visible ones are kept.
+  std::size_t out = this->Out;
+  for (; s < n; ++s)
+  {
+    const double a = w[s];
+    const std::size_t sample = first + s;
+    cells[out] = triangle[s];
+    areas[out] = a;
+    out += (a > 0.0);
+    this->Partial[sample & 3] += a;
+    if (this->BitWords && a > 0.0)
+    {
+      this->BitWords[sample >> 6] |= uint64_t(1) << (sample & 63);
+    }
+  }
+  this->Out = out;
+}
+
 void AnalyticAreaEstimator::MarkBlocks(const Camera& cam, int blockSize,
   std::vector<uint8_t>& blocks, std::vector<uint32_t>* pixels) const
 {
@@ -787,7 +873,7 @@ void AnalyticAreaEstimator::SingleWeights(
 
 void AnalyticAreaEstimator::RunSampleLoop(const Camera& cam, std::size_t first, std::size_t ns,
   const uint32_t* image, const float* depths, const uint64_t* bitsIn, uint64_t* bitsOut,
-  float* visible, const uint32_t* given, bool identity) const
+  float* visible, const uint32_t* given, bool identity, SingleSink* sink) const
 {
   const ViewConstants c = MakeViewConstants(
     cam, static_cast<uint32_t>(this->TriangleCell.size()), this->SolidAngle, this->CullBackFaces);
@@ -808,6 +894,7 @@ void AnalyticAreaEstimator::RunSampleLoop(const Camera& cam, std::size_t first, 
   a.bitsOut = bitsOut;
   a.visible = visible;
   a.given = given;
+  a.sink = sink;
   if (cam.Proj != Projection::Perspective)
   {
     Samples<Orthographic>(c, a, identity);
@@ -956,10 +1043,28 @@ void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, 
     }
   }
 
-  // The samples: each one's visible share of its triangle's area.
+  // The samples: each one's visible share of its triangle's area. With one
+  // cell per triangle the singles' weights go straight to the histogram,
+  // chunk by chunk (SingleSink): one sample, one triangle, one cell, appended
+  // where visible, the total in four partial sums (a single one would make
+  // each addition wait for the last).
   const bool identity = this->IdentityCells;
+  SingleSink sink;
+  if (identity)
+  {
+    sink.Count = this->NumberOfSingles;
+    sink.H = &h;
+    sink.BitWords = singlesOut;
+#if ITAO_HAVE_AVX2_DISPATCH
+    sink.Vector = UseAVX2();
+#endif
+    if (singlesOut)
+    {
+      std::fill(singlesOut, singlesOut + (sink.Count + 63) / 64, uint64_t(0));
+    }
+  }
   this->RunSampleLoop(cam, 0, ns, image, depth ? depth : buffers.PixelDepths.data(), bitsIn, bitsOut,
-    buffers.Visible.data(), bitsIn ? nullptr : pixels, identity);
+    buffers.Visible.data(), bitsIn ? nullptr : pixels, identity, identity ? &sink : nullptr);
   const float* __restrict visibleWeights = buffers.Visible.data();
   const uint32_t* __restrict sampleTriangle = this->SampleTriangle.data();
   const uint32_t* __restrict cellOf = this->TriangleCell.data();
@@ -967,56 +1072,26 @@ void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, 
   // The samples of a triangle are consecutive; sum them, then add the
   // triangle to its cell. With one cell per triangle every cell comes once
   // and needs no scratch.
-  // The histogram is sized to what it may hold before it is filled, not to
-  // every triangle: growing a vector zeroes its new elements, and the
-  // histogram shrinks to the visible cells after each view.
+  // The histogram grows to what it may hold, not to every triangle: growing
+  // a vector zeroes its new elements, and the histogram shrinks to the
+  // visible cells after each view.
   std::size_t out = 0;
   double total = 0.0;
   if (identity)
   {
-    // One sample, one triangle, one cell: appended where visible, without a
-    // branch; the total in four partial sums (a single one would make each
-    // addition wait for the last).
-    const std::size_t singles = this->NumberOfSingles;
-    uint64_t* const singleBits = singlesOut;
-    std::size_t visibleSingles = 0;
-    for (std::size_t s = 0; s < singles; ++s)
+    // after the singles, each triangle of several samples
+    out = sink.Out;
+    const double* partial = sink.Partial;
+    total = (partial[0] + partial[1]) + (partial[2] + partial[3]);
+    if (h.Cells.size() < out + this->NumberOfMultiples)
     {
-      visibleSingles += visibleWeights[s] > 0.0f;
+      h.Cells.resize(out + this->NumberOfMultiples);
+      h.Areas.resize(out + this->NumberOfMultiples);
     }
-    // (plus eight: AppendSinglesAVX2 stores eight entries at a time)
-    h.Cells.resize(visibleSingles + this->NumberOfMultiples + 8);
-    h.Areas.resize(h.Cells.size());
     uint32_t* __restrict outCells = h.Cells.data();
     double* __restrict outAreas = h.Areas.data();
-    double partial[4] = { 0.0, 0.0, 0.0, 0.0 };
-    std::size_t first = 0;
-    if (singleBits)
-    {
-      std::fill(singleBits, singleBits + (singles + 63) / 64, uint64_t(0));
-    }
-#if ITAO_HAVE_AVX2_DISPATCH
-    if (UseAVX2())
-    {
-      first = AppendSinglesAVX2(visibleWeights, sampleTriangle, singles, outCells, outAreas, out,
-        partial, reinterpret_cast<uint8_t*>(singleBits));
-    }
-#endif
-    for (std::size_t s = first; s < singles; ++s)
-    {
-      const double a = visibleWeights[s];
-      outCells[out] = sampleTriangle[s];
-      outAreas[out] = a;
-      out += (a > 0.0);
-      partial[s & 3] += a;
-      if (singleBits && a > 0.0)
-      {
-        singleBits[s >> 6] |= uint64_t(1) << (s & 63);
-      }
-    }
-    total = (partial[0] + partial[1]) + (partial[2] + partial[3]);
     double run = 0.0;
-    for (std::size_t s = singles; s < ns; ++s)
+    for (std::size_t s = sink.Count; s < ns; ++s)
     {
       run += visibleWeights[s];
       const uint32_t t = sampleTriangle[s];

@@ -49,6 +49,9 @@
 namespace itao
 {
 
+/// Build's sink of the singles' entries (internal to itaoAreaEstimator.cxx).
+struct SingleSink;
+
 /// How an id image becomes the visible areas a(o,v) of a view.
 enum class AreaEstimator
 {
@@ -171,9 +174,11 @@ private:
   /// earlier bits (written to `bitsOut` where not null); `given`: the
   /// samples' pixels, or null. `visible`, the bits and `given` start at
   /// sample `first`.
+  /// With `sink`, the weights of its first sink->Count samples (the singles)
+  /// go to its entries instead of `visible` (SingleSink, in the .cxx file).
   void RunSampleLoop(const Camera& cam, std::size_t first, std::size_t ns, const uint32_t* image,
     const float* depths, const uint64_t* bitsIn, uint64_t* bitsOut, float* visible,
-    const uint32_t* given, bool identity) const;
+    const uint32_t* given, bool identity, SingleSink* sink = nullptr) const;
 
   // Per triangle: area vector N = (b - a) x (c - a) / 2 and D = N . centroid.
   std::vector<float> Planes;      // 4 per triangle

@@ -612,6 +612,92 @@ TEST(AnalyticAreaEstimator, RebuildFromBitsGivesBuildsHistogram)
   }
 }
 
+// With one cell per triangle Build appends the singles' entries as the
+// sample loop goes, chunk by chunk; with the same triangles as cells in
+// another order it sums every sample into its cell instead. Both give the
+// same area to every triangle, to the bit, and a total that is their sum,
+// on every vector path, in both projections, with and without the marking's
+// pixels, for a number of singles that ends inside a chunk and inside a
+// group of eight.
+TEST(AnalyticAreaEstimator, AppendedSinglesMatchTheSummedCells)
+{
+  Scene scene = Sphere(5, 0.6);
+  scene.Triangles.resize(scene.Triangles.size() - 3 * 5); // 20475 triangles
+  const double a[3] = { -0.9, -0.9, -0.75 }, b[3] = { 0.9, -0.9, -0.75 }, c[3] = { 0.9, 0.9, -0.75 },
+               d[3] = { -0.9, 0.9, -0.75 };
+  AddQuad(scene, a, b, c, d); // two triangles of several samples
+  const std::size_t nt = scene.GetNumberOfTriangles();
+  std::vector<uint32_t> reversed(nt);
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    reversed[t] = static_cast<uint32_t>(nt - 1 - t);
+  }
+  auto backend = Embree(scene, false);
+  ASSERT_TRUE(backend);
+  std::vector<double> dirs;
+  std::vector<uint32_t> unused;
+  itao::MakeIcosphere(1, dirs, unused);
+  std::size_t lastSeen = 0;
+  for (std::size_t v = 0; v < dirs.size() / 3; v += 3)
+  {
+    const Projection proj = v % 2 ? Projection::Orthographic : Projection::Perspective;
+    const int R = 64;
+    const Camera cam = itao::MakeCamera(&dirs[3 * v], 3.0, proj, R);
+    std::vector<uint32_t> image(R * R);
+    std::vector<float> depth(R * R);
+    std::string error;
+    ASSERT_TRUE(backend->RenderWithDepth(cam, image.data(), depth.data(), error)) << error;
+    for (const int widest : { 2, 1, 0 })
+    {
+      VectorSetting setting(widest);
+      AnalyticAreaEstimator identity, summed;
+      identity.Initialize(scene, Identity(nt), nt, cam, true, false);
+      summed.Initialize(scene, reversed, nt, cam, true, false);
+      const std::size_t singles = identity.GetNumberOfSingles();
+      ASSERT_EQ(singles, nt - 2);
+      ASSERT_NE(singles % 256, 0u);
+      ASSERT_NE(singles % 8, 0u);
+      ASSERT_EQ(summed.GetNumberOfSingles(), 0u);
+      std::vector<uint8_t> blocks;
+      std::vector<uint32_t> pixels;
+      identity.MarkBlocks(cam, backend->GetBlockSize(), blocks, &pixels);
+      for (const bool given : { false, true })
+      {
+        std::vector<double> scratch(nt, 0.0);
+        ViewHistogram h1, h2;
+        identity.Build(cam, image.data(), depth.data(), scratch, h1, nullptr,
+          given ? pixels.data() : nullptr);
+        summed.Build(cam, image.data(), depth.data(), scratch, h2, nullptr,
+          given ? pixels.data() : nullptr);
+        std::vector<double> dense1(nt, 0.0), dense2(nt, 0.0);
+        double sum1 = 0.0;
+        for (std::size_t k = 0; k < h1.Cells.size(); ++k)
+        {
+          ASSERT_LT(h1.Cells[k], nt);
+          dense1[h1.Cells[k]] = h1.Areas[k];
+          sum1 += h1.Areas[k];
+        }
+        for (std::size_t k = 0; k < h2.Cells.size(); ++k)
+        {
+          ASSERT_LT(h2.Cells[k], nt);
+          dense2[nt - 1 - h2.Cells[k]] = h2.Areas[k];
+        }
+        ASSERT_EQ(h1.Cells.size(), h2.Cells.size()) << v;
+        EXPECT_EQ(dense1, dense2) << "view " << v << " path " << widest << " given " << given;
+        EXPECT_NEAR(h1.Total, sum1, 1e-12 * sum1) << v;
+        EXPECT_NEAR(h1.Total, h2.Total, 1e-12 * sum1) << v;
+        if (dense1[singles - 1] > 0.0)
+        {
+          ++lastSeen;
+        }
+      }
+    }
+  }
+  // the last single (the tail of its chunk's last group of eight) was in
+  // some of the views
+  EXPECT_GT(lastSeen, 0u);
+}
+
 // The singles' bits (Build's `singles`) give back the histogram's first
 // entries to the bit (ExpandSingles), and their sum of area x weight
 // (DotSingles) to rounding, in every weighting, projection and culling, on
