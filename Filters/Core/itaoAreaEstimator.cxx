@@ -800,10 +800,6 @@ void AnalyticAreaEstimator::MarkBlocks(const Camera& cam, int blockSize,
   std::vector<uint8_t>& blocks, std::vector<uint32_t>* pixels) const
 {
   const int R = cam.Resolution;
-  if (pixels)
-  {
-    pixels->clear(); // filled below, unless every block is set
-  }
   int shift = 0;
   while (shift < 16 && (1 << shift) < blockSize)
   {
@@ -814,6 +810,10 @@ void AnalyticAreaEstimator::MarkBlocks(const Camera& cam, int blockSize,
     // not a power of two: every block (a superset is always valid)
     const std::size_t perRow = blockSize > 0 && R > 0 ? (R + blockSize - 1) / blockSize : 0;
     blocks.assign(perRow * perRow, 1);
+    if (pixels)
+    {
+      pixels->clear();
+    }
     return;
   }
   const int perRow = (R + (1 << shift) - 1) >> shift;
@@ -831,6 +831,8 @@ void AnalyticAreaEstimator::MarkBlocks(const Camera& cam, int blockSize,
   a.pixels = nullptr;
   if (pixels)
   {
+    // (every element is written below: resizing to the same size, as from
+    // view to view, writes nothing; clearing first would zero them all)
     pixels->resize(a.ns);
     a.pixels = pixels->data();
   }
