@@ -3,7 +3,7 @@
 //
 //   itao_benchmark MESH [--backend osmesa|embree|egl] [--subdivision S] [--resolution R]
 //                       [--threads N] [--refine K] [--decimate N]
-//                       [--mode filter|bare|bare-depth|stages|accuracy]
+//                       [--mode filter|bare|bare-depth|stages|stages-live|accuracy]
 //                       [--estimator analytic|pixels] [--reference-resolution R2]
 //                       [--reference-estimator analytic|pixels]
 //
@@ -17,7 +17,8 @@
 // estimator's per-view work on one thread, stage by stage (the block marking,
 // the histogram, the channel's sums, the copy into a cache, and the second
 // pass's view measures), on the views rendered beforehand: the minimum over
-// five rounds of each stage's sum over the views. --mode accuracy prints the RMS
+// five rounds of each stage's sum over the views; stages-live renders each
+// view again just before its stages, as the filter does. --mode accuracy prints the RMS
 // difference of InformationAO between the resolution and a reference run
 // (by default 4x the resolution with the same estimator). --refine K splits every triangle into 4,
 // K times (vtkLinearSubdivisionFilter); --decimate N reduces to about N triangles.
@@ -105,10 +106,13 @@ vtkSmartPointer<vtkPolyData> Load(const std::string& file)
  * --mode stages: the analytic estimator's per-view work of the filter's
  * default path, on this thread, each stage timed on its own. The views are
  * rendered first (with depth, as the filter does), and every round runs both
- * passes over all of them.
+ * passes over all of them. `live` (--mode stages-live): each view is rendered
+ * again just before its stages in every round (not timed), so that they run
+ * as in the filter, right after the tracing has filled the caches and run
+ * AVX-512 code on both cores.
  */
 int Stages(const itao::Scene& scene, itao::VisibilityBackend& be, const std::vector<double>& dirs,
-  int views, int resolution)
+  int views, int resolution, bool live)
 {
   const std::size_t nt = scene.GetNumberOfTriangles();
   const std::size_t pixels = static_cast<std::size_t>(resolution) * resolution;
@@ -118,15 +122,26 @@ int Stages(const itao::Scene& scene, itao::VisibilityBackend& be, const std::vec
   // The depth images of backends that have them (the estimator computes the
   // others' from the triangles' planes).
   const bool withDepth = be.ProvidesDepth();
-  std::vector<uint32_t> images(pixels * views);
-  std::vector<float> depths(withDepth ? pixels * views : 0);
-  auto depthOf = [&](int v) { return withDepth ? &depths[pixels * v] : nullptr; };
+  // (live: one image, rendered again for every view)
+  const std::size_t stored = live ? 1 : static_cast<std::size_t>(views);
+  std::vector<uint32_t> images(pixels * stored);
+  std::vector<float> depths(withDepth ? pixels * stored : 0);
+  auto slot = [&](int v) { return live ? std::size_t(0) : static_cast<std::size_t>(v); };
+  auto depthOf = [&](int v) { return withDepth ? &depths[pixels * slot(v)] : nullptr; };
+  auto imageOf = [&](int v) { return &images[pixels * slot(v)]; };
   std::string error;
-  for (int v = 0; v < views; ++v)
-  {
-    if (!be.RenderWithDepth(camera(v), &images[pixels * v], depthOf(v), error))
+  auto render = [&](int v) {
+    if (!be.RenderWithDepth(camera(v), imageOf(v), depthOf(v), error))
     {
       std::fprintf(stderr, "itao_benchmark: %s\n", error.c_str());
+      return false;
+    }
+    return true;
+  };
+  for (int v = 0; v < views && !live; ++v)
+  {
+    if (!render(v))
+    {
       return 1;
     }
   }
@@ -162,11 +177,15 @@ int Stages(const itao::Scene& scene, itao::VisibilityBackend& be, const std::vec
     for (int v = 0; v < views; ++v)
     {
       const itao::Camera cam = camera(v);
+      if (live && !render(v))
+      {
+        return 1;
+      }
       double t = Now();
       estimator.MarkBlocks(cam, be.GetBlockSize() > 0 ? be.GetBlockSize() : 4, blocks, &samplePixels);
       double u = Now();
       sum[0] += u - t;
-      estimator.Build(cam, &images[pixels * v], depthOf(v), scratch, h, &bits[words * v],
+      estimator.Build(cam, imageOf(v), depthOf(v), scratch, h, &bits[words * v],
         samplePixels.empty() ? nullptr : samplePixels.data());
       t = Now();
       sum[1] += t - u;
@@ -205,7 +224,8 @@ int Stages(const itao::Scene& scene, itao::VisibilityBackend& be, const std::vec
     }
   }
   double all = 0.0;
-  std::printf("stages cells=%zu views=%d res=%d samples=%zu entries=%zu", nt, views, resolution,
+  std::printf("%s cells=%zu views=%d res=%d samples=%zu entries=%zu",
+    live ? "stages-live" : "stages", nt, views, resolution,
     estimator.GetNumberOfSamples(), areas.size());
   for (int k = 0; k < Stages; ++k)
   {
@@ -224,7 +244,7 @@ int main(int argc, char* argv[])
   {
     std::fprintf(stderr, "usage: itao_benchmark MESH [--backend osmesa|embree|egl] [--subdivision S] "
                          "[--resolution R] [--threads N] [--refine K] [--decimate N] "
-                         "[--mode filter|bare|bare-depth|stages|accuracy] [--estimator analytic|pixels] "
+                         "[--mode filter|bare|bare-depth|stages|stages-live|accuracy] [--estimator analytic|pixels] "
                          "[--reference-resolution R2] [--reference-estimator analytic|pixels] "
                          "[--cache-mib MB]\n");
     return 2;
@@ -301,7 +321,7 @@ int main(int argc, char* argv[])
     return f;
   };
 
-  if (mode == "bare" || mode == "bare-depth" || mode == "stages")
+  if (mode == "bare" || mode == "bare-depth" || mode == "stages" || mode == "stages-live")
   {
     // The same normalised scene and cameras as the filter, no histogram.
     const double t0 = Now();
@@ -334,7 +354,7 @@ int main(int argc, char* argv[])
         scene.Triangles.push_back(static_cast<uint32_t>(ids->GetId(k)));
       }
     }
-    if (mode == "stages")
+    if (mode == "stages" || mode == "stages-live")
     {
       // The per-view work as the filter does it: on the triangles in the
       // engine's spatial order (RunAmbientOcclusion's ReorderSpatially).
@@ -368,9 +388,9 @@ int main(int argc, char* argv[])
     // bare-depth: also the depth image that the analytic estimator reads
     // (backends with ProvidesDepth; the others compute it in the estimator).
     const bool depth = mode == "bare-depth" && be->ProvidesDepth();
-    if (mode == "stages")
+    if (mode == "stages" || mode == "stages-live")
     {
-      return Stages(scene, *be, dirs, views, resolution);
+      return Stages(scene, *be, dirs, views, resolution, mode == "stages-live");
     }
     std::vector<float> depths(depth ? image.size() : 0);
     for (int v = 0; v < views; ++v)
