@@ -612,6 +612,23 @@ TEST(AnalyticAreaEstimator, RebuildFromBitsGivesBuildsHistogram)
   }
 }
 
+/// View v of the directions `dirs` at 64^2 pixels (orthographic for odd v,
+/// else perspective): its camera, and its id and depth images rendered by
+/// `backend`; false (with a failure recorded) when the rendering fails.
+bool RenderView64(itao::VisibilityBackend& backend, const std::vector<double>& dirs,
+  std::size_t v, Camera& cam, std::vector<uint32_t>& image, std::vector<float>& depth)
+{
+  const Projection proj = v % 2 ? Projection::Orthographic : Projection::Perspective;
+  const int R = 64;
+  cam = itao::MakeCamera(&dirs[3 * v], 3.0, proj, R);
+  image.assign(R * R, 0u);
+  depth.assign(R * R, 0.0f);
+  std::string error;
+  const bool ok = backend.RenderWithDepth(cam, image.data(), depth.data(), error);
+  EXPECT_TRUE(ok) << error;
+  return ok;
+}
+
 // With one cell per triangle Build appends the singles' entries as the
 // sample loop goes, chunk by chunk; with the same triangles as cells in
 // another order it sums every sample into its cell instead. Both give the
@@ -640,13 +657,10 @@ TEST(AnalyticAreaEstimator, AppendedSinglesMatchTheSummedCells)
   std::size_t lastSeen = 0;
   for (std::size_t v = 0; v < dirs.size() / 3; v += 3)
   {
-    const Projection proj = v % 2 ? Projection::Orthographic : Projection::Perspective;
-    const int R = 64;
-    const Camera cam = itao::MakeCamera(&dirs[3 * v], 3.0, proj, R);
-    std::vector<uint32_t> image(R * R);
-    std::vector<float> depth(R * R);
-    std::string error;
-    ASSERT_TRUE(backend->RenderWithDepth(cam, image.data(), depth.data(), error)) << error;
+    Camera cam;
+    std::vector<uint32_t> image;
+    std::vector<float> depth;
+    ASSERT_TRUE(RenderView64(*backend, dirs, v, cam, image, depth));
     for (const int widest : { 2, 1, 0 })
     {
       VectorSetting setting(widest);
@@ -718,13 +732,10 @@ TEST(AnalyticAreaEstimator, SingleBitsGiveBuildsFirstEntries)
     ASSERT_TRUE(backend);
     for (std::size_t v = 0; v < dirs.size() / 3; v += 6)
     {
-      const Projection proj = v % 2 ? Projection::Orthographic : Projection::Perspective;
-      const int R = 64;
-      const Camera cam = itao::MakeCamera(&dirs[3 * v], 3.0, proj, R);
-      std::vector<uint32_t> image(R * R);
-      std::vector<float> depth(R * R);
-      std::string error;
-      ASSERT_TRUE(backend->RenderWithDepth(cam, image.data(), depth.data(), error)) << error;
+      Camera cam;
+      std::vector<uint32_t> image;
+      std::vector<float> depth;
+      ASSERT_TRUE(RenderView64(*backend, dirs, v, cam, image, depth));
       ForEachMappingAndPath(nt, [&](const std::vector<uint32_t>& cells, std::size_t nc) {
         const bool identity = nc == nt;
         AnalyticAreaEstimator estimator;
