@@ -271,20 +271,6 @@ struct SampleArrays
   SingleSink* sink;
 };
 
-/*
- * The sample loop, branch-free so that it vectorises (with gathers where the
- * CPU has them). Per sample: its share of the projected area (0 when
- * culled); the pixel it falls in; the depth at which its triangle's plane
- * crosses that pixel's centre ray, and the sheet tolerance. It is visible
- * when the pixel shows its own triangle or cell, or nothing (front-facing
- * samples only: a back-facing one there is the far side of a rim), or a
- * surface whose depth there is not in front of the sample's plane: within the
- * tolerance behind is one sheet, except for a back-facing sample behind a
- * front-facing surface (the far side of a closed surface), which must be in
- * front of it by the tolerance. Bitwise & and | throughout: short-circuits
- * would be branches. The arrays are passed as restrict parameters, which is
- * what lets the compiler drop its aliasing checks.
- */
 /// Whether any of the bits of `samples` samples (from the first bit of
 /// `words` on) is set.
 ITAO_ALWAYS_INLINE inline bool AnyBitSet(const uint64_t* words, std::size_t samples)
@@ -328,6 +314,20 @@ ITAO_ALWAYS_INLINE inline void EmitChunk(const float* chunkVisible, std::size_t 
   std::copy(chunkVisible + singles, chunkVisible + m, visible + s0 + singles);
 }
 
+/*
+ * The sample loop, branch-free so that it vectorises (with gathers where the
+ * CPU has them). Per sample: its share of the projected area (0 when
+ * culled); the pixel it falls in; the depth at which its triangle's plane
+ * crosses that pixel's centre ray, and the sheet tolerance. It is visible
+ * when the pixel shows its own triangle or cell, or nothing (front-facing
+ * samples only: a back-facing one there is the far side of a rim), or a
+ * surface whose depth there is not in front of the sample's plane: within the
+ * tolerance behind is one sheet, except for a back-facing sample behind a
+ * front-facing surface (the far side of a closed surface), which must be in
+ * front of it by the tolerance. Bitwise & and | throughout: short-circuits
+ * would be branches. The arrays are passed as restrict parameters, which is
+ * what lets the compiler drop its aliasing checks.
+ */
 template <int Mode, bool Identity, bool FromBits, bool Given>
 ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns,
   const float* __restrict px, const float* __restrict py, const float* __restrict pz,

@@ -174,8 +174,9 @@ private:
   /// earlier bits (written to `bitsOut` where not null); `given`: the
   /// samples' pixels, or null. `visible`, the bits and `given` start at
   /// sample `first`.
-  /// With `sink`, the weights of its first sink->Count samples (the singles)
-  /// go to its entries instead of `visible` (SingleSink, in the .cxx file).
+  /// With `sink` (and `first` 0), the weights of its first sink->Count
+  /// samples (the singles) go to its entries instead of `visible`
+  /// (SingleSink, in the .cxx file).
   void RunSampleLoop(const Camera& cam, std::size_t first, std::size_t ns, const uint32_t* image,
     const float* depths, const uint64_t* bitsIn, uint64_t* bitsOut, float* visible,
     const uint32_t* given, bool identity, SingleSink* sink = nullptr) const;
