@@ -12,8 +12,11 @@
 // (setup, visibility, channel, output) and seconds per viewpoint; --mode bare
 // runs only the visibility loop of the same backend and cameras (one
 // Render per viewpoint into the same target, no histogram; bare-depth: with
-// the depth image too, for backends that return one). run_benchmarks.sh
-// runs both and prints filter / bare. --mode stages times the analytic
+// the depth image too, for backends that return one). Both print the wall
+// time of the measured span (total=) and the CPU time of all the process's
+// threads over the same span (cpu=, user + system: it leaves out the time a
+// shared machine's other guests take from the cores, which the wall time
+// counts). run_benchmarks.sh runs both and prints filter / bare. --mode stages times the analytic
 // estimator's per-view work on one thread, stage by stage (the block marking,
 // the histogram, the channel's sums, the copy into a cache, and the second
 // pass's view measures), on the views rendered beforehand: the minimum over
@@ -62,6 +65,15 @@ namespace
 double Now()
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// CPU seconds (user + system) of the whole process so far, every thread.
+double CpuSeconds()
+{
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_utime.tv_sec + 1e-6 * ru.ru_utime.tv_usec + ru.ru_stime.tv_sec +
+    1e-6 * ru.ru_stime.tv_usec;
 }
 
 double PeakRSSMiB()
@@ -324,7 +336,7 @@ int main(int argc, char* argv[])
   if (mode == "bare" || mode == "bare-depth" || mode == "stages" || mode == "stages-live")
   {
     // The same normalised scene and cameras as the filter, no histogram.
-    const double t0 = Now();
+    const double t0 = Now(), c0 = CpuSeconds();
     itao::Scene scene;
     double b[6];
     pd->GetBounds(b);
@@ -403,11 +415,11 @@ int main(int argc, char* argv[])
         return 1;
       }
     }
-    const double t2 = Now();
+    const double t2 = Now(), c2 = CpuSeconds();
     std::printf("%s %s cells=%lld views=%d res=%d threads=%d setup=%.3f visibility=%.3f "
-                "total=%.3f per_view_ms=%.3f peak_rss_mib=%.0f\n",
+                "total=%.3f cpu=%.3f per_view_ms=%.3f peak_rss_mib=%.0f\n",
       mode.c_str(), backend.c_str(), cells, views, resolution, threads, t1 - t0, t2 - t1, t2 - t0,
-      1000.0 * (t2 - t1) / views, PeakRSSMiB());
+      c2 - c0, 1000.0 * (t2 - t1) / views, PeakRSSMiB());
     return 0;
   }
 
@@ -474,15 +486,15 @@ int main(int argc, char* argv[])
   }
 
   auto f = makeFilter(resolution, estimator);
-  const double t0 = Now();
+  const double t0 = Now(), c0 = CpuSeconds();
   f->Update();
-  const double total = Now() - t0;
+  const double total = Now() - t0, cpu = CpuSeconds() - c0;
   const double output = f->GetExecuteTime() - f->GetSetupTime() - f->GetVisibilityTime() -
     f->GetChannelTime();
   std::printf("filter %s cells=%lld views=%d res=%d threads=%d setup=%.3f visibility=%.3f "
-              "channel=%.3f output=%.3f total=%.3f per_view_ms=%.3f peak_rss_mib=%.0f "
+              "channel=%.3f output=%.3f total=%.3f cpu=%.3f per_view_ms=%.3f peak_rss_mib=%.0f "
               "mesh_rss_mib=%.0f\n",
     backend.c_str(), cells, views, resolution, threads, f->GetSetupTime(), f->GetVisibilityTime(),
-    f->GetChannelTime(), output, total, 1000.0 * total / views, PeakRSSMiB(), rssLoaded);
+    f->GetChannelTime(), output, total, cpu, 1000.0 * total / views, PeakRSSMiB(), rssLoaded);
   return 0;
 }

@@ -17,6 +17,7 @@ fi
 echo "# $(date -u +%F) $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //') ($(nproc) threads)"
 
 total() { sed -n 's/.* total=\([0-9.]*\) .*/\1/p'; }
+cpu() { sed -n 's/.* cpu=\([0-9.]*\) .*/\1/p'; }
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 # filter / bare (and filter / bare-depth, Embree) for one backend and settings: REPEAT (default
 # 5) interleaved runs of each, as the machine this was written on is shared and runs spread by
@@ -28,12 +29,14 @@ ratio() {
   for i in $(seq "${REPEAT:-5}"); do
     for m in $modes; do
       line=$("$bench" "$@" --mode $m) || { rm -rf "$tmp"; return; }
-      echo "$line"; echo "$line" | total >>"$tmp/$m"
+      echo "$line"; echo "$line" | total >>"$tmp/$m"; echo "$line" | cpu >>"$tmp/$m.cpu"
     done
   done
   for m in $modes; do echo "median $m $(median <"$tmp/$m") s"; done
   awk -v f="$(median <"$tmp/filter")" -v b="$(median <"$tmp/bare")" \
     'BEGIN { printf "ratio filter/bare = %.3f\n", f / b }'
+  awk -v f="$(median <"$tmp/filter.cpu")" -v b="$(median <"$tmp/bare.cpu")" \
+    'BEGIN { printf "cpu ratio filter/bare = %.3f (CPU seconds of every thread)\n", f / b }'
   if [ -f "$tmp/bare-depth" ]; then
     awk -v f="$(median <"$tmp/filter")" -v b="$(median <"$tmp/bare-depth")" \
       'BEGIN { printf "ratio filter/bare-depth = %.3f\n", f / b }'
