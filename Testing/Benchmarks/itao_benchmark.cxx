@@ -10,21 +10,22 @@
 // One measurement per process (so that the peak resident memory is its own):
 // --mode filter runs vtkInformationAmbientOcclusion and prints its split
 // (setup, visibility, channel, output) and seconds per viewpoint; --mode bare
-// runs only the visibility loop of the same backend and cameras (one
-// Render per viewpoint into the same target, no histogram; bare-depth: with
-// the depth image too, for backends that return one). Both print the wall
-// time of the measured span (total=) and the CPU time of all the process's
-// threads over the same span (cpu=, user + system: it leaves out the time a
-// shared machine's other guests take from the cores, which the wall time
-// counts). run_benchmarks.sh runs both and prints filter / bare. --mode stages times the analytic
-// estimator's per-view work on one thread, stage by stage (the block marking,
-// the histogram, the channel's sums, the copy into a cache, and the second
-// pass's view measures), on the views rendered beforehand: the minimum over
-// five rounds of each stage's sum over the views; stages-live renders each
-// view again just before its stages, as the filter does. --mode accuracy prints the RMS
-// difference of InformationAO between the resolution and a reference run
-// (by default 4x the resolution with the same estimator). --refine K splits every triangle into 4,
-// K times (vtkLinearSubdivisionFilter); --decimate N reduces to about N triangles.
+// runs only the visibility loop of the same backend and cameras (one Render per
+// viewpoint into the same target, no histogram; bare-depth: with the depth
+// image too, for backends that return one). Both print the wall time of the
+// measured span (total=) and the CPU time of all the process's threads over the
+// same span (cpu=, user + system: it leaves out the time a shared machine's
+// other guests take from the cores, which the wall time counts).
+// run_benchmarks.sh runs both and prints filter / bare. --mode stages times the
+// analytic estimator's per-view work on one thread, stage by stage (the block
+// marking, the histogram, the channel's sums, the copy into a cache, and the
+// second pass's view measures), on the views rendered beforehand: the minimum
+// over five rounds of each stage's sum over the views; stages-live renders each
+// view again just before its stages, as the filter does. --mode accuracy prints
+// the RMS difference of InformationAO between the resolution and a reference
+// run (by default 4x the resolution with the same estimator). --refine K splits
+// every triangle into 4, K times (vtkLinearSubdivisionFilter); --decimate N
+// reduces to about N triangles.
 #include "vtkInformationAmbientOcclusion.h"
 
 #include "itaoAreaEstimator.h"

@@ -16,8 +16,8 @@ if [ ! -x "$bench" ]; then
 fi
 echo "# $(date -u +%F) $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //') ($(nproc) threads)"
 
-total() { sed -n 's/.* total=\([0-9.]*\) .*/\1/p'; }
-cpu() { sed -n 's/.* cpu=\([0-9.]*\) .*/\1/p'; }
+# the value of the field NAME= of a benchmark line
+field() { sed -n "s/.* $1=\([0-9.]*\) .*/\1/p"; }
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 # filter / bare (and filter / bare-depth, Embree) for one backend and settings: REPEAT (default
 # 5) interleaved runs of each, as the machine this was written on is shared and runs spread by
@@ -29,7 +29,7 @@ ratio() {
   for i in $(seq "${REPEAT:-5}"); do
     for m in $modes; do
       line=$("$bench" "$@" --mode $m) || { rm -rf "$tmp"; return; }
-      echo "$line"; echo "$line" | total >>"$tmp/$m"; echo "$line" | cpu >>"$tmp/$m.cpu"
+      echo "$line"; echo "$line" | field total >>"$tmp/$m"; echo "$line" | field cpu >>"$tmp/$m.cpu"
     done
   done
   for m in $modes; do echo "median $m $(median <"$tmp/$m") s"; done
