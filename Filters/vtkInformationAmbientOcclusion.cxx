@@ -596,6 +596,26 @@ double vtkInformationAmbientOcclusion::GetViewpointWeight(int i) const
 }
 
 //------------------------------------------------------------------------------
+void vtkInformationAmbientOcclusion::SetViewUp(double x, double y, double z)
+{
+  const double length = std::sqrt(x * x + y * y + z * z);
+  if (!(length > 0.0) || !std::isfinite(length))
+  {
+    vtkErrorMacro(<< "ViewUp (" << x << ", " << y << ", " << z
+                  << ") must be a finite, non-zero direction; it stays (" << this->ViewUp[0]
+                  << ", " << this->ViewUp[1] << ", " << this->ViewUp[2] << ").");
+    return;
+  }
+  if (x != this->ViewUp[0] || y != this->ViewUp[1] || z != this->ViewUp[2])
+  {
+    this->ViewUp[0] = x;
+    this->ViewUp[1] = y;
+    this->ViewUp[2] = z;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 vtkInformationAmbientOcclusion::vtkInformationAmbientOcclusion()
 {
   this->SetNumberOfInputPorts(2);
@@ -1151,6 +1171,13 @@ int vtkInformationAmbientOcclusion::RequestData(
     }
     AddScalarField<vtkDoubleArray>(fd, "MutualInformation", computed ? result.MutualInformation : 0.0);
     AddScalarField<vtkIntArray>(fd, "BestViewpoint", computed ? result.BestViewpoint : -1);
+    AddScalarField<vtkIntArray>(fd, "PictureViewpoint",
+      computed ? itao::PictureViewpoint(result.ViewDirections, result.VMI, this->ViewUp) : -1);
+    vtkNew<vtkDoubleArray> up;
+    up->SetName("ViewUp");
+    up->SetNumberOfComponents(3);
+    up->InsertNextTuple(this->ViewUp);
+    fd->AddArray(up);
     if (this->EntropicIndex != 1.0)
     {
       AddScalarField<vtkDoubleArray>(
@@ -1365,6 +1392,8 @@ void vtkInformationAmbientOcclusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ClassicAOSamples: " << this->ClassicAOSamples << "\n";
   os << indent << "ClassicAOMaxDistance: " << this->ClassicAOMaxDistance
      << (this->ClassicAOMaxDistance > 0.0 ? "\n" : " (infinite)\n");
+  os << indent << "ViewUp: (" << this->ViewUp[0] << ", " << this->ViewUp[1] << ", "
+     << this->ViewUp[2] << ")\n";
   os << indent << "ViewpointWeights: " << this->ViewpointWeights.size() << " value(s)";
   for (std::size_t i = 0; i < this->ViewpointWeights.size() && i < 8; ++i)
   {

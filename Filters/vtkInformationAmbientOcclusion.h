@@ -21,8 +21,10 @@
  *   cells), `VisibleArea` (double, sum over views of the weighted visible
  *   area, 0 = never seen); point arrays `InformationAO` and `PMI` (the
  *   area-weighted average of the adjacent visible cells); field data
- *   `MutualInformation` I(V,O), `BestViewpoint` (the viewpoint of lowest VMI)
- *   and `Backend`. With CrossCheck also `CrossCheckPixelAgreement`,
+ *   `MutualInformation` I(V,O), `BestViewpoint` (the viewpoint of lowest VMI),
+ *   `PictureViewpoint` (the lowest-VMI viewpoint 10 to 50 degrees above the
+ *   horizon of ViewUp: the view a person would photograph it from), `ViewUp`
+ *   (3 components) and `Backend`. With CrossCheck also `CrossCheckPixelAgreement`,
  *   `CrossCheckMaxPMIDifference` and `CrossCheckPMICorrelation`.
  * - port 1: the viewpoint sphere (icosphere points at the camera positions and
  *   its triangles) with point arrays `VMI`, `ViewpointProbability` p(v),
@@ -432,6 +434,20 @@ public:
   }
   void SetViewpointImportanceData(vtkDataObject* data) { this->SetInputData(1, data); }
 
+  ///@{
+  /**
+   * The up direction of the scene (need not be unit; default 0, 1, 0,
+   * ParaView's and the OBJ/PLY convention). It does not change the
+   * visibility or any measure: it orients the cameras the project builds for
+   * a person (pictures, the best-view camera of the plugin's Python helper)
+   * and chooses the field `PictureViewpoint`. A zero or non-finite vector
+   * is refused (the value is kept).
+   */
+  void SetViewUp(double x, double y, double z);
+  void SetViewUp(const double up[3]) { this->SetViewUp(up[0], up[1], up[2]); }
+  vtkGetVector3Macro(ViewUp, double);
+  ///@}
+
   /** The backend's name for an enum value ("OSMesa", "Embree", "CrossCheck", "EGL"). */
   static const char* GetBackendName(int backend);
 
@@ -489,6 +505,7 @@ protected:
   bool ComputeClassicAO = false;
   int ClassicAOSamples = 256;
   double ClassicAOMaxDistance = 0.0;
+  double ViewUp[3] = { 0.0, 1.0, 0.0 };
 
 private:
   std::vector<double> ViewpointWeights;

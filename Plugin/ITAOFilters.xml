@@ -132,6 +132,20 @@ same).
         </Documentation>
       </IntVectorProperty>
 
+      <DoubleVectorProperty name="ViewUp"
+                            label="View Up"
+                            command="SetViewUp"
+                            number_of_elements="3"
+                            default_values="0 1 0"
+                            panel_visibility="advanced">
+        <Documentation>
+The up direction of the scene (default 0 1 0, ParaView's convention; use
+0 0 1 for Z-up data). It changes no measure: it orients the cameras built for
+a person (the best-view camera, pictures) and chooses the field
+PictureViewpoint, the lowest-VMI view 10 to 50 degrees above the horizon.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <!-- == Visibility == -->
       <IntVectorProperty name="Resolution"
                          command="SetResolution"
@@ -498,6 +512,7 @@ visible cells, below 1 the rarely seen ones.
         <Property name="ViewpointSubdivision" />
         <Property name="DistanceFactor" />
         <Property name="Projection" />
+        <Property name="ViewUp" />
       </PropertyGroup>
       <PropertyGroup label="Visibility">
         <Property name="Resolution" />

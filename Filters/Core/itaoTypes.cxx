@@ -138,6 +138,50 @@ std::size_t NearestDirection(const std::vector<double>& directions, const double
   return best;
 }
 
+namespace
+{
+/// The lowest finite `vmi` among the directions whose sine of elevation
+/// (direction . unit up) is in [lo, hi]; -1 when there is none.
+int LowestVMIInBand(const std::vector<double>& directions, const std::vector<double>& vmi,
+  const double unitUp[3], double lo, double hi)
+{
+  int best = -1;
+  for (std::size_t v = 0; 3 * v + 2 < directions.size() && v < vmi.size(); ++v)
+  {
+    const double s = directions[3 * v] * unitUp[0] + directions[3 * v + 1] * unitUp[1] +
+      directions[3 * v + 2] * unitUp[2];
+    if (s >= lo && s <= hi && std::isfinite(vmi[v]) && (best < 0 || vmi[v] < vmi[best]))
+    {
+      best = static_cast<int>(v);
+    }
+  }
+  return best;
+}
+} // namespace
+
+int PictureViewpoint(const std::vector<double>& directions, const std::vector<double>& vmi,
+  const double up[3], double minElevation, double maxElevation)
+{
+  const double length = std::sqrt(up[0] * up[0] + up[1] * up[1] + up[2] * up[2]);
+  if (!(length > 0.0) || !std::isfinite(length))
+  {
+    return -1;
+  }
+  const double unitUp[3] = { up[0] / length, up[1] / length, up[2] / length };
+  const double degree = std::acos(-1.0) / 180.0;
+  int best = LowestVMIInBand(directions, vmi, unitUp, std::sin(minElevation * degree) - 1e-12,
+    std::sin(maxElevation * degree) + 1e-12);
+  if (best < 0)
+  {
+    best = LowestVMIInBand(directions, vmi, unitUp, 0.0, 1.0);
+  }
+  if (best < 0)
+  {
+    best = LowestVMIInBand(directions, vmi, unitUp, -1.0, 1.0);
+  }
+  return best;
+}
+
 void MakeIcosphere(int level, std::vector<double>& points, std::vector<uint32_t>& triangles)
 {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;

@@ -116,6 +116,18 @@ std::size_t IcosphereSize(int level);
  */
 std::size_t NearestDirection(const std::vector<double>& directions, const double d[3]);
 
+/**
+ * The viewpoint a person would photograph the object from: of the
+ * `directions` (3 values each, unit) whose elevation above the horizon (the
+ * plane normal to `up`, need not be unit) lies in [minElevation,
+ * maxElevation] degrees (defaults 10..50), the one with the lowest `vmi`
+ * (finite values only; the first of equal ones). When no direction in the band
+ * has a finite VMI: the one of lowest VMI among those above the horizon, then
+ * among all; -1 when no VMI is finite (or `up` is zero).
+ */
+int PictureViewpoint(const std::vector<double>& directions, const std::vector<double>& vmi,
+  const double up[3], double minElevation = 10.0, double maxElevation = 50.0);
+
 } // namespace itao
 
 #endif
