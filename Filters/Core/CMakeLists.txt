@@ -10,6 +10,7 @@ add_library(ITAOCore STATIC
   itaoEngine.cxx
   itaoImportance.cxx
   itaoSaliency.cxx
+  itaoWeld.cxx
   itaoPicture.cxx
   itaoGLRenderer.cxx
   itaoOSMesaBackend.cxx

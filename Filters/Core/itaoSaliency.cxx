@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "itaoSaliency.h"
 
+#include "itaoWeld.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -17,31 +19,7 @@ void BuildCellAdjacency(const Scene& scene, const std::vector<uint32_t>& triangl
   const std::size_t np = scene.GetNumberOfPoints();
   const std::size_t nt = std::min(scene.GetNumberOfTriangles(), triangleCell.size());
 
-  // Weld points at identical coordinates: canonical id = smallest id of the group.
-  std::vector<uint32_t> canon(np);
-  {
-    std::vector<uint32_t> order(np);
-    std::iota(order.begin(), order.end(), 0u);
-    const float* p = scene.Points.data();
-    auto less = [p](uint32_t a, uint32_t b) {
-      for (int k = 0; k < 3; ++k)
-      {
-        if (p[3 * a + k] != p[3 * b + k])
-        {
-          return p[3 * a + k] < p[3 * b + k];
-        }
-      }
-      return a < b;
-    };
-    std::sort(order.begin(), order.end(), less);
-    for (std::size_t k = 0; k < np; ++k)
-    {
-      const uint32_t i = order[k];
-      const bool same = k > 0 && p[3 * i] == p[3 * order[k - 1]] &&
-        p[3 * i + 1] == p[3 * order[k - 1] + 1] && p[3 * i + 2] == p[3 * order[k - 1] + 2];
-      canon[i] = same ? canon[order[k - 1]] : i;
-    }
-  }
+  const std::vector<uint32_t> canon = WeldPoints(scene.Points);
 
   // Every triangle edge with its cell, grouped by edge.
   struct EdgeCell

@@ -35,8 +35,8 @@ namespace itao
 {
 
 /**
- * Cells that share an edge. Points at identical (float) coordinates are
- * welded first, so a mesh whose faces carry their own copies of the corner
+ * Cells that share an edge. Points at the same position are welded first
+ * (WeldPoints, itaoWeld.h, with its default tolerance), so a mesh whose faces carry their own copies of the corner
  * points (an OBJ with split normals, a box made of six separate faces) is
  * still connected. Edges inside one cell (the diagonal of a quad) do not count;
  * a non-manifold edge makes every pair of its cells neighbours.
