@@ -7,6 +7,7 @@
 #include "itaoTexture.h"
 #include "itaoImportance.h"
 #include "itaoVisibility.h"
+#include "itaoWeld.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -56,6 +57,8 @@ struct SurfaceBuilder
   std::vector<vtkIdType> Tris;      ///< point ids, 3 per triangle
   std::vector<uint32_t> TriCell;    ///< cell of each triangle
   std::vector<double> CellArea;     ///< geometric area per cell
+  /// Per point, the smallest id of the points at its position (itao::WeldPoints).
+  std::vector<uint32_t> PointWeld;
   vtkIdType SkippedCells = 0;       ///< cells with a non-finite coordinate
   vtkIdType InvalidCells = 0;       ///< cells with a point id out of range
   vtkIdType SurfaceCells = 0;       ///< polygonal cells
@@ -142,6 +145,7 @@ void Triangulate(vtkPolyData* pd, SurfaceBuilder& s)
   s.CellArea.assign(nc, 0.0);
   vtkPoints* pts = pd->GetPoints();
   ReadPoints(pts, s.Points);
+  s.PointWeld = itao::WeldPoints(s.Points);
   if (!pts || nc == 0)
   {
     return;
@@ -383,32 +387,35 @@ void AddScalarField(vtkFieldData* fd, const char* name, double value)
   fd->AddArray(a);
 }
 
-/// Point values: area-weighted average of the adjacent cells with a finite
-/// value. Only polygons and strips have an area: verts and lines add nothing.
-std::vector<double> CellToPoint(vtkPolyData* pd, const std::vector<double>& cellValues,
-  const std::vector<double>& cellArea)
+/// Point values: area-weighted average of the cells with a finite value
+/// adjacent to the point or to a point at the same position (the welded
+/// points of `surface`: seams do not split the average). Only polygons and
+/// strips have an area: verts and lines add nothing.
+std::vector<double> CellToPoint(
+  vtkPolyData* pd, const std::vector<double>& cellValues, const SurfaceBuilder& surface)
 {
   const vtkIdType np = pd->GetNumberOfPoints();
+  const std::vector<uint32_t>& weld = surface.PointWeld;
   std::vector<double> sum(np, 0.0), wsum(np, 0.0);
   ForEachSurfaceCell(pd, [&](vtkIdType cell, int, vtkIdType n, const vtkIdType* ids) {
     const double v = cellValues[cell];
-    const double w = cellArea[cell];
+    const double w = surface.CellArea[cell];
     if (!std::isfinite(v) || !(w > 0.0))
     {
       return;
     }
     for (vtkIdType k = 0; k < n; ++k)
     {
-      sum[ids[k]] += w * v;
-      wsum[ids[k]] += w;
+      sum[weld[ids[k]]] += w * v;
+      wsum[weld[ids[k]]] += w;
     }
   });
   std::vector<double> out(np, std::numeric_limits<double>::quiet_NaN());
   for (vtkIdType p = 0; p < np; ++p)
   {
-    if (wsum[p] > 0.0)
+    if (wsum[weld[p]] > 0.0)
     {
-      out[p] = sum[p] / wsum[p];
+      out[p] = sum[weld[p]] / wsum[weld[p]];
     }
   }
   return out;
@@ -955,6 +962,7 @@ int vtkInformationAmbientOcclusion::RequestData(
     opt.Importance = static_cast<itao::ImportanceMode>(this->ImportanceMode);
     opt.NumberOfBestViews = this->NumberOfBestViews;
     opt.ImportanceFloor = this->ImportanceFloor;
+    opt.ViewSelectionThreshold = this->ViewSelectionThreshold;
     opt.ComputeSaliency = this->ComputeSaliency;
     if (this->ImportanceMode == CUSTOM)
     {
@@ -1103,9 +1111,7 @@ int vtkInformationAmbientOcclusion::RequestData(
     pmi = result.PMI;
     gpmi = result.GeneralizedPMI;
     visibleArea = result.VisibleArea;
-    ao = this->EntropicIndex == 1.0
-      ? result.AmbientOcclusion
-      : itao::NormalizeToAmbientOcclusion(result.GeneralizedPMI, this->NormalizationClip);
+    ao = result.AmbientOcclusion;
     if (this->ComputeClassicAO)
     {
       // Classic AO baseline on the normalised scene (bounding radius 1).
@@ -1215,8 +1221,8 @@ int vtkInformationAmbientOcclusion::RequestData(
         aoCell[i] = nan; // excluded from the point average
       }
     }
-    const std::vector<double> pointPMI = CellToPoint(b.Input, bpmi, b.Surface.CellArea);
-    std::vector<double> pointAO = CellToPoint(b.Input, aoCell, b.Surface.CellArea);
+    const std::vector<double> pointPMI = CellToPoint(b.Input, bpmi, b.Surface);
+    std::vector<double> pointAO = CellToPoint(b.Input, aoCell, b.Surface);
     std::vector<float> pointAOf(pointAO.size());
     for (std::size_t i = 0; i < pointAO.size(); ++i)
     {
@@ -1231,12 +1237,12 @@ int vtkInformationAmbientOcclusion::RequestData(
       const std::vector<double> saliency = Slice(result.Saliency, b.CellOffset, bnc);
       cd->AddArray(MakeArray<vtkDoubleArray>("Saliency", saliency));
       pdOut->AddArray(MakeArray<vtkDoubleArray>(
-        "Saliency", CellToPoint(b.Input, saliency, b.Surface.CellArea)));
+        "Saliency", CellToPoint(b.Input, saliency, b.Surface)));
     }
     if (classicAO.size() == static_cast<std::size_t>(nc))
     {
       const std::vector<double> cellClassic = Slice(classicAO, b.CellOffset, bnc);
-      const std::vector<double> pointClassic = CellToPoint(b.Input, cellClassic, b.Surface.CellArea);
+      const std::vector<double> pointClassic = CellToPoint(b.Input, cellClassic, b.Surface);
       cd->AddArray(MakeArray<vtkFloatArray>(
         "ClassicAO", std::vector<float>(cellClassic.begin(), cellClassic.end())));
       pdOut->AddArray(MakeArray<vtkFloatArray>(
@@ -1263,7 +1269,7 @@ int vtkInformationAmbientOcclusion::RequestData(
       std::vector<float> pointColor(3 * static_cast<std::size_t>(b.Input->GetNumberOfPoints()), 0.0f);
       for (int k = 0; k < 3; ++k)
       {
-        const std::vector<double> pv = CellToPoint(b.Input, channel[k], b.Surface.CellArea);
+        const std::vector<double> pv = CellToPoint(b.Input, channel[k], b.Surface);
         for (std::size_t p = 0; p < pv.size(); ++p)
         {
           pointColor[3 * p + k] = std::isfinite(pv[p]) ? static_cast<float>(pv[p]) : 0.0f;
@@ -1370,6 +1376,7 @@ void vtkInformationAmbientOcclusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ImportanceMode: " << this->ImportanceMode << "\n";
   os << indent << "NumberOfBestViews: " << this->NumberOfBestViews << "\n";
   os << indent << "ImportanceFloor: " << this->ImportanceFloor << "\n";
+  os << indent << "ViewSelectionThreshold: " << this->ViewSelectionThreshold << "\n";
   os << indent << "NormalizationClip: " << this->NormalizationClip << "\n";
   os << indent << "EntropicIndex: " << this->EntropicIndex << "\n";
   os << indent << "Backend: " << GetBackendName(this->Backend) << "\n";

@@ -47,11 +47,13 @@
  * number of cells or points. Cells with a non-finite coordinate or a point id
  * out of range are skipped (counted in a warning).
  *
- * `InformationAO` = 1 - clamp((PMI - lo) / max(hi - lo, 1 bit)) with lo/hi the
- * NormalizationClip and 100 - NormalizationClip percentiles of the visible
- * cells' PMI: plain min-max normalisation when the PMI spans more than one bit
- * (any real occlusion), while a mesh without occlusion (a sphere) is not
- * stretched into false contrast.
+ * `InformationAO` = 1 - clamp((PMI - lo) / max(hi - lo, 0.5 bit)) with lo/hi
+ * the NormalizationClip and 100 - NormalizationClip percentiles of the visible
+ * cells' PMI, each cell weighing its area (default 1 %: a few barely visible
+ * cells cannot wash out the contrast of the visible surface; 0 is the
+ * paper's plain min-max). The half-bit floor keeps a mesh without occlusion
+ * (a sphere, whose PMI spans a few hundredths of a bit) from being stretched
+ * into false contrast.
  *
  * Memory grows with cells + viewpoints: the per-cell and per-view sums are
  * streamed, and the per-view measures, which need the final p(o), come from
@@ -215,8 +217,10 @@ public:
 
   ///@{
   /**
-   * Importance of the views not selected by BestViews/SalientViews, relative
-   * to a selected view's, 0..1, default 1e-3.
+   * BestViews/SalientViews: the share of the total importance p(V) that the
+   * views not selected hold together (equally), 0..1, default 0.01; the
+   * selected views share the rest equally. "Almost all importance on the
+   * best view" then holds at any number of viewpoints.
    */
   vtkSetClampMacro(ImportanceFloor, double, 0.0, 1.0);
   vtkGetMacro(ImportanceFloor, double);
@@ -224,8 +228,20 @@ public:
 
   ///@{
   /**
-   * Percentile clipped at both ends of the visible cells' PMI before it is
-   * normalised to InformationAO, 0..49, default 0 (min-max).
+   * BestViews/SalientViews: stop the greedy selection before
+   * NumberOfBestViews views once the merged selected viewpoint v_hat has
+   * I(v_hat, O) <= ViewSelectionThreshold x I(V, O) (the paper's reference
+   * method), 0..1, default 0 (off: always NumberOfBestViews views).
+   */
+  vtkSetClampMacro(ViewSelectionThreshold, double, 0.0, 1.0);
+  vtkGetMacro(ViewSelectionThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * Percent of the visible surface's area whose PMI is clipped at each end
+   * before the PMI is normalised to InformationAO (and ColorAO), 0..49,
+   * default 1. 0 is the paper's plain min-max normalisation.
    */
   vtkSetClampMacro(NormalizationClip, double, 0.0, 49.0);
   vtkGetMacro(NormalizationClip, double);
@@ -487,8 +503,9 @@ protected:
   bool CullBackFaces = false;
   int ImportanceMode = PROJECTED_AREA;
   int NumberOfBestViews = 4;
-  double ImportanceFloor = 1e-3;
-  double NormalizationClip = 0.0;
+  double ImportanceFloor = 0.01;
+  double ViewSelectionThreshold = 0.0;
+  double NormalizationClip = 1.0;
   double EntropicIndex = 1.0;
   int Backend = OSMESA;
   int NumberOfThreads = 0;

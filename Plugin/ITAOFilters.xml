@@ -310,7 +310,7 @@ Number of views (1 to 64) that BestViews and SalientViews select. Default 4.
                             label="Importance Floor"
                             command="SetImportanceFloor"
                             number_of_elements="1"
-                            default_values="0.001"
+                            default_values="0.01"
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Hints>
@@ -318,9 +318,30 @@ Number of views (1 to 64) that BestViews and SalientViews select. Default 4.
                                    property="ImportanceMode" values="2 3" />
         </Hints>
         <Documentation>
-Importance of the views that BestViews and SalientViews do not select,
-relative to a selected view's (0 to 1). Default 0.001. At 0 the cells that no
-selected view sees get no information at all.
+Share of the total viewpoint importance p(V) that the views BestViews and
+SalientViews do not select hold together (0 to 1, shared equally); the selected
+views share the rest. Default 0.01: almost all importance on the selected
+views at any number of viewpoints. At 0 the cells that no selected view sees
+get no information at all.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="ViewSelectionThreshold"
+                            label="View Selection Threshold"
+                            command="SetViewSelectionThreshold"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="ImportanceMode" values="2 3" />
+        </Hints>
+        <Documentation>
+BestViews and SalientViews stop selecting views before Number Of Best Views
+once the merged selected viewpoint v_hat has I(v_hat, O) at or below this
+fraction of I(V, O), as in the paper's reference method (0 to 1). Default 0:
+always Number Of Best Views views.
         </Documentation>
       </DoubleVectorProperty>
 
@@ -378,13 +399,14 @@ selected view sees get no information at all.
                             label="Normalization Clip (%)"
                             command="SetNormalizationClip"
                             number_of_elements="1"
-                            default_values="0.0">
+                            default_values="1.0">
         <DoubleRangeDomain name="range" min="0" max="49" />
         <Documentation>
-Percentile (0 to 49) of the visible cells' PMI clipped at both ends before the
-PMI is normalised to InformationAO = 1 - clamp((PMI - lo) / max(hi - lo, 1 bit)).
-Default 0 (min-max). A value of 1 to 5 stops a few extreme cells from
-flattening the contrast of the rest.
+Percent (0 to 49) of the visible surface's area whose PMI is clipped at each
+end before it is normalised to InformationAO = 1 - clamp((PMI - lo) /
+max(hi - lo, 0.5 bit)); each cell weighs its area. Default 1: a few barely
+visible cells (a small part hidden in a cavity, faces seen through a crack)
+cannot wash out the contrast of the rest. 0 is the paper's plain min-max.
         </Documentation>
       </DoubleVectorProperty>
 
@@ -527,6 +549,7 @@ visible cells, below 1 the rarely seen ones.
         <Property name="ImportanceMode" />
         <Property name="NumberOfBestViews" />
         <Property name="ImportanceFloor" />
+        <Property name="ViewSelectionThreshold" />
         <Property name="ComputeSaliency" />
         <Property name="ViewpointWeights" />
         <Property name="CustomViewpointPositionsAbsolute" />

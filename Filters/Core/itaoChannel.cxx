@@ -385,32 +385,58 @@ ViewMeasures InformationChannel::ComputeViewMeasures(const ViewHistogram& h) con
   return m;
 }
 
-std::vector<float> NormalizeToAmbientOcclusion(
-  const std::vector<double>& pmi, double clipPercent, double minimumRange)
+bool WeightedPercentileRange(const std::vector<double>& values, const std::vector<double>& weights,
+  double clipPercent, double& lo, double& hi, std::size_t stride, std::size_t offset)
 {
-  std::vector<float> ao(pmi.size(), 0.0f);
-  std::vector<double> finite;
-  finite.reserve(pmi.size());
-  for (double x : pmi)
+  std::vector<std::pair<double, double>> finite; // (value, weight)
+  double total = 0.0;
+  for (std::size_t i = 0; stride * i + offset < values.size(); ++i)
   {
+    const double x = values[stride * i + offset];
     if (std::isfinite(x))
     {
-      finite.push_back(x);
+      const double w = i < weights.size() && weights[i] > 0.0 ? weights[i] : 0.0;
+      finite.emplace_back(x, w);
+      total += w;
     }
   }
   if (finite.empty())
   {
+    return false;
+  }
+  if (!(total > 0.0) || !std::isfinite(total))
+  {
+    for (auto& f : finite)
+    {
+      f.second = 1.0;
+    }
+    total = static_cast<double>(finite.size());
+  }
+  std::sort(finite.begin(), finite.end());
+  const double share = std::min(std::max(clipPercent, 0.0), 49.0) / 100.0 * total;
+  std::size_t first = 0, last = finite.size() - 1;
+  for (double below = finite[0].second; below < share && first + 1 < finite.size();)
+  {
+    below += finite[++first].second;
+  }
+  for (double above = finite[last].second; above < share && last > 0;)
+  {
+    above += finite[--last].second;
+  }
+  lo = finite[std::min(first, last)].first;
+  hi = finite[std::max(first, last)].first;
+  return true;
+}
+
+std::vector<float> NormalizeToAmbientOcclusion(const std::vector<double>& pmi, double clipPercent,
+  const std::vector<double>& cellArea, double minimumRange)
+{
+  std::vector<float> ao(pmi.size(), 0.0f);
+  double lo = 0.0, hi = 0.0;
+  if (!WeightedPercentileRange(pmi, cellArea, clipPercent, lo, hi))
+  {
     return ao;
   }
-  clipPercent = std::min(std::max(clipPercent, 0.0), 49.0);
-  auto percentile = [&finite](double pct) {
-    const std::size_t n = finite.size();
-    const std::size_t k = static_cast<std::size_t>(std::floor(pct / 100.0 * (n - 1) + 0.5));
-    std::nth_element(finite.begin(), finite.begin() + k, finite.end());
-    return finite[k];
-  };
-  const double lo = percentile(clipPercent);
-  const double hi = percentile(100.0 - clipPercent);
   const double range = std::max(hi - lo, minimumRange);
   for (std::size_t i = 0; i < pmi.size(); ++i)
   {
@@ -421,6 +447,22 @@ std::vector<float> NormalizeToAmbientOcclusion(
     }
   }
   return ao;
+}
+
+std::vector<double> CellAreas(
+  const Scene& scene, const std::vector<uint32_t>& triangleCell, std::size_t numberOfCells)
+{
+  std::vector<double> area(numberOfCells, 0.0);
+  for (std::size_t t = 0; t < triangleCell.size() && t < scene.GetNumberOfTriangles(); ++t)
+  {
+    if (triangleCell[t] < numberOfCells)
+    {
+      double n[3];
+      scene.TriangleCross(t, n);
+      area[triangleCell[t]] += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    }
+  }
+  return area;
 }
 
 } // namespace itao

@@ -29,6 +29,8 @@
 #ifndef itaoChannel_h
 #define itaoChannel_h
 
+#include "itaoTypes.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -165,16 +167,49 @@ private:
   std::vector<double> C0, C1, ColorInfo; ///< 3 per cell
 };
 
+/// The default NormalizationClip: the percent of the surface area clipped at each end.
+constexpr double DefaultNormalizationClip = 1.0;
+
+/**
+ * The default range floor (bits): a mesh without occlusion (a sphere, whose
+ * PMI spans a few hundredths of a bit) is not stretched into false contrast,
+ * while real occlusion (a clipped range of 0.8 to 1.6 bits on the bundled
+ * scans) is never flattened.
+ */
+constexpr double DefaultMinimumNormalizationRange = 0.5;
+
+/**
+ * The `clipPercent` (0..49) and 100 - `clipPercent` weighted percentiles
+ * `lo` <= `hi` of the finite values values[stride * i + offset], value i
+ * weighing weights[i] (`weights` empty or all zero: every value weighs 1).
+ * With `clipPercent` 0 they are the minimum and the maximum. `lo` is the
+ * smallest value with at least `clipPercent` % of the weight at or below it,
+ * `hi` the largest with at least that share at or above it. Returns false
+ * (lo, hi untouched) when no value is finite.
+ */
+bool WeightedPercentileRange(const std::vector<double>& values, const std::vector<double>& weights,
+  double clipPercent, double& lo, double& hi, std::size_t stride = 1, std::size_t offset = 0);
+
 /**
  * Maps PMI to an ambient-occlusion value in [0, 1] (1 = fully exposed):
  * AO = 1 - clamp((PMI - lo) / max(hi - lo, minimumRange), 0, 1), where lo and
  * hi are the `clipPercent` and 100 - `clipPercent` percentiles of the PMI of
- * the visible (finite PMI) cells. `minimumRange` (bits) keeps a mesh without
- * occlusion (a sphere: every PMI within a few hundredths of a bit) from being
- * stretched into false contrast. NaN PMI (never seen) gives 0.
+ * the visible (finite PMI) cells, each cell weighing its `cellArea` (empty:
+ * each cell weighs 1), so that a few barely visible cells (a small object in
+ * a cavity, faces seen through a crack) cannot wash out the visible surface:
+ * at most `clipPercent` % of the surface saturates at each end.
+ * `clipPercent` 0 is the paper's plain min-max. NaN PMI (never seen) gives 0.
  */
-std::vector<float> NormalizeToAmbientOcclusion(
-  const std::vector<double>& pmi, double clipPercent, double minimumRange = 1.0);
+std::vector<float> NormalizeToAmbientOcclusion(const std::vector<double>& pmi, double clipPercent,
+  const std::vector<double>& cellArea = {},
+  double minimumRange = DefaultMinimumNormalizationRange);
+
+/**
+ * The area of every cell: the sum of its triangles' areas in `scene`
+ * (`triangleCell` maps triangle to cell; ids >= numberOfCells are ignored).
+ */
+std::vector<double> CellAreas(
+  const Scene& scene, const std::vector<uint32_t>& triangleCell, std::size_t numberOfCells);
 
 } // namespace itao
 

@@ -10,38 +10,20 @@
 namespace itao
 {
 
-std::vector<float> NormalizeColorToAmbientOcclusion(
-  const std::vector<double>& info, double clipPercent, double minimumRange)
+std::vector<float> NormalizeColorToAmbientOcclusion(const std::vector<double>& info,
+  double clipPercent, const std::vector<double>& cellArea, double minimumRange)
 {
   std::vector<float> ao(info.size(), 0.0f);
-  clipPercent = std::min(std::max(clipPercent, 0.0), 49.0);
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
-  std::vector<double> finite;
-  finite.reserve(info.size() / 3);
-  for (int c = 0; c < 3; ++c)
+  for (std::size_t c = 0; c < 3; ++c)
   {
-    finite.clear();
-    for (std::size_t i = c; i < info.size(); i += 3)
+    double channelLo = 0.0, channelHi = 0.0;
+    if (WeightedPercentileRange(info, cellArea, clipPercent, channelLo, channelHi, 3, c))
     {
-      if (std::isfinite(info[i]))
-      {
-        finite.push_back(info[i]);
-      }
+      lo = std::min(lo, channelLo);
+      hi = std::max(hi, channelHi);
     }
-    if (finite.empty())
-    {
-      continue;
-    }
-    // The same percentile rule as NormalizeToAmbientOcclusion.
-    auto percentile = [&finite](double pct) {
-      const std::size_t n = finite.size();
-      const std::size_t k = static_cast<std::size_t>(std::floor(pct / 100.0 * (n - 1) + 0.5));
-      std::nth_element(finite.begin(), finite.begin() + k, finite.end());
-      return finite[k];
-    };
-    lo = std::min(lo, percentile(clipPercent));
-    hi = std::max(hi, percentile(100.0 - clipPercent));
   }
   if (!(lo <= hi))
   {

@@ -6,8 +6,8 @@
  *        viewpoint colours c(v) from colours given at points.
  *
  * One common scale for the three channels, so that the hue is kept: with
- * lo_a, hi_a the `clipPercent` and 100 - `clipPercent` percentiles of channel
- * a over the visible cells (exactly as NormalizeToAmbientOcclusion takes them
+ * lo_a, hi_a the `clipPercent` and 100 - `clipPercent` area-weighted
+ * percentiles of channel a over the visible cells (exactly as NormalizeToAmbientOcclusion takes them
  * for the grey PMI),
  *   lo = min_a lo_a,  hi = max_a hi_a,  range = max(hi - lo, minimumRange),
  *   ColorAO_a(o) = 1 - clamp((I_a(o) - lo) / range, 0, 1),
@@ -19,6 +19,8 @@
  */
 #ifndef itaoColorAO_h
 #define itaoColorAO_h
+
+#include "itaoChannel.h"
 
 #include <string>
 #include <vector>
@@ -44,9 +46,14 @@ bool ViewColorsFromPoints(const std::vector<double>& viewDirections,
   const std::vector<double>& directions, const std::vector<double>& rgb,
   std::vector<double>& viewColors, std::string& error);
 
-/// `info` and the result hold 3 values per cell (R, G, B).
-std::vector<float> NormalizeColorToAmbientOcclusion(
-  const std::vector<double>& info, double clipPercent, double minimumRange = 1.0);
+/**
+ * `info` and the result hold 3 values per cell (R, G, B); `cellArea` weighs
+ * each cell in the percentiles (empty: every cell weighs 1), and
+ * the range floor is NormalizeToAmbientOcclusion's.
+ */
+std::vector<float> NormalizeColorToAmbientOcclusion(const std::vector<double>& info,
+  double clipPercent, const std::vector<double>& cellArea = {},
+  double minimumRange = DefaultMinimumNormalizationRange);
 
 } // namespace itao
 

@@ -1248,6 +1248,8 @@ bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, Visibili
     }
   }
 
+  const std::vector<double> cellArea =
+    CellAreas(input.Triangles, input.TriangleCell, input.NumberOfCells);
   for (auto& t : tracks)
   {
     Result& r = *t.Out;
@@ -1256,7 +1258,8 @@ bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, Visibili
     r.GeneralizedPMI = c.GetGeneralizedPMI();
     r.VisibleArea = c.GetVisibleArea();
     r.CellProbability = c.GetCellProbabilities();
-    r.AmbientOcclusion = NormalizeToAmbientOcclusion(r.PMI, opt.NormalizationClip);
+    r.AmbientOcclusion = NormalizeToAmbientOcclusion(
+      opt.EntropicIndex == 1.0 ? r.PMI : r.GeneralizedPMI, opt.NormalizationClip, cellArea);
     r.ViewDirections = dirs;
     r.ViewTriangles = sphereTris;
     r.ViewProbability = c.GetViewProbabilities();
@@ -1271,7 +1274,7 @@ bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, Visibili
     {
       r.ColorInformation = c.GetColorInformation();
       r.ColorAmbientOcclusion =
-        NormalizeColorToAmbientOcclusion(r.ColorInformation, opt.NormalizationClip);
+        NormalizeColorToAmbientOcclusion(r.ColorInformation, opt.NormalizationClip, cellArea);
       r.ViewColors = opt.ViewColors;
     }
     r.BestViewpoint = -1;

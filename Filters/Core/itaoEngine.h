@@ -49,9 +49,13 @@ struct Options
   ImportanceMode Importance = ImportanceMode::ProjectedArea;
   std::vector<double> CustomWeights; ///< Custom: one per viewpoint
   int NumberOfBestViews = 4;
-  double ImportanceFloor = 1e-3;
+  /// BestViews/SalientViews: the share of p(V) of the views not selected, 0..1.
+  double ImportanceFloor = 0.01;
+  /// BestViews/SalientViews: stop the selection once I(v_hat,O) <= this x
+  /// I(V,O), 0..1 (0: always NumberOfBestViews views).
+  double ViewSelectionThreshold = 0.0;
   bool ComputeSaliency = false; ///< polygonal saliency (always on for SalientViews)
-  double NormalizationClip = 0.0; ///< percent, 0..49
+  double NormalizationClip = DefaultNormalizationClip; ///< percent of the area, 0..49
   double EntropicIndex = 1.0;
   std::size_t CacheLimitBytes = std::size_t(512) << 20; ///< pass-2 histogram cache budget
   /// Colour AO: c(v) in [0,1], 3 per viewpoint (icosphere order), or empty (off).
@@ -78,6 +82,8 @@ struct Result
   std::vector<double> PMI;          ///< NaN where never seen
   std::vector<double> GeneralizedPMI;
   std::vector<double> VisibleArea;
+  /// NormalizeToAmbientOcclusion of PMI (of GeneralizedPMI when the
+  /// entropic index is not 1), cells weighed by their area.
   std::vector<float> AmbientOcclusion;
   std::vector<double> CellProbability;
   /// Polygonal saliency (itaoSaliency.h) on the first channel (p(V) of the mode,

@@ -223,14 +223,46 @@ bool SelectViewImportance(const Options& opt, const InformationChannel& base,
     f += bestDelta;
     p += pv[best];
     rank[best] = static_cast<int>(step + 1);
+    if (ReachedSelectionThreshold(opt.ViewSelectionThreshold, bestScore, base))
+    {
+      break;
+    }
   }
-
-  const double floor = std::max(0.0, opt.ImportanceFloor);
-  for (std::size_t v = 0; v < nv; ++v)
-  {
-    weights[v] = rank[v] > 0 ? 1.0 : (pv[v] > 0.0 ? floor : 0.0);
-  }
+  weights = SelectedViewWeights(rank, pv, opt.ImportanceFloor);
   return true;
+}
+
+bool ReachedSelectionThreshold(
+  double threshold, double mergedDivergence, const InformationChannel& base)
+{
+  const double mi = base.GetMutualInformation();
+  return threshold > 0.0 && mi > 0.0 && mergedDivergence <= threshold * mi;
+}
+
+std::vector<double> SelectedViewWeights(
+  const std::vector<int>& rank, const std::vector<double>& pv, double floor)
+{
+  floor = std::min(std::max(floor, 0.0), 1.0);
+  std::size_t selected = 0, others = 0;
+  for (std::size_t v = 0; v < rank.size() && v < pv.size(); ++v)
+  {
+    selected += rank[v] > 0;
+    others += rank[v] == 0 && pv[v] > 0.0;
+  }
+  const double selectedShare = others > 0 ? 1.0 - floor : 1.0;
+  std::vector<double> weights(rank.size(), 0.0);
+  for (std::size_t v = 0; v < rank.size() && v < pv.size(); ++v)
+  {
+    if (rank[v] > 0)
+    {
+      weights[v] = selectedShare / static_cast<double>(selected);
+    }
+    else if (pv[v] > 0.0)
+    {
+      weights[v] = floor / static_cast<double>(others);
+    }
+  }
+  return weights;
 }
 
 } // namespace itao

@@ -23,8 +23,13 @@
  * past the cache budget). Memory: A and t, 16 bytes per cell (16 MB per
  * million cells) on top of the histogram cache, whose sparse entries take 4
  * to 12 bytes per (view, visible cell) pair.
- * The selected views get weight 1, every other view that sees something
- * `ImportanceFloor`; the channel then normalises.
+ * With `ViewSelectionThreshold` r > 0 the selection also stops, before N
+ * views, at the first step whose merged viewpoint has
+ * I(v_hat, O) <= r I(V, O) (the paper's reference method stops at a fraction
+ * of I(V,O); for SalientViews I(v_hat, O) is the divergence from t).
+ * The selected views share 1 - `ImportanceFloor` of p(V) equally, every other
+ * view that sees something an equal part of `ImportanceFloor` (so "almost
+ * all importance on the best view" holds at any number of viewpoints).
  */
 #ifndef itaoImportance_h
 #define itaoImportance_h
@@ -52,6 +57,23 @@ bool SelectViewImportance(const Options& options, const InformationChannel& base
   const std::vector<double>& vmi, const HistogramSource& source,
   const std::vector<double>* saliency, std::vector<double>& weights, std::vector<int>& rank,
   std::string& error);
+
+/**
+ * The importance of the selection `rank` (1..N selected, 0 not): the
+ * selected views share 1 - `floor` (0..1) equally, the other views with
+ * pv > 0 share `floor` equally (all of it goes to the selected views when
+ * there is no other). Views with pv = 0 get 0. Sums to 1.
+ */
+std::vector<double> SelectedViewWeights(
+  const std::vector<int>& rank, const std::vector<double>& pv, double floor);
+
+/**
+ * Whether the greedy selection stops: `threshold` > 0 and the merged
+ * viewpoint's `mergedDivergence` <= threshold x I(V,O) of `base` (never when
+ * I(V,O) is 0).
+ */
+bool ReachedSelectionThreshold(
+  double threshold, double mergedDivergence, const InformationChannel& base);
 
 /**
  * KL(p(O|v_hat) || t) of the merged viewpoint of `views` (the p(v)-weighted

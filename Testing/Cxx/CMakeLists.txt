@@ -16,6 +16,7 @@ itao_core_test(TestEGLBackend)
 itao_core_test(TestImportanceCore)
 itao_core_test(TestDistributedCore)
 itao_core_test(TestCellOrderCore)
+itao_core_test(TestWeld)
 
 # Tests of the VTK filter and the itao program.
 function(itao_filter_test name)
@@ -38,6 +39,7 @@ itao_filter_test(TestFilterBunny LABELS filter)
 itao_filter_test(TestImportance LABELS fast filter)
 itao_filter_test(TestCLI LABELS fast cli)
 itao_filter_test(TestFilterEGL LABELS fast filter)
+itao_filter_test(TestAppearance LABELS fast filter)
 target_link_libraries(TestCLI PRIVATE ITAO::opencv)
 
 # Colour ambient occlusion (texture on the viewpoint sphere).

@@ -299,10 +299,11 @@ TEST(Channel, NormalisationToAmbientOcclusion)
   EXPECT_FLOAT_EQ(ao[1], 0.5f);
   EXPECT_FLOAT_EQ(ao[2], 0.0f);
   EXPECT_FLOAT_EQ(ao[3], 0.0f);
-  // Range 0.1 bit < floor: 1 - (PMI - min) / 1.
+  // Range 0.1 bit < the half-bit floor: 1 - (PMI - min) / 0.5.
   ao = itao::NormalizeToAmbientOcclusion({ 1.0, 1.05, 1.1 }, 0.0);
   EXPECT_FLOAT_EQ(ao[0], 1.0f);
-  EXPECT_NEAR(ao[2], 0.9f, 1e-6);
+  EXPECT_NEAR(ao[2], 0.8f, 1e-6);
+  EXPECT_EQ(itao::DefaultMinimumNormalizationRange, 0.5);
   // Percentile clip: 11 values 0..10 bits, 10% clip -> lo = 1, hi = 9.
   std::vector<double> v;
   for (int i = 0; i <= 10; ++i)
@@ -314,6 +315,59 @@ TEST(Channel, NormalisationToAmbientOcclusion)
   EXPECT_FLOAT_EQ(ao[1], 1.0f);
   EXPECT_FLOAT_EQ(ao[5], 0.5f);
   EXPECT_FLOAT_EQ(ao[10], 0.0f);
+}
+
+// Area-weighted percentiles: a few cells of tiny area do not set the range.
+TEST(Channel, AreaWeightedNormalisation)
+{
+  // 100 cells of area 1 with PMI 1..2, and 3 hidden cells of area 0.2 at 9 bits
+  // (0.6 % of the area): at a 1 % clip hi is the visible surface's.
+  std::vector<double> pmi, area;
+  for (int i = 0; i < 100; ++i)
+  {
+    pmi.push_back(1.0 + i / 99.0);
+    area.push_back(1.0);
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    pmi.push_back(9.0);
+    area.push_back(0.2);
+  }
+  double lo = 0, hi = 0;
+  ASSERT_TRUE(itao::WeightedPercentileRange(pmi, area, 1.0, lo, hi));
+  // 1 % of the area is 1.006: cells 0 and 1 hold the first 2 of it, the
+  // hidden cells (0.6) and cell 99 the last 1.6.
+  EXPECT_DOUBLE_EQ(lo, 1.0 + 1 / 99.0);
+  EXPECT_DOUBLE_EQ(hi, 2.0);
+  ASSERT_TRUE(itao::WeightedPercentileRange(pmi, area, 0.0, lo, hi));
+  EXPECT_EQ(lo, 1.0);
+  EXPECT_EQ(hi, 9.0);
+  // Unweighted, the same 1 % of 103 cells reaches the hidden ones.
+  ASSERT_TRUE(itao::WeightedPercentileRange(pmi, {}, 1.0, lo, hi));
+  EXPECT_EQ(hi, 9.0);
+  const auto ao = itao::NormalizeToAmbientOcclusion(pmi, 1.0, area);
+  EXPECT_EQ(ao[0], 1.0f);
+  EXPECT_EQ(ao[99], 0.0f);
+  EXPECT_EQ(ao[102], 0.0f);
+  EXPECT_NEAR(ao[50], 0.5, 1e-6); // (50 - 1) / (99 - 1) of the way
+  // Strided (colour) values and no finite value.
+  std::vector<double> rgb = { 5, 1, 7, 6, 2, 8 };
+  ASSERT_TRUE(itao::WeightedPercentileRange(rgb, {}, 0.0, lo, hi, 3, 1));
+  EXPECT_EQ(lo, 1.0);
+  EXPECT_EQ(hi, 2.0);
+  EXPECT_FALSE(itao::WeightedPercentileRange({ std::nan("") }, {}, 1.0, lo, hi));
+}
+
+TEST(Channel, CellAreas)
+{
+  itao::Scene s;
+  s.Points = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0 };
+  s.Triangles = { 0, 1, 2, 1, 3, 2, 0, 1, 3 };
+  const std::vector<double> area = itao::CellAreas(s, { 0, 0, 2 }, 3);
+  ASSERT_EQ(area.size(), 3u);
+  EXPECT_DOUBLE_EQ(area[0], 1.0);
+  EXPECT_EQ(area[1], 0.0);
+  EXPECT_DOUBLE_EQ(area[2], 0.5);
 }
 
 TEST(Channel, HistogramOfAnIdImage)

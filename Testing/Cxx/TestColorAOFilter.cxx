@@ -154,7 +154,7 @@ TEST_P(ColorAO, BlackTextureIsTheGreyAO)
 // so ColorPMI_a / (1 - c_a) is PMI in the unsaturated channels R and G, and the
 // saturated B channel (I_B = 0) is flat. With NormalizationClip 0 the common
 // scale is lo = min(0.8 min PMI, 0.4 min PMI, 0) = 0, hi = 0.8 max PMI, range =
-// max(hi, 1 bit): nothing is clamped, so 1 - ColorAO_a = (1 - c_a) PMI / range
+// max(hi, 0.5 bit): nothing is clamped, so 1 - ColorAO_a = (1 - c_a) PMI / range
 // and the spreads of R and G are in the ratio 0.8 : 0.4.
 TEST_P(ColorAO, UniformColourScalesEachChannel)
 {
@@ -162,6 +162,7 @@ TEST_P(ColorAO, UniformColourScalesEachChannel)
   ASSERT_TRUE(itaotest::WriteUniform(tex, 64, 32, 51, 153, 255));
   auto cup = itaotest::ReadOBJ("cup.obj");
   auto f = this->Make(tex);
+  f->SetNormalizationClip(0.0);
   f->SetInputData(cup);
   f->Update();
   vtkPolyData* out = f->GetOutput(0);

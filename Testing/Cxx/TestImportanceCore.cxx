@@ -270,6 +270,85 @@ TEST(Saliency, DisjointViewsGiveOneBitIdenticalGiveZero)
   EXPECT_NEAR(sal[1], 0.0, 1e-12);
 }
 
+// The floor is a share of p(V): "almost all importance on the best view" at
+// any number of views; with nobody else seeing the mesh the selection gets all.
+TEST(ViewSelection, TheFloorIsAShareOfTheTotal)
+{
+  for (std::size_t nv : { 12u, 642u, 10242u })
+  {
+    std::vector<int> rank(nv, 0);
+    std::vector<double> pv(nv, 1.0 / nv);
+    rank[3] = 1;
+    pv[7] = 0.0;
+    const std::vector<double> w = itao::SelectedViewWeights(rank, pv, 0.01);
+    double total = 0.0;
+    for (double x : w)
+    {
+      total += x;
+    }
+    EXPECT_NEAR(total, 1.0, 1e-12);
+    EXPECT_DOUBLE_EQ(w[3], 0.99);
+    EXPECT_EQ(w[7], 0.0);
+    EXPECT_DOUBLE_EQ(w[0], 0.01 / (nv - 2));
+  }
+  const std::vector<double> alone = itao::SelectedViewWeights({ 1, 0, 2 }, { 0.5, 0.0, 0.5 }, 0.2);
+  EXPECT_EQ(alone, (std::vector<double>{ 0.5, 0.0, 0.5 }));
+}
+
+// With a threshold the greedy selection stops at the first merged view whose
+// divergence is at most that fraction of I(V,O); 0 keeps N views.
+TEST(ViewSelection, StopsAtAFractionOfTheMutualInformation)
+{
+  const std::size_t nc = 40, nv = 15;
+  const auto hs = RandomHistograms(nc, nv, 11, 0.35);
+  const InformationChannel c = Channel(hs, nc);
+  std::vector<double> vmi(nv);
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    vmi[v] = c.ComputeViewMeasures(hs[v]).VMI;
+  }
+  auto src = [&](std::size_t v) { return &hs[v]; };
+  Options opt;
+  opt.Importance = ImportanceMode::BestViews;
+  opt.NumberOfBestViews = 8;
+  std::vector<double> weights;
+  std::vector<int> all, rank;
+  std::string error;
+  ASSERT_TRUE(SelectViewImportance(opt, c, vmi, src, nullptr, weights, all, error)) << error;
+  // The merged divergence after each step of the full selection.
+  std::vector<const ViewHistogram*> chosen(8);
+  std::vector<double> chosenPv(8), target(c.GetCellProbabilities()), divergence;
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    if (all[v] > 0)
+    {
+      chosen[all[v] - 1] = &hs[v];
+      chosenPv[all[v] - 1] = c.GetViewProbabilities()[v];
+    }
+  }
+  for (std::size_t k = 1; k <= 8; ++k)
+  {
+    divergence.push_back(MergedViewDivergence({ chosen.begin(), chosen.begin() + k },
+      { chosenPv.begin(), chosenPv.begin() + k }, target));
+  }
+  const double mi = c.GetMutualInformation();
+  // A threshold between the divergences after steps 3 and 2 stops after 3.
+  ASSERT_LT(divergence[2], divergence[1]);
+  opt.ViewSelectionThreshold = 0.5 * (divergence[1] + divergence[2]) / mi;
+  ASSERT_TRUE(SelectViewImportance(opt, c, vmi, src, nullptr, weights, rank, error)) << error;
+  int selected = 0;
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    selected += rank[v] > 0;
+    EXPECT_EQ(rank[v], all[v] <= 3 ? all[v] : 0) << "view " << v;
+  }
+  EXPECT_EQ(selected, 3);
+  // Above the first view's VMI / I(V,O): one view.
+  opt.ViewSelectionThreshold = std::min(1.0, 1.01 * divergence[0] / mi);
+  ASSERT_TRUE(SelectViewImportance(opt, c, vmi, src, nullptr, weights, rank, error)) << error;
+  EXPECT_EQ(std::count_if(rank.begin(), rank.end(), [](int r) { return r > 0; }), 1);
+}
+
 TEST(ViewSelection, GreedyStepsMinimiseTheMergedViewDivergence)
 {
   const std::size_t nc = 40, nv = 15;
@@ -318,11 +397,12 @@ TEST(ViewSelection, GreedyStepsMinimiseTheMergedViewDivergence)
         ASSERT_LE(rank[v], 5);
         EXPECT_EQ(order[rank[v] - 1], -1) << "rank given twice";
         order[rank[v] - 1] = static_cast<int>(v);
-        EXPECT_EQ(weights[v], 1.0);
+        EXPECT_DOUBLE_EQ(weights[v], 0.99 / 5); // 5 selected share 1 - floor
       }
       else
       {
-        EXPECT_EQ(weights[v], v == 5 ? 0.0 : 0.01);
+        // 9 other views see something and share the floor (0.01) of p(V).
+        EXPECT_DOUBLE_EQ(weights[v], v == 5 ? 0.0 : 0.01 / 9);
       }
     }
     EXPECT_EQ(rank[5], 0);
@@ -546,12 +626,12 @@ TEST_P(EngineBackends, IdentityInEveryImportanceMode)
     EXPECT_EQ(r.Saliency.empty(), mode != ImportanceMode::SalientViews) << "mode " << m;
     if (mode == ImportanceMode::BestViews || mode == ImportanceMode::SalientViews)
     {
-      // Three selected views share the importance equally; the 39 others
-      // (all see the cup) get 0.05 of it: p = 1 / (3 + 0.05 * 39) and 0.05 p.
+      // Three selected views share 0.95 of the importance equally; the 39
+      // others (all see the cup) share the floor, 0.05, equally.
       int selected = 0;
       for (std::size_t v = 0; v < 42; ++v)
       {
-        const double expected = (r.BestViewRank[v] > 0 ? 1.0 : 0.05) / (3 + 0.05 * 39);
+        const double expected = r.BestViewRank[v] > 0 ? 0.95 / 3 : 0.05 / 39;
         EXPECT_NEAR(r.ViewProbability[v], expected, 1e-12) << "view " << v;
         selected += r.BestViewRank[v] > 0;
       }

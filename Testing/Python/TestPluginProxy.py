@@ -76,7 +76,8 @@ t.check(sorted(names) == sorted(members),
         "XML properties %r differ from the class members %r" % (sorted(names), sorted(members)))
 
 advanced_expected = {"DistanceFactor", "Projection", "PixelWeighting", "AreaEstimator", "NumberOfThreads",
-                     "VisibilityCacheSize", "ImportanceFloor", "EntropicIndex"}
+                     "VisibilityCacheSize", "ImportanceFloor", "EntropicIndex", "ViewUp",
+                     "ViewSelectionThreshold"}
 grouped = set()
 for g in range(proxy.GetNumberOfPropertyGroups()):
     group = proxy.GetPropertyGroup(g)
@@ -90,6 +91,21 @@ for name in names:
         # A repeatable list (ViewpointWeights): empty by default, no scalar default to compare.
         t.check(prop.GetNumberOfElements() == 0, "%s: a list, empty by default" % name)
         t.check(prop.GetDocumentation() is not None, "%s: no documentation" % name)
+        continue
+    if prop.GetNumberOfElements() > 1:
+        # A fixed-size vector (ViewUp): PrintSelf writes "(x, y, z)"; no range.
+        defaults = [prop.GetElement(k) for k in range(prop.GetNumberOfElements())]
+        printed = [float(x) for x in members[name].strip("()").split(",")]
+        t.check(printed == defaults, "%s: XML default %r, class default %r" % (name, defaults, printed))
+        doc = prop.GetDocumentation()
+        text = " ".join(doc.GetDescription().split()) if doc else ""
+        shown = " ".join("%g" % x for x in defaults)
+        t.check(re.search(r"\bdefault\b", text, re.I) and shown in text,
+                "%s: the documentation does not state the default %r" % (name, shown))
+        t.check((prop.GetPanelVisibility() == "advanced") == (name in advanced_expected),
+                "%s: panel_visibility %r" % (name, prop.GetPanelVisibility()))
+        t.check(name in grouped, "%s is in no property group" % name)
+        print("ok %-22s %-26s default %r" % (name, prop.GetClassName(), defaults))
         continue
     default = prop.GetElement(0)  # a fresh proxy holds the XML defaults
     printed_value = (members[name].split() or [""])[0]  # "512 MiB" -> "512"
