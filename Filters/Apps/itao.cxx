@@ -56,7 +56,7 @@ const char* Usage =
   "  INPUT                 .obj .ply .stl .vtp .vtk (polygonal data)\n"
   "  -o, --output FILE     .vtp or .vtk (all arrays), or .ply (AO as vertex colour and quality)\n"
   "  --png FILE            picture of the mesh shaded by the point InformationAO, seen from\n"
-  "                        the best viewpoint (lowest VMI); .png or .jpg\n"
+  "                        above, upright (see --png-view, --up); .png or .jpg\n"
   "  --png-size N          picture side in pixels (default 800)\n"
   "  --viewpoints FILE     also write the viewpoint sphere (VMI, p(v), ...) as .vtp\n"
   "  --subdivision S       viewpoint icosphere level 0..5 (default 3: 642 viewpoints)\n"
@@ -70,15 +70,20 @@ const char* Usage =
   "  --cull-back-faces     back faces are invisible\n"
   "  --importance M        projected-area (default), uniform, best-views, salient-views, custom\n"
   "  --best-views N        views selected by best-views/salient-views (default 4)\n"
-  "  --importance-floor F  weight of the views not selected, relative to a selected one (1e-3)\n"
+  "  --importance-floor F  share of p(V) held by the views not selected (0..1, default 0.01)\n"
+  "  --selection-threshold R  stop the best-view selection once I(merged view, O) <= R I(V,O)\n"
+  "                        (0..1, default 0: always --best-views views)\n"
   "  --weights FILE        custom importance: one weight per line (one per viewpoint, in the\n"
   "                        order of the viewpoint output), or 'x y z w' per line (a view\n"
   "                        direction and its importance, added to the nearest viewpoint),\n"
   "                        or 'x y z w r g b' (also a colour in [0, 1]: colour AO from these\n"
   "                        colours, in any importance mode, in place of --texture)\n"
   "  --saliency            also output the polygonal saliency (cell and point 'Saliency')\n"
-  "  --png-view V          picture from viewpoint V (0-based) instead of the best one\n"
-  "  --clip P              percentile clipped at both ends before normalising (default 0)\n"
+  "  --png-view V          picture from: picture (default: the lowest-VMI view 10 to 50 degrees\n"
+  "                        above the horizon), best (the lowest VMI) or a viewpoint index\n"
+  "  --up X,Y,Z            the scene's up direction for pictures (default 0,1,0; 0,0,1 for Z-up)\n"
+  "  --clip P              percent of the surface area clipped at each end of the PMI before\n"
+  "                        normalising (0..49, default 1; 0: the paper's min-max)\n"
   "  --entropic-index Q    Tsallis index 0.1..3 (default 1: Shannon)\n"
   "  --threads N           threads for the Embree backend (default 0: all)\n"
   "  --texture FILE        colour AO from a PNG/JPEG/TIFF/BMP environment texture on the\n"
@@ -289,11 +294,82 @@ void BarycentricToWireframe(std::vector<uint8_t>& rgb)
   }
 }
 
-/// Renders the output mesh shaded by its point InformationAO from the best viewpoint
-/// (or by another point array, grey or RGB; `toonBands` > 0: cel shaded; `wireframe`:
+/// Parses "X,Y,Z" for `option` into `v`; false (with a message) otherwise.
+bool ParseVector(const std::string& option, const std::string& text, double v[3])
+{
+  char end = 0;
+  if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", v, v + 1, v + 2, &end) != 3 ||
+    !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
+  {
+    std::cerr << "itao: " << option << " needs X,Y,Z, got '" << text << "'\n";
+    return false;
+  }
+  return true;
+}
+
+/// The value of an integer field of `data` (-1 when it has none).
+int FieldInt(vtkDataObject* data, const char* name)
+{
+  vtkDataArray* a = data->GetFieldData()->GetArray(name);
+  return a && a->GetNumberOfTuples() > 0 ? static_cast<int>(a->GetComponent(0, 0)) : -1;
+}
+
+/**
+ * The viewpoint of --png: `name` "picture" (the field PictureViewpoint: the
+ * lowest-VMI view above the horizon of ViewUp), "best" (BestViewpoint, the
+ * lowest VMI), or a 0-based index; a non-zero `direction` overrides it with
+ * the viewpoint nearest to it.
+ */
+bool PictureView(vtkDataObject* result, vtkPolyData* views, const std::string& name,
+  const double direction[3], int& view, std::string& error)
+{
+  const vtkIdType nv = views->GetNumberOfPoints();
+  char* end = nullptr;
+  const long index = std::strtol(name.c_str(), &end, 10);
+  if (name == "picture" || name == "best")
+  {
+    view = FieldInt(result, name == "best" ? "BestViewpoint" : "PictureViewpoint");
+  }
+  else if (!name.empty() && *end == 0 && index >= 0 && index < nv)
+  {
+    view = static_cast<int>(index);
+  }
+  else
+  {
+    error = "--png-view must be picture, best or a viewpoint 0.." + std::to_string(nv - 1) +
+      ", got '" + name + "'";
+    return false;
+  }
+  if (direction[0] != 0 || direction[1] != 0 || direction[2] != 0)
+  {
+    // The viewpoints sit at centre + d * direction on an icosphere, whose
+    // directions average to zero: their offsets from the mean are directions.
+    std::vector<double> offsets(3 * static_cast<std::size_t>(nv));
+    double c[3] = { 0, 0, 0 }, x[3];
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      views->GetPoint(v, &offsets[3 * v]);
+      for (int k = 0; k < 3; ++k)
+        c[k] += offsets[3 * v + k] / nv;
+    }
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      for (int k = 0; k < 3; ++k)
+        x[k] = offsets[3 * v + k] -= c[k];
+      const double len = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+      for (int k = 0; k < 3; ++k)
+        offsets[3 * v + k] /= len;
+    }
+    view = static_cast<int>(itao::NearestDirection(offsets, direction));
+  }
+  return true;
+}
+
+/// Renders the output mesh shaded by its point InformationAO from viewpoint
+/// `bestView`, `up` up in the image (or by another point array, grey or RGB; `toonBands` > 0: cel shaded; `wireframe`:
 /// the mesh from ExplodeTriangles drawn as its edges).
 bool WriteAOPicture(vtkPolyData* mesh, vtkPolyData* viewpoints, int bestView, double distance,
-  int size, const std::string& fileName, std::string& error,
+  const double up[3], int size, const std::string& fileName, std::string& error,
   const char* arrayName = "InformationAO", int toonBands = 0, bool wireframe = false)
 {
   vtkDataArray* ao = mesh->GetPointData()->GetArray(arrayName);
@@ -353,7 +429,8 @@ bool WriteAOPicture(vtkPolyData* mesh, vtkPolyData* viewpoints, int bestView, do
       }
     }
   }
-  const itao::Camera cam = itao::MakeCamera(dir, distance, itao::Projection::Perspective, size);
+  const itao::Camera cam =
+    itao::MakeCamera(dir, distance, itao::Projection::Perspective, size, up);
   std::vector<uint8_t> pixels;
   const bool rendered = toonBands > 0
     ? itao::RenderToonPicture(scene, rgb, cam, toonBands, pixels, error)
@@ -526,7 +603,7 @@ int main(int argc, char* argv[])
   std::string texture;
   int textureMapping = 0, textureUp = 4, toonBands = 0;
   bool quiet = false;
-  int pngView = -1;
+  std::string pngViewName = "picture";
   std::string pngArray;
   bool pngCells = false, pngWireframe = false;
   double pngDirection[3] = { 0, 0, 0 };
@@ -612,10 +689,14 @@ int main(int argc, char* argv[])
       filter->SetNumberOfBestViews(static_cast<int>(number(i)));
     else if (a == "--importance-floor")
       filter->SetImportanceFloor(number(i));
+    else if (a == "--selection-threshold")
+      filter->SetViewSelectionThreshold(number(i));
     else if (a == "--saliency")
       filter->ComputeSaliencyOn();
     else if (a == "--png-view")
-      pngView = static_cast<int>(number(i));
+    {
+      pngViewName = need(i);
+    }
     else if (a == "--weights")
     {
       const std::string file = need(i);
@@ -644,12 +725,20 @@ int main(int argc, char* argv[])
       pngWireframe = true;
     else if (a == "--png-direction")
     {
-      const std::string d = need(i);
-      if (std::sscanf(d.c_str(), "%lf,%lf,%lf", pngDirection, pngDirection + 1, pngDirection + 2) != 3)
+      if (!ParseVector(a, need(i), pngDirection))
       {
-        std::cerr << "itao: --png-direction needs X,Y,Z, got '" << d << "'\n";
         return 2;
       }
+    }
+    else if (a == "--up")
+    {
+      double up[3];
+      if (!ParseVector(a, need(i), up) || (up[0] == 0 && up[1] == 0 && up[2] == 0))
+      {
+        std::cerr << "itao: --up needs a non-zero direction\n";
+        return 2;
+      }
+      filter->SetViewUp(up);
     }
     else if (a == "-q" || a == "--quiet")
       quiet = true;
@@ -840,37 +929,10 @@ int main(int argc, char* argv[])
       return Fail("cannot write " + output);
     }
   }
-  int best = pngView >= 0
-    ? pngView
-    : vtkIntArray::SafeDownCast(result->GetFieldData()->GetArray("BestViewpoint"))->GetValue(0);
-  if (pngDirection[0] != 0 || pngDirection[1] != 0 || pngDirection[2] != 0)
+  int pictureView = -1;
+  if (!PictureView(result, filter->GetOutput(1), pngViewName, pngDirection, pictureView, error))
   {
-    // The viewpoint whose direction from the sphere's centre is nearest.
-    vtkPolyData* views = filter->GetOutput(1);
-    const vtkIdType nv = views->GetNumberOfPoints();
-    double c[3] = { 0, 0, 0 }, x[3], bestDot = -2;
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      views->GetPoint(v, x);
-      for (int k = 0; k < 3; ++k)
-      {
-        c[k] += x[k] / nv;
-      }
-    }
-    const double len = std::sqrt(pngDirection[0] * pngDirection[0] +
-      pngDirection[1] * pngDirection[1] + pngDirection[2] * pngDirection[2]);
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      views->GetPoint(v, x);
-      const double d[3] = { x[0] - c[0], x[1] - c[1], x[2] - c[2] };
-      const double dot = (d[0] * pngDirection[0] + d[1] * pngDirection[1] + d[2] * pngDirection[2]) /
-        (len * std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
-      if (dot > bestDot)
-      {
-        bestDot = dot;
-        best = static_cast<int>(v);
-      }
-    }
+    return Fail(error);
   }
   if (!viewpointsFile.empty())
   {
@@ -901,8 +963,8 @@ int main(int argc, char* argv[])
     {
       return Fail("--png-array: no point array '" + shade + "'");
     }
-    if (!WriteAOPicture(pictured, filter->GetOutput(1), best, filter->GetDistanceFactor(), pngSize,
-          png, error, shade.c_str(), toonBands, pngWireframe))
+    if (!WriteAOPicture(pictured, filter->GetOutput(1), pictureView, filter->GetDistanceFactor(),
+          filter->GetViewUp(), pngSize, png, error, shade.c_str(), toonBands, pngWireframe))
     {
       return Fail("picture " + png + ": " + error);
     }
@@ -914,6 +976,11 @@ int main(int argc, char* argv[])
       static_cast<long long>(result->GetNumberOfCells()),
       static_cast<long long>(filter->GetOutput(1)->GetNumberOfPoints()),
       vtkInformationAmbientOcclusion::GetBackendName(filter->GetBackend()), seconds, mi);
+    if (!png.empty())
+    {
+      std::printf("itao: picture from viewpoint %d; best viewpoint (lowest VMI) %d\n", pictureView,
+        FieldInt(result, "BestViewpoint"));
+    }
   }
   return 0;
 }

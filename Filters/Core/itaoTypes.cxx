@@ -33,6 +33,15 @@ void Cross(const double a[3], const double b[3], double c[3])
 
 Camera MakeCamera(const double dir[3], double distance, Projection proj, int resolution)
 {
+  // Up hint: +Z unless the view is (nearly) along Z, then +Y (the
+  // visibility cameras; their image orientation changes no measure).
+  const double zUp[3] = { 0, 0, 1 };
+  return MakeCamera(dir, distance, proj, resolution, zUp);
+}
+
+Camera MakeCamera(
+  const double dir[3], double distance, Projection proj, int resolution, const double upHint[3])
+{
   Camera cam;
   double d[3] = { dir[0], dir[1], dir[2] };
   Normalize(d);
@@ -45,13 +54,15 @@ Camera MakeCamera(const double dir[3], double distance, Projection proj, int res
     cam.Eye[k] = distance * d[k];
     cam.Forward[k] = -d[k];
   }
-  // Up hint: +Z unless the view is (nearly) along Z, then +Y.
-  double hint[3] = { 0, 0, 1 };
-  if (std::fabs(cam.Forward[2]) > 0.999)
+  double hint[3] = { upHint[0], upHint[1], upHint[2] };
+  Normalize(hint);
+  if (!(std::fabs(hint[0] * d[0] + hint[1] * d[1] + hint[2] * d[2]) <= 0.999))
   {
-    hint[0] = 0;
-    hint[1] = 1;
-    hint[2] = 0;
+    // Looking along the hint (or no hint): +Y, or +Z when looking along Y.
+    const bool alongY = std::fabs(d[1]) > 0.999;
+    hint[0] = 0.0;
+    hint[1] = alongY ? 0.0 : 1.0;
+    hint[2] = alongY ? 1.0 : 0.0;
   }
   Cross(cam.Forward, hint, cam.Right);
   Normalize(cam.Right);

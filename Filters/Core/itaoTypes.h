@@ -92,6 +92,16 @@ struct Camera
 Camera MakeCamera(const double dir[3], double distance, Projection proj, int resolution);
 
 /**
+ * The same camera with its image's up as close to `upHint` as the view
+ * allows (the hint's part orthogonal to the view). Looking along the hint
+ * (within 2.6 degrees) or with a zero hint, +Y is up, or +Z when looking
+ * along Y. The visibility cameras use the +Z hint; pictures for a person use
+ * the scene's ViewUp.
+ */
+Camera MakeCamera(
+  const double dir[3], double distance, Projection proj, int resolution, const double upHint[3]);
+
+/**
  * Per-pixel weights, R*R doubles in the id-image layout. `solidAngle` true:
  * each pixel's solid angle seen from the eye (perspective); for orthographic
  * projection every pixel has the same area and gets the pixel's area in

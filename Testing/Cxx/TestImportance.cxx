@@ -195,13 +195,13 @@ TEST_P(Importance, PlateBestTwoViewsAreOnOppositeSides)
   ViewDirection(views, second, d2);
   std::printf("plate: views %d (z = %.3f) and %d (z = %.3f)\n", first, d1[2], second, d2[2]);
   EXPECT_LT(d1[2] * d2[2], 0.0);
-  // Importance: 1 : 1 : 1e-3 (the default floor) for the 160 others.
+  // Importance: the two selected views share 0.99, the 160 others the
+  // default floor of 0.01 (a share of the total).
   const auto imp = PointArray(views, "Importance");
   const auto pv = PointArray(views, "ViewpointProbability");
-  const double z = 2 + 1e-3 * 160;
-  EXPECT_NEAR(imp[first], 1 / z, 1e-12);
-  EXPECT_NEAR(imp[second], 1 / z, 1e-12);
-  EXPECT_NEAR(imp[(first + 1 == second ? second + 1 : first + 1) % 162], 1e-3 / z, 1e-12);
+  EXPECT_NEAR(imp[first], 0.99 / 2, 1e-12);
+  EXPECT_NEAR(imp[second], 0.99 / 2, 1e-12);
+  EXPECT_NEAR(imp[(first + 1 == second ? second + 1 : first + 1) % 162], 0.01 / 160, 1e-12);
   EXPECT_EQ(imp, pv);
 }
 
