@@ -28,7 +28,7 @@ find_package(Threads REQUIRED)
 
 set(ITAO_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc
-  FiltersCore FiltersGeneral FiltersModeling ParallelCore
+  FiltersCore FiltersGeneral FiltersGeometry FiltersModeling ParallelCore
   IOGeometry IOPLY IOXML IOLegacy)
 
 if (ITAO_BUILD_PLUGIN)

@@ -13,10 +13,13 @@
 #include "vtkCellData.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkGeometryFilter.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -32,15 +35,20 @@
 #include "vtkPolygon.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
+#include "vtkUniformGridAMR.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <string>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -273,10 +281,11 @@ void Triangulate(vtkPolyData* pd, SurfaceBuilder& s)
   });
 }
 
-/// One polydata leaf of the input (the whole input when it is polydata) and its output.
+/// One dataset leaf of the input (the whole input when it is a dataset) and its output.
 struct Block
 {
-  vtkPolyData* Input = nullptr;
+  vtkPolyData* Input = nullptr;        ///< the leaf itself, or Extracted
+  vtkSmartPointer<vtkPolyData> Extracted; ///< the outer surface of a leaf that is not polydata
   vtkSmartPointer<vtkPolyData> Output;
   SurfaceBuilder Surface;
   vtkIdType CellOffset = 0;  ///< first cell of this block in the scene's cell numbering
@@ -353,6 +362,245 @@ void GatherV(vtkMultiProcessController* c, const std::vector<T>& mine, std::vect
   {
     *counts = lengths;
   }
+}
+
+/**
+ * The outer surface of a data set that is not polydata, its point and cell
+ * data passed through: vtkGeometryFilter, as ParaView 5.11's own geometry
+ * filter (vtkPVGeometryFilter) uses for data sets. Chosen over
+ * vtkDataSetSurfaceFilter because it keeps the surface connected (one point
+ * where faces meet, also along the edges of a structured block, which
+ * vtkDataSetSurfaceFilter splits: the point arrays are interpolated across
+ * them), keeps only the points the surface uses (Merging), leaves out ghost
+ * cells and the faces between a cell and its ghost, runs threaded, and hands
+ * nonlinear cells to vtkDataSetSurfaceFilter itself.
+ */
+vtkSmartPointer<vtkPolyData> OuterSurface(vtkDataSet* ds)
+{
+  vtkNew<vtkGeometryFilter> geometry;
+  geometry->SetInputData(ds);
+  geometry->MergingOn();
+  geometry->Update();
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->ShallowCopy(geometry->GetOutput());
+  return surface;
+}
+
+/// A key of a polygon that does not depend on its first point or its
+/// orientation: a hash of its points' coordinates, sorted.
+vtkIdType FaceKey(vtkPoints* pts, vtkIdType n, const vtkIdType* ids)
+{
+  std::vector<std::array<double, 3>> x(static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    pts->GetPoint(ids[i], x[i].data());
+  }
+  std::sort(x.begin(), x.end());
+  std::uint64_t h = 0x9E3779B97F4A7C15ull;
+  for (const auto& p : x)
+  {
+    for (double d : p)
+    {
+      std::uint64_t bits = 0;
+      const double v = d == 0.0 ? 0.0 : d; // -0 and +0 alike
+      std::memcpy(&bits, &v, sizeof bits);
+      h ^= bits + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+      h *= 0xBF58476D1CE4E5B9ull;
+    }
+  }
+  return static_cast<vtkIdType>(h);
+}
+
+/// Calls f(cell, key) for every polygon (triangle, quad, polygon) of `pd`.
+template <class F>
+void ForEachPolygonKey(vtkPolyData* pd, F&& f)
+{
+  vtkPoints* pts = pd->GetPoints();
+  if (!pts)
+  {
+    return;
+  }
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+  {
+    const int type = pd->GetCellType(c);
+    if (type == VTK_TRIANGLE || type == VTK_QUAD || type == VTK_POLYGON)
+    {
+      pd->GetCellPoints(c, n, ids);
+      f(c, FaceKey(pts, n, ids));
+    }
+  }
+}
+
+/**
+ * Under MPI: the faces that the extracted surfaces of two ranks share. They
+ * are the interfaces between the pieces of a grid split across the ranks
+ * without ghost cells (RedistributeDataSet), which vtkGeometryFilter cannot
+ * tell from outer faces; they lie inside the volume, and are removed so that
+ * the surface is the serial one. Collective: every rank calls it. Returns the
+ * number of faces removed on this rank.
+ */
+vtkIdType RemovePartitionInterfaces(vtkMultiProcessController* c, std::vector<Block>& blocks)
+{
+  std::vector<vtkIdType> mine, all, counts;
+  for (const Block& b : blocks)
+  {
+    if (b.Extracted)
+    {
+      ForEachPolygonKey(b.Extracted, [&](vtkIdType, vtkIdType key) { mine.push_back(key); });
+    }
+  }
+  GatherV(c, mine, all, &counts);
+  std::unordered_set<vtkIdType> others;
+  for (int r = 0, offset = 0; r < c->GetNumberOfProcesses(); offset += counts[r++])
+  {
+    if (r != c->GetLocalProcessId())
+    {
+      others.insert(all.begin() + offset, all.begin() + offset + counts[r]);
+    }
+  }
+  vtkIdType removed = 0;
+  for (Block& b : blocks)
+  {
+    if (!b.Extracted || others.empty())
+    {
+      continue;
+    }
+    vtkIdType before = removed;
+    ForEachPolygonKey(b.Extracted, [&](vtkIdType cell, vtkIdType key) {
+      if (others.count(key))
+      {
+        b.Extracted->DeleteCell(cell);
+        ++removed;
+      }
+    });
+    if (removed > before)
+    {
+      b.Extracted->RemoveDeletedCells();
+    }
+  }
+  return removed;
+}
+
+/// A warning for a data set whose surface holds nothing to compute on.
+void WarnIfSurfaceEmpty(vtkAlgorithm* self, vtkDataSet* ds, vtkPolyData* surface)
+{
+  if (ds->GetNumberOfCells() == 0)
+  {
+    vtkWarningWithObjectMacro(self, << "The input " << ds->GetClassName() << " has no cells ("
+                                    << ds->GetNumberOfPoints()
+                                    << " points): its surface is empty, nothing to occlude.");
+  }
+  else if (surface->GetNumberOfCells() == 0)
+  {
+    vtkWarningWithObjectMacro(self, << "The outer surface of the input " << ds->GetClassName()
+                                    << " (" << ds->GetNumberOfCells()
+                                    << " cells) is empty (are they all ghost cells?): nothing "
+                                       "to occlude.");
+  }
+  else if (!(surface->GetLength() > 0.0))
+  {
+    vtkWarningWithObjectMacro(self, << "The outer surface of the input " << ds->GetClassName()
+                                    << " has no extent (all its points coincide): nothing to "
+                                       "occlude.");
+  }
+}
+
+/**
+ * The blocks of the scene: the input itself, or every data set leaf of a
+ * composite input (they occlude each other: one scene, one channel), each
+ * with its output (`outputObject`, or the leaf put in its place in the output
+ * composite). Polydata are taken as they are; any other data set is replaced
+ * by its outer surface (OuterSurface), in the output too. False, with an
+ * error, for an input that the output cannot follow. Collective under MPI.
+ */
+bool CollectBlocks(vtkAlgorithm* self, vtkDataObject* inputObject, vtkDataObject* outputObject,
+  std::vector<Block>& blocks)
+{
+  auto add = [&blocks](vtkDataSet* ds, vtkPolyData* output) {
+    Block b;
+    if (vtkPolyData* pd = vtkPolyData::SafeDownCast(ds))
+    {
+      b.Input = pd;
+    }
+    else
+    {
+      b.Extracted = OuterSurface(ds);
+      b.Input = b.Extracted;
+    }
+    b.Output = output;
+    blocks.push_back(std::move(b));
+  };
+  std::vector<vtkDataSet*> sources; // the data set of each block
+  vtkCompositeDataSet* inputComposite = vtkCompositeDataSet::SafeDownCast(inputObject);
+  vtkCompositeDataSet* outputComposite = vtkCompositeDataSet::SafeDownCast(outputObject);
+  vtkDataSet* inputDataSet = vtkDataSet::SafeDownCast(inputObject);
+  if (vtkUniformGridAMR::SafeDownCast(inputComposite))
+  {
+    vtkErrorWithObjectMacro(self, << "AMR input (" << inputObject->GetClassName()
+                                  << ") is not supported: its blocks cannot hold surfaces. "
+                                     "Extract its surface first.");
+    return false;
+  }
+  if (inputComposite && outputComposite)
+  {
+    outputComposite->CopyStructure(inputComposite);
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(inputComposite->NewIterator());
+    int others = 0;
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      vtkDataObject* leaf = it->GetCurrentDataObject();
+      if (vtkDataSet* ds = vtkDataSet::SafeDownCast(leaf))
+      {
+        auto output = vtkSmartPointer<vtkPolyData>::New();
+        outputComposite->SetDataSet(it, output);
+        add(ds, output);
+        sources.push_back(ds);
+      }
+      else if (leaf)
+      {
+        outputComposite->SetDataSet(it, leaf);
+        ++others;
+      }
+    }
+    if (others > 0)
+    {
+      vtkWarningWithObjectMacro(self, << others
+                                      << " block(s) are not data sets: passed through, not part "
+                                         "of the scene.");
+    }
+  }
+  else if (inputDataSet && vtkPolyData::SafeDownCast(outputObject))
+  {
+    add(inputDataSet, vtkPolyData::SafeDownCast(outputObject));
+    sources.push_back(inputDataSet);
+  }
+  else
+  {
+    vtkErrorWithObjectMacro(self, << "Unsupported input " << inputObject->GetClassName()
+                                  << " for output " << outputObject->GetClassName() << ".");
+    return false;
+  }
+
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (controller && controller->GetNumberOfProcesses() > 1)
+  {
+    if (vtkIdType removed = RemovePartitionInterfaces(controller, blocks))
+    {
+      vtkDebugWithObjectMacro(self, << removed << " faces shared with other ranks removed.");
+    }
+  }
+  for (std::size_t k = 0; k < blocks.size(); ++k)
+  {
+    if (blocks[k].Extracted)
+    {
+      WarnIfSurfaceEmpty(self, sources[k], blocks[k].Extracted);
+    }
+    blocks[k].Output->ShallowCopy(blocks[k].Input);
+  }
+  return true;
 }
 
 template <class T>
@@ -627,7 +875,8 @@ int vtkInformationAmbientOcclusion::FillInputPortInformation(int port, vtkInform
 {
   if (port == 0)
   {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    // Any data set (its outer surface is extracted) or composite of them.
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
     info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
     return 1;
   }
@@ -716,56 +965,14 @@ int vtkInformationAmbientOcclusion::RequestData(
   }
   sphere->Initialize();
 
-  // The blocks of the scene: the input itself, or every polydata leaf of a
-  // composite input (they occlude each other: one scene, one channel).
+  // The blocks of the scene (the input, or the leaves of a composite), data
+  // sets other than polydata replaced by their outer surface.
   std::vector<Block> blocks;
-  vtkCompositeDataSet* inputComposite = vtkCompositeDataSet::SafeDownCast(inputObject);
-  vtkCompositeDataSet* outputComposite = vtkCompositeDataSet::SafeDownCast(outputObject);
-  if (inputComposite && outputComposite)
+  if (!CollectBlocks(this, inputObject, outputObject, blocks))
   {
-    outputComposite->CopyStructure(inputComposite);
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(inputComposite->NewIterator());
-    int others = 0;
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      vtkDataObject* leaf = it->GetCurrentDataObject();
-      if (vtkPolyData* pd = vtkPolyData::SafeDownCast(leaf))
-      {
-        Block b;
-        b.Input = pd;
-        b.Output = vtkSmartPointer<vtkPolyData>::New();
-        b.Output->ShallowCopy(pd);
-        outputComposite->SetDataSet(it, b.Output);
-        blocks.push_back(std::move(b));
-      }
-      else if (leaf)
-      {
-        outputComposite->SetDataSet(it, leaf);
-        ++others;
-      }
-    }
-    if (others > 0)
-    {
-      vtkWarningMacro(<< others
-                      << " block(s) are not polydata: passed through, not part of the scene "
-                         "(extract their surface first).");
-    }
-  }
-  else if (vtkPolyData::SafeDownCast(inputObject) && vtkPolyData::SafeDownCast(outputObject))
-  {
-    Block b;
-    b.Input = vtkPolyData::SafeDownCast(inputObject);
-    b.Output = vtkPolyData::SafeDownCast(outputObject);
-    b.Output->ShallowCopy(b.Input);
-    blocks.push_back(std::move(b));
-  }
-  else
-  {
-    vtkErrorMacro(<< "Unsupported input " << inputObject->GetClassName() << " for output "
-                  << outputObject->GetClassName() << ".");
     return 0;
   }
+  vtkCompositeDataSet* outputComposite = vtkCompositeDataSet::SafeDownCast(outputObject);
 
   // Scene-wide cell and point numbering: block after block.
   vtkIdType nc = 0, np = 0, skippedCells = 0, invalidCells = 0, surfaceCells = 0;

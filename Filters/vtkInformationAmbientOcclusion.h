@@ -14,6 +14,16 @@
  * points in the id image (AreaEstimator Analytic, default), or the count of
  * the pixels that show it (Pixels, the paper's method). It outputs
  *
+ * Input port 0 takes any vtkDataSet. Polydata is used as it is; any other data
+ * set (an unstructured grid after Clip or Threshold, an image, a structured or
+ * rectilinear grid) is replaced by its outer surface, as ParaView's geometry
+ * filter extracts it (vtkGeometryFilter: the faces not shared by two cells,
+ * with the 0D, 1D and 2D cells; point and cell data passed through; ghost
+ * cells left out), and port 0 is that surface. Under MPI, faces that the
+ * surfaces of two ranks share (the interfaces between the pieces of a grid
+ * split by RedistributeDataSet without ghost cells) are removed, so that the
+ * surface is the serial one.
+ *
  * - port 0: the input mesh (geometry and attributes passed through) with cell
  *   arrays `PMI` (double, polygonal mutual information
  *   PMI(o) = sum_v p(v|o) log2(p(v|o)/p(v)) in bits, NaN for never-seen cells),
@@ -65,11 +75,13 @@
  * a headless server, else Mesa's software EGL; libEGL loaded at run time).
  *
  * Composite input (vtkMultiBlockDataSet, vtkPartitionedDataSet,
- * vtkPartitionedDataSetCollection): all polydata leaves together form ONE
- * scene that occludes itself (one channel, one viewpoint sphere); port 0 is a
- * composite of the input's type and structure whose polydata leaves carry
- * their own slices of the arrays above (and the field data); other leaves
- * pass through unchanged, with a warning. Read port 0 with
+ * vtkPartitionedDataSetCollection): all data set leaves together form ONE
+ * scene that occludes itself (one channel, one viewpoint sphere), the leaves
+ * that are not polydata replaced by their outer surface; port 0 is a
+ * composite of the input's type and structure whose leaves are polydata
+ * carrying their own slices of the arrays above (and the field data); leaves
+ * that are not data sets pass through unchanged, with a warning. AMR input is
+ * refused (its blocks cannot hold surfaces). Read port 0 with
  * GetOutputDataObject(0) then (GetOutput() is null for composite input).
  */
 #ifndef vtkInformationAmbientOcclusion_h

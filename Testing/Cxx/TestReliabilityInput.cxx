@@ -511,6 +511,7 @@ TEST_P(Reliability, PropertyExtremes)
 
 // Two blocks where one hides the other: one scene. The hidden block gets its
 // own (never-seen) arrays; the result equals that of the appended polydata.
+// An image block (hidden too) is replaced by its surface and joins the scene.
 TEST_P(Reliability, CompositeBlocksOccludeEachOther)
 {
   const double lo[3] = { -1, -1, -1 }, hi[3] = { 1, 1, 1 };
@@ -534,8 +535,10 @@ TEST_P(Reliability, CompositeBlocksOccludeEachOther)
   vtkNew<vtkMultiBlockDataSet> mb;
   mb->SetBlock(0, outer);
   mb->SetBlock(1, inner);
-  vtkNew<vtkImageData> image; // not polydata: passes through with a warning
+  vtkNew<vtkImageData> image; // not polydata: replaced by its surface, hidden in the inner box
   image->SetDimensions(2, 2, 2);
+  image->SetOrigin(-0.3, -0.3, -0.3);
+  image->SetSpacing(0.2, 0.2, 0.2);
   mb->SetBlock(2, image);
   vtkNew<vtkPartitionedDataSetCollection> pdc;
   vtkNew<vtkPartitionedDataSet> p0, p1;
@@ -560,8 +563,13 @@ TEST_P(Reliability, CompositeBlocksOccludeEachOther)
       ASSERT_EQ(omb->GetNumberOfBlocks(), 3u);
       o0 = vtkPolyData::SafeDownCast(omb->GetBlock(0));
       o1 = vtkPolyData::SafeDownCast(omb->GetBlock(1));
-      EXPECT_EQ(omb->GetBlock(2), image.Get());
-      EXPECT_NE(m.Text.find("not polydata"), std::string::npos) << m.Text;
+      auto* o2 = vtkPolyData::SafeDownCast(omb->GetBlock(2));
+      ASSERT_NE(o2, nullptr) << "the image block is replaced by its surface";
+      ExpectValidArrays(o2, 6, 8);
+      for (double p : CellArray(o2, "PMI"))
+      {
+        EXPECT_TRUE(std::isnan(p)) << "the image's surface is hidden in the inner box";
+      }
     }
     else
     {
