@@ -44,17 +44,22 @@ ViewpointProbability p(v), ViewpointEntropy and ProjectedArea.
           <Group name="filters" />
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData" />
+          <DataType value="vtkDataSet" />
           <DataType value="vtkCompositeDataSet" child_match="any">
-            <DataType value="vtkPolyData" />
+            <DataType value="vtkDataSet" />
           </DataType>
         </DataTypeDomain>
         <Documentation>
-A polygonal mesh (vtkPolyData), or a multiblock/partitioned data set whose
-polydata blocks form one scene that occludes itself (each block gets its own
-arrays back). Polygons, quads and triangle strips are
-triangulated internally and their results mapped back to the original cells;
-vertices and lines get NaN PMI. Apply Extract Surface first to other data sets.
+Any data set: a polygonal mesh (vtkPolyData) is used as it is; any other data
+set (an unstructured grid after Clip or Threshold, an image, a structured or
+rectilinear grid) is replaced by its outer surface, extracted as ParaView's
+Extract Surface does (point and cell data passed through), and the output is
+that surface with the arrays. A multiblock/partitioned data set forms one
+scene that occludes itself (each block gets its own polydata back). Polygons,
+quads and triangle strips are triangulated internally and their results
+mapped back to the original cells; vertices and lines get NaN PMI. In
+parallel, the interfaces between the pieces of a grid split across the ranks
+(RedistributeDataSet) are left out of the surface.
         </Documentation>
       </InputProperty>
 

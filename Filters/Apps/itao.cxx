@@ -11,6 +11,8 @@
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetReader.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -24,13 +26,16 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataReader.h"
 #include "vtkPolyDataWriter.h"
 #include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTriangleFilter.h"
+#include "vtkXMLImageDataReader.h"
 #include "vtkXMLPolyDataReader.h"
+#include "vtkXMLRectilinearGridReader.h"
+#include "vtkXMLStructuredGridReader.h"
+#include "vtkXMLUnstructuredGridReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
 #include <algorithm>
@@ -52,8 +57,11 @@ namespace
 
 const char* Usage =
   "usage: itao INPUT -o OUTPUT [options]\n"
-  "Information-theoretic ambient occlusion of a polygonal mesh.\n"
-  "  INPUT                 .obj .ply .stl .vtp .vtk (polygonal data)\n"
+  "Information-theoretic ambient occlusion of a polygonal mesh, or of the outer surface of\n"
+  "any data set (the output is then that surface).\n"
+  "  INPUT                 .obj .ply .stl .vtp (polygonal data), .vtu .vts .vtr .vti (VTK XML\n"
+  "                        unstructured, structured, rectilinear grid, image), .vtk (legacy,\n"
+  "                        any data set type)\n"
   "  -o, --output FILE     .vtp or .vtk (all arrays), or .ply (AO as vertex colour and quality)\n"
   "  --png FILE            picture of the mesh shaded by the point InformationAO, seen from\n"
   "                        the best viewpoint (lowest VMI); .png or .jpg\n"
@@ -477,7 +485,9 @@ bool ReadWeights(const std::string& file, vtkInformationAmbientOcclusion* filter
 }
 
 
-/// A reader for the extension (all of them have SetFileName), or null.
+/// A reader for the extension (all of them have SetFileName), or null. The
+/// legacy .vtk reader takes any data set type (polydata, unstructured,
+/// structured and rectilinear grids, structured points).
 vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& ext, const std::string& file)
 {
   auto make = [&file](auto reader) -> vtkSmartPointer<vtkAlgorithm> {
@@ -492,9 +502,37 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& ext, const std::stri
     return make(vtkSmartPointer<vtkSTLReader>::New());
   if (ext == ".vtp")
     return make(vtkSmartPointer<vtkXMLPolyDataReader>::New());
+  if (ext == ".vtu")
+    return make(vtkSmartPointer<vtkXMLUnstructuredGridReader>::New());
+  if (ext == ".vts")
+    return make(vtkSmartPointer<vtkXMLStructuredGridReader>::New());
+  if (ext == ".vtr")
+    return make(vtkSmartPointer<vtkXMLRectilinearGridReader>::New());
+  if (ext == ".vti")
+    return make(vtkSmartPointer<vtkXMLImageDataReader>::New());
   if (ext == ".vtk")
-    return make(vtkSmartPointer<vtkPolyDataReader>::New());
+    return make(vtkSmartPointer<vtkDataSetReader>::New());
   return nullptr;
+}
+
+/// Why `data` (what the reader gave) has nothing to occlude, or "": polydata
+/// needs polygons; another data set needs cells (its outer surface is
+/// extracted by the filter, and checked after it).
+std::string NoSurfaceReason(vtkDataSet* data)
+{
+  if (!data)
+  {
+    return " holds no data set (not a mesh file)";
+  }
+  if (auto* pd = vtkPolyData::SafeDownCast(data))
+  {
+    return pd->GetNumberOfPolys() + pd->GetNumberOfStrips() == 0
+      ? " holds no polygons (an empty mesh, or not a mesh file)"
+      : "";
+  }
+  return data->GetNumberOfCells() == 0
+    ? std::string(" holds no cells (an empty ") + data->GetClassName() + ")"
+    : "";
 }
 
 /**
@@ -748,18 +786,19 @@ int main(int argc, char* argv[])
   vtkSmartPointer<vtkAlgorithm> reader = MakeReader(inExt, input);
   if (!reader)
   {
-    return Fail("unknown input format '" + inExt + "' (.obj .ply .stl .vtp .vtk)");
+    return Fail(
+      "unknown input format '" + inExt + "' (.obj .ply .stl .vtp .vtu .vts .vtr .vti .vtk)");
   }
   readErrors.Watch(reader);
   reader->Update();
-  vtkPolyData* mesh = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  vtkDataSet* mesh = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
   if (!readErrors.First.empty())
   {
     return Fail("cannot read " + input + ": " + readErrors.First);
   }
-  if (!mesh || mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() == 0)
+  if (std::string why = NoSurfaceReason(mesh); !why.empty())
   {
-    return Fail(input + " holds no polygons (an empty mesh, or not a mesh file)");
+    return Fail(input + why);
   }
 
   // Compute.
@@ -792,6 +831,13 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "\r%*s\r", 48, "");
   }
   vtkPolyData* result = filter->GetOutput(0);
+  if (filterErrors.First.empty() && !vtkPolyData::SafeDownCast(mesh) &&
+    result->GetNumberOfPolys() + result->GetNumberOfStrips() == 0)
+  {
+    return Fail("the outer surface of " + input + " holds no polygons (a " +
+      mesh->GetClassName() + " of " + std::to_string(mesh->GetNumberOfCells()) +
+      " cells without faces)");
+  }
   if (!filterErrors.First.empty() || !result->GetCellData()->GetArray("PMI") ||
     !result->GetFieldData()->GetArray("MutualInformation"))
   {

@@ -61,3 +61,5 @@ itao_filter_test(TestReliabilityExecution LABELS fast filter reliability)
 # Any data set in (issue 20): grids are replaced by their outer surface.
 itao_filter_test(TestFilterAnyDataSet LABELS fast filter)
 target_link_libraries(TestFilterAnyDataSet PRIVATE VTK::FiltersGeometry)
+itao_filter_test(TestCLIDataSets LABELS fast cli)
+target_link_libraries(TestCLIDataSets PRIVATE VTK::FiltersGeometry)

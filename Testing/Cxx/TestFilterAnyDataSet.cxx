@@ -3,16 +3,14 @@
 // what its surface, extracted beforehand, gives as polydata; composites mix
 // polydata and grid leaves; polydata input is not touched; empty and
 // degenerate grids give a warning and a valid output.
+#include "ITAOTestCupGrid.h"
 #include "ITAOTestUtilities.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
-#include "vtkDoubleArray.h"
-#include "vtkFloatArray.h"
 #include "vtkGeometryFilter.h"
 #include "vtkImageData.h"
 #include "vtkMultiBlockDataSet.h"
-#include "vtkThreshold.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <gtest/gtest.h>
@@ -27,84 +25,12 @@ using itaotest::PointArray;
 namespace
 {
 
-constexpr int NX = 6, NY = 6, NZ = 4; // cells of the block the cup is cut from
-
-/// True for the voxels of a cup: a 6 x 6 x 4 block without its 4 x 4 x 3 top centre.
-bool InCup(int i, int j, int k)
-{
-  return !(i >= 1 && i <= 4 && j >= 1 && j <= 4 && k >= 1);
-}
-
-/// A 6 x 6 x 4 vtkImageData with a cell array `Inside` (1 in the cup) and
-/// `CellTemperature`, and a point array `PointTemperature`.
-vtkSmartPointer<vtkImageData> CupBlock()
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(NX + 1, NY + 1, NZ + 1);
-  image->SetOrigin(-1.5, -1.5, -1.0);
-  image->SetSpacing(0.5, 0.5, 0.5);
-  vtkNew<vtkDoubleArray> inside, cellT;
-  inside->SetName("Inside");
-  cellT->SetName("CellTemperature");
-  for (int k = 0; k < NZ; ++k)
-  {
-    for (int j = 0; j < NY; ++j)
-    {
-      for (int i = 0; i < NX; ++i)
-      {
-        inside->InsertNextValue(InCup(i, j, k) ? 1.0 : 0.0);
-        cellT->InsertNextValue(i + 10.0 * j + 100.0 * k);
-      }
-    }
-  }
-  image->GetCellData()->AddArray(inside);
-  image->GetCellData()->AddArray(cellT);
-  vtkNew<vtkFloatArray> pointT;
-  pointT->SetName("PointTemperature");
-  for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
-  {
-    double x[3];
-    image->GetPoint(p, x);
-    pointT->InsertNextValue(static_cast<float>(x[0] + 2 * x[1] + 3 * x[2]));
-  }
-  image->GetPointData()->AddArray(pointT);
-  return image;
-}
-
-/// The cup as an unstructured grid of hexahedra (voxels).
-vtkSmartPointer<vtkUnstructuredGrid> CupGrid()
-{
-  vtkNew<vtkThreshold> threshold;
-  threshold->SetInputData(CupBlock());
-  threshold->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Inside");
-  threshold->SetLowerThreshold(0.5);
-  threshold->SetUpperThreshold(1.5);
-  threshold->Update();
-  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  grid->ShallowCopy(threshold->GetOutput());
-  return grid;
-}
-
-/// The number of voxel faces of the cup not shared by two of its voxels.
-int CupBoundaryFaces()
-{
-  auto in = [](int i, int j, int k) {
-    return i >= 0 && j >= 0 && k >= 0 && i < NX && j < NY && k < NZ && InCup(i, j, k);
-  };
-  int faces = 0;
-  for (int k = 0; k < NZ; ++k)
-    for (int j = 0; j < NY; ++j)
-      for (int i = 0; i < NX; ++i)
-      {
-        if (!in(i, j, k))
-        {
-          continue;
-        }
-        faces += !in(i - 1, j, k) + !in(i + 1, j, k) + !in(i, j - 1, k) + !in(i, j + 1, k) +
-          !in(i, j, k - 1) + !in(i, j, k + 1);
-      }
-  return faces;
-}
+using itaotest::CupBlock;
+using itaotest::CupBoundaryFaces;
+using itaotest::CupGrid;
+using itaotest::NX;
+using itaotest::NY;
+using itaotest::NZ;
 
 vtkSmartPointer<vtkPolyData> SurfaceOf(vtkDataSet* ds)
 {
