@@ -100,7 +100,7 @@ if (ITAO_MPIEXEC)
         --plugin "${plugin}" --data "${data}" --output "${out}/TestDistributed${np}"
         --reference "${CMAKE_CURRENT_BINARY_DIR}/cup-distributed-reference.vtp"
         --reference-views "${CMAKE_CURRENT_BINARY_DIR}/cup-distributed-reference-views.vtp"
-        --partitions ${partitions})
+        --partitions ${partitions} --itao "$<TARGET_FILE:itao>")
     set_tests_properties(TestDistributed${np}Ranks PROPERTIES
       FIXTURES_REQUIRED itao_distributed_reference LABELS "paraview;mpi" TIMEOUT 300
       ENVIRONMENT "${common_env};OMPI_MCA_rmaps_base_oversubscribe=1")
