@@ -11,6 +11,8 @@
 #include "vtkGeometryFilter.h"
 #include "vtkImageData.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkOverlappingAMR.h"
+#include "vtkUniformGrid.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <gtest/gtest.h>
@@ -318,6 +320,35 @@ TEST_P(AnyDataSet, EmptyAndDegenerateGrids)
       EXPECT_TRUE(a >= 0.0 && a <= 1.0);
     }
   }
+}
+
+// AMR input: its blocks cannot hold surfaces. A clear error, no crash, and
+// the filter runs again afterwards on a grid.
+TEST_P(AnyDataSet, AMRIsRefusedClearly)
+{
+  vtkNew<vtkOverlappingAMR> amr;
+  const int blocks[1] = { 1 };
+  amr->Initialize(1, blocks);
+  const double origin[3] = { 0, 0, 0 }, spacing[3] = { 1, 1, 1 };
+  amr->SetOrigin(origin);
+  amr->SetSpacing(0, spacing);
+  amr->SetGridDescription(VTK_XYZ_GRID);
+  vtkNew<vtkUniformGrid> block;
+  block->SetDimensions(3, 3, 3);
+  block->SetSpacing(spacing);
+  amr->SetDataSet(0, 0, block);
+  auto f = itaotest::MakeFilter(this->GetParam(), 1, 64);
+  Messages m(f);
+  f->SetInputData(amr);
+  f->Update();
+  EXPECT_GE(m.Errors, 1);
+  EXPECT_NE(m.Text.find("AMR input"), std::string::npos) << m.Text;
+  ASSERT_NE(f->GetOutputDataObject(0), nullptr);
+
+  f->SetInputData(CupGrid());
+  f->Update();
+  ASSERT_NE(f->GetOutput(), nullptr);
+  EXPECT_EQ(f->GetOutput()->GetNumberOfCells(), CupBoundaryFaces());
 }
 
 INSTANTIATE_TEST_SUITE_P(ITAO, AnyDataSet,
