@@ -14,7 +14,6 @@
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataSet.h"
-#include "vtkDataSetAttributes.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -284,7 +283,7 @@ void Triangulate(vtkPolyData* pd, SurfaceBuilder& s)
 /// One dataset leaf of the input (the whole input when it is a dataset) and its output.
 struct Block
 {
-  vtkPolyData* Input = nullptr;        ///< the leaf itself, or Extracted
+  vtkPolyData* Input = nullptr;           ///< the leaf itself, or Extracted
   vtkSmartPointer<vtkPolyData> Extracted; ///< the outer surface of a leaf that is not polydata
   vtkSmartPointer<vtkPolyData> Output;
   SurfaceBuilder Surface;
