@@ -14,7 +14,7 @@ with the plugin's `InformationAmbientOcclusion` filter (--plugin: the plugin
 library) and renders them with ParaView.
 
 Options: --mesh (default Data/bunny.obj), --output (default
-Documentation/images/importance-figure7.png), --subdivision (2), --resolution
+Documentation/images/importance-figure7.png), --subdivision (3: 642 viewpoints), --resolution
 (256), --size (panel side, 360).
 """
 import argparse
@@ -40,7 +40,7 @@ def parse():
     p.add_argument("--paraview", action="store_true",
                    help="use the ParaView plugin instead of the itao program")
     p.add_argument("--plugin", default=None, help="the plugin library (with --paraview)")
-    p.add_argument("--subdivision", type=int, default=2)
+    p.add_argument("--subdivision", type=int, default=3)
     p.add_argument("--resolution", type=int, default=256)
     p.add_argument("--size", type=int, default=360)
     return p.parse_args()
@@ -57,7 +57,7 @@ def field_value(vtp, name):
 def run_itao(args, tmp, name, extra, view=None):
     vtp = os.path.join(tmp, name + ".vtp")
     png = os.path.join(tmp, name + ".png")
-    cmd = [args.itao, args.mesh, "-o", vtp, "-q",
+    cmd = [args.itao, args.mesh, "-o", vtp, "-q", "--backend", "embree",
            "--subdivision", str(args.subdivision), "--resolution", str(args.resolution)] + extra
     if view is not None:
         cmd += ["--png", png, "--png-size", str(args.size), "--png-view", str(view)]
