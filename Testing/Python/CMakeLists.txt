@@ -64,6 +64,12 @@ set_tests_properties(TestInstalledPlugin PROPERTIES
   ENVIRONMENT "${common_env};PV_PLUGIN_PATH=${prefix}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/ITAO"
   RESOURCE_LOCK itao_install_prefix)
 
+# Every picture of the docs is made by Documentation/make_images.sh.
+find_program(ITAO_PYTHON3 python3 REQUIRED)
+add_test(NAME TestDocumentation
+  COMMAND ${ITAO_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/TestDocumentation.py" --root "${PROJECT_SOURCE_DIR}")
+set_tests_properties(TestDocumentation PROPERTIES LABELS "fast;docs")
+
 # The pvpython example of the documentation runs as a user would run it.
 add_test(NAME TestExampleAmbientOcclusion
   COMMAND ${xvfb} ${ITAO_PVPYTHON} "${PROJECT_SOURCE_DIR}/Documentation/examples/ambient_occlusion.py"
