@@ -42,7 +42,7 @@ def render(itao, name, args, size, tmp):
 
 
 def strip(pictures, output):
-    from vtkmodules.vtkImagingCore import vtkImageAppend
+    from vtkmodules.vtkFiltersCore import vtkImageAppend
     from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
     append = vtkImageAppend()
     append.SetAppendAxis(0)

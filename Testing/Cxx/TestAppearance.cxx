@@ -163,9 +163,10 @@ TEST(Appearance, AHiddenObjectDoesNotWashOutTheContrast)
 {
   auto alone = CupAndWell(false), with = CupAndWell(true);
   const std::size_t n = static_cast<std::size_t>(alone->GetNumberOfCells());
-  double ratio[2] = { 0, 0 };
-  for (int minMax = 0; minMax < 2; ++minMax)
+  double ratio[3] = { 0, 0, 0 };
+  for (int mode = 0; mode < 3; ++mode) // default, min-max, the Tsallis variant (q = 2)
   {
+    const int minMax = mode == 1;
     double spread[2] = { 0, 0 };
     for (int k = 0; k < 2; ++k)
     {
@@ -173,6 +174,10 @@ TEST(Appearance, AHiddenObjectDoesNotWashOutTheContrast)
       if (minMax)
       {
         f->SetNormalizationClip(0.0);
+      }
+      if (mode == 2)
+      {
+        f->SetEntropicIndex(2.0);
       }
       vtkPolyData* out = RunOn(f, k ? with : alone);
       spread[k] = WeightedSpread(
@@ -185,12 +190,14 @@ TEST(Appearance, AHiddenObjectDoesNotWashOutTheContrast)
           *std::max_element(pmi.begin(), pmi.begin() + n));
       }
     }
-    ratio[minMax] = spread[1] / spread[0];
+    ratio[mode] = spread[1] / spread[0];
     std::printf("%s: spread %.3f alone, %.3f with the hidden box (%.0f %%)\n",
-      minMax ? "min-max" : "default", spread[0], spread[1], 100.0 * ratio[minMax]);
+      mode == 0 ? "default" : mode == 1 ? "min-max" : "q = 2", spread[0], spread[1],
+      100.0 * ratio[mode]);
   }
   EXPECT_GE(ratio[0], 0.8);
   EXPECT_LT(ratio[1], 0.8) << "the hidden box should wash out the paper's min-max";
+  EXPECT_GE(ratio[2], 0.8) << "the Tsallis AO is normalised the same way";
 }
 
 // "Almost all importance on the best view" at 642 viewpoints (the paper's
