@@ -8,8 +8,9 @@
    at the vertices; one strip per mesh, and the Spearman rank correlation
    between the cell arrays InformationAO and ClassicAO (printed).
 2. The entropic index: InformationAO of the cup for q = 0.5, 1, 2, 3, with the
-   default min-max normalisation (one strip) and with 5 % clipped at both ends
-   (--clip 5, a second strip), and percentiles of the generalised PMI (printed).
+   default normalisation (1 % of the area clipped at each end, one strip) and
+   with 5 % (--clip 5, a second strip), and percentiles of the generalised PMI
+   (printed).
 
 It drives the `itao` program (Embree backend, so no OpenGL is needed for the
 channel; the pictures use OSMesa) and assembles the strips with VTK's image
@@ -25,8 +26,8 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 
-# mesh, the direction the pictures are taken from (nearest viewpoint)
-MESHES = [("cup", "0.45,-0.7,0.9"), ("bunny", "0.35,0.3,1")]
+# mesh, the direction the pictures are taken from (nearest viewpoint), its up
+MESHES = [("cup", "0.45,-0.7,0.9", "0,0,1"), ("bunny", "0.35,0.3,1", "0,1,0")]
 QS = [0.5, 1.0, 2.0, 3.0]
 
 
@@ -107,9 +108,9 @@ def main():
     args = parse()
     os.makedirs(args.output_dir, exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:
-        for mesh, direction in MESHES:
+        for mesh, direction, up in MESHES:
             vtp = os.path.join(tmp, mesh + ".vtp")
-            view = ["--png-direction", direction]
+            view = ["--png-direction", direction, "--up", up]
             panels = []
             for name, extra in [("wire", ["--png-wireframe"]), ("cells", ["--png-cells"]),
                                 ("points", []), ("classic", ["--png-array", "ClassicAO"])]:
@@ -119,13 +120,14 @@ def main():
             strip(panels, os.path.join(args.output_dir, "figure3-%s.png" % mesh))
             rho, n = spearman(cell_array(vtp, "InformationAO"), cell_array(vtp, "ClassicAO"))
             print("%s: Spearman rho(InformationAO, ClassicAO) = %.3f over %d cells" % (mesh, rho, n))
-        for clip, suffix in [(0, ""), (5, "-clip5")]:
+        for clip, suffix in [(1, ""), (5, "-clip5")]:
             panels = []
             for q in QS:
                 png = os.path.join(tmp, "cup-q%g%s.png" % (q, suffix))
                 vtp = os.path.join(tmp, "cup-q%g%s.vtp" % (q, suffix))
                 itao(args, "cup", vtp, png, ["--entropic-index", str(q), "--clip", str(clip),
-                                             "--png-direction", MESHES[0][1]])
+                                             "--png-direction", MESHES[0][1],
+                                             "--up", MESHES[0][2]])
                 panels.append(png)
                 measure = cell_array(vtp, "PMI" if q == 1.0 else "GeneralizedPMI")
                 ao = cell_array(vtp, "InformationAO")
