@@ -76,7 +76,7 @@ t.check(sorted(names) == sorted(members),
         "XML properties %r differ from the class members %r" % (sorted(names), sorted(members)))
 
 advanced_expected = {"DistanceFactor", "Projection", "PixelWeighting", "AreaEstimator", "NumberOfThreads",
-                     "VisibilityCacheSize", "ImportanceFloor", "EntropicIndex"}
+                     "VisibilityCacheSize", "ImportanceFloor", "EntropicIndex", "ViewUp"}
 grouped = set()
 for g in range(proxy.GetNumberOfPropertyGroups()):
     group = proxy.GetPropertyGroup(g)
@@ -90,6 +90,23 @@ for name in names:
         # A repeatable list (ViewpointWeights): empty by default, no scalar default to compare.
         t.check(prop.GetNumberOfElements() == 0, "%s: a list, empty by default" % name)
         t.check(prop.GetDocumentation() is not None, "%s: no documentation" % name)
+        continue
+    if prop.GetNumberOfElements() > 1:
+        # A vector (ViewUp): every element against the class's "(x, y, z)"; no
+        # range (the class refuses only zero and non-finite vectors).
+        defaults = [prop.GetElement(k) for k in range(prop.GetNumberOfElements())]
+        printed_values = [float(x) for x in members[name].strip("()").split(",")]
+        t.check(printed_values == [float(x) for x in defaults],
+                "%s: XML default %r, class default %r" % (name, defaults, members[name]))
+        doc = prop.GetDocumentation()
+        text = " ".join(doc.GetDescription().split()) if doc else ""
+        shown = " ".join("%g" % x for x in defaults)
+        t.check(re.search(r"\bdefault\b", text, re.I) and shown in text,
+                "%s: the documentation does not state the default %r" % (name, shown))
+        t.check((prop.GetPanelVisibility() == "advanced") == (name in advanced_expected),
+                "%s: panel_visibility %r" % (name, prop.GetPanelVisibility()))
+        t.check(name in grouped, "%s is in no property group" % name)
+        print("ok %-22s %-26s default %-8r class %s" % (name, cls, defaults, members[name]))
         continue
     default = prop.GetElement(0)  # a fresh proxy holds the XML defaults
     printed_value = (members[name].split() or [""])[0]  # "512 MiB" -> "512"
