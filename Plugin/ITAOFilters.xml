@@ -25,7 +25,9 @@ v, p(v) the importance of viewpoint v, p(o) = sum_v p(v) p(o|v).
 Output port 0 (the mesh) carries the cell arrays PMI (bits; NaN for cells never
 seen), InformationAO (0..1, 1 = fully exposed) and VisibleArea, the point
 arrays InformationAO and PMI, and the field data MutualInformation I(V,O),
-BestViewpoint and Backend; it is coloured by the point InformationAO.
+BestViewpoint, PictureViewpoint, ViewUp and Backend. After Apply it is shown
+coloured by the point InformationAO through a grey map, lit mostly by ambient
+light (Ambient 0.6, Diffuse 0.4), and the viewpoint sphere is not shown.
 Output port 1 (Viewpoints) is the viewpoint sphere with the point arrays VMI
 (viewpoint mutual information; the best view has the lowest),
 ViewpointProbability p(v), ViewpointEntropy and ProjectedArea.
@@ -555,8 +557,13 @@ visible cells, below 1 the rarely seen ones.
              which the filter sets to InformationAO. -->
         <RepresentationType view="RenderView" type="Surface" port="0" />
         <!-- The viewpoints as points (coloured by VMI, the active scalars), so
-             that the sphere around the mesh does not hide it. -->
+             that the sphere around the mesh does not hide it when shown. -->
         <RepresentationType view="RenderView" type="Points" port="1" />
+        <!-- ...but not shown after Apply (the eye in the Pipeline Browser, or
+             Show(OutputPort(ao, 1), view), shows it): the camera frames the
+             mesh, not a sphere three radii wide, and its VMI adds no second
+             scalar bar. -->
+        <View type="None" port="1" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>
