@@ -80,6 +80,13 @@ add_test(NAME TestPluginGUI
 set_tests_properties(TestPluginGUI PROPERTIES
   ENVIRONMENT "${common_env};ITAO_PLUGIN=${plugin};ITAO_DATA=${data};ITAO_OUTPUT=${out}/TestPluginGUI"
   LABELS "paraview;fast" TIMEOUT 300)
+# What the GUI shows after Apply with no settings: grey AO, no viewpoint sphere.
+add_test(NAME TestPluginApplyGUI
+  COMMAND ${xvfb} ${ITAO_PARAVIEW}
+    "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestPluginApplyGUI.py")
+set_tests_properties(TestPluginApplyGUI PROPERTIES
+  ENVIRONMENT "${common_env};ITAO_PLUGIN=${plugin};ITAO_DATA=${data};ITAO_OUTPUT=${out}/TestPluginApplyGUI"
+  LABELS "paraview;fast" TIMEOUT 300)
 
 # Parallel ParaView: mpirun -np 2 and 3 pvbatch, pieces from RedistributeDataSet
 # (3 ranks, 5 partitions: unequal pieces), against the serial itao result.
