@@ -40,6 +40,8 @@ set(xvfb "${CMAKE_CURRENT_SOURCE_DIR}/run_under_xvfb.sh")
 set(xvfb_pvpython "${xvfb};${ITAO_PVPYTHON}")
 itao_paraview_test(TestPluginScreenshot "${xvfb_pvpython}" TestPluginScreenshot.py
   --baseline "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/TestPluginScreenshot.png")
+# The plugin's Python module: itao.camera_at_viewpoint puts the camera at a viewpoint, upright.
+itao_paraview_test(TestPluginCamera "${xvfb_pvpython}" TestPluginCamera.py)
 
 # `cmake --install` into a temporary prefix, then the C++ example built
 # against it and run, the installed itao, and the installed plugin found
