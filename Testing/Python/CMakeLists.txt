@@ -28,6 +28,8 @@ function(itao_paraview_test name interpreter script)
 endfunction()
 
 itao_paraview_test(TestPluginProxy ${ITAO_PVPYTHON} TestPluginProxy.py)
+# The documentation's pvpython property names are on the proxy; the files it cites exist.
+itao_paraview_test(TestDocumentedNames ${ITAO_PVPYTHON} TestDocumentedNames.py)
 itao_paraview_test(TestPluginPipelinePvpython ${ITAO_PVPYTHON} TestPluginPipeline.py
   --reference "${CMAKE_CURRENT_BINARY_DIR}/cup-reference.vtp")
 # pvbatch runs headless without X as long as nothing renders.
