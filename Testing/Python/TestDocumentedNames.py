@@ -141,5 +141,5 @@ for m in missing:
     print("FAIL", m)
 t.check(not missing and not absent, "%d documented names are not on the proxy, %d cited files do "
         "not exist:\n  %s" % (len(missing), len(absent), "\n  ".join(missing + absent)))
-print("TestDocumentedProperties: %d mentions of %d names checked (%d table rows)"
+print("TestDocumentedNames: %d mentions of %d names checked (%d table rows)"
       % (len(mentions), len({m[0] for m in mentions}), table_rows))
