@@ -103,12 +103,6 @@ for path in docs:
                 if m:
                     mentions.append((m.group(1), where, True))
                     table_rows += 1
-        for code in re.findall(r"`([^`]+)`", line):
-            m = re.match(r"^\w+\.([A-Z]\w*)\s*=", code)
-            if m:
-                mentions.append((m.group(1), where, True))
-            if code in renamed:
-                mentions.append((code, where, True))
 
 # Repository paths cited by the Markdown.
 paths, absent = 0, []
@@ -128,6 +122,19 @@ for a in absent:
     print("FAIL", a)
 t.check(paths >= 20, "only %d cited paths found" % paths)
 print("%d cited repository paths, %d absent" % (paths, len(absent)))
+
+# Inline code, also where a span runs over a line break; fenced blocks blanked out.
+for path in docs:
+    rel = os.path.relpath(path, root)
+    text = re.sub(r"^```.*?^```", lambda m: re.sub(r"[^\n]", " ", m.group(0)),
+                  open(path, encoding="utf-8").read(), flags=re.S | re.M)
+    for m in re.finditer(r"`([^`]+)`", text):
+        code, where = " ".join(m.group(1).split()), "%s:%d" % (rel, text[:m.start()].count("\n") + 1)
+        assigned = re.match(r"^\w+\.([A-Z]\w*)\s*=", code)
+        if assigned:
+            mentions.append((assigned.group(1), where, True))
+        if code in renamed:
+            mentions.append((code, where, True))
 
 t.check(table_rows >= 20, "the user guide's table of properties has %d rows" % table_rows)
 t.check(len(mentions) >= 40, "only %d mentions found" % len(mentions))
