@@ -20,6 +20,8 @@ args = p.parse_args()
 t.check("PV_PLUGIN_PATH" in os.environ, "PV_PLUGIN_PATH is not set")
 LoadDistributedPlugin("ITAO", remote=False, ns=globals())
 t.check("InformationAmbientOcclusion" in globals(), "LoadDistributedPlugin('ITAO') failed")
+import itao  # noqa: E402  (the plugin's Python module, embedded in the installed ITAO.so)
+t.check(callable(getattr(itao, "camera_at_viewpoint", None)), "itao.camera_at_viewpoint is missing")
 
 ao = InformationAmbientOcclusion(Input=OpenDataFile(args.data + "/cup.obj"),
                                  ViewpointSubdivision=2, Resolution=128)

@@ -7,7 +7,7 @@
   states the default; the expert ones are advanced; every property is in a
   property group;
 * both output ports are declared, and the representation hints ask for a
-  surface (port 0) and points (port 1).
+  surface (port 0) and points (port 1), and no view for port 1 on Apply.
 """
 import re
 
@@ -36,6 +36,11 @@ for i in range(hints.GetNumberOfNestedElements()):
     if e.GetName() == "RepresentationType" and e.GetAttribute("view") == "RenderView":
         rep[int(e.GetAttribute("port"))] = e.GetAttribute("type")
 t.check(rep == {0: "Surface", 1: "Points"}, "representation hints %r" % rep)
+# Port 1 (the viewpoint sphere) is not shown on Apply: its preferred view is "None".
+views = {int(e.GetAttribute("port")): e.GetAttribute("type")
+         for e in (hints.GetNestedElement(i) for i in range(hints.GetNumberOfNestedElements()))
+         if e.GetName() == "View"}
+t.check(views == {1: "None"}, "view hints %r" % views)
 t.check(proxy.GetNumberOfOutputPorts() == 2, "%d output ports" % proxy.GetNumberOfOutputPorts())
 t.check([proxy.GetOutputPortName(i) for i in range(2)] == ["Mesh", "Viewpoints"],
         "output port names")
