@@ -84,12 +84,15 @@ add_test(NAME TestPluginGUI
 set_tests_properties(TestPluginGUI PROPERTIES
   ENVIRONMENT "${common_env};ITAO_PLUGIN=${plugin};ITAO_DATA=${data};ITAO_OUTPUT=${out}/TestPluginGUI"
   LABELS "paraview;fast" TIMEOUT 300)
-# What the GUI shows after Apply with no settings: grey AO, no viewpoint sphere.
+# What the GUI shows after the Filters menu and Apply with no settings: grey AO, no
+# viewpoint sphere (a QtTesting playback; its last script prints the verdict, which
+# must be there: a playback that stops early passes nothing).
 add_test(NAME TestPluginApplyGUI
-  COMMAND ${xvfb} ${ITAO_PARAVIEW}
-    "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestPluginApplyGUI.py")
+  COMMAND ${xvfb} ${ITAO_PARAVIEW} "--data-directory=${CMAKE_CURRENT_SOURCE_DIR}"
+    "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/TestPluginApplyGUI.xml" --exit)
 set_tests_properties(TestPluginApplyGUI PROPERTIES
   ENVIRONMENT "${common_env};ITAO_PLUGIN=${plugin};ITAO_DATA=${data};ITAO_OUTPUT=${out}/TestPluginApplyGUI"
+  PASS_REGULAR_EXPRESSION "TestPluginApplyGUI: passed"
   LABELS "paraview;fast" TIMEOUT 300)
 
 # Parallel ParaView: mpirun -np 2 and 3 pvbatch, pieces from RedistributeDataSet

@@ -1,20 +1,20 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""What the ParaView GUI shows after Apply, untouched: `paraview --script=TestPluginApplyGUI.py`
-(run under run_under_xvfb.sh; ITAO_PLUGIN, ITAO_DATA, ITAO_OUTPUT come from ctest).
+"""What the ParaView GUI shows after Apply, untouched (the last step of TestPluginApplyGUI.xml).
 
-A mesh is opened and applied, then the filter is added with no settings and applied the way the
-properties panel's Apply does it (ParaView 5.11, pqApplyBehavior::showData: each output port in
-its preferred view through vtkSMParaViewPipelineControllerWithRendering::ShowInPreferredView,
-the camera reset when the port is the only visible representation, a scalar bar for a port
-coloured by an array, the input hidden). Then:
+The playback has opened a mesh (TestPluginApplyGUI_open.py) and applied the filter to it with the
+Filters menu and the properties panel's Apply, with no settings (pqApplyBehavior shows each port
+in its preferred view). Checks:
 
 * the viewpoint sphere (port 1) is not shown, the mesh is a surface coloured by the point
   InformationAO through a grey map, lit by Ambient 0.6 / Diffuse 0.4 / Specular 0, and one
   scalar bar at most is visible;
 * on the GUI's own screenshot, the pixels the mesh covers (those that change when the mesh is
-  hidden) are grey (no channel far from the pixel's mean: Cool to Warm would be blue to red),
-  shaded (not one flat grey), and their bounding box spans more than half the picture's width
-  or height (the camera frames the mesh, not a sphere three radii wide).
+  hidden) are grey (no channel far from the pixel's mean: Cool to Warm would be blue to red) and
+  shaded (not one flat grey);
+* after Reset Camera (what a user clicks next), which frames what is visible, the mesh's pixels
+  span more than half the picture's width or height: the camera frames the mesh, not a sphere
+  three radii wide.
+Ends the application with the test's status (ITAO_OUTPUT comes from ctest's environment).
 """
 import os
 import traceback
@@ -25,41 +25,20 @@ def say(text):
     os.write(2, (text + "\n").encode())
 
 
-def apply_like_the_gui(simple, source, view):
-    """pqApplyBehavior::showData of ParaView 5.11 for a source's first Apply, in its order."""
-    from paraview.modules.vtkRemotingViews import (vtkSMParaViewPipelineControllerWithRendering,
-                                                   vtkSMPVRepresentationProxy)
-    controller = vtkSMParaViewPipelineControllerWithRendering()
-    for port in range(source.GetNumberOfOutputPorts()):
-        shown_in = controller.ShowInPreferredView(source.SMProxy, port, view.SMProxy)
-        if shown_in is None:
-            continue
-        visible = [r for r in view.Representations
-                   if r.GetProperty("Input") is not None and r.Visibility]
-        if len(visible) == 1:
-            view.ResetCamera()
-        if port == 0 and hasattr(source, "Input"):
-            simple.Hide(source.Input, view)
-        rep = shown_in.FindRepresentation(source.SMProxy, port)
-        if vtkSMPVRepresentationProxy.GetUsingScalarColoring(rep):  # the GUI's default bar mode
-            vtkSMPVRepresentationProxy.SetScalarBarVisibility(rep, shown_in, True)
-    simple.Render(view)
-
-
 def main():
     import numpy
     from paraview import simple
     from paraview import servermanager as sm
     import itao_pvtest as t
-    plugin, data, out = (os.environ[k] for k in ("ITAO_PLUGIN", "ITAO_DATA", "ITAO_OUTPUT"))
+    out = os.environ["ITAO_OUTPUT"]
     os.makedirs(out, exist_ok=True)
-    simple.LoadPlugin(plugin, remote=False, ns=vars(simple))
-    view = simple.GetActiveViewOrCreate("RenderView")
-    mesh = simple.OpenDataFile(os.path.join(data, "bunny.obj"))
-    apply_like_the_gui(simple, mesh, view)
-    ao = simple.InformationAmbientOcclusion(Input=mesh)  # no settings
-    apply_like_the_gui(simple, ao, view)
-
+    view = simple.GetActiveView()
+    ao = simple.FindSource("InformationAmbientOcclusion1")
+    t.check(ao is not None, "the filter was not created from the Filters menu")
+    t.check(view.SMProxy.FindRepresentation(ao.SMProxy, 0) is not None,
+            "Apply did not show the filter's mesh")
+    t.check(simple.GetDisplayProperties(ao.Input, view).Visibility == 0,
+            "Apply did not hide the input mesh")
     t.check(view.SMProxy.FindRepresentation(ao.SMProxy, 1) is None,
             "the viewpoint sphere (port 1) is shown after Apply")
     rep = simple.GetDisplayProperties(ao, view)
@@ -78,32 +57,42 @@ def main():
     say("ok port 1 hidden, point InformationAO in grey, Ambient 0.6 Diffuse 0.4, %d scalar bar(s)"
           % len(bars))
 
-    shot = os.path.join(out, "apply.png")
-    simple.SaveScreenshot(shot, view, TransparentBackground=0)  # what the user sees
-    rep.Visibility = 0
-    bare = os.path.join(out, "apply-without-mesh.png")
-    simple.SaveScreenshot(bare, view, TransparentBackground=0)
-    rep.Visibility = 1
-    image = t.read_png(shot)[:, :, :3].astype(float)
-    without = t.read_png(bare)[:, :, :3].astype(float)
-    t.check(image.shape == without.shape, "two screenshots of different sizes")
-    mesh_pixels = numpy.abs(image - without).sum(axis=2) > 30
-    t.check(mesh_pixels.mean() > 0.02, "the mesh covers %.3f of the picture" % mesh_pixels.mean())
-    colours = image[mesh_pixels]
+    def mesh_pixels(name):
+        """The screenshot, and the pixels that change when the mesh is hidden."""
+        shot = os.path.join(out, name + ".png")
+        simple.SaveScreenshot(shot, view, TransparentBackground=0)  # what the user sees
+        rep.Visibility = 0
+        bare = os.path.join(out, name + "-without-mesh.png")
+        simple.SaveScreenshot(bare, view, TransparentBackground=0)
+        rep.Visibility = 1
+        image = t.read_png(shot)[:, :, :3].astype(float)
+        without = t.read_png(bare)[:, :, :3].astype(float)
+        t.check(image.shape == without.shape, "two screenshots of different sizes")
+        covered = numpy.abs(image - without).sum(axis=2) > 30
+        t.check(covered.mean() > 0.02, "%s: the mesh covers %.3f of the picture" % (shot, covered.mean()))
+        return image, covered, shot
+
+    image, covered, shot = mesh_pixels("apply")
+    colours = image[covered]
     tint = numpy.abs(colours - colours.mean(axis=1, keepdims=True)).max(axis=1)
     # grey up to the warm/cool tint of ParaView's light kit (Cool to Warm: > 60)
     t.check(numpy.percentile(tint, 99) < 16, "the mesh is not grey: 99th percentile of a channel's "
             "distance from the pixel's grey %.1f" % numpy.percentile(tint, 99))
     t.check(colours.mean(axis=1).std() > 8, "the mesh is one flat grey (std %.1f)"
             % colours.mean(axis=1).std())
-    rows, cols = numpy.nonzero(mesh_pixels)
-    h, w = mesh_pixels.shape
+    say("ok %s (%dx%d): mesh on %.3f, tint p99 %.1f, grey std %.1f" % (
+        shot, image.shape[1], image.shape[0], covered.mean(), numpy.percentile(tint, 99),
+        colours.mean(axis=1).std()))
+
+    simple.ResetCamera(view)  # the toolbar's Reset Camera: frames the visible representations
+    simple.Render(view)
+    image, covered, shot = mesh_pixels("apply-reset-camera")
+    rows, cols = numpy.nonzero(covered)
+    h, w = covered.shape
     span_w, span_h = (cols.max() - cols.min() + 1) / w, (rows.max() - rows.min() + 1) / h
     t.check(max(span_w, span_h) > 0.5, "the mesh spans only %.2f of the width and %.2f of the "
             "height" % (span_w, span_h))
-    say("ok %s (%dx%d): mesh on %.3f, spans %.2f x %.2f, tint p99 %.1f, grey std %.1f"
-          % (shot, w, h, mesh_pixels.mean(), span_w, span_h, numpy.percentile(tint, 99),
-             colours.mean(axis=1).std()))
+    say("ok %s (%dx%d): the mesh spans %.2f x %.2f" % (shot, w, h, span_w, span_h))
 
 
 try:
