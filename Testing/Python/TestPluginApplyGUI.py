@@ -13,7 +13,8 @@ in its preferred view). Checks:
   shaded (not one flat grey);
 * after Reset Camera (what a user clicks next), which frames what is visible, the mesh's pixels
   span more than half the picture's width or height: the camera frames the mesh, not a sphere
-  three radii wide.
+  three radii wide;
+* `import itao` works in the GUI's shell and itao.camera_at_viewpoint moves the camera there.
 Ends the application with the test's status (ITAO_OUTPUT comes from ctest's environment).
 """
 import os
@@ -93,6 +94,16 @@ def main():
     t.check(max(span_w, span_h) > 0.5, "the mesh spans only %.2f of the width and %.2f of the "
             "height" % (span_w, span_h))
     say("ok %s (%dx%d): the mesh spans %.2f x %.2f" % (shot, w, h, span_w, span_h))
+
+    # The plugin's Python module in the GUI's shell: the camera at the picture viewpoint.
+    import itao
+    v = itao.camera_at_viewpoint(ao, view)
+    sphere = sm.Fetch(ao, idx=1)
+    t.check(list(view.CameraPosition) == list(sphere.GetPoint(v)),
+            "itao.camera_at_viewpoint: camera at %r, viewpoint %d at %r"
+            % (list(view.CameraPosition), v, sphere.GetPoint(v)))
+    simple.SaveScreenshot(os.path.join(out, "apply-picture-view.png"), view, TransparentBackground=0)
+    say("ok import itao in the GUI: camera at the picture viewpoint %d" % v)
 
 
 try:
