@@ -29,6 +29,8 @@ endfunction()
 
 itao_paraview_test(TestPluginProxy ${ITAO_PVPYTHON} TestPluginProxy.py)
 itao_paraview_test(TestPluginAnyDataSet ${ITAO_PVPYTHON} TestPluginAnyDataSet.py)
+# The documentation's pvpython property names are on the proxy; the files it cites exist.
+itao_paraview_test(TestDocumentedNames ${ITAO_PVPYTHON} TestDocumentedNames.py)
 itao_paraview_test(TestPluginPipelinePvpython ${ITAO_PVPYTHON} TestPluginPipeline.py
   --reference "${CMAKE_CURRENT_BINARY_DIR}/cup-reference.vtp")
 # pvbatch runs headless without X as long as nothing renders.
@@ -41,6 +43,8 @@ set(xvfb "${CMAKE_CURRENT_SOURCE_DIR}/run_under_xvfb.sh")
 set(xvfb_pvpython "${xvfb};${ITAO_PVPYTHON}")
 itao_paraview_test(TestPluginScreenshot "${xvfb_pvpython}" TestPluginScreenshot.py
   --baseline "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/TestPluginScreenshot.png")
+# The plugin's Python module: itao.camera_at_viewpoint puts the camera at a viewpoint, upright.
+itao_paraview_test(TestPluginCamera "${xvfb_pvpython}" TestPluginCamera.py)
 
 # `cmake --install` into a temporary prefix, then the C++ example built
 # against it and run, the installed itao, and the installed plugin found
@@ -86,6 +90,16 @@ add_test(NAME TestPluginGUI
     "--script=${CMAKE_CURRENT_SOURCE_DIR}/TestPluginGUI.py")
 set_tests_properties(TestPluginGUI PROPERTIES
   ENVIRONMENT "${common_env};ITAO_PLUGIN=${plugin};ITAO_DATA=${data};ITAO_OUTPUT=${out}/TestPluginGUI"
+  LABELS "paraview;fast" TIMEOUT 300)
+# What the GUI shows after the Filters menu and Apply with no settings: grey AO, no
+# viewpoint sphere (a QtTesting playback; its last script prints the verdict, which
+# must be there: a playback that stops early passes nothing).
+add_test(NAME TestPluginApplyGUI
+  COMMAND ${xvfb} ${ITAO_PARAVIEW} "--data-directory=${CMAKE_CURRENT_SOURCE_DIR}"
+    "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/TestPluginApplyGUI.xml" --exit)
+set_tests_properties(TestPluginApplyGUI PROPERTIES
+  ENVIRONMENT "${common_env};ITAO_PLUGIN=${plugin};ITAO_DATA=${data};ITAO_OUTPUT=${out}/TestPluginApplyGUI"
+  PASS_REGULAR_EXPRESSION "TestPluginApplyGUI: passed"
   LABELS "paraview;fast" TIMEOUT 300)
 
 # Parallel ParaView: mpirun -np 2 and 3 pvbatch, pieces from RedistributeDataSet

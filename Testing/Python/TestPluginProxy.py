@@ -7,7 +7,7 @@
   states the default; the expert ones are advanced; every property is in a
   property group;
 * both output ports are declared, and the representation hints ask for a
-  surface (port 0) and points (port 1).
+  surface (port 0) and points (port 1), and no view for port 1 on Apply.
 """
 import re
 
@@ -36,6 +36,11 @@ for i in range(hints.GetNumberOfNestedElements()):
     if e.GetName() == "RepresentationType" and e.GetAttribute("view") == "RenderView":
         rep[int(e.GetAttribute("port"))] = e.GetAttribute("type")
 t.check(rep == {0: "Surface", 1: "Points"}, "representation hints %r" % rep)
+# Port 1 (the viewpoint sphere) is not shown on Apply: its preferred view is "None".
+views = {int(e.GetAttribute("port")): e.GetAttribute("type")
+         for e in (hints.GetNestedElement(i) for i in range(hints.GetNumberOfNestedElements()))
+         if e.GetName() == "View"}
+t.check(views == {1: "None"}, "view hints %r" % views)
 t.check(proxy.GetNumberOfOutputPorts() == 2, "%d output ports" % proxy.GetNumberOfOutputPorts())
 t.check([proxy.GetOutputPortName(i) for i in range(2)] == ["Mesh", "Viewpoints"],
         "output port names")
@@ -93,10 +98,12 @@ for name in names:
         t.check(prop.GetDocumentation() is not None, "%s: no documentation" % name)
         continue
     if prop.GetNumberOfElements() > 1:
-        # A fixed-size vector (ViewUp): PrintSelf writes "(x, y, z)"; no range.
+        # A vector (ViewUp): every element against the class's "(x, y, z)"; no
+        # range (the class refuses only zero and non-finite vectors).
         defaults = [prop.GetElement(k) for k in range(prop.GetNumberOfElements())]
-        printed = [float(x) for x in members[name].strip("()").split(",")]
-        t.check(printed == defaults, "%s: XML default %r, class default %r" % (name, defaults, printed))
+        printed_values = [float(x) for x in members[name].strip("()").split(",")]
+        t.check(printed_values == [float(x) for x in defaults],
+                "%s: XML default %r, class default %r" % (name, defaults, members[name]))
         doc = prop.GetDocumentation()
         text = " ".join(doc.GetDescription().split()) if doc else ""
         shown = " ".join("%g" % x for x in defaults)
@@ -105,7 +112,7 @@ for name in names:
         t.check((prop.GetPanelVisibility() == "advanced") == (name in advanced_expected),
                 "%s: panel_visibility %r" % (name, prop.GetPanelVisibility()))
         t.check(name in grouped, "%s is in no property group" % name)
-        print("ok %-22s %-26s default %r" % (name, prop.GetClassName(), defaults))
+        print("ok %-22s %-26s default %-8r class %s" % (name, cls, defaults, members[name]))
         continue
     default = prop.GetElement(0)  # a fresh proxy holds the XML defaults
     printed_value = (members[name].split() or [""])[0]  # "512 MiB" -> "512"
