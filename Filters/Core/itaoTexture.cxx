@@ -294,11 +294,11 @@ bool EnvironmentTexture::SetImage(int width, int height, const std::vector<float
   return true;
 }
 
-bool EnvironmentTexture::Load(
-  const std::string& fileName, TextureMapping mapping, int upAxis, std::string& error)
+bool ReadImage(const std::string& fileName, int& width, int& height, std::vector<float>& rgb,
+  std::string& error)
 {
-  this->RGB.clear();
-  this->Width = this->Height = 0;
+  width = height = 0;
+  rgb.clear();
   const std::string name = "texture '" + fileName + "'";
   struct stat st;
   if (fileName.empty() || stat(fileName.c_str(), &st) != 0)
@@ -384,7 +384,7 @@ bool EnvironmentTexture::Load(
   cv::Mat f;
   img.convertTo(f, CV_32F, scale);
   const int channels = f.channels();
-  std::vector<float> rgb(static_cast<std::size_t>(f.rows) * f.cols * 3);
+  rgb.assign(static_cast<std::size_t>(f.rows) * f.cols * 3, 0.0f);
   for (int j = 0; j < f.rows; ++j)
   {
     const float* row = f.ptr<float>(j);
@@ -402,9 +402,30 @@ bool EnvironmentTexture::Load(
       }
     }
   }
-  if (!this->SetImage(f.cols, f.rows, rgb, mapping, upAxis, why))
+  for (float& c : rgb)
   {
-    error = name + ": " + why;
+    c = std::isfinite(c) ? std::min(std::max(c, 0.0f), 1.0f) : 0.0f; // float TIFFs
+  }
+  width = f.cols;
+  height = f.rows;
+  return true;
+}
+
+bool EnvironmentTexture::Load(
+  const std::string& fileName, TextureMapping mapping, int upAxis, std::string& error)
+{
+  this->RGB.clear();
+  this->Width = this->Height = 0;
+  int width = 0, height = 0;
+  std::vector<float> rgb;
+  std::string why;
+  if (!ReadImage(fileName, width, height, rgb, error))
+  {
+    return false;
+  }
+  if (!this->SetImage(width, height, rgb, mapping, upAxis, why))
+  {
+    error = "texture '" + fileName + "': " + why;
     return false;
   }
   return true;

@@ -57,6 +57,18 @@ enum class TextureMapping
   CubeMap = 1
 };
 
+/**
+ * Reads an image file (PNG, JPEG, TIFF or BMP, as described above) into
+ * `rgb`: width * height * 3 values in [0, 1], row 0 at the top, grey images
+ * copied to the three channels, alpha ignored. On failure returns false with
+ * `error` naming the file and the reason (missing, empty, not an image,
+ * truncated or corrupt), and width = height = 0, `rgb` empty. What the image
+ * libraries print while decoding goes into `error`, not onto stderr (see
+ * EnvironmentTexture::Load).
+ */
+bool ReadImage(const std::string& fileName, int& width, int& height, std::vector<float>& rgb,
+  std::string& error);
+
 class EnvironmentTexture
 {
 public:

@@ -57,3 +57,7 @@ itao_filter_test(TestGeneralizedMI LABELS fast filter)
 # Reliability (issue 6): awkward input, composite data, execution.
 itao_filter_test(TestReliabilityInput LABELS fast filter reliability)
 itao_filter_test(TestReliabilityExecution LABELS fast filter reliability)
+
+# Shading by the AO (issue 20, item 6): a scalar through a colour map, or the
+# model's texture, times the point InformationAO.
+itao_core_test(TestShadingCore)
