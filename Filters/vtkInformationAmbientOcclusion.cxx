@@ -6,13 +6,16 @@
 #include "itaoEngine.h"
 #include "itaoTexture.h"
 #include "itaoImportance.h"
+#include "itaoShading.h"
 #include "itaoVisibility.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -550,6 +553,208 @@ bool ViewColorsFromInput(vtkPointSet* ps, vtkDataArray* color, const double cent
   }
   itao::MakeIcosphere(level, dirs, tris);
   return itao::ViewColorsFromPoints(dirs, directions, rgb, viewColors, error);
+}
+
+/**
+ * Shading by the AO (ShadeArray / ModelTextureFileName): the point arrays
+ * `ShadedScalar` and `ShadedTexture` of every block, from the blocks' point
+ * InformationAO. Called once, after the AO arrays are written.
+ */
+class ShadingWriter
+{
+public:
+  ShadingWriter(vtkInformationAmbientOcclusion* self, std::vector<Block>& blocks)
+    : Self(self)
+    , Blocks(blocks)
+  {
+  }
+
+  void AddShadedScalar(vtkInformation* arrayInfo);
+  void AddShadedTexture(const std::string& fileName);
+
+private:
+  /// Point values of the shade array on block `b` (see the header): false with `error` set.
+  bool PointValues(const Block& b, const std::string& name, int association,
+    std::vector<double>& values, double range[2], std::string& error) const;
+  /// The point InformationAO of a block's output (0 where it has none).
+  static std::vector<float> PointAO(vtkPolyData* output);
+  /// The finite range over every MPI rank (all ranks call it, whatever their state).
+  static bool GlobalRange(bool any, double range[2]);
+  void Error(const std::string& text) const
+  {
+    vtkErrorWithObjectMacro(this->Self, << text);
+  }
+  static void AddColors(vtkPolyData* output, const char* name, const std::vector<unsigned char>& rgb);
+
+  vtkInformationAmbientOcclusion* Self;
+  std::vector<Block>& Blocks;
+};
+
+std::vector<float> ShadingWriter::PointAO(vtkPolyData* output)
+{
+  std::vector<float> ao(static_cast<std::size_t>(output->GetNumberOfPoints()), 0.0f);
+  vtkDataArray* a = output->GetPointData()->GetArray("InformationAO");
+  for (std::size_t p = 0; a && p < ao.size(); ++p)
+  {
+    ao[p] = static_cast<float>(a->GetComponent(static_cast<vtkIdType>(p), 0));
+  }
+  return ao;
+}
+
+void ShadingWriter::AddColors(
+  vtkPolyData* output, const char* name, const std::vector<unsigned char>& rgb)
+{
+  vtkNew<vtkUnsignedCharArray> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(3);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(rgb.size() / 3));
+  std::copy(rgb.begin(), rgb.end(), a->GetPointer(0));
+  output->GetPointData()->AddArray(a);
+}
+
+bool ShadingWriter::PointValues(const Block& b, const std::string& name, int association,
+  std::vector<double>& values, double range[2], std::string& error) const
+{
+  const bool cells = association == vtkDataObject::FIELD_ASSOCIATION_CELLS ||
+    (association == vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS &&
+      !b.Input->GetPointData()->GetAbstractArray(name.c_str()) &&
+      b.Input->GetCellData()->GetAbstractArray(name.c_str()));
+  vtkDataSetAttributes* attributes =
+    cells ? static_cast<vtkDataSetAttributes*>(b.Input->GetCellData()) : b.Input->GetPointData();
+  vtkAbstractArray* abstract = attributes->GetAbstractArray(name.c_str());
+  vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
+  if (!array)
+  {
+    error = "ShadeArray '" + name + "': " +
+      (abstract ? "not a numeric array" : std::string("no ") + (cells ? "cell" : "point") +
+          " array of that name in the input");
+    return false;
+  }
+  const int nc = array->GetNumberOfComponents();
+  std::vector<double> raw(static_cast<std::size_t>(array->GetNumberOfTuples()));
+  for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+  {
+    double sum = 0.0;
+    for (int k = 0; k < nc; ++k)
+    {
+      const double x = array->GetComponent(i, k);
+      sum += x * x;
+    }
+    raw[i] = nc == 1 ? array->GetComponent(i, 0) : std::sqrt(sum);
+  }
+  itao::FiniteRange(raw, range[0], range[1]);
+  values = cells ? CellToPoint(b.Input, raw, b.Surface.CellArea) : std::move(raw);
+  return true;
+}
+
+bool ShadingWriter::GlobalRange(bool any, double range[2])
+{
+  vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
+  if (!c || c->GetNumberOfProcesses() < 2)
+  {
+    return any;
+  }
+  const double big = std::numeric_limits<double>::max();
+  double mine[2] = { any ? range[0] : big, any ? -range[1] : big }, all[2];
+  c->AllReduce(mine, all, 2, vtkCommunicator::MIN_OP);
+  range[0] = all[0];
+  range[1] = -all[1];
+  return all[0] < big;
+}
+
+void ShadingWriter::AddShadedScalar(vtkInformation* info)
+{
+  const std::string name =
+    info && info->Has(vtkDataObject::FIELD_NAME()) ? info->Get(vtkDataObject::FIELD_NAME()) : "";
+  if (name.empty() || name == "None")
+  {
+    return;
+  }
+  const int association = info->Has(vtkDataObject::FIELD_ASSOCIATION())
+    ? info->Get(vtkDataObject::FIELD_ASSOCIATION())
+    : vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  std::vector<std::vector<double>> values(this->Blocks.size());
+  double range[2] = { 0.0, 0.0 };
+  bool any = false, ok = true;
+  std::string error;
+  for (std::size_t i = 0; i < this->Blocks.size() && ok; ++i)
+  {
+    double r[2] = { 0.0, 0.0 };
+    r[0] = std::numeric_limits<double>::quiet_NaN();
+    ok = this->PointValues(this->Blocks[i], name, association, values[i], r, error);
+    if (ok && std::isfinite(r[0]))
+    {
+      range[0] = any ? std::min(range[0], r[0]) : r[0];
+      range[1] = any ? std::max(range[1], r[1]) : r[1];
+      any = true;
+    }
+  }
+  any = GlobalRange(ok && any, range);
+  if (!ok)
+  {
+    this->Error(error + " (no ShadedScalar; the other arrays are computed).");
+    return;
+  }
+  if (this->Self->GetUseShadeRange())
+  {
+    const double* r = this->Self->GetShadeRange();
+    if (!(std::isfinite(r[0]) && std::isfinite(r[1]) && r[0] < r[1]))
+    {
+      this->Error("ShadeRange (" + std::to_string(r[0]) + ", " + std::to_string(r[1]) +
+        ") must be finite with lo < hi (no ShadedScalar; the other arrays are computed).");
+      return;
+    }
+    range[0] = r[0];
+    range[1] = r[1];
+  }
+  const auto map = static_cast<itao::ColorMap>(this->Self->GetShadeColorMap());
+  for (std::size_t i = 0; i < this->Blocks.size(); ++i)
+  {
+    vtkPolyData* output = this->Blocks[i].Output;
+    AddColors(output, "ShadedScalar",
+      itao::ShadeScalars(values[i], PointAO(output), map, range[0], range[1]));
+  }
+}
+
+void ShadingWriter::AddShadedTexture(const std::string& fileName)
+{
+  if (fileName.empty())
+  {
+    return;
+  }
+  int width = 0, height = 0;
+  std::vector<float> image;
+  std::string error;
+  if (!itao::ReadImage(fileName, width, height, image, error))
+  {
+    this->Error("ModelTextureFileName: " + error +
+      " (no ShadedTexture; the other arrays are computed).");
+    return;
+  }
+  for (const Block& b : this->Blocks)
+  {
+    vtkDataArray* tc = b.Input->GetPointData()->GetTCoords();
+    if (!tc || tc->GetNumberOfComponents() < 2)
+    {
+      this->Error(std::string("ModelTextureFileName: the input has ") +
+        (tc ? "1-component" : "no") +
+        " texture coordinates (an active TCoords point array with u, v is needed; no "
+        "ShadedTexture; the other arrays are computed).");
+      return;
+    }
+  }
+  for (const Block& b : this->Blocks)
+  {
+    vtkDataArray* tc = b.Input->GetPointData()->GetTCoords();
+    const vtkIdType np = b.Input->GetNumberOfPoints();
+    std::vector<double> rgb(3 * static_cast<std::size_t>(np));
+    for (vtkIdType p = 0; p < np; ++p)
+    {
+      itao::SampleImage(width, height, image, tc->GetComponent(p, 0), tc->GetComponent(p, 1),
+        &rgb[3 * static_cast<std::size_t>(p)]);
+    }
+    AddColors(b.Output, "ShadedTexture", itao::ShadeColors(rgb, PointAO(b.Output)));
+  }
 }
 
 } // namespace
@@ -1302,6 +1507,14 @@ int vtkInformationAmbientOcclusion::RequestData(
     addFields(output->GetFieldData());
   }
 
+  if (computed)
+  {
+    // Shading by the AO: ShadedScalar, ShadedTexture (after the point InformationAO).
+    ShadingWriter shading(this, blocks);
+    shading.AddShadedScalar(this->GetInputArrayInformation(0));
+    shading.AddShadedTexture(this->ModelTextureFileName);
+  }
+
   // Port 1: the viewpoint sphere at the camera positions.
   if (computed)
   {
@@ -1394,6 +1607,18 @@ void vtkInformationAmbientOcclusion::PrintSelf(ostream& os, vtkIndent indent)
      << (this->ClassicAOMaxDistance > 0.0 ? "\n" : " (infinite)\n");
   os << indent << "ViewUp: (" << this->ViewUp[0] << ", " << this->ViewUp[1] << ", "
      << this->ViewUp[2] << ")\n";
+  static const char* const maps[4] = { "CoolToWarm", "Viridis", "Inferno", "Grayscale" };
+  vtkInformation* shade = this->GetInputArrayInformation(0);
+  const std::string shadeArray = shade && shade->Has(vtkDataObject::FIELD_NAME())
+    ? shade->Get(vtkDataObject::FIELD_NAME())
+    : "";
+  os << indent << "ShadeArray: "
+     << (shadeArray.empty() || shadeArray == "None" ? "(none)" : shadeArray) << "\n";
+  os << indent << "ShadeColorMap: " << maps[this->ShadeColorMap] << "\n";
+  os << indent << "UseShadeRange: " << (this->UseShadeRange ? "On" : "Off") << "\n";
+  os << indent << "ShadeRange: (" << this->ShadeRange[0] << ", " << this->ShadeRange[1] << ")\n";
+  os << indent << "ModelTextureFileName: "
+     << (this->ModelTextureFileName.empty() ? "(none)" : this->ModelTextureFileName) << "\n";
   os << indent << "ViewpointWeights: " << this->ViewpointWeights.size() << " value(s)";
   for (std::size_t i = 0; i < this->ViewpointWeights.size() && i < 8; ++i)
   {

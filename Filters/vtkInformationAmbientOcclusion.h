@@ -32,6 +32,11 @@
  *   equal to `ViewpointProbability`) and `BestViewRank` (1..N for the views
  *   selected by BestViews/SalientViews, 0 otherwise).
  *
+ * With a ShadeArray (input array 0) port 0 also gets the point array
+ * `ShadedScalar`, and with a ModelTextureFileName `ShadedTexture`: RGB colours
+ * (the scalar through ShadeColorMap, or the texture at the points' texture
+ * coordinates) times the point `InformationAO`.
+ *
  * With ComputeSaliency (or ImportanceMode SalientViews) port 0 also gets the
  * cell array `Saliency` (polygonal saliency in bits, [0, 1], NaN for never-seen
  * cells) and its point interpolation. Input port 1 (optional) feeds Custom
@@ -80,7 +85,7 @@
 #include "ITAOFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
-#include <string> // for ColorTextureFileName
+#include <string> // for ColorTextureFileName, ModelTextureFileName
 #include <vector> // for the custom viewpoint weights
 
 class ITAOFILTERS_EXPORT vtkInformationAmbientOcclusion : public vtkPolyDataAlgorithm
@@ -448,6 +453,73 @@ public:
   vtkGetVector3Macro(ViewUp, double);
   ///@}
 
+  enum ShadeColorMaps
+  {
+    COOL_TO_WARM = 0,
+    VIRIDIS = 1,
+    INFERNO = 2,
+    GRAYSCALE = 3
+  };
+
+  ///@{
+  /**
+   * Shading by the AO: a scalar of the input through a colour map, times the
+   * point `InformationAO`, as the point array `ShadedScalar` (3 x unsigned
+   * char 0..255, meant to be shown as colours directly: ParaView's Map
+   * Scalars off, or a VTK mapper's default colour mode with it as the active
+   * scalars). Per point and channel, round(255 * clamp(c * InformationAO)),
+   * with c the colour of the point's value (itaoShading.h).
+   *
+   * The array is input array 0: SetInputArrayToProcess(0, 0, 0,
+   * vtkDataObject::FIELD_ASSOCIATION_POINTS or FIELD_ASSOCIATION_CELLS, name).
+   * None set, an empty name or "None" (ParaView's none choice): no shading
+   * (default). A point array is used as it is; a cell array is first made a
+   * point array the way the filter makes its own point arrays (the
+   * area-weighted average of the adjacent polygons with a finite value), so
+   * the colours are as smooth as the AO. One component: its value; more: the
+   * magnitude (ParaView's default). A value that is NaN (or a point with no
+   * polygon) gets the colour map's NaN colour, shaded like the others. A
+   * missing or non-numeric array is an error that names it; everything else
+   * is still output.
+   *
+   * ShadeColorMap: CoolToWarm (0, default, ParaView's default map), Viridis
+   * (1), Inferno (2), Grayscale (3); ParaView's presets of those names.
+   */
+  vtkSetClampMacro(ShadeColorMap, int, COOL_TO_WARM, GRAYSCALE);
+  vtkGetMacro(ShadeColorMap, int);
+  ///@}
+
+  ///@{
+  /**
+   * The range of the scalar mapped onto the colour map: off (default), the
+   * array's finite range over the whole input (every block, every MPI rank;
+   * of the cell values for a cell array); on, ShadeRange (default 0, 1; any
+   * finite lo < hi, else an error and no `ShadedScalar`). Values beyond the
+   * range get the end colours. A constant array (empty range) gets the middle
+   * colour.
+   */
+  vtkSetMacro(UseShadeRange, bool);
+  vtkGetMacro(UseShadeRange, bool);
+  vtkBooleanMacro(UseShadeRange, bool);
+  vtkSetVector2Macro(ShadeRange, double);
+  vtkGetVector2Macro(ShadeRange, double);
+  ///@}
+
+  ///@{
+  /**
+   * The model's own texture shaded by the AO (the paper's Figure 5): an image
+   * file (PNG, JPEG, TIFF or BMP; read as for ColorTextureFileName) sampled at
+   * each point's texture coordinates (the input's active TCoords, u to the
+   * right, v up, bilinear and repeating; itao::SampleImage), times the point
+   * `InformationAO`, as the point array `ShadedTexture` (3 x unsigned char,
+   * rounded as `ShadedScalar`). Empty (default): none. A missing or unreadable
+   * file, or an input without texture coordinates, is an error that says so;
+   * everything else is still output.
+   */
+  vtkSetStdStringFromCharMacro(ModelTextureFileName);
+  vtkGetCharFromStdStringMacro(ModelTextureFileName);
+  ///@}
+
   /** The backend's name for an enum value ("OSMesa", "Embree", "CrossCheck", "EGL"). */
   static const char* GetBackendName(int backend);
 
@@ -506,6 +578,10 @@ protected:
   int ClassicAOSamples = 256;
   double ClassicAOMaxDistance = 0.0;
   double ViewUp[3] = { 0.0, 1.0, 0.0 };
+  int ShadeColorMap = COOL_TO_WARM;
+  bool UseShadeRange = false;
+  double ShadeRange[2] = { 0.0, 1.0 };
+  std::string ModelTextureFileName;
 
 private:
   std::vector<double> ViewpointWeights;

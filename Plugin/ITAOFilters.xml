@@ -507,6 +507,95 @@ visible cells, below 1 the rarely seen ones.
         </Documentation>
       </DoubleVectorProperty>
 
+      <!-- == Shading by the AO == -->
+      <StringVectorProperty name="ShadeArray"
+                            label="Shade Array"
+                            command="SetInputArrayToProcess"
+                            element_types="0 0 0 0 2"
+                            number_of_elements="5"
+                            default_values="0">
+        <ArrayListDomain name="array_list"
+                         attribute_type="Scalars"
+                         none_string="None">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Optional: a point or cell array of the input (for example a Temperature) to colour
+          through the Shade Color Map and multiply by the point InformationAO, into the point
+          array ShadedScalar (RGB, 0..255: colour by it with Map Scalars off). A cell array is
+          first averaged to the points, weighted by the adjacent polygons' areas (as the
+          filter's own point arrays); a vector array gives its magnitude. NaN values get the
+          colour map's NaN colour. Default None: no ShadedScalar. A missing array is reported
+          and the other arrays are still computed.
+        </Documentation>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="ShadeColorMap"
+                         label="Shade Color Map"
+                         command="SetShadeColorMap"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="CoolToWarm"/>
+          <Entry value="1" text="Viridis"/>
+          <Entry value="2" text="Inferno"/>
+          <Entry value="3" text="Grayscale"/>
+        </EnumerationDomain>
+        <Documentation>
+          The colour map of Shade Array: CoolToWarm (default; ParaView's preset Cool to Warm), Viridis,
+          Inferno and Grayscale (NaN colours as in those presets: yellow, red, green, red).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="UseShadeRange"
+                         label="Use Shade Range"
+                         command="SetUseShadeRange"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Off (default): the colour map spans the finite range of Shade Array over the whole
+          input. On: it spans Shade Range; values beyond it get the end colours.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ShadeRange"
+                            label="Shade Range"
+                            command="SetShadeRange"
+                            number_of_elements="2"
+                            default_values="0 1">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="UseShadeRange" value="1"/>
+        </Hints>
+        <Documentation>
+          The values mapped to the two ends of the colour map when Use Shade Range is on:
+          finite, lo below hi. Default 0 1.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <StringVectorProperty name="ModelTextureFileName"
+                            label="Model Texture"
+                            command="SetModelTextureFileName"
+                            number_of_elements="1"
+                            default_values="">
+        <FileListDomain name="files"/>
+        <Hints>
+          <FileChooser extensions="png jpg jpeg tif tiff bmp"
+                       file_description="Model textures (PNG, JPEG, TIFF, BMP)"/>
+          <AcceptAnyFile/>
+        </Hints>
+        <Documentation>
+          The model's own texture (an image file) sampled at the points' texture coordinates
+          (the input's active TCoords; u to the right, v up, bilinear, repeating) and multiplied
+          by the point InformationAO, into the point array ShadedTexture (RGB, 0..255: colour
+          by it with Map Scalars off). Default empty: none. A missing or unreadable file, or an
+          input without texture coordinates, is reported and the other arrays are still
+          computed.
+        </Documentation>
+      </StringVectorProperty>
 
       <PropertyGroup label="Viewpoints">
         <Property name="ViewpointSubdivision" />
@@ -547,6 +636,14 @@ visible cells, below 1 the rarely seen ones.
         <Property name="ComputeClassicAO" />
         <Property name="ClassicAOSamples" />
         <Property name="ClassicAOMaxDistance" />
+      </PropertyGroup>
+
+      <PropertyGroup label="Shading by the AO">
+        <Property name="ShadeArray"/>
+        <Property name="ShadeColorMap"/>
+        <Property name="UseShadeRange"/>
+        <Property name="ShadeRange"/>
+        <Property name="ModelTextureFileName"/>
       </PropertyGroup>
 
       <Hints>

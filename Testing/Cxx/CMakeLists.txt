@@ -61,3 +61,5 @@ itao_filter_test(TestReliabilityExecution LABELS fast filter reliability)
 # Shading by the AO (issue 20, item 6): a scalar through a colour map, or the
 # model's texture, times the point InformationAO.
 itao_core_test(TestShadingCore)
+itao_filter_test(TestShadingFilter LABELS fast filter)
+target_link_libraries(TestShadingFilter PRIVATE ITAO::opencv)
