@@ -76,12 +76,48 @@ t.check(sorted(names) == sorted(members),
         "XML properties %r differ from the class members %r" % (sorted(names), sorted(members)))
 
 advanced_expected = {"DistanceFactor", "Projection", "PixelWeighting", "AreaEstimator", "NumberOfThreads",
-                     "VisibilityCacheSize", "ImportanceFloor", "EntropicIndex"}
+                     "VisibilityCacheSize", "ImportanceFloor", "EntropicIndex", "ViewUp"}
 grouped = set()
 for g in range(proxy.GetNumberOfPropertyGroups()):
     group = proxy.GetPropertyGroup(g)
     for j in range(group.GetNumberOfProperties()):
         grouped.add(proxy.GetPropertyName(group.GetProperty(j)))
+
+def special_default(name, prop):
+    """The default as the documentation shows it, for the properties that are not
+    one value in a range or enumeration domain: an optional input array
+    (SetInputArrayToProcess with an ArrayListDomain, "None" by default) and a
+    vector without a domain (ShadeRange, ViewUp: printed "(a, b, ...)"); None
+    for the others."""
+    arrays = prop.FindDomain("vtkSMArrayListDomain")
+    if arrays is not None:
+        none = arrays.GetNoneString()
+        t.check(none == "None", "%s: the none choice is %r" % (name, none))
+        t.check(prop.GetNumberOfElements() == 5 and prop.GetElement(4) in ("", none),
+                "%s: the default array is %r" % (name, prop.GetElement(prop.GetNumberOfElements() - 1)))
+        t.check(members[name] == "(none)", "%s: class default %r" % (name, members[name]))
+        return none
+    ranged = prop.FindDomain("vtkSMDoubleRangeDomain") or prop.FindDomain("vtkSMIntRangeDomain")
+    if prop.GetNumberOfElements() > 1 and ranged is None and members[name].startswith("("):
+        xml = [float(prop.GetElement(k)) for k in range(prop.GetNumberOfElements())]
+        printed = [float(x) for x in members[name].strip("()").split(",")]
+        t.check(xml == printed, "%s: XML default %r, class default %r" % (name, xml, printed))
+        return " ".join("%g" % x for x in xml)
+    return None
+
+
+def check_documentation_and_panel(name, prop, shown):
+    doc = prop.GetDocumentation()
+    text = " ".join(doc.GetDescription().split()) if doc else ""
+    t.check(re.search(r"\bdefault\b", text, re.I) and re.search(r"(?<![\w+-])%s(?!\w)" % re.escape(shown), text, re.I),
+            "%s: the documentation does not state the default %r" % (name, shown))
+    advanced = prop.GetPanelVisibility() == "advanced"
+    t.check(advanced == (name in advanced_expected),
+            "%s: panel_visibility %r" % (name, prop.GetPanelVisibility()))
+    t.check(name in grouped, "%s is in no property group" % name)
+    print("ok %-22s %-26s default %-8r class %-12s %s" % (
+        name, prop.GetClassName(), shown, members[name], "advanced" if advanced else ""))
+
 
 for name in names:
     prop = proxy.GetProperty(name)
@@ -90,6 +126,10 @@ for name in names:
         # A repeatable list (ViewpointWeights): empty by default, no scalar default to compare.
         t.check(prop.GetNumberOfElements() == 0, "%s: a list, empty by default" % name)
         t.check(prop.GetDocumentation() is not None, "%s: no documentation" % name)
+        continue
+    shown = special_default(name, prop)
+    if shown is not None:
+        check_documentation_and_panel(name, prop, shown)
         continue
     default = prop.GetElement(0)  # a fresh proxy holds the XML defaults
     printed_value = (members[name].split() or [""])[0]  # "512 MiB" -> "512"
