@@ -3,6 +3,7 @@
 #include "vtkInformationAmbientOcclusion.h"
 
 #include "itaoPicture.h"
+#include "itaoShading.h"
 #include "itaoTexture.h"
 #include "itaoTypes.h"
 
@@ -11,6 +12,7 @@
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -93,6 +95,13 @@ const char* Usage =
   "  --png-cells           --png shaded by the cell array (flat per cell) instead of the points\n"
   "  --png-wireframe       --png shows the triangles' edges (black on white) instead\n"
   "  --png-direction X,Y,Z --png from the viewpoint nearest this direction from the centre\n"
+  "  --shade ARRAY         colour a point (else cell) array through --colormap and multiply\n"
+  "                        by the point InformationAO: point array 'ShadedScalar' (RGB)\n"
+  "  --colormap NAME       cool-to-warm (default), viridis, inferno or grayscale\n"
+  "  --shade-range LO,HI   the values at the colour map's ends (default: the array's range)\n"
+  "  --model-texture FILE  the model's texture (PNG/JPEG) at the points' texture coordinates\n"
+  "                        times the point InformationAO: point array 'ShadedTexture' (RGB);\n"
+  "                        --png then shows ShadedScalar, else ShadedTexture\n"
   "  -q, --quiet           no progress bar and no summary\n"
   "  -h, --help            this text\n";
 
@@ -331,6 +340,8 @@ bool WriteAOPicture(vtkPolyData* mesh, vtkPolyData* viewpoints, int bestView, do
   std::vector<float> rgb(3 * np);
   vtkDataArray* tao = t->GetPointData()->GetArray(arrayName);
   const int comp = tao && tao->GetNumberOfComponents() >= 3 ? 1 : 0; // RGB or grey
+  // 8-bit colours (ShadedScalar, ShadedTexture, ColorAO) are 0..255.
+  const double scale = tao && tao->GetDataType() == VTK_UNSIGNED_CHAR ? 1.0 / 255.0 : 1.0;
   for (vtkIdType p = 0; p < np; ++p)
   {
     t->GetPoint(p, x);
@@ -338,7 +349,7 @@ bool WriteAOPicture(vtkPolyData* mesh, vtkPolyData* viewpoints, int bestView, do
     {
       const double v = (x[k] - c[k]) / radius;
       scene.Points[3 * p + k] = std::isfinite(v) ? static_cast<float>(v) : 0.0f;
-      rgb[3 * p + k] = tao ? static_cast<float>(tao->GetComponent(p, comp * k)) : 0.0f;
+      rgb[3 * p + k] = tao ? static_cast<float>(scale * tao->GetComponent(p, comp * k)) : 0.0f;
     }
   }
   vtkNew<vtkIdList> ids;
@@ -477,6 +488,141 @@ bool ReadWeights(const std::string& file, vtkInformationAmbientOcclusion* filter
 }
 
 
+/// --shade, --colormap, --shade-range and --model-texture: shading by the AO.
+struct ShadingOptions
+{
+  std::string Array;        ///< --shade: a point (else cell) array of the input
+  int ColorMap = -1;        ///< --colormap; -1: the filter's default (Cool to Warm)
+  bool HaveRange = false;   ///< --shade-range given
+  double Range[2] = { 0, 1 };
+  std::string ModelTexture; ///< --model-texture
+};
+
+/**
+ * If argv[i] is a shading option, reads it and its value into `o` (i moves
+ * on to the value) and returns 1; returns 0 if it is not one, -1 after
+ * printing why a value is bad.
+ */
+int ParseShadingOption(int& i, int argc, char* argv[], ShadingOptions& o)
+{
+  const std::string a = argv[i];
+  if (a != "--shade" && a != "--colormap" && a != "--shade-range" && a != "--model-texture")
+  {
+    return 0;
+  }
+  if (i + 1 >= argc)
+  {
+    std::cerr << "itao: " << a << " needs a value\n";
+    return -1;
+  }
+  const std::string v = argv[++i];
+  if (a == "--shade")
+  {
+    o.Array = v;
+  }
+  else if (a == "--model-texture")
+  {
+    o.ModelTexture = v;
+  }
+  else if (a == "--colormap")
+  {
+    itao::ColorMap map;
+    if (!itao::ColorMapFromName(v, map))
+    {
+      std::cerr << "itao: unknown colour map '" << v
+                << "' (cool-to-warm, viridis, inferno, grayscale)\n";
+      return -1;
+    }
+    o.ColorMap = static_cast<int>(map);
+  }
+  else
+  {
+    char* end = nullptr;
+    const char* s = v.c_str();
+    o.Range[0] = std::strtod(s, &end);
+    const bool comma = end && *end == ',';
+    if (comma)
+    {
+      o.Range[1] = std::strtod(end + 1, &end);
+    }
+    if (!comma || !end || *end || !std::isfinite(o.Range[0]) || !std::isfinite(o.Range[1]) ||
+      !(o.Range[0] < o.Range[1]))
+    {
+      std::cerr << "itao: --shade-range needs LO,HI with LO < HI, got '" << v << "'\n";
+      return -1;
+    }
+    o.HaveRange = true;
+  }
+  return 1;
+}
+
+/**
+ * Checks the shading options against the mesh that was read (the array
+ * exists, as a point or else a cell array; the texture reads; the mesh has
+ * texture coordinates) and sets them on the filter. Returns false with
+ * `error` set.
+ */
+bool ApplyShadingOptions(const ShadingOptions& o, vtkPolyData* mesh,
+  vtkInformationAmbientOcclusion* filter, std::string& error)
+{
+  if ((o.ColorMap >= 0 || o.HaveRange) && o.Array.empty())
+  {
+    error = "--colormap and --shade-range need --shade ARRAY";
+    return false;
+  }
+  if (!o.Array.empty())
+  {
+    const bool points = mesh->GetPointData()->GetAbstractArray(o.Array.c_str()) != nullptr;
+    if (!points && !mesh->GetCellData()->GetAbstractArray(o.Array.c_str()))
+    {
+      std::string names;
+      for (vtkDataSetAttributes* d :
+        { static_cast<vtkDataSetAttributes*>(mesh->GetPointData()),
+          static_cast<vtkDataSetAttributes*>(mesh->GetCellData()) })
+      {
+        for (int k = 0; k < d->GetNumberOfArrays(); ++k)
+        {
+          const char* n = d->GetArrayName(k);
+          names += std::string(names.empty() ? "" : ", ") + (n ? n : "(unnamed)");
+        }
+      }
+      error = "--shade: no point or cell array '" + o.Array + "' in the input (" +
+        (names.empty() ? std::string("it has none") : "it has " + names) + ")";
+      return false;
+    }
+    filter->SetInputArrayToProcess(0, 0, 0,
+      points ? vtkDataObject::FIELD_ASSOCIATION_POINTS : vtkDataObject::FIELD_ASSOCIATION_CELLS,
+      o.Array.c_str());
+    if (o.ColorMap >= 0)
+    {
+      filter->SetShadeColorMap(o.ColorMap);
+    }
+    if (o.HaveRange)
+    {
+      filter->UseShadeRangeOn();
+      filter->SetShadeRange(o.Range[0], o.Range[1]);
+    }
+  }
+  if (!o.ModelTexture.empty())
+  {
+    int width, height;
+    std::vector<float> image;
+    if (!itao::ReadImage(o.ModelTexture, width, height, image, error))
+    {
+      error = "--model-texture: " + error;
+      return false;
+    }
+    vtkDataArray* tc = mesh->GetPointData()->GetTCoords();
+    if (!tc || tc->GetNumberOfComponents() < 2)
+    {
+      error = "--model-texture: the input has no texture coordinates (u, v per point)";
+      return false;
+    }
+    filter->SetModelTextureFileName(o.ModelTexture.c_str());
+  }
+  return true;
+}
+
 /// A reader for the extension (all of them have SetFileName), or null.
 vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& ext, const std::string& file)
 {
@@ -532,6 +678,7 @@ int main(int argc, char* argv[])
   double pngDirection[3] = { 0, 0, 0 };
   vtkNew<vtkInformationAmbientOcclusion> filter;
   vtkSmartPointer<vtkPolyData> customPoints;
+  ShadingOptions shading;
 
   auto need = [&](int& i) -> const char* {
     if (i + 1 >= argc)
@@ -689,6 +836,13 @@ int main(int argc, char* argv[])
       filter->SetImportanceMode(modes[keyword(i, "importance",
         { "projected-area", "uniform", "best-views", "salient-views", "custom" })]);
     }
+    else if (const int shadingOption = ParseShadingOption(i, argc, argv, shading))
+    {
+      if (shadingOption < 0)
+      {
+        return 2;
+      }
+    }
     else if (!a.empty() && a[0] == '-')
     {
       std::cerr << "itao: unknown option " << a << "\n" << Usage;
@@ -760,6 +914,14 @@ int main(int argc, char* argv[])
   if (!mesh || mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() == 0)
   {
     return Fail(input + " holds no polygons (an empty mesh, or not a mesh file)");
+  }
+
+  {
+    std::string why;
+    if (!ApplyShadingOptions(shading, mesh, filter, why))
+    {
+      return Fail(why);
+    }
   }
 
   // Compute.
@@ -886,8 +1048,12 @@ int main(int argc, char* argv[])
   if (!png.empty())
   {
     const bool colour = result->GetPointData()->GetArray("ColorAOFloat") != nullptr;
-    const std::string shade =
-      !pngArray.empty() ? pngArray : (colour ? "ColorAOFloat" : "InformationAO");
+    vtkPointData* arrays = result->GetPointData();
+    const std::string shade = !pngArray.empty() ? pngArray
+      : arrays->GetArray("ShadedScalar")        ? "ShadedScalar"
+      : arrays->GetArray("ShadedTexture")       ? "ShadedTexture"
+      : colour                                  ? "ColorAOFloat"
+                                                : "InformationAO";
     vtkSmartPointer<vtkPolyData> pictured = result;
     if (pngCells || pngWireframe)
     {
