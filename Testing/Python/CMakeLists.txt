@@ -70,6 +70,13 @@ add_test(NAME TestExampleAmbientOcclusion
     --subdivision 2 --resolution 128 --size 200)
 set_tests_properties(TestExampleAmbientOcclusion PROPERTIES
   ENVIRONMENT "ITAO_PLUGIN=${plugin}" LABELS "paraview;fast" TIMEOUT 300)
+# The shading example (a scalar and a model texture times the AO): it checks
+# its own arrays and exits with an error when they are not the shaded colours.
+add_test(NAME TestExampleShading
+  COMMAND ${xvfb} ${ITAO_PVPYTHON} "${PROJECT_SOURCE_DIR}/Documentation/examples/shading_by_ao.py"
+    --output-dir "${out}/example-shading" --subdivision 2 --resolution 128 --size 200)
+set_tests_properties(TestExampleShading PROPERTIES
+  ENVIRONMENT "ITAO_PLUGIN=${plugin}" LABELS "paraview;fast" TIMEOUT 300)
 
 # The plugin inside the ParaView GUI (under Xvfb): the filter runs between two
 # GUI renders, and the GUI's pictures show the mesh.
