@@ -11,6 +11,7 @@
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkPolygon.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -334,4 +335,61 @@ TEST(ShadingFilter, ErrorsLeaveTheOtherArrays)
   }, "'/nonexistent/spot.png': no such file", "ShadedTexture");
   check([&](vtkInformationAmbientOcclusion* f) { f->SetModelTextureFileName(bad.c_str()); },
     "not a PNG, JPEG, TIFF or BMP", "ShadedTexture");
+}
+
+// A vector array gives its magnitude; in a multiblock input the range spans
+// every block (the second cup is 100 degrees hotter), so the first block's
+// colours use the whole input's range.
+TEST(ShadingFilter, MagnitudeAndCompositeRange)
+{
+  vtkSmartPointer<vtkPolyData> a = Cup(), b = Cup();
+  vtkNew<vtkPoints> moved;
+  for (vtkIdType p = 0; p < b->GetNumberOfPoints(); ++p)
+  {
+    const double* x = b->GetPoint(p);
+    moved->InsertNextPoint(x[0] + 3.0, x[1], x[2]);
+  }
+  b->SetPoints(moved);
+  for (vtkPolyData* pd : { a.Get(), b.Get() })
+  {
+    const double offset = pd == b.Get() ? 100.0 : 0.0;
+    vtkNew<vtkDoubleArray> v;
+    v->SetName("Velocity");
+    v->SetNumberOfComponents(3);
+    for (vtkIdType p = 0; p < pd->GetNumberOfPoints(); ++p)
+    {
+      const double t = 20.0 + 10.0 * pd->GetPoint(p)[2] + offset; // |(0.6 t, 0, 0.8 t)| = t
+      v->InsertNextTuple3(0.6 * t, 0.0, 0.8 * t);
+    }
+    pd->GetPointData()->AddArray(v);
+  }
+  vtkNew<vtkMultiBlockDataSet> mb;
+  mb->SetBlock(0, a);
+  mb->SetBlock(1, b);
+  auto f = itaotest::MakeFilter(vtkInformationAmbientOcclusion::EMBREE, 1, 64);
+  f->SetInputData(mb);
+  f->SetShadeColorMap(vtkInformationAmbientOcclusion::GRAYSCALE);
+  f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
+  Errors errors(f);
+  f->Update();
+  ASSERT_TRUE(errors.Texts.empty()) << errors.Texts[0];
+  auto* out = vtkMultiBlockDataSet::SafeDownCast(f->GetOutputDataObject(0));
+  ASSERT_NE(out, nullptr);
+  for (unsigned int block = 0; block < 2; ++block)
+  {
+    vtkPolyData* pd = vtkPolyData::SafeDownCast(out->GetBlock(block));
+    ASSERT_NE(pd, nullptr);
+    const std::vector<double> ao = itaotest::PointArray(pd, "InformationAO");
+    const double offset = block == 1 ? 100.0 : 0.0;
+    int maxDiff = 0;
+    double exact = 0;
+    CompareColors(pd, "ShadedScalar",
+      [&](vtkIdType p, int) {
+        const double t = (20.0 + 10.0 * pd->GetPoint(p)[2] + offset - 20.0) / 112.0;
+        return static_cast<int>(std::lround(255.0 * t * ao[p]));
+      },
+      maxDiff, exact);
+    EXPECT_LE(maxDiff, 1) << "block " << block; // the magnitude's rounding
+    EXPECT_GT(exact, 0.99) << "block " << block;
+  }
 }
