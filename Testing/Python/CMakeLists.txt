@@ -114,6 +114,16 @@ if (ITAO_MPIEXEC)
   endforeach ()
 endif ()
 
+# ShadedScalar under MPI: one range over all ranks.
+if (ITAO_MPIEXEC)
+  add_test(NAME TestDistributedShading
+    COMMAND ${ITAO_MPIEXEC} --allow-run-as-root --oversubscribe -np 2
+      ${ITAO_PVBATCH} "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributedShading.py"
+      --plugin "${plugin}" --data "${data}")
+  set_tests_properties(TestDistributedShading PROPERTIES LABELS "paraview;mpi" TIMEOUT 300
+    ENVIRONMENT "${common_env};OMPI_MCA_rmaps_base_oversubscribe=1")
+endif ()
+
 # The VTK module built standalone (no ParaView plugin) with find_package(VTK)
 # against the same VTK, and its itao run on a mesh.
 add_test(NAME TestStandaloneBuild
