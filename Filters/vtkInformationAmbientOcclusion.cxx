@@ -573,9 +573,13 @@ public:
   void AddShadedTexture(const std::string& fileName);
 
 private:
-  /// Point values of the shade array on block `b` (see the header): false with `error` set.
+  /**
+   * Point values of the shade array on block `b` (see the header), and the
+   * finite range of the array's own values (`finite`: it has one). False with
+   * `error` set.
+   */
   bool PointValues(const Block& b, const std::string& name, int association,
-    std::vector<double>& values, double range[2], std::string& error) const;
+    std::vector<double>& values, double range[2], bool& finite, std::string& error) const;
   /// The point InformationAO of a block's output (0 where it has none).
   static std::vector<float> PointAO(vtkPolyData* output);
   /// The finite range over every MPI rank (all ranks call it, whatever their state).
@@ -613,7 +617,7 @@ void ShadingWriter::AddColors(
 }
 
 bool ShadingWriter::PointValues(const Block& b, const std::string& name, int association,
-  std::vector<double>& values, double range[2], std::string& error) const
+  std::vector<double>& values, double range[2], bool& finite, std::string& error) const
 {
   const bool cells = association == vtkDataObject::FIELD_ASSOCIATION_CELLS ||
     (association == vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS &&
@@ -642,7 +646,7 @@ bool ShadingWriter::PointValues(const Block& b, const std::string& name, int ass
     }
     raw[i] = nc == 1 ? array->GetComponent(i, 0) : std::sqrt(sum);
   }
-  itao::FiniteRange(raw, range[0], range[1]);
+  finite = itao::FiniteRange(raw, range[0], range[1]);
   values = cells ? CellToPoint(b.Input, raw, b.Surface.CellArea) : std::move(raw);
   return true;
 }
@@ -680,9 +684,9 @@ void ShadingWriter::AddShadedScalar(vtkInformation* info)
   for (std::size_t i = 0; i < this->Blocks.size() && ok; ++i)
   {
     double r[2] = { 0.0, 0.0 };
-    r[0] = std::numeric_limits<double>::quiet_NaN();
-    ok = this->PointValues(this->Blocks[i], name, association, values[i], r, error);
-    if (ok && std::isfinite(r[0]))
+    bool finite = false;
+    ok = this->PointValues(this->Blocks[i], name, association, values[i], r, finite, error);
+    if (ok && finite)
     {
       range[0] = any ? std::min(range[0], r[0]) : r[0];
       range[1] = any ? std::max(range[1], r[1]) : r[1];
