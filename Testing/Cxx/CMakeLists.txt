@@ -60,6 +60,12 @@ itao_filter_test(TestGeneralizedMI LABELS fast filter)
 itao_filter_test(TestReliabilityInput LABELS fast filter reliability)
 itao_filter_test(TestReliabilityExecution LABELS fast filter reliability)
 
+# Any data set in (issue 20): grids are replaced by their outer surface.
+itao_filter_test(TestFilterAnyDataSet LABELS fast filter)
+target_link_libraries(TestFilterAnyDataSet PRIVATE VTK::FiltersGeometry)
+itao_filter_test(TestCLIDataSets LABELS fast cli)
+target_link_libraries(TestCLIDataSets PRIVATE VTK::FiltersGeometry)
+
 # Shading by the AO (issue 20, item 6): a scalar through a colour map, or the
 # model's texture, times the point InformationAO.
 itao_core_test(TestShadingCore)

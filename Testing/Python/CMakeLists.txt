@@ -28,6 +28,7 @@ function(itao_paraview_test name interpreter script)
 endfunction()
 
 itao_paraview_test(TestPluginProxy ${ITAO_PVPYTHON} TestPluginProxy.py)
+itao_paraview_test(TestPluginAnyDataSet ${ITAO_PVPYTHON} TestPluginAnyDataSet.py)
 itao_paraview_test(TestPluginPipelinePvpython ${ITAO_PVPYTHON} TestPluginPipeline.py
   --reference "${CMAKE_CURRENT_BINARY_DIR}/cup-reference.vtp")
 # pvbatch runs headless without X as long as nothing renders.
@@ -62,6 +63,12 @@ set_tests_properties(TestInstalledPlugin PROPERTIES
   FIXTURES_REQUIRED itao_installed LABELS "paraview;install"
   ENVIRONMENT "${common_env};PV_PLUGIN_PATH=${prefix}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/ITAO"
   RESOURCE_LOCK itao_install_prefix)
+
+# Every picture of the docs is made by Documentation/make_images.sh.
+find_program(ITAO_PYTHON3 python3 REQUIRED)
+add_test(NAME TestDocumentation
+  COMMAND ${ITAO_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/TestDocumentation.py" --root "${PROJECT_SOURCE_DIR}")
+set_tests_properties(TestDocumentation PROPERTIES LABELS "fast;docs")
 
 # The pvpython example of the documentation runs as a user would run it.
 add_test(NAME TestExampleAmbientOcclusion
@@ -107,7 +114,7 @@ if (ITAO_MPIEXEC)
         --plugin "${plugin}" --data "${data}" --output "${out}/TestDistributed${np}"
         --reference "${CMAKE_CURRENT_BINARY_DIR}/cup-distributed-reference.vtp"
         --reference-views "${CMAKE_CURRENT_BINARY_DIR}/cup-distributed-reference-views.vtp"
-        --partitions ${partitions})
+        --partitions ${partitions} --itao "$<TARGET_FILE:itao>")
     set_tests_properties(TestDistributed${np}Ranks PROPERTIES
       FIXTURES_REQUIRED itao_distributed_reference LABELS "paraview;mpi" TIMEOUT 300
       ENVIRONMENT "${common_env};OMPI_MCA_rmaps_base_oversubscribe=1")
