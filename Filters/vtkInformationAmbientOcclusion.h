@@ -521,7 +521,8 @@ public:
   /**
    * The range of the scalar mapped onto the colour map: off (default), the
    * array's finite range over the whole input (every block, every MPI rank;
-   * of the cell values for a cell array); on, ShadeRange (default 0, 1; any
+   * of the cell values for a cell array; for a data set that is not
+   * polydata, of its outer surface's values); on, ShadeRange (default 0, 1; any
    * finite lo < hi, else an error and no `ShadedScalar`). Values beyond the
    * range get the end colours. A constant array (empty range) gets the middle
    * colour.

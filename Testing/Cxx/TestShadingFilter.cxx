@@ -3,6 +3,7 @@
 // ShadeRange, ShadedTexture = texel x AO at known texture coordinates, and
 // the errors (missing array, missing texture coordinates, unreadable image)
 // that leave the other arrays computed.
+#include "ITAOTestCupGrid.h"
 #include "ITAOTestUtilities.h"
 
 #include "itaoShading.h"
@@ -83,6 +84,30 @@ vtkSmartPointer<vtkInformationAmbientOcclusion> Filter(vtkPolyData* input)
   auto f = itaotest::MakeFilter(vtkInformationAmbientOcclusion::EMBREE, 1, 64);
   f->SetInputData(input);
   return f;
+}
+
+/// The area-weighted average at every point of the adjacent cells' values.
+std::vector<double> AreaWeighted(vtkPolyData* pd, const std::vector<double>& cell)
+{
+  std::vector<double> sum(pd->GetNumberOfPoints(), 0.0), weight(pd->GetNumberOfPoints(), 0.0);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+  {
+    pd->GetCellPoints(c, ids);
+    double normal[3];
+    const double area =
+      vtkPolygon::ComputeArea(pd->GetPoints(), ids->GetNumberOfIds(), ids->GetPointer(0), normal);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      sum[ids->GetId(k)] += area * cell[c];
+      weight[ids->GetId(k)] += area;
+    }
+  }
+  for (std::size_t p = 0; p < sum.size(); ++p)
+  {
+    sum[p] /= weight[p];
+  }
+  return sum;
 }
 
 /// round(255 * clamp(c * ao)) for a colour map at t.
@@ -392,4 +417,37 @@ TEST(ShadingFilter, MagnitudeAndCompositeRange)
     EXPECT_LE(maxDiff, 1) << "block " << block; // the magnitude's rounding
     EXPECT_GT(exact, 0.99) << "block " << block;
   }
+}
+
+// Any data set in: a grid of voxels is replaced by its outer surface, whose
+// faces carry the grid's cell array; that array, area-weighted to the
+// surface's points, through Viridis times the AO.
+TEST(ShadingFilter, GridCellArrayShadesItsSurface)
+{
+  vtkSmartPointer<vtkUnstructuredGrid> grid = itaotest::CupGrid();
+  auto f = itaotest::MakeFilter(vtkInformationAmbientOcclusion::EMBREE, 1, 64);
+  f->SetInputData(grid);
+  f->SetShadeColorMap(vtkInformationAmbientOcclusion::VIRIDIS);
+  f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "CellTemperature");
+  Errors errors(f);
+  f->Update();
+  ASSERT_TRUE(errors.Texts.empty()) << errors.Texts[0];
+  vtkPolyData* out = vtkPolyData::SafeDownCast(f->GetOutputDataObject(0));
+  ASSERT_NE(out, nullptr);
+  ASSERT_EQ(out->GetNumberOfCells(), itaotest::CupBoundaryFaces());
+  const std::vector<double> cell = itaotest::CellArray(out, "CellTemperature");
+  ASSERT_EQ(cell.size(), static_cast<std::size_t>(out->GetNumberOfCells()));
+  const double lo = *std::min_element(cell.begin(), cell.end());
+  const double hi = *std::max_element(cell.begin(), cell.end());
+  const std::vector<double> point = AreaWeighted(out, cell);
+  const std::vector<double> ao = itaotest::PointArray(out, "InformationAO");
+  int maxDiff = 0;
+  double exact = 0;
+  CompareColors(out, "ShadedScalar",
+    [&](vtkIdType p, int k) {
+      return Expected(itao::ColorMap::Viridis, (point[p] - lo) / (hi - lo), ao[p], k);
+    },
+    maxDiff, exact);
+  EXPECT_LE(maxDiff, 1);
+  EXPECT_GT(exact, 0.99);
 }
