@@ -22,6 +22,9 @@
 # image: figure3-bunny.png
 # image: entropic-index-cup.png
 # image: entropic-index-cup-clip5.png
+# image: teapot-temperature-ao.png
+# image: spot-texture.png
+# image: spot-texture-ao.png
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD=$(cd "${1:-$ROOT/build}" && pwd)
@@ -48,4 +51,7 @@ step "Figure 7 (Importance.md)"
 pvpython "$EX/importance_figure7.py" --itao "$ITAO"
 step "Figure 3 and the entropic index (GeneralizedAndClassicAO.md)"
 pvpython "$EX/generalized_and_classic_ao.py" --itao "$ITAO"
+step "a scalar and a model texture shaded by the AO (UserGuide.md)"
+ITAO_PLUGIN=$PLUGIN bash "$ROOT/Testing/Python/run_under_xvfb.sh" pvpython "$EX/shading_by_ao.py" \
+  --output-dir "$OUT"
 echo "wrote the pictures of $OUT"

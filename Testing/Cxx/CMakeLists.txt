@@ -65,3 +65,11 @@ itao_filter_test(TestFilterAnyDataSet LABELS fast filter)
 target_link_libraries(TestFilterAnyDataSet PRIVATE VTK::FiltersGeometry)
 itao_filter_test(TestCLIDataSets LABELS fast cli)
 target_link_libraries(TestCLIDataSets PRIVATE VTK::FiltersGeometry)
+
+# Shading by the AO (issue 20, item 6): a scalar through a colour map, or the
+# model's texture, times the point InformationAO.
+itao_core_test(TestShadingCore)
+itao_filter_test(TestShadingFilter LABELS fast filter)
+target_link_libraries(TestShadingFilter PRIVATE ITAO::opencv)
+itao_filter_test(TestShadingCLI LABELS fast cli)
+target_link_libraries(TestShadingCLI PRIVATE ITAO::opencv)

@@ -81,6 +81,13 @@ add_test(NAME TestExampleAmbientOcclusion
     --subdivision 2 --resolution 128 --size 200)
 set_tests_properties(TestExampleAmbientOcclusion PROPERTIES
   ENVIRONMENT "ITAO_PLUGIN=${plugin}" LABELS "paraview;fast" TIMEOUT 300)
+# The shading example (a scalar and a model texture times the AO): it checks
+# its own arrays and exits with an error when they are not the shaded colours.
+add_test(NAME TestExampleShading
+  COMMAND ${xvfb} ${ITAO_PVPYTHON} "${PROJECT_SOURCE_DIR}/Documentation/examples/shading_by_ao.py"
+    --output-dir "${out}/example-shading" --subdivision 2 --resolution 128 --size 200)
+set_tests_properties(TestExampleShading PROPERTIES
+  ENVIRONMENT "ITAO_PLUGIN=${plugin}" LABELS "paraview;fast" TIMEOUT 300)
 
 # The plugin inside the ParaView GUI (under Xvfb): the filter runs between two
 # GUI renders, and the GUI's pictures show the mesh.
@@ -126,6 +133,16 @@ if (ITAO_MPIEXEC)
       FIXTURES_REQUIRED itao_distributed_reference LABELS "paraview;mpi" TIMEOUT 300
       ENVIRONMENT "${common_env};OMPI_MCA_rmaps_base_oversubscribe=1")
   endforeach ()
+endif ()
+
+# ShadedScalar under MPI: one range over all ranks.
+if (ITAO_MPIEXEC)
+  add_test(NAME TestDistributedShading
+    COMMAND ${ITAO_MPIEXEC} --allow-run-as-root --oversubscribe -np 2
+      ${ITAO_PVBATCH} "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributedShading.py"
+      --plugin "${plugin}" --data "${data}")
+  set_tests_properties(TestDistributedShading PROPERTIES LABELS "paraview;mpi" TIMEOUT 300
+    ENVIRONMENT "${common_env};OMPI_MCA_rmaps_base_oversubscribe=1")
 endif ()
 
 # The VTK module built standalone (no ParaView plugin) with find_package(VTK)

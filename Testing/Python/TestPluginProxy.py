@@ -89,6 +89,34 @@ for g in range(proxy.GetNumberOfPropertyGroups()):
     for j in range(group.GetNumberOfProperties()):
         grouped.add(proxy.GetPropertyName(group.GetProperty(j)))
 
+def optional_array_default(name, prop):
+    """For an optional input array (SetInputArrayToProcess with an
+    ArrayListDomain, "None" by default: ShadeArray) the default as the
+    documentation shows it; None for the other properties."""
+    arrays = prop.FindDomain("vtkSMArrayListDomain")
+    if arrays is None:
+        return None
+    none = arrays.GetNoneString()
+    t.check(none == "None", "%s: the none choice is %r" % (name, none))
+    t.check(prop.GetNumberOfElements() == 5 and prop.GetElement(4) in ("", none),
+            "%s: the default array is %r" % (name, prop.GetElement(prop.GetNumberOfElements() - 1)))
+    t.check(members[name] == "(none)", "%s: class default %r" % (name, members[name]))
+    return none
+
+
+def check_documentation_and_panel(name, prop, shown):
+    doc = prop.GetDocumentation()
+    text = " ".join(doc.GetDescription().split()) if doc else ""
+    t.check(re.search(r"\bdefault\b", text, re.I) and re.search(r"(?<![\w+-])%s(?!\w)" % re.escape(shown), text, re.I),
+            "%s: the documentation does not state the default %r" % (name, shown))
+    advanced = prop.GetPanelVisibility() == "advanced"
+    t.check(advanced == (name in advanced_expected),
+            "%s: panel_visibility %r" % (name, prop.GetPanelVisibility()))
+    t.check(name in grouped, "%s is in no property group" % name)
+    print("ok %-22s %-26s default %-8r class %-12s %s" % (
+        name, prop.GetClassName(), shown, members[name], "advanced" if advanced else ""))
+
+
 for name in names:
     prop = proxy.GetProperty(name)
     cls = prop.GetClassName()
@@ -96,6 +124,10 @@ for name in names:
         # A repeatable list (ViewpointWeights): empty by default, no scalar default to compare.
         t.check(prop.GetNumberOfElements() == 0, "%s: a list, empty by default" % name)
         t.check(prop.GetDocumentation() is not None, "%s: no documentation" % name)
+        continue
+    shown = optional_array_default(name, prop)
+    if shown is not None:
+        check_documentation_and_panel(name, prop, shown)
         continue
     if prop.GetNumberOfElements() > 1:
         # A vector (ViewUp): every element against the class's "(x, y, z)"; no
