@@ -6,7 +6,8 @@
 Panels, left to right: the Stanford bunny shaded by InformationAO, the same by
 ClassicAO (ray-traced, for comparison), Spot's colour AO from a sunset palette
 on the viewpoint sphere, and the teapot coloured by a synthetic Temperature
-shaded by InformationAO. Every panel comes from the default picture of `itao`
+(the one of shading_by_ao.py, written to a .vtp first) through Cool to Warm and
+shaded by InformationAO (`itao --shade`). Every panel comes from the default picture of `itao`
 (the lowest-VMI view 10 to 50 degrees above the horizon, +Y up) and the strip
 is assembled with VTK's image classes into Documentation/images/readme.png.
 Options: --size (panel side, 360), --output.
@@ -20,6 +21,29 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 
 
+def hot_teapot(tmp):
+    """Data/teapot.obj with a point array Temperature = 95 - 22 y + 3 x, as a .vtp."""
+    from vtkmodules.vtkIOGeometry import vtkOBJReader
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+    r = vtkOBJReader()
+    r.SetFileName(os.path.join(ROOT, "Data", "teapot.obj"))
+    r.Update()
+    mesh = r.GetOutput()
+    t = vtkDoubleArray()
+    t.SetName("Temperature")
+    for i in range(mesh.GetNumberOfPoints()):
+        x, y, _ = mesh.GetPoint(i)
+        t.InsertNextValue(95 - 22 * y + 3 * x)
+    mesh.GetPointData().AddArray(t)
+    path = os.path.join(tmp, "teapot-temperature.vtp")
+    w = vtkXMLPolyDataWriter()
+    w.SetFileName(path)
+    w.SetInputData(mesh)
+    w.Write()
+    return path
+
+
 def panels(tmp):
     """(name, itao arguments) of each panel."""
     data = os.path.join(ROOT, "Data")
@@ -30,6 +54,8 @@ def panels(tmp):
                               "--png-array", "ClassicAO"]),
         ("spot-color-ao", [os.path.join(data, "spot.obj"), "--texture", sunset,
                            "--texture-up", "+y"]),
+        ("teapot-temperature", [hot_teapot(tmp), "--shade", "Temperature",
+                                "--colormap", "cool-to-warm"]),
     ]
 
 
@@ -62,7 +88,7 @@ def strip(pictures, output):
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--itao", default=os.path.join(ROOT, "build", "bin", "itao"))
-    p.add_argument("--size", type=int, default=360)
+    p.add_argument("--size", type=int, default=300)
     p.add_argument("--output", default=os.path.join(ROOT, "Documentation", "images", "readme.png"))
     a = p.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
