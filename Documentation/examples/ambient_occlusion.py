@@ -6,8 +6,8 @@
 
 Defaults: Data/spot.obj, spot-ao.vtp, spot-ao.png. Applies the filter
 Information Ambient Occlusion, prints a summary, saves the result as VTP and a
-screenshot of the mesh coloured by the point InformationAO (grey), seen from
-the best viewpoint (the lowest VMI). The screenshot needs an X display
+screenshot of the mesh coloured by the point InformationAO (grey), upright and
+seen from its PictureViewpoint (the lowest-VMI view above the horizon). The screenshot needs an X display
 (Debian's ParaView renders through X; xvfb-run gives one); without one, pass
 --no-picture (pvbatch works too).
 
@@ -68,13 +68,14 @@ views = sm.Fetch(ao, idx=1)
 fd = out.GetFieldData()
 mi = fd.GetArray("MutualInformation").GetValue(0)
 best = int(fd.GetArray("BestViewpoint").GetValue(0))
+picture = int(fd.GetArray("PictureViewpoint").GetValue(0))
 lo, hi = out.GetPointData().GetArray("InformationAO").GetRange()
 vmi = views.GetPointData().GetArray("VMI")
 print("%s: %d cells, %d viewpoints, %s, I(V,O) = %.6f bits" % (
     os.path.basename(args.mesh), out.GetNumberOfCells(), views.GetNumberOfPoints(),
     fd.GetAbstractArray("Backend").GetValue(0), mi))
-print("point InformationAO in [%.3f, %.3f]; best viewpoint %d (VMI %.4f bits)" % (
-    lo, hi, best, vmi.GetValue(best)))
+print("point InformationAO in [%.3f, %.3f]; best viewpoint %d (VMI %.4f bits), picture from %d" % (
+    lo, hi, best, vmi.GetValue(best), picture))
 print("plugin: %s" % where)
 
 for f in (args.output, args.picture):
@@ -91,19 +92,11 @@ if not args.no_picture:
     view.Background = [1.0, 1.0, 1.0]
     if hasattr(view, "UseColorPaletteForBackground"):
         view.UseColorPaletteForBackground = 0
-    rep = Show(OutputPort(ao, 0), view)  # a surface coloured by point InformationAO
-    rep.Ambient, rep.Diffuse, rep.Specular = 1.0, 0.0, 0.0  # the AO alone, no lighting
-    lut = GetColorTransferFunction("InformationAO")
-    lut.ApplyPreset("Grayscale", True)
-    lut.RescaleTransferFunction(0.0, 1.0)
-    # Look from the best viewpoint (its direction from the bounding-sphere centre).
-    b = out.GetBounds()
-    centre = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
-    d = views.GetPoint(best)
-    view.CameraFocalPoint = centre
-    view.CameraPosition = [centre[i] + d[i] for i in range(3)]
-    view.CameraViewUp = [0, 1, 0] if abs(d[1]) < 0.9 * sum(x * x for x in d) ** 0.5 else [0, 0, 1]
-    view.ResetCamera()
+    Show(OutputPort(ao, 0), view)  # grey point InformationAO, mostly ambient light (the plugin's defaults)
+    # The camera at the picture viewpoint: the lowest-VMI view above the
+    # horizon of ViewUp, upright (the plugin's Python module).
+    import itao
+    itao.camera_at_viewpoint(ao, view, which="picture")
     SaveScreenshot(args.picture, view, ImageResolution=[args.size, args.size],
                    TransparentBackground=0)
     if not os.path.isfile(args.picture):
