@@ -17,6 +17,8 @@ itao_core_test(TestImportanceCore)
 itao_core_test(TestDistributedCore)
 itao_core_test(TestCellOrderCore)
 itao_core_test(TestWeld)
+itao_core_test(TestAtomicFile)
+set_tests_properties(TestAtomicFile PROPERTIES LABELS "fast;core;reliability")
 
 # Tests of the VTK filter and the itao program.
 function(itao_filter_test name)
