@@ -47,6 +47,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <new>
 #include <string>
 #include <unordered_set>
 #include <utility>
@@ -56,6 +57,25 @@ vtkStandardNewMacro(vtkInformationAmbientOcclusion);
 
 namespace
 {
+
+/**
+ * Calls `step` (which returns false with `error` set on failure); a
+ * std::bad_alloc thrown inside it becomes false with `error` saying that
+ * `what` ran out of memory, instead of ending the application.
+ */
+template <typename Step>
+bool WithoutBadAlloc(const char* what, std::string& error, Step&& step)
+{
+  try
+  {
+    return step();
+  }
+  catch (const std::bad_alloc&)
+  {
+    error = std::string(what) + " ran out of memory";
+    return false;
+  }
+}
 
 /// Triangles of the input in original (double) coordinates, before normalisation.
 struct SurfaceBuilder
@@ -1128,6 +1148,11 @@ int vtkInformationAmbientOcclusion::RequestData(
   }
 
   std::size_t numberOfTriangles = scene.TriCell.size();
+  if (surfaceCells > 0 && numberOfTriangles == 0)
+  {
+    vtkWarningMacro("Every polygon has zero area (collinear or coincident points, or coordinates "
+                    "too large for an area): nothing to occlude.");
+  }
   double centre[3] = { 0, 0, 0 }, radius = 1.0;
   if (numberOfTriangles > 0 && !BoundingSphere(scene.Points, scene.Tris, centre, radius))
   {
@@ -1237,9 +1262,11 @@ int vtkInformationAmbientOcclusion::RequestData(
       // Colour AO: c(v) from the texture at every viewpoint direction.
       itao::EnvironmentTexture texture;
       std::string textureError;
-      if (texture.Load(this->ColorTextureFileName,
-            static_cast<itao::TextureMapping>(this->TextureMapping), this->TextureUpAxis,
-            textureError))
+      if (WithoutBadAlloc("loading the texture", textureError, [&] {
+            return texture.Load(this->ColorTextureFileName,
+              static_cast<itao::TextureMapping>(this->TextureMapping), this->TextureUpAxis,
+              textureError);
+          }))
       {
         std::vector<double> dirs;
         std::vector<uint32_t> sphereTris;
@@ -1299,8 +1326,10 @@ int vtkInformationAmbientOcclusion::RequestData(
       // Under MPI every rank must reach every all-reduce: no abort mid-run.
       return ranks > 1 || !this->CheckAbort();
     };
-    if (!itao::RunAmbientOcclusion(in, opt, primary, secondary, progress, result,
-          secondary ? &second : nullptr, secondary ? &stats : nullptr, aborted, error))
+    if (!WithoutBadAlloc("The visibility and information computation", error, [&] {
+          return itao::RunAmbientOcclusion(in, opt, primary, secondary, progress, result,
+            secondary ? &second : nullptr, secondary ? &stats : nullptr, aborted, error);
+        }))
     {
       if (aborted)
       {
@@ -1311,6 +1340,11 @@ int vtkInformationAmbientOcclusion::RequestData(
       return 1;
     }
     computed = true;
+    if (std::none_of(result.VisibleArea.begin(), result.VisibleArea.end(),
+          [](double a) { return a > 0.0; }))
+    {
+      vtkWarningMacro("No viewpoint sees any cell of the mesh: PMI is NaN everywhere.");
+    }
     this->SetupTime = result.SetupSeconds;
     this->VisibilityTime = result.VisibilitySeconds;
     this->ChannelTime = result.ChannelSeconds;
@@ -1326,8 +1360,10 @@ int vtkInformationAmbientOcclusion::RequestData(
       classic.MaxDistance = this->ClassicAOMaxDistance / radius;
       classic.NumberOfThreads = this->NumberOfThreads;
       std::string classicError;
-      if (!itao::ComputeClassicAO(in.Triangles, in.TriangleCell, in.NumberOfCells, classic,
-            classicAO, classicError, [this](double) { return !this->CheckAbort(); }))
+      if (!WithoutBadAlloc("ClassicAO", classicError, [&] {
+            return itao::ComputeClassicAO(in.Triangles, in.TriangleCell, in.NumberOfCells,
+              classic, classicAO, classicError, [this](double) { return !this->CheckAbort(); });
+          }))
       {
         classicAO.clear();
         if (this->CheckAbort())

@@ -94,8 +94,40 @@
 #include "ITAOFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <cmath>  // for std::isnan in vtkITAOSetClampMacro
 #include <string> // for ColorTextureFileName
 #include <vector> // for the custom viewpoint weights
+
+/**
+ * vtkSetClampMacro that never clamps in silence: a NaN is refused (an error,
+ * the value is kept: NaN compares false with both bounds and would pass
+ * vtkSetClampMacro's clamp), a value outside [min, max] is clamped with a
+ * warning that says so. Defines Get<name>MinValue/MaxValue like
+ * vtkSetClampMacro, so that each range is written once.
+ */
+#define vtkITAOSetClampMacro(name, type, min, max)                                                 \
+  virtual void Set##name(type _arg)                                                                \
+  {                                                                                                \
+    if (std::isnan(static_cast<double>(_arg)))                                                     \
+    {                                                                                              \
+      vtkErrorMacro(<< #name " must be a number in " << (min) << ".." << (max)                     \
+                    << ", got NaN; it stays " << this->name << ".");                               \
+      return;                                                                                      \
+    }                                                                                              \
+    const type _value = _arg < (min) ? (min) : (_arg > (max) ? (max) : _arg);                      \
+    if (_value != _arg)                                                                            \
+    {                                                                                              \
+      vtkWarningMacro(<< #name " " << _arg << " is outside " << (min) << ".." << (max)             \
+                      << ": clamped to " << _value << ".");                                        \
+    }                                                                                              \
+    if (this->name != _value)                                                                      \
+    {                                                                                              \
+      this->name = _value;                                                                         \
+      this->Modified();                                                                            \
+    }                                                                                              \
+  }                                                                                                \
+  virtual type Get##name##MinValue() { return (min); }                                             \
+  virtual type Get##name##MaxValue() { return (max); }
 
 class ITAOFILTERS_EXPORT vtkInformationAmbientOcclusion : public vtkPolyDataAlgorithm
 {
@@ -140,7 +172,7 @@ public:
    * Icosphere subdivision level of the viewpoint sphere: 0..5 gives 12, 42,
    * 162, 642, 2562, 10242 viewpoints. Default 3 (642, as in the paper).
    */
-  vtkSetClampMacro(ViewpointSubdivision, int, 0, 5);
+  vtkITAOSetClampMacro(ViewpointSubdivision, int, 0, 5);
   vtkGetMacro(ViewpointSubdivision, int);
   ///@}
 
@@ -150,13 +182,13 @@ public:
    * Range 1.001..1000, default 3. Every camera looks at the centre with a
    * frustum that just contains the bounding sphere.
    */
-  vtkSetClampMacro(DistanceFactor, double, 1.001, 1000.0);
+  vtkITAOSetClampMacro(DistanceFactor, double, 1.001, 1000.0);
   vtkGetMacro(DistanceFactor, double);
   ///@}
 
   ///@{
   /** Perspective (default) or Orthographic cameras. */
-  vtkSetClampMacro(Projection, int, PERSPECTIVE, ORTHOGRAPHIC);
+  vtkITAOSetClampMacro(Projection, int, PERSPECTIVE, ORTHOGRAPHIC);
   vtkGetMacro(Projection, int);
   void SetProjectionToPerspective() { this->SetProjection(PERSPECTIVE); }
   void SetProjectionToOrthographic() { this->SetProjection(ORTHOGRAPHIC); }
@@ -170,7 +202,7 @@ public:
    * (512 and more) for meshes whose cells are smaller than a pixel. Above the
    * GL renderbuffer limit the OSMesa backend renders in tiles.
    */
-  vtkSetClampMacro(Resolution, int, 16, 4096);
+  vtkITAOSetClampMacro(Resolution, int, 16, 4096);
   vtkGetMacro(Resolution, int);
   ///@}
 
@@ -181,7 +213,7 @@ public:
    * of directions; orthographic pixels all weigh the same) or PixelCount
    * (every pixel 1, as the paper's implementation counted).
    */
-  vtkSetClampMacro(PixelWeighting, int, SOLID_ANGLE, PIXEL_COUNT);
+  vtkITAOSetClampMacro(PixelWeighting, int, SOLID_ANGLE, PIXEL_COUNT);
   vtkGetMacro(PixelWeighting, int);
   ///@}
 
@@ -198,7 +230,7 @@ public:
    *   method). Cells smaller than a pixel are hit in a random subset of the
    *   views, which biases their PMI upwards unless Resolution is high.
    */
-  vtkSetClampMacro(AreaEstimator, int, PIXELS, ANALYTIC);
+  vtkITAOSetClampMacro(AreaEstimator, int, PIXELS, ANALYTIC);
   vtkGetMacro(AreaEstimator, int);
   void SetAreaEstimatorToPixels() { this->SetAreaEstimator(PIXELS); }
   void SetAreaEstimatorToAnalytic() { this->SetAreaEstimator(ANALYTIC); }
@@ -217,13 +249,13 @@ public:
    * the projected area of the whole object), Uniform, BestViews,
    * SalientViews, Custom.
    */
-  vtkSetClampMacro(ImportanceMode, int, PROJECTED_AREA, CUSTOM);
+  vtkITAOSetClampMacro(ImportanceMode, int, PROJECTED_AREA, CUSTOM);
   vtkGetMacro(ImportanceMode, int);
   ///@}
 
   ///@{
   /** Views selected by BestViews/SalientViews, 1..64, default 4. */
-  vtkSetClampMacro(NumberOfBestViews, int, 1, 64);
+  vtkITAOSetClampMacro(NumberOfBestViews, int, 1, 64);
   vtkGetMacro(NumberOfBestViews, int);
   ///@}
 
@@ -234,7 +266,7 @@ public:
    * selected views share the rest equally. "Almost all importance on the
    * best view" then holds at any number of viewpoints.
    */
-  vtkSetClampMacro(ImportanceFloor, double, 0.0, 1.0);
+  vtkITAOSetClampMacro(ImportanceFloor, double, 0.0, 1.0);
   vtkGetMacro(ImportanceFloor, double);
   ///@}
 
@@ -245,7 +277,7 @@ public:
    * I(v_hat, O) <= ViewSelectionThreshold x I(V, O) (the paper's reference
    * method), 0..1, default 0 (off: always NumberOfBestViews views).
    */
-  vtkSetClampMacro(ViewSelectionThreshold, double, 0.0, 1.0);
+  vtkITAOSetClampMacro(ViewSelectionThreshold, double, 0.0, 1.0);
   vtkGetMacro(ViewSelectionThreshold, double);
   ///@}
 
@@ -255,7 +287,7 @@ public:
    * before the PMI is normalised to InformationAO (and ColorAO), 0..49,
    * default 1. 0 is the paper's plain min-max normalisation.
    */
-  vtkSetClampMacro(NormalizationClip, double, 0.0, 49.0);
+  vtkITAOSetClampMacro(NormalizationClip, double, 0.0, 49.0);
   vtkGetMacro(NormalizationClip, double);
   ///@}
 
@@ -266,7 +298,7 @@ public:
    * `GeneralizedVMI` and the field `GeneralizedMutualInformation` are added,
    * and `InformationAO` is computed from the generalised measure.
    */
-  vtkSetClampMacro(EntropicIndex, double, 0.1, 3.0);
+  vtkITAOSetClampMacro(EntropicIndex, double, 0.1, 3.0);
   vtkGetMacro(EntropicIndex, double);
   ///@}
 
@@ -276,7 +308,7 @@ public:
    * EGL (3: GPU through EGL, same ids as OSMesa under Mesa's software EGL).
    * Range 0..3.
    */
-  vtkSetClampMacro(Backend, int, OSMESA, EGL);
+  vtkITAOSetClampMacro(Backend, int, OSMESA, EGL);
   vtkGetMacro(Backend, int);
   void SetBackendToOSMesa() { this->SetBackend(OSMESA); }
   void SetBackendToEmbree() { this->SetBackend(EMBREE); }
@@ -286,7 +318,7 @@ public:
 
   ///@{
   /** Threads for the Embree backend and ClassicAO, 0 = all hardware threads (default). */
-  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkITAOSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
@@ -300,7 +332,7 @@ public:
    * samples: 1 bit per sample); past both the views are rendered again.
    * 0..65536, default 512.
    */
-  vtkSetClampMacro(VisibilityCacheSize, int, 0, 65536);
+  vtkITAOSetClampMacro(VisibilityCacheSize, int, 0, 65536);
   vtkGetMacro(VisibilityCacheSize, int);
   ///@}
 
@@ -357,7 +389,7 @@ public:
    * the height, up at the top) or CubeMap (a horizontal cross of 4 x 3
    * faces; see itaoTexture.h for the face layout and orientation).
    */
-  vtkSetClampMacro(TextureMapping, int, EQUIRECTANGULAR, CUBE_MAP);
+  vtkITAOSetClampMacro(TextureMapping, int, EQUIRECTANGULAR, CUBE_MAP);
   vtkGetMacro(TextureMapping, int);
   void SetTextureMappingToEquirectangular() { this->SetTextureMapping(EQUIRECTANGULAR); }
   void SetTextureMappingToCubeMap() { this->SetTextureMapping(CUBE_MAP); }
@@ -369,7 +401,7 @@ public:
    * equirectangular map, the top face of the cross): 0..5 = +X, -X, +Y, -Y,
    * +Z, -Z; default +Z (4).
    */
-  vtkSetClampMacro(TextureUpAxis, int, PLUS_X, MINUS_Z);
+  vtkITAOSetClampMacro(TextureUpAxis, int, PLUS_X, MINUS_Z);
   vtkGetMacro(TextureUpAxis, int);
   ///@}
   ///@{
@@ -438,7 +470,7 @@ public:
 
   ///@{
   /** Rays per cell (per hemisphere) for ClassicAO, 1..65536, default 256. */
-  vtkSetClampMacro(ClassicAOSamples, int, 1, 65536);
+  vtkITAOSetClampMacro(ClassicAOSamples, int, 1, 65536);
   vtkGetMacro(ClassicAOSamples, int);
   ///@}
 
@@ -448,7 +480,7 @@ public:
    * nothing closer counts as unoccluded (obscurances). 0 (default) = infinite;
    * range 0..1e30.
    */
-  vtkSetClampMacro(ClassicAOMaxDistance, double, 0.0, 1e30);
+  vtkITAOSetClampMacro(ClassicAOMaxDistance, double, 0.0, 1e30);
   vtkGetMacro(ClassicAOMaxDistance, double);
   ///@}
 

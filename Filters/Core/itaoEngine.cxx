@@ -399,6 +399,13 @@ public:
     }
     this->Changed.notify_all();
   }
+  /// Waits for the current job, if any, dropping what it threw (for unwinding).
+  void WaitQuietly() noexcept
+  {
+    std::unique_lock<std::mutex> lock(this->Mutex);
+    this->Changed.wait(lock, [this]() { return !this->Busy; });
+    this->Failure = nullptr;
+  }
   /// Waits for the current job, if any; rethrows what it threw.
   void Wait()
   {
@@ -929,6 +936,19 @@ bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, Visibili
         estimator.MarkBlocks(camera(first), blockSize, blocks, &pixels);
       }
     }
+    // An exception leaving here (std::bad_alloc, or thrown by a progress
+    // observer) first waits for the worker's job, which reads the buffers above.
+    struct WaitOnUnwind
+    {
+      SerialWorker& Worker;
+      ~WaitOnUnwind()
+      {
+        if (std::uncaught_exceptions() > 0)
+        {
+          this->Worker.WaitQuietly();
+        }
+      }
+    } waitOnUnwind{ processing };
     bool ok = true;
     bool pending = false; // shared: job(pendingView) is still to run
     std::size_t pendingView = 0;

@@ -61,6 +61,7 @@ itao_filter_test(TestGeneralizedMI LABELS fast filter)
 # Reliability (issue 6): awkward input, composite data, execution.
 itao_filter_test(TestReliabilityInput LABELS fast filter reliability)
 itao_filter_test(TestReliabilityExecution LABELS fast filter reliability)
+itao_filter_test(TestReliabilityProperties LABELS fast filter reliability)
 
 # Any data set in (issue 20): grids are replaced by their outer surface.
 itao_filter_test(TestFilterAnyDataSet LABELS fast filter)
