@@ -2,6 +2,7 @@
 // itao: information-theoretic ambient occlusion of a mesh, from the command line.
 #include "vtkInformationAmbientOcclusion.h"
 
+#include "itaoAtomicFile.h"
 #include "itaoPicture.h"
 #include "itaoTexture.h"
 #include "itaoTypes.h"
@@ -46,6 +47,8 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <new>
+#include <sstream>
 #include <initializer_list>
 #include <string>
 #include <sys/stat.h>
@@ -121,11 +124,30 @@ std::string Extension(const std::string& name)
   return dot == std::string::npos ? std::string() : Lower(name.substr(dot));
 }
 
+/// A VTK message without the source location VTK prefixes, on one line.
+std::string MessageText(const void* data)
+{
+  std::string text = data ? static_cast<const char*>(data) : "";
+  const auto pos = text.find("): ");
+  if (pos != std::string::npos)
+  {
+    text = text.substr(pos + 3);
+  }
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+  {
+    text.pop_back();
+  }
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  return text;
+}
+
 /// Collects the error and warning texts of VTK objects instead of printing them.
 struct MessageTrap
 {
-  std::string First;
+  std::string First;                 // the first error
+  std::vector<std::string> Warnings; // with WatchWarnings
   vtkNew<vtkCallbackCommand> Command;
+  vtkNew<vtkCallbackCommand> WarningCommand;
   MessageTrap()
   {
     this->Command->SetClientData(this);
@@ -133,24 +155,25 @@ struct MessageTrap
       auto* self = static_cast<MessageTrap*>(cd);
       if (self->First.empty() && data)
       {
-        std::string text = static_cast<const char*>(data);
-        // VTK prefixes the source location; keep the message itself.
-        const auto pos = text.find("): ");
-        if (pos != std::string::npos)
-        {
-          text = text.substr(pos + 3);
-        }
-        while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-        {
-          text.pop_back();
-        }
-        self->First = text;
+        self->First = MessageText(data);
+      }
+    });
+    this->WarningCommand->SetClientData(this);
+    this->WarningCommand->SetCallback([](vtkObject*, unsigned long, void* cd, void* data) {
+      if (data)
+      {
+        static_cast<MessageTrap*>(cd)->Warnings.push_back(MessageText(data));
       }
     });
   }
   void Watch(vtkObject* o)
   {
     o->AddObserver(vtkCommand::ErrorEvent, this->Command);
+  }
+  /// Also the warnings: they can explain a run that computed nothing.
+  void WatchWarnings(vtkObject* o)
+  {
+    o->AddObserver(vtkCommand::WarningEvent, this->WarningCommand);
   }
 };
 
@@ -160,11 +183,19 @@ int Fail(const std::string& message)
   return 1;
 }
 
-bool WritePLY(vtkPolyData* pd, const std::string& fileName, std::string& error)
+/**
+ * The .ply output in memory (binary little-endian): points with the point
+ * InformationAO as grey colour and quality; polygons as they are, strips as
+ * triangles, vertices and lines dropped. The face list's count is a uchar
+ * (what most PLY tools expect) unless a polygon has more than 255 vertices,
+ * then an int: no polygon is dropped.
+ */
+std::string EncodePLY(vtkPolyData* pd)
 {
   vtkDataArray* ao = pd->GetPointData()->GetArray("InformationAO");
-  // Faces: polygons as they are, strips as triangles; vertices and lines dropped.
-  std::vector<std::vector<vtkIdType>> faces;
+  std::vector<vtkIdType> faceIds;    // all faces' ids, one after another
+  std::vector<vtkIdType> faceSizes;
+  vtkIdType largest = 0;
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
   {
@@ -175,62 +206,66 @@ bool WritePLY(vtkPolyData* pd, const std::string& fileName, std::string& error)
     {
       for (vtkIdType k = 0; k + 2 < n; ++k)
       {
-        if (k % 2 == 0)
-        {
-          faces.push_back({ ids->GetId(k), ids->GetId(k + 1), ids->GetId(k + 2) });
-        }
-        else
-        {
-          faces.push_back({ ids->GetId(k + 1), ids->GetId(k), ids->GetId(k + 2) });
-        }
+        const bool even = k % 2 == 0;
+        faceIds.insert(faceIds.end(),
+          { ids->GetId(even ? k : k + 1), ids->GetId(even ? k + 1 : k), ids->GetId(k + 2) });
+        faceSizes.push_back(3);
       }
     }
-    else if (n >= 3 && n <= 255 &&
-      (type == VTK_TRIANGLE || type == VTK_QUAD || type == VTK_POLYGON))
+    else if (n >= 3 && (type == VTK_TRIANGLE || type == VTK_QUAD || type == VTK_POLYGON))
     {
-      faces.emplace_back(ids->GetPointer(0), ids->GetPointer(0) + n);
+      faceIds.insert(faceIds.end(), ids->GetPointer(0), ids->GetPointer(0) + n);
+      faceSizes.push_back(n);
     }
+    largest = std::max(largest, faceSizes.empty() ? 0 : faceSizes.back());
   }
-  std::ofstream out(fileName, std::ios::binary);
-  if (!out)
-  {
-    error = "cannot write " + fileName;
-    return false;
-  }
+  const bool wideCount = largest > 255;
   const vtkIdType np = pd->GetNumberOfPoints();
-  out << "ply\nformat binary_little_endian 1.0\ncomment InformationAO by itao: colour = grey AO, "
-         "quality = AO in [0,1]\n"
-      << "element vertex " << np << "\nproperty float x\nproperty float y\nproperty float z\n"
-      << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty float quality\n"
-      << "element face " << faces.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
+  std::ostringstream head;
+  head << "ply\nformat binary_little_endian 1.0\ncomment InformationAO by itao: colour = grey AO, "
+          "quality = AO in [0,1]\n"
+       << "element vertex " << np << "\nproperty float x\nproperty float y\nproperty float z\n"
+       << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty float quality\n"
+       << "element face " << faceSizes.size() << "\nproperty list " << (wideCount ? "int" : "uchar")
+       << " int vertex_indices\nend_header\n";
+  std::string out = head.str();
+  out.reserve(out.size() + 16 * np + 4 * faceIds.size() + (wideCount ? 4 : 1) * faceSizes.size());
+  auto put = [&out](const auto& value) {
+    out.append(reinterpret_cast<const char*>(&value), sizeof(value));
+  };
   for (vtkIdType p = 0; p < np; ++p)
   {
     double x[3];
     pd->GetPoint(p, x);
-    const float xf[3] = { static_cast<float>(x[0]), static_cast<float>(x[1]),
-      static_cast<float>(x[2]) };
-    const float q = ao ? static_cast<float>(ao->GetComponent(p, 0)) : 0.0f;
-    const unsigned char g =
-      static_cast<unsigned char>(std::lround(std::min(std::max(q, 0.0f), 1.0f) * 255.0f));
-    out.write(reinterpret_cast<const char*>(xf), sizeof(xf));
-    out.put(static_cast<char>(g)).put(static_cast<char>(g)).put(static_cast<char>(g));
-    out.write(reinterpret_cast<const char*>(&q), sizeof(q));
-  }
-  for (const auto& f : faces)
-  {
-    out.put(static_cast<char>(f.size()));
-    for (vtkIdType id : f)
+    for (int k = 0; k < 3; ++k)
     {
-      const int32_t i = static_cast<int32_t>(id);
-      out.write(reinterpret_cast<const char*>(&i), sizeof(i));
+      put(static_cast<float>(x[k]));
+    }
+    const float q = ao ? static_cast<float>(ao->GetComponent(p, 0)) : 0.0f;
+    const auto g =
+      static_cast<unsigned char>(std::lround(std::min(std::max(q, 0.0f), 1.0f) * 255.0f));
+    put(g);
+    put(g);
+    put(g);
+    put(q);
+  }
+  std::size_t next = 0;
+  for (vtkIdType n : faceSizes)
+  {
+    if (wideCount)
+    {
+      put(static_cast<int32_t>(n));
+    }
+    else
+    {
+      put(static_cast<unsigned char>(n));
+    }
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      put(static_cast<int32_t>(faceIds[next++]));
     }
   }
-  if (!out)
-  {
-    error = "failed writing " + fileName;
-    return false;
-  }
-  return true;
+  return out;
 }
 
 /**
@@ -375,9 +410,11 @@ bool PictureView(vtkDataObject* result, vtkPolyData* views, const std::string& n
 
 /// Renders the output mesh shaded by its point InformationAO from viewpoint
 /// `bestView`, `up` up in the image (or by another point array, grey or RGB; `toonBands` > 0: cel shaded; `wireframe`:
-/// the mesh from ExplodeTriangles drawn as its edges).
-bool WriteAOPicture(vtkPolyData* mesh, vtkPolyData* viewpoints, int bestView, double distance,
-  const double up[3], int size, const std::string& fileName, std::string& error,
+/// the mesh from ExplodeTriangles drawn as its edges), encoded in `bytes` in
+/// the format of the extension of `fileName`.
+bool RenderAOPicture(vtkPolyData* mesh, vtkPolyData* viewpoints, int bestView, double distance,
+  const double up[3], int size, const std::string& fileName, std::vector<uint8_t>& bytes,
+  std::string& error,
   const char* arrayName = "InformationAO", int toonBands = 0, bool wireframe = false)
 {
   vtkDataArray* ao = mesh->GetPointData()->GetArray(arrayName);
@@ -447,8 +484,7 @@ bool WriteAOPicture(vtkPolyData* mesh, vtkPolyData* viewpoints, int bestView, do
   {
     BarycentricToWireframe(pixels);
   }
-  return rendered &&
-    itao::WritePicture(fileName, pixels, size, size, error);
+  return rendered && itao::EncodePicture(Extension(fileName), pixels, size, size, bytes, error);
 }
 
 /**
@@ -629,9 +665,215 @@ protected:
 };
 vtkStandardNewMacro(SilentOutputWindow);
 
+/**
+ * A whole-token decimal number: no leading blank, nothing after it, finite
+ * (no nan or inf), not hexadecimal; `integer`: digits only (an optional sign),
+ * within long long.
+ */
+bool ParseNumber(const char* text, bool integer, double& value)
+{
+  if (!text || !*text || std::isspace(static_cast<unsigned char>(*text)) ||
+    std::strpbrk(text, "xX") != nullptr)
+  {
+    return false;
+  }
+  char* end = nullptr;
+  errno = 0;
+  if (integer)
+  {
+    const long long v = std::strtoll(text, &end, 10);
+    value = static_cast<double>(v);
+    return *end == 0 && errno != ERANGE;
+  }
+  value = std::strtod(text, &end);
+  return *end == 0 && std::isfinite(value);
+}
+
+/// The range of an option as the usage states it: "16..4096".
+std::string RangeText(double lo, double hi)
+{
+  std::ostringstream s;
+  s << lo << ".." << hi;
+  return s.str();
+}
+
+/// One output of the run: the option that named it and its path.
+struct OutputFile
+{
+  std::string Option;
+  std::string Path;
+};
+
+/**
+ * Before any work: an output equal to an input or to another output is a
+ * usage error (exit status 2); an output that cannot be written (missing or
+ * read-only directory, a directory, a read-only file) is an error (1).
+ * Returns 0 when all can be written.
+ */
+int CheckOutputs(const std::vector<OutputFile>& outputs, const std::vector<OutputFile>& inputs)
+{
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+  {
+    for (const OutputFile& in : inputs)
+    {
+      if (itao::SameFile(outputs[i].Path, in.Path))
+      {
+        std::cerr << "itao: " << outputs[i].Option << " " << outputs[i].Path << " is the "
+                  << in.Option << " file: it would be overwritten\n";
+        return 2;
+      }
+    }
+    for (std::size_t j = 0; j < i; ++j)
+    {
+      if (itao::SameFile(outputs[i].Path, outputs[j].Path))
+      {
+        std::cerr << "itao: " << outputs[i].Option << " and " << outputs[j].Option
+                  << " name the same file " << outputs[i].Path << "\n";
+        return 2;
+      }
+    }
+  }
+  for (const OutputFile& out : outputs)
+  {
+    std::string error;
+    if (!itao::CheckOutputPath(out.Path, error))
+    {
+      return Fail(error);
+    }
+  }
+  return 0;
+}
+
+/// The .vtp (XML, all arrays) or .vtk (legacy binary) output in memory.
+bool EncodeVTK(vtkPolyData* pd, bool xml, std::string& bytes, std::string& error)
+{
+  if (xml)
+  {
+    vtkNew<vtkXMLPolyDataWriter> w;
+    w->SetInputData(pd);
+    w->WriteToOutputStringOn();
+    if (!w->Write() || w->GetErrorCode() != 0)
+    {
+      error = "the VTK XML writer failed";
+      return false;
+    }
+    bytes = w->GetOutputString();
+    return true;
+  }
+  vtkNew<vtkPolyDataWriter> w;
+  w->SetInputData(pd);
+  w->SetFileTypeToBinary();
+  w->WriteToOutputStringOn();
+  if (!w->Write() || w->GetErrorCode() != 0)
+  {
+    error = "the VTK legacy writer failed";
+    return false;
+  }
+  bytes = w->GetOutputStdString();
+  return true;
+}
+
+/**
+ * Writes every output or none: each goes to its temporary file (AtomicFile),
+ * all are finished (flushed, synced, closed, each step checked), and only then
+ * renamed into place, one after the other. A failure before the renames
+ * leaves every target as it was.
+ */
+bool WriteOutputs(const std::vector<std::pair<std::string, std::string>>& outputs, std::string& error)
+{
+  std::vector<itao::AtomicFile> files(outputs.size());
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+  {
+    if (!files[i].Open(outputs[i].first, error) || !files[i].Write(outputs[i].second, error) ||
+      !files[i].Finish(error))
+    {
+      return false;
+    }
+  }
+  for (itao::AtomicFile& f : files)
+  {
+    if (!f.Publish(error))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Whether no viewpoint saw any cell of `result` (nothing was computed).
+bool NothingComputed(vtkPolyData* result, vtkPolyData* viewpoints)
+{
+  vtkDataArray* area = result->GetCellData()->GetArray("VisibleArea");
+  if (!area || !viewpoints || viewpoints->GetNumberOfPoints() == 0)
+  {
+    return true;
+  }
+  for (vtkIdType c = 0; c < area->GetNumberOfTuples(); ++c)
+  {
+    if (area->GetComponent(c, 0) > 0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/**
+ * --weights gives viewpoint importance: without --importance it implies
+ * --importance custom (the file is evidently meant to be used); with another
+ * --importance, a file of weights only (1 or 4 numbers a line) is refused, as
+ * its weights would be ignored, and a file with colours (7 numbers a line)
+ * gives only its colours. Returns 0, or the exit status 2 with the message.
+ */
+int ResolveWeightsImportance(vtkInformationAmbientOcclusion* filter, const std::string& weightsFile,
+  bool importanceGiven, vtkPolyData* customPoints)
+{
+  if (weightsFile.empty() ||
+    (importanceGiven && filter->GetImportanceMode() == vtkInformationAmbientOcclusion::CUSTOM))
+  {
+    return 0;
+  }
+  if (!importanceGiven)
+  {
+    filter->SetImportanceMode(vtkInformationAmbientOcclusion::CUSTOM);
+    return 0;
+  }
+  if (customPoints && customPoints->GetPointData()->GetArray("Color"))
+  {
+    return 0;
+  }
+  std::cerr << "itao: --weights " << weightsFile << " gives viewpoint importance, which only "
+            << "--importance custom uses (leave --importance out, or make it custom)\n";
+  return 2;
+}
+
+int Run(int argc, char* argv[]);
+
 } // namespace
 
+/// `std::bad_alloc` anywhere (a reader, the filter, a writer) is a clean
+/// error; the temporary output files are removed on the way out.
 int main(int argc, char* argv[])
+{
+  try
+  {
+    return Run(argc, argv);
+  }
+  catch (const std::bad_alloc&)
+  {
+    std::cerr << "itao: out of memory\n";
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "itao: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+namespace
+{
+int Run(int argc, char* argv[])
 {
   vtkNew<SilentOutputWindow> silent;
   vtkOutputWindow::SetInstance(silent);
@@ -677,18 +919,25 @@ int main(int argc, char* argv[])
     std::cerr << "itao: unknown " << what << " '" << m << "' (" << list << ")\n";
     std::exit(2);
   };
-  auto number = [&](int& i) {
+  // A number for option argv[i] within [lo, hi]: anything else is refused with
+  // the option and its range, exit status 2 (never clamped).
+  auto numberIn = [&](int& i, bool isInteger, double lo, double hi) {
     const char* name = argv[i];
     const char* s = need(i);
-    char* end = nullptr;
-    const double v = std::strtod(s, &end);
-    if (!end || *end || !std::isfinite(v))
+    double v = 0.0;
+    const bool parsed = ParseNumber(s, isInteger, v);
+    if (!parsed || v < lo || v > hi)
     {
-      std::cerr << "itao: " << name << " needs a number, got '" << s << "'\n";
+      std::cerr << "itao: " << name << " needs " << (isInteger ? "an integer" : "a number")
+                << " in " << RangeText(lo, hi) << ", got '" << s << "'\n";
       std::exit(2);
     }
     return v;
   };
+  auto real = [&](int& i, double lo, double hi) { return numberIn(i, false, lo, hi); };
+  auto integer = [&](int& i, int lo, int hi) { return static_cast<int>(numberIn(i, true, lo, hi)); };
+  bool importanceGiven = false;
+  std::string weightsFile;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -704,13 +953,16 @@ int main(int argc, char* argv[])
     else if (a == "--viewpoints")
       viewpointsFile = need(i);
     else if (a == "--png-size")
-      pngSize = std::max(16, std::min(4096, static_cast<int>(number(i))));
+      pngSize = integer(i, 16, 4096);
     else if (a == "--subdivision")
-      filter->SetViewpointSubdivision(static_cast<int>(number(i)));
+      filter->SetViewpointSubdivision(integer(i, filter->GetViewpointSubdivisionMinValue(),
+        filter->GetViewpointSubdivisionMaxValue()));
     else if (a == "--resolution")
-      filter->SetResolution(static_cast<int>(number(i)));
+      filter->SetResolution(
+        integer(i, filter->GetResolutionMinValue(), filter->GetResolutionMaxValue()));
     else if (a == "--distance")
-      filter->SetDistanceFactor(number(i));
+      filter->SetDistanceFactor(
+        real(i, filter->GetDistanceFactorMinValue(), filter->GetDistanceFactorMaxValue()));
     else if (a == "--orthographic")
       filter->SetProjectionToOrthographic();
     else if (a == "--pixel-count")
@@ -724,11 +976,14 @@ int main(int argc, char* argv[])
     else if (a == "--cull-back-faces")
       filter->CullBackFacesOn();
     else if (a == "--best-views")
-      filter->SetNumberOfBestViews(static_cast<int>(number(i)));
+      filter->SetNumberOfBestViews(integer(i, filter->GetNumberOfBestViewsMinValue(),
+        filter->GetNumberOfBestViewsMaxValue()));
     else if (a == "--importance-floor")
-      filter->SetImportanceFloor(number(i));
+      filter->SetImportanceFloor(
+        real(i, filter->GetImportanceFloorMinValue(), filter->GetImportanceFloorMaxValue()));
     else if (a == "--selection-threshold")
-      filter->SetViewSelectionThreshold(number(i));
+      filter->SetViewSelectionThreshold(real(i, filter->GetViewSelectionThresholdMinValue(),
+        filter->GetViewSelectionThresholdMaxValue()));
     else if (a == "--saliency")
       filter->ComputeSaliencyOn();
     else if (a == "--png-view")
@@ -737,24 +992,34 @@ int main(int argc, char* argv[])
     }
     else if (a == "--weights")
     {
-      const std::string file = need(i);
-      if (!ReadWeights(file, filter, customPoints))
+      weightsFile = need(i);
+      if (const std::string why = itao::InputFileProblem(weightsFile); !why.empty())
+      {
+        std::cerr << "itao: cannot read the weights file " << weightsFile << ": " << why << "\n";
+        return 2;
+      }
+      if (!ReadWeights(weightsFile, filter, customPoints))
       {
         return 2;
       }
     }
     else if (a == "--clip")
-      filter->SetNormalizationClip(number(i));
+      filter->SetNormalizationClip(
+        real(i, filter->GetNormalizationClipMinValue(), filter->GetNormalizationClipMaxValue()));
     else if (a == "--entropic-index")
-      filter->SetEntropicIndex(number(i));
+      filter->SetEntropicIndex(
+        real(i, filter->GetEntropicIndexMinValue(), filter->GetEntropicIndexMaxValue()));
     else if (a == "--threads")
-      filter->SetNumberOfThreads(static_cast<int>(number(i)));
+      filter->SetNumberOfThreads(
+        integer(i, filter->GetNumberOfThreadsMinValue(), filter->GetNumberOfThreadsMaxValue()));
     else if (a == "--classic-ao")
       filter->ComputeClassicAOOn();
     else if (a == "--classic-ao-samples")
-      filter->SetClassicAOSamples(static_cast<int>(number(i)));
+      filter->SetClassicAOSamples(integer(i, filter->GetClassicAOSamplesMinValue(),
+        filter->GetClassicAOSamplesMaxValue()));
     else if (a == "--classic-ao-max-distance")
-      filter->SetClassicAOMaxDistance(number(i));
+      filter->SetClassicAOMaxDistance(real(i, filter->GetClassicAOMaxDistanceMinValue(),
+        filter->GetClassicAOMaxDistanceMaxValue()));
     else if (a == "--png-array")
       pngArray = need(i);
     else if (a == "--png-cells")
@@ -783,7 +1048,7 @@ int main(int argc, char* argv[])
     else if (a == "--texture")
       texture = need(i);
     else if (a == "--toon")
-      toonBands = std::max(1, std::min(64, static_cast<int>(number(i))));
+      toonBands = integer(i, 1, 64);
     else if (a == "--texture-mapping")
       textureMapping = static_cast<int>(keyword(i, "texture mapping", { "equirectangular", "cubemap" }));
     else if (a == "--texture-up")
@@ -815,6 +1080,7 @@ int main(int argc, char* argv[])
         vtkInformationAmbientOcclusion::SALIENT_VIEWS, vtkInformationAmbientOcclusion::CUSTOM };
       filter->SetImportanceMode(modes[keyword(i, "importance",
         { "projected-area", "uniform", "best-views", "salient-views", "custom" })]);
+      importanceGiven = true;
     }
     else if (!a.empty() && a[0] == '-')
     {
@@ -844,12 +1110,36 @@ int main(int argc, char* argv[])
   {
     return Fail("picture must be .png or .jpg: " + png);
   }
+  if (int status = ResolveWeightsImportance(filter, weightsFile, importanceGiven, customPoints))
+  {
+    return status;
+  }
+  {
+    std::vector<OutputFile> outputs = { { "-o", output } };
+    if (!viewpointsFile.empty())
+      outputs.push_back({ "--viewpoints", viewpointsFile });
+    if (!png.empty())
+      outputs.push_back({ "--png", png });
+    std::vector<OutputFile> inputs = { { "input", input } };
+    if (!weightsFile.empty())
+      inputs.push_back({ "--weights", weightsFile });
+    if (!texture.empty())
+      inputs.push_back({ "--texture", texture });
+    if (int status = CheckOutputs(outputs, inputs))
+    {
+      return status;
+    }
+  }
 
   if (!texture.empty())
   {
     // The user asked for colour: a bad texture is an error before any work.
     itao::EnvironmentTexture check;
-    std::string why;
+    std::string why = itao::InputFileProblem(texture);
+    if (!why.empty())
+    {
+      return Fail("cannot read the texture " + texture + ": " + why);
+    }
     if (!check.Load(texture, static_cast<itao::TextureMapping>(textureMapping), textureUp, why))
     {
       return Fail(why);
@@ -859,12 +1149,12 @@ int main(int argc, char* argv[])
     filter->SetTextureUpAxis(textureUp);
   }
 
-  struct stat st;
-  if (stat(input.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || access(input.c_str(), R_OK) != 0)
+  if (const std::string why = itao::InputFileProblem(input); !why.empty())
   {
-    return Fail("cannot read " + input + ": no such file");
+    return Fail("cannot read " + input + ": " + why);
   }
-  if (st.st_size == 0)
+  struct stat st;
+  if (stat(input.c_str(), &st) != 0 || st.st_size == 0)
   {
     return Fail(input + " is empty");
   }
@@ -893,6 +1183,7 @@ int main(int argc, char* argv[])
   // Compute.
   MessageTrap filterErrors;
   filterErrors.Watch(filter);
+  filterErrors.WatchWarnings(filter);
   vtkNew<vtkCallbackCommand> bar;
   const bool tty = !quiet && isatty(STDERR_FILENO);
   bar->SetCallback([](vtkObject*, unsigned long, void*, void* data) {
@@ -942,53 +1233,47 @@ int main(int argc, char* argv[])
     return Fail(why);
   }
 
-  // Write.
+  if (NothingComputed(result, filter->GetOutput(1)))
+  {
+    std::string why;
+    for (const std::string& w : filterErrors.Warnings)
+    {
+      why += (why.empty() ? "" : " ") + w;
+    }
+    return Fail("nothing computed for " + input + ": " +
+      (why.empty() ? std::string("no viewpoint sees the mesh") : why));
+  }
+  if (!quiet)
+  {
+    for (const std::string& w : filterErrors.Warnings)
+    {
+      std::cerr << "itao: warning: " << w << "\n";
+    }
+  }
+
+  // Every output in memory first, then all written or none (WriteOutputs).
   std::string error;
-  if (outExt == ".ply")
-  {
-    if (!WritePLY(result, output, error))
-    {
-      return Fail(error);
-    }
-  }
-  else
-  {
-    bool written = false;
-    if (outExt == ".vtp")
-    {
-      vtkNew<vtkXMLPolyDataWriter> w;
-      w->SetInputData(result);
-      w->SetFileName(output.c_str());
-      written = w->Write() != 0 && w->GetErrorCode() == 0;
-    }
-    else
-    {
-      vtkNew<vtkPolyDataWriter> w;
-      w->SetInputData(result);
-      w->SetFileName(output.c_str());
-      w->SetFileTypeToBinary();
-      written = w->Write() != 0 && w->GetErrorCode() == 0;
-    }
-    if (!written)
-    {
-      std::remove(output.c_str());
-      return Fail("cannot write " + output);
-    }
-  }
   int pictureView = -1;
   if (!PictureView(result, filter->GetOutput(1), pngViewName, pngDirection, pictureView, error))
   {
     return Fail(error);
   }
+  std::vector<std::pair<std::string, std::string>> files(1);
+  files[0].first = output;
+  if (outExt == ".ply")
+  {
+    files[0].second = EncodePLY(result);
+  }
+  else if (!EncodeVTK(result, outExt == ".vtp", files[0].second, error))
+  {
+    return Fail("cannot write " + output + ": " + error);
+  }
   if (!viewpointsFile.empty())
   {
-    vtkNew<vtkXMLPolyDataWriter> w;
-    w->SetInputData(filter->GetOutput(1));
-    w->SetFileName(viewpointsFile.c_str());
-    if (!w->Write() || w->GetErrorCode() != 0)
+    files.emplace_back(viewpointsFile, std::string());
+    if (!EncodeVTK(filter->GetOutput(1), true, files.back().second, error))
     {
-      std::remove(output.c_str());
-      return Fail("cannot write " + viewpointsFile);
+      return Fail("cannot write " + viewpointsFile + ": " + error);
     }
   }
   if (!png.empty())
@@ -1009,11 +1294,17 @@ int main(int argc, char* argv[])
     {
       return Fail("--png-array: no point array '" + shade + "'");
     }
-    if (!WriteAOPicture(pictured, filter->GetOutput(1), pictureView, filter->GetDistanceFactor(),
-          filter->GetViewUp(), pngSize, png, error, shade.c_str(), toonBands, pngWireframe))
+    std::vector<uint8_t> bytes;
+    if (!RenderAOPicture(pictured, filter->GetOutput(1), pictureView, filter->GetDistanceFactor(),
+          filter->GetViewUp(), pngSize, png, bytes, error, shade.c_str(), toonBands, pngWireframe))
     {
       return Fail("picture " + png + ": " + error);
     }
+    files.emplace_back(png, std::string(bytes.begin(), bytes.end()));
+  }
+  if (!WriteOutputs(files, error))
+  {
+    return Fail(error);
   }
   if (!quiet)
   {
@@ -1030,3 +1321,4 @@ int main(int argc, char* argv[])
   }
   return 0;
 }
+} // namespace

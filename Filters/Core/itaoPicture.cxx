@@ -230,4 +230,31 @@ bool WritePicture(const std::string& fileName, const std::vector<uint8_t>& rgb, 
   return true;
 }
 
+bool EncodePicture(const std::string& extension, const std::vector<uint8_t>& rgb, int width,
+  int height, std::vector<uint8_t>& bytes, std::string& error)
+{
+  if (rgb.size() != static_cast<std::size_t>(width) * height * 3)
+  {
+    error = "picture size mismatch";
+    return false;
+  }
+  const cv::Mat view(height, width, CV_8UC3, const_cast<uint8_t*>(rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(view, bgr, cv::COLOR_RGB2BGR);
+  try
+  {
+    if (!cv::imencode(extension, bgr, bytes) || bytes.empty())
+    {
+      error = "OpenCV could not encode a " + extension + " picture";
+      return false;
+    }
+  }
+  catch (const cv::Exception& e)
+  {
+    error = "OpenCV could not encode a " + extension + " picture: " + e.what();
+    return false;
+  }
+  return true;
+}
+
 } // namespace itao

@@ -43,6 +43,14 @@ bool RenderToonPicture(const Scene& scene, const std::vector<float>& pointRGB, c
 bool WritePicture(const std::string& fileName, const std::vector<uint8_t>& rgb, int width,
   int height, std::string& error);
 
+/**
+ * Encodes an RGB picture (top row first) in memory with OpenCV, in the format
+ * of `extension` (".png", ".jpg", ...), for a writer that checks every byte
+ * (itao::AtomicFile). Returns false with `error` set.
+ */
+bool EncodePicture(const std::string& extension, const std::vector<uint8_t>& rgb, int width,
+  int height, std::vector<uint8_t>& bytes, std::string& error);
+
 } // namespace itao
 
 #endif

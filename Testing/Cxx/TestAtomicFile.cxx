@@ -115,7 +115,7 @@ TEST_F(AtomicFileTest, WritesANewFileWithTheUsualMode)
   EXPECT_EQ(Entries(this->Dir), std::vector<std::string>{ "out.vtp" });
 }
 
-TEST_F(AtomicFileTest, ReplacesKeepingTheModeAndAnotherLinkToTheOldFile)
+TEST_F(AtomicFileTest, ReplacesKeepingTheMode)
 {
   Put(this->Target, "old");
   chmod(this->Target.c_str(), 0640);
