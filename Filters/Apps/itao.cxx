@@ -186,17 +186,19 @@ int Fail(const std::string& message)
 /**
  * The .ply output in memory (binary little-endian): points with the point
  * InformationAO as grey colour and quality; polygons as they are, strips as
- * triangles, vertices and lines dropped. The face list's count is a uchar
- * (what most PLY tools expect) unless a polygon has more than 255 vertices,
- * then an int: no polygon is dropped.
+ * triangles, vertices and lines dropped. A polygon of more than 255 vertices
+ * is written as its triangles (vtkPolygon::Triangulate): the face list's
+ * count is a uchar, as VTK's (and ParaView's) PLY reader keeps it in one
+ * whatever the header says (an int count of 300 reads back as 44).
  */
 std::string EncodePLY(vtkPolyData* pd)
 {
   vtkDataArray* ao = pd->GetPointData()->GetArray("InformationAO");
-  std::vector<vtkIdType> faceIds;    // all faces' ids, one after another
+  std::vector<vtkIdType> faceIds; // all faces' ids, one after another
   std::vector<vtkIdType> faceSizes;
-  vtkIdType largest = 0;
   vtkNew<vtkIdList> ids;
+  vtkNew<vtkIdList> triangles;
+  vtkNew<vtkPoints> scratch;
   for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
   {
     const int type = pd->GetCellType(c);
@@ -212,24 +214,32 @@ std::string EncodePLY(vtkPolyData* pd)
         faceSizes.push_back(3);
       }
     }
+    else if (n > 255 && type == VTK_POLYGON)
+    {
+      pd->GetCell(c)->Triangulate(0, triangles, scratch);
+      for (vtkIdType k = 0; k + 2 < triangles->GetNumberOfIds(); k += 3)
+      {
+        faceIds.insert(faceIds.end(),
+          { triangles->GetId(k), triangles->GetId(k + 1), triangles->GetId(k + 2) });
+        faceSizes.push_back(3);
+      }
+    }
     else if (n >= 3 && (type == VTK_TRIANGLE || type == VTK_QUAD || type == VTK_POLYGON))
     {
       faceIds.insert(faceIds.end(), ids->GetPointer(0), ids->GetPointer(0) + n);
       faceSizes.push_back(n);
     }
-    largest = std::max(largest, faceSizes.empty() ? 0 : faceSizes.back());
   }
-  const bool wideCount = largest > 255;
   const vtkIdType np = pd->GetNumberOfPoints();
   std::ostringstream head;
   head << "ply\nformat binary_little_endian 1.0\ncomment InformationAO by itao: colour = grey AO, "
           "quality = AO in [0,1]\n"
        << "element vertex " << np << "\nproperty float x\nproperty float y\nproperty float z\n"
        << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty float quality\n"
-       << "element face " << faceSizes.size() << "\nproperty list " << (wideCount ? "int" : "uchar")
-       << " int vertex_indices\nend_header\n";
+       << "element face " << faceSizes.size()
+       << "\nproperty list uchar int vertex_indices\nend_header\n";
   std::string out = head.str();
-  out.reserve(out.size() + 16 * np + 4 * faceIds.size() + (wideCount ? 4 : 1) * faceSizes.size());
+  out.reserve(out.size() + 16 * np + 4 * faceIds.size() + faceSizes.size());
   auto put = [&out](const auto& value) {
     out.append(reinterpret_cast<const char*>(&value), sizeof(value));
   };
@@ -252,14 +262,7 @@ std::string EncodePLY(vtkPolyData* pd)
   std::size_t next = 0;
   for (vtkIdType n : faceSizes)
   {
-    if (wideCount)
-    {
-      put(static_cast<int32_t>(n));
-    }
-    else
-    {
-      put(static_cast<unsigned char>(n));
-    }
+    put(static_cast<unsigned char>(n));
     for (vtkIdType k = 0; k < n; ++k)
     {
       put(static_cast<int32_t>(faceIds[next++]));
