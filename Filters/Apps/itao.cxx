@@ -84,11 +84,12 @@ const char* Usage =
   "  --importance-floor F  share of p(V) held by the views not selected (0..1, default 0.01)\n"
   "  --selection-threshold R  stop the best-view selection once I(merged view, O) <= R I(V,O)\n"
   "                        (0..1, default 0: always --best-views views)\n"
-  "  --weights FILE        custom importance: one weight per line (one per viewpoint, in the\n"
-  "                        order of the viewpoint output), or 'x y z w' per line (a view\n"
-  "                        direction and its importance, added to the nearest viewpoint),\n"
-  "                        or 'x y z w r g b' (also a colour in [0, 1]: colour AO from these\n"
-  "                        colours, in any importance mode, in place of --texture)\n"
+  "  --weights FILE        custom importance (implies --importance custom): one weight per\n"
+  "                        line (one per viewpoint, in the order of the viewpoint output),\n"
+  "                        or 'x y z w' per line (a view direction and its importance, added\n"
+  "                        to the nearest viewpoint), or 'x y z w r g b' (also a colour in\n"
+  "                        [0, 1]: colour AO from these colours, in place of --texture; with\n"
+  "                        another --importance only the colours are used)\n"
   "  --saliency            also output the polygonal saliency (cell and point 'Saliency')\n"
   "  --png-view V          picture from: picture (default: the lowest-VMI view 10 to 50 degrees\n"
   "                        above the horizon), best (the lowest VMI) or a viewpoint index\n"
@@ -109,8 +110,10 @@ const char* Usage =
   "  --png-cells           --png shaded by the cell array (flat per cell) instead of the points\n"
   "  --png-wireframe       --png shows the triangles' edges (black on white) instead\n"
   "  --png-direction X,Y,Z --png from the viewpoint nearest this direction from the centre\n"
-  "  -q, --quiet           no progress bar and no summary\n"
-  "  -h, --help            this text\n";
+  "  -q, --quiet           no progress bar, no summary and no warnings\n"
+  "  -h, --help            this text\n"
+  "Outputs are written completely or not at all (see Documentation/Reliability.md).\n"
+  "Exit status: 0 success, 1 failure (nothing written), 2 wrong command line.\n";
 
 std::string Lower(std::string s)
 {
