@@ -516,7 +516,10 @@ TEST_F(CLIOutputs, UnreadableInputsSayWhy)
     EXPECT_EQ(err, "itao: cannot read " + c.first + ": " + c.second + "\n");
     EXPECT_EQ(Itao(Cup + " -o " + P("out.vtp") + " --weights " + c.first + Fast, err), 2);
     EXPECT_EQ(err, "itao: cannot read the weights file " + c.first + ": " + c.second + "\n");
+    EXPECT_EQ(Itao(Cup + " -o " + P("out.vtp") + " --texture " + c.first + Fast, err), 1);
+    EXPECT_EQ(err, "itao: cannot read the texture " + c.first + ": " + c.second + "\n");
   }
+  EXPECT_EQ(Entries(this->Dir), (std::vector<std::string>{ "dir.obj", "fifo.obj" }));
 }
 
 // std::bad_alloc is one line and exit 1, not an abort: a weights file of 20
