@@ -28,6 +28,7 @@ function(itao_paraview_test name interpreter script)
 endfunction()
 
 itao_paraview_test(TestPluginProxy ${ITAO_PVPYTHON} TestPluginProxy.py)
+itao_paraview_test(TestPluginNaN ${ITAO_PVPYTHON} TestPluginNaN.py)
 itao_paraview_test(TestPluginAnyDataSet ${ITAO_PVPYTHON} TestPluginAnyDataSet.py)
 itao_paraview_test(TestPluginPipelinePvpython ${ITAO_PVPYTHON} TestPluginPipeline.py
   --reference "${CMAKE_CURRENT_BINARY_DIR}/cup-reference.vtp")
