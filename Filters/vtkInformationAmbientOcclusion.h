@@ -87,6 +87,11 @@
  * that are not data sets pass through unchanged, with a warning. AMR input is
  * refused (its blocks cannot hold surfaces). Read port 0 with
  * GetOutputDataObject(0) then (GetOutput() is null for composite input).
+ *
+ * Numeric properties: a value outside the range its setter states is clamped
+ * with a warning; NaN is refused with an error and the old value kept
+ * (vtkITAOSetClampMacro). Running out of memory inside the computation is an
+ * error (the geometry passes through without AO arrays), not an exception.
  */
 #ifndef vtkInformationAmbientOcclusion_h
 #define vtkInformationAmbientOcclusion_h
