@@ -7,6 +7,8 @@
 
 #include "vtkCellArray.h"
 #include "vtkPLYReader.h"
+#include "vtkPointData.h"
+#include "vtkPolyDataReader.h"
 #include "vtkPoints.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -337,6 +339,39 @@ TEST_F(CLIOutputs, FailingPictureWritesNothing)
   EXPECT_NE(err.find("no point array 'Nope'"), std::string::npos) << err;
   EXPECT_EQ(Slurp(P("out.vtp")), this->Old);
   EXPECT_EQ(Entries(this->Dir), std::vector<std::string>{ "out.vtp" });
+}
+
+// The outputs go through memory now (VTK writers to a string, the PLY
+// encoder, cv::imencode): each format reads back as the same result, bit for
+// bit (.vtk binary doubles; PLY's grey colour is the point AO).
+TEST_F(CLIOutputs, EveryFormatReadsBack)
+{
+  std::string err;
+  ASSERT_EQ(Itao(Cup + " -o " + P("out.vtp") + " --viewpoints " + P("views.vtp") + Fast, err), 0)
+    << err;
+  ASSERT_EQ(Itao(Cup + " -o " + P("out.vtk") + Fast, err), 0) << err;
+  ASSERT_EQ(Itao(Cup + " -o " + P("out.ply") + Fast, err), 0) << err;
+  vtkSmartPointer<vtkPolyData> vtp = ReadVTP(P("out.vtp"));
+  vtkNew<vtkPolyDataReader> legacy;
+  legacy->SetFileName(P("out.vtk").c_str());
+  legacy->Update();
+  const auto a = itaotest::CellArray(vtp, "PMI");
+  const auto b = itaotest::CellArray(legacy->GetOutput(), "PMI");
+  ASSERT_EQ(a.size(), 6144u);
+  ASSERT_EQ(b.size(), 6144u);
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+  vtkNew<vtkPLYReader> ply;
+  ply->SetFileName(P("out.ply").c_str());
+  ply->Update();
+  const auto ao = itaotest::PointArray(vtp, "InformationAO");
+  ASSERT_EQ(ply->GetOutput()->GetNumberOfPoints(), vtp->GetNumberOfPoints());
+  EXPECT_EQ(ply->GetOutput()->GetNumberOfCells(), 6144);
+  // VTK's PLY reader gives the colour, not the quality: the grey of the AO.
+  vtkDataArray* rgb = ply->GetOutput()->GetPointData()->GetArray("RGB");
+  ASSERT_NE(rgb, nullptr);
+  for (vtkIdType p = 0; p < rgb->GetNumberOfTuples(); ++p)
+    ASSERT_EQ(rgb->GetComponent(p, 1), std::lround(static_cast<float>(ao[p]) * 255.0f)) << p;
+  EXPECT_EQ(ReadVTP(P("views.vtp"))->GetNumberOfPoints(), 42);
 }
 
 // A polygon of 300 vertices (a regular 300-gon) is no longer dropped from the
