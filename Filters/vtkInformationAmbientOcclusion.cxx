@@ -50,6 +50,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <new>
 #include <string>
 #include <unordered_set>
 #include <utility>
@@ -59,6 +60,25 @@ vtkStandardNewMacro(vtkInformationAmbientOcclusion);
 
 namespace
 {
+
+/**
+ * Calls `step` (which returns false with `error` set on failure); a
+ * std::bad_alloc thrown inside it becomes false with `error` saying that
+ * `what` ran out of memory, instead of ending the application.
+ */
+template <typename Step>
+bool WithoutBadAlloc(const char* what, std::string& error, Step&& step)
+{
+  try
+  {
+    return step();
+  }
+  catch (const std::bad_alloc&)
+  {
+    error = std::string(what) + " ran out of memory";
+    return false;
+  }
+}
 
 /// Triangles of the input in original (double) coordinates, before normalisation.
 struct SurfaceBuilder
@@ -1337,6 +1357,11 @@ int vtkInformationAmbientOcclusion::RequestData(
   }
 
   std::size_t numberOfTriangles = scene.TriCell.size();
+  if (surfaceCells > 0 && numberOfTriangles == 0)
+  {
+    vtkWarningMacro("Every polygon has zero area (collinear or coincident points, or coordinates "
+                    "too large for an area): nothing to occlude.");
+  }
   double centre[3] = { 0, 0, 0 }, radius = 1.0;
   if (numberOfTriangles > 0 && !BoundingSphere(scene.Points, scene.Tris, centre, radius))
   {
@@ -1446,9 +1471,11 @@ int vtkInformationAmbientOcclusion::RequestData(
       // Colour AO: c(v) from the texture at every viewpoint direction.
       itao::EnvironmentTexture texture;
       std::string textureError;
-      if (texture.Load(this->ColorTextureFileName,
-            static_cast<itao::TextureMapping>(this->TextureMapping), this->TextureUpAxis,
-            textureError))
+      if (WithoutBadAlloc("loading the texture", textureError, [&] {
+            return texture.Load(this->ColorTextureFileName,
+              static_cast<itao::TextureMapping>(this->TextureMapping), this->TextureUpAxis,
+              textureError);
+          }))
       {
         std::vector<double> dirs;
         std::vector<uint32_t> sphereTris;
@@ -1508,8 +1535,10 @@ int vtkInformationAmbientOcclusion::RequestData(
       // Under MPI every rank must reach every all-reduce: no abort mid-run.
       return ranks > 1 || !this->CheckAbort();
     };
-    if (!itao::RunAmbientOcclusion(in, opt, primary, secondary, progress, result,
-          secondary ? &second : nullptr, secondary ? &stats : nullptr, aborted, error))
+    if (!WithoutBadAlloc("The visibility and information computation", error, [&] {
+          return itao::RunAmbientOcclusion(in, opt, primary, secondary, progress, result,
+            secondary ? &second : nullptr, secondary ? &stats : nullptr, aborted, error);
+        }))
     {
       if (aborted)
       {
@@ -1520,6 +1549,11 @@ int vtkInformationAmbientOcclusion::RequestData(
       return 1;
     }
     computed = true;
+    if (std::none_of(result.VisibleArea.begin(), result.VisibleArea.end(),
+          [](double a) { return a > 0.0; }))
+    {
+      vtkWarningMacro("No viewpoint sees any cell of the mesh: PMI is NaN everywhere.");
+    }
     this->SetupTime = result.SetupSeconds;
     this->VisibilityTime = result.VisibilitySeconds;
     this->ChannelTime = result.ChannelSeconds;
@@ -1535,8 +1569,10 @@ int vtkInformationAmbientOcclusion::RequestData(
       classic.MaxDistance = this->ClassicAOMaxDistance / radius;
       classic.NumberOfThreads = this->NumberOfThreads;
       std::string classicError;
-      if (!itao::ComputeClassicAO(in.Triangles, in.TriangleCell, in.NumberOfCells, classic,
-            classicAO, classicError, [this](double) { return !this->CheckAbort(); }))
+      if (!WithoutBadAlloc("ClassicAO", classicError, [&] {
+            return itao::ComputeClassicAO(in.Triangles, in.TriangleCell, in.NumberOfCells,
+              classic, classicAO, classicError, [this](double) { return !this->CheckAbort(); });
+          }))
       {
         classicAO.clear();
         if (this->CheckAbort())

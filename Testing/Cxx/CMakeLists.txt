@@ -17,6 +17,8 @@ itao_core_test(TestImportanceCore)
 itao_core_test(TestDistributedCore)
 itao_core_test(TestCellOrderCore)
 itao_core_test(TestWeld)
+itao_core_test(TestAtomicFile)
+set_tests_properties(TestAtomicFile PROPERTIES LABELS "fast;core;reliability")
 
 # Tests of the VTK filter and the itao program.
 function(itao_filter_test name)
@@ -59,11 +61,13 @@ itao_filter_test(TestGeneralizedMI LABELS fast filter)
 # Reliability (issue 6): awkward input, composite data, execution.
 itao_filter_test(TestReliabilityInput LABELS fast filter reliability)
 itao_filter_test(TestReliabilityExecution LABELS fast filter reliability)
+itao_filter_test(TestReliabilityProperties LABELS fast filter reliability)
 
 # Any data set in (issue 20): grids are replaced by their outer surface.
 itao_filter_test(TestFilterAnyDataSet LABELS fast filter)
 target_link_libraries(TestFilterAnyDataSet PRIVATE VTK::FiltersGeometry)
 itao_filter_test(TestCLIDataSets LABELS fast cli)
+itao_filter_test(TestCLIOutputs LABELS fast cli reliability)
 target_link_libraries(TestCLIDataSets PRIVATE VTK::FiltersGeometry)
 
 # Shading by the AO (issue 20, item 6): a scalar through a colour map, or the

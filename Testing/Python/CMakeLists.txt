@@ -28,6 +28,7 @@ function(itao_paraview_test name interpreter script)
 endfunction()
 
 itao_paraview_test(TestPluginProxy ${ITAO_PVPYTHON} TestPluginProxy.py)
+itao_paraview_test(TestPluginNaN ${ITAO_PVPYTHON} TestPluginNaN.py)
 itao_paraview_test(TestPluginAnyDataSet ${ITAO_PVPYTHON} TestPluginAnyDataSet.py)
 # The documentation's pvpython property names are on the proxy; the files it cites exist.
 itao_paraview_test(TestDocumentedNames ${ITAO_PVPYTHON} TestDocumentedNames.py)
