@@ -162,6 +162,15 @@ public:
   /// Number of sample points (>= number of non-degenerate triangles).
   std::size_t GetNumberOfSamples() const { return this->SampleTriangle.size(); }
 
+  /// The bytes the estimator's tables hold.
+  std::size_t GetMemoryBytes() const
+  {
+    return sizeof(float) *
+      (this->Planes.size() + this->InverseNorm.size() + this->X.size() + this->Y.size() +
+        this->Z.size() + this->NX.size() + this->NY.size() + this->NZ.size() + this->SN.size()) +
+      sizeof(uint32_t) * (this->SampleTriangle.size() + this->TriangleCell.size());
+  }
+
 private:
   void BuildFrom(const Camera& cam, const uint32_t* image, const float* depth,
     const uint64_t* bitsIn, uint64_t* bitsOut, const uint32_t* pixels, uint64_t* singlesOut,

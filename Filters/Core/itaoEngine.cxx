@@ -5,6 +5,7 @@
 #include "itaoHistogramCache.h"
 #include "itaoImportance.h"
 #include "itaoSaliency.h"
+#include "itaoVisibilityCache.h"
 
 #include <algorithm>
 #include <atomic>
@@ -348,9 +349,59 @@ bool ReorderSpatially(const SurfaceInput& in, SurfaceInput& out, std::vector<uin
 }
 
 
-bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, VisibilityBackend* primary,
+namespace
+{
+
+/// Where a run keeps its visibility for the next one (RunWithCache), or nothing.
+struct Reuse
+{
+  VisibilityCache* Cache = nullptr;
+  std::string BackendName;
+};
+
+/**
+ * The entry of `reuse` for this run when it holds one (the run then renders
+ * nothing), else a new one keyed for it; null without a cache. The cache is
+ * empty afterwards either way: a run that fails leaves nothing behind.
+ */
+std::unique_ptr<VisibilityCache::Entry> TakeEntry(
+  const Reuse& reuse, const SurfaceInput& given, const Options& opt, bool& reusing)
+{
+  reusing = false;
+  if (!reuse.Cache)
+  {
+    return nullptr;
+  }
+  VisibilityKey key = MakeVisibilityKey(given, opt, reuse.BackendName);
+  std::unique_ptr<VisibilityCache::Entry> entry = reuse.Cache->Take(key);
+  reuse.Cache->Release();
+  reusing = entry != nullptr;
+  if (!entry)
+  {
+    entry = std::make_unique<VisibilityCache::Entry>();
+    entry->Key = std::move(key);
+  }
+  return entry;
+}
+
+/// Moves a finished run's histograms, bits and estimator into `entry` and keeps it in `cache`.
+void KeepEntry(VisibilityCache& cache, std::unique_ptr<VisibilityCache::Entry> entry,
+  Track& track, std::unique_ptr<AnalyticAreaEstimator> estimator, bool histogramsCached,
+  bool bitsCached, std::size_t bitsBytes)
+{
+  entry->HistogramsKept = histogramsCached;
+  entry->BitsKept = bitsCached;
+  entry->Histograms = histogramsCached ? std::move(track.Cache) : nullptr;
+  entry->Bits = bitsCached ? std::move(track.Visibility) : nullptr;
+  entry->BitsBytes = bitsCached ? bitsBytes : 0;
+  entry->Estimator = std::move(estimator);
+  cache.Keep(std::move(entry));
+}
+
+bool Run(const SurfaceInput& given, const Options& opt, VisibilityBackend* primary,
   VisibilityBackend* secondary, const ProgressCallback& progress, Result& result,
-  Result* secondaryResult, CrossCheckStats* stats, bool& aborted, std::string& error)
+  Result* secondaryResult, CrossCheckStats* stats, bool& aborted, std::string& error,
+  const Reuse& reuse)
 {
   aborted = false;
   using Clock = std::chrono::steady_clock;
@@ -359,7 +410,11 @@ bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, Visibili
     return std::chrono::duration<double>(Clock::now() - t0).count();
   };
   double setupSeconds = 0.0, visibilitySeconds = 0.0;
-  if (!primary)
+  bool reusing = false;
+  std::unique_ptr<VisibilityCache::Entry> entry =
+    TakeEntry(secondary ? Reuse() : reuse, given, opt, reusing);
+  result.VisibilityReused = reusing;
+  if (!primary && !reusing)
   {
     error = "no visibility backend";
     return false;
@@ -402,6 +457,10 @@ bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, Visibili
   }
   for (auto& t : tracks)
   {
+    if (reusing)
+    {
+      break; // nothing to render
+    }
     const auto t0 = Clock::now();
     const bool uploaded = t.Backend->SetScene(input.Triangles, opt.CullBackFaces, error);
     setupSeconds += since(t0);
@@ -423,8 +482,11 @@ bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, Visibili
   const bool analytic = opt.Estimator == AreaEstimator::Analytic;
   const std::vector<double> pixelWeights =
     analytic ? std::vector<double>() : PixelWeights(camera(0), opt.SolidAngleWeighting);
-  AnalyticAreaEstimator estimator;
-  if (analytic)
+  std::unique_ptr<AnalyticAreaEstimator> ownEstimator = reusing && entry->Estimator
+    ? std::move(entry->Estimator)
+    : std::make_unique<AnalyticAreaEstimator>();
+  AnalyticAreaEstimator& estimator = *ownEstimator;
+  if (analytic && !reusing)
   {
     estimator.Initialize(
       input.Triangles, input.TriangleCell, nc, camera(0), opt.SolidAngleWeighting, opt.CullBackFaces);
@@ -432,7 +494,10 @@ bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, Visibili
   std::vector<double> scratch(nc, 0.0);
   for (auto& t : tracks)
   {
-    t.Cache = std::make_unique<HistogramCache>(nv, analytic ? &estimator : nullptr, camera);
+    t.Cache = reusing && entry->Histograms
+      ? std::move(entry->Histograms)
+      : std::make_unique<HistogramCache>(nv, analytic ? &estimator : nullptr, camera);
+    t.Cache->SetCamera(camera);
     // Build's bits of the singles, for the cache (see HistogramCache).
     t.SingleBits.assign(analytic ? estimator.GetNumberOfSingleWords() : 0, 0);
   }
@@ -450,14 +515,16 @@ bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, Visibili
   const std::size_t visibilityWords = useBits ? estimator.GetNumberOfVisibilityWords() : 0;
   const std::size_t bitsBytes = tracks.size() * nv * visibilityWords * sizeof(uint64_t);
   // (dropped once the histograms are sure to fit: see `process`)
-  bool bitsCached = useBits && bitsBytes <= opt.CacheLimitBytes;
+  bool bitsCached = reusing ? entry->BitsKept : useBits && bitsBytes <= opt.CacheLimitBytes;
   // what the histograms may take besides the bits
   const std::size_t histogramBudget = opt.CacheLimitBytes - (bitsCached ? bitsBytes : 0);
   std::size_t cacheBytes = 0, histogramsKept = 0;
-  bool histogramsCached = true;
+  bool histogramsCached = reusing ? entry->HistogramsKept : true;
   for (auto& t : tracks)
   {
-    t.Visibility.reset(bitsCached ? new uint64_t[nv * visibilityWords] : nullptr);
+    t.Visibility.reset(reusing ? entry->Bits.release()
+        : bitsCached           ? new uint64_t[nv * visibilityWords]
+                               : nullptr);
   }
   auto visibilityOf = [&](Track& t, std::size_t v) -> uint64_t* {
     return bitsCached ? t.Visibility.get() + v * visibilityWords : nullptr;
@@ -733,22 +800,6 @@ bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, Visibili
   {
     allTracks.push_back(&t);
   }
-  if (!pipeline(allTracks, process, true))
-  {
-    return false;
-  }
-  if (split)
-  {
-    for (auto& t : tracks)
-    {
-      t.Channel.SumAcrossProcesses(opt.SumAcrossProcesses);
-    }
-    double counts[2] = { static_cast<double>(union_), static_cast<double>(agreeing) };
-    opt.SumAcrossProcesses(counts, 2);
-    union_ = static_cast<std::size_t>(counts[0]);
-    agreeing = static_cast<std::size_t>(counts[1]);
-  }
-
   // A histogram for later passes: from the cache, or rendered again.
   auto fetch = [&](Track& t, std::size_t v, ViewHistogram& out) -> const ViewHistogram* {
     if (!histogramsCached && bitsCached)
@@ -768,6 +819,41 @@ bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, Visibili
     histogram(v, t.Image.data(), t.Depth, out, nullptr, nullptr);
     return &out;
   };
+
+  // A run on the visibility of the last one (TakeEntry) reads its histograms
+  // back instead of rendering, in the same order into the same channel.
+  auto replay = [&]() {
+    Track& t = tracks[0];
+    for (std::size_t v = 0; v < nv; ++v)
+    {
+      if (!owns(v))
+      {
+        continue;
+      }
+      const ViewHistogram* hv = fetch(t, v, h);
+      t.Channel.AddView(v, baseWeight(v, *hv), *hv);
+      if (!step())
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  if (!(reusing ? replay() : pipeline(allTracks, process, true)))
+  {
+    return false;
+  }
+  if (split)
+  {
+    for (auto& t : tracks)
+    {
+      t.Channel.SumAcrossProcesses(opt.SumAcrossProcesses);
+    }
+    double counts[2] = { static_cast<double>(union_), static_cast<double>(agreeing) };
+    opt.SumAcrossProcesses(counts, 2);
+    union_ = static_cast<std::size_t>(counts[0]);
+    agreeing = static_cast<std::size_t>(counts[1]);
+  }
 
   auto viewPass = [&](Track& t) {
     Result& r = *t.Out;
@@ -800,7 +886,8 @@ bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, Visibili
         std::max<std::size_t>(1, std::min<std::size_t>(std::thread::hardware_concurrency(), nv));
       // When nothing reads the histograms after this pass, the threads free
       // the cache's blocks as they are done with them.
-      const bool lastRead = histogramsCached && !needsSelection && !opt.ComputeSaliency;
+      const bool lastRead =
+        histogramsCached && !needsSelection && !opt.ComputeSaliency && !entry;
       if (histogramsCached)
       {
         t.Cache->PrepareDot(t.Channel.GetLog2CellProbabilities().data());
@@ -1046,7 +1133,34 @@ bool RunAmbientOcclusion(const SurfaceInput& given, const Options& opt, Visibili
     stats->MaxPMIDifference = maxDiff;
     stats->PMICorrelation = Pearson(result.PMI, secondaryResult->PMI);
   }
+  if (entry)
+  {
+    KeepEntry(*reuse.Cache, std::move(entry), tracks[0], analytic ? std::move(ownEstimator) : nullptr,
+      histogramsCached, bitsCached, bitsBytes);
+  }
   return true;
+}
+
+} // namespace
+
+bool RunAmbientOcclusion(const SurfaceInput& input, const Options& options,
+  VisibilityBackend* primary, VisibilityBackend* secondary, const ProgressCallback& progress,
+  Result& result, Result* secondaryResult, CrossCheckStats* stats, bool& aborted,
+  std::string& error)
+{
+  return Run(input, options, primary, secondary, progress, result, secondaryResult, stats, aborted,
+    error, Reuse());
+}
+
+bool RunAmbientOcclusion(const SurfaceInput& input, const Options& options,
+  const std::string& backendName, VisibilityBackend* primary, VisibilityCache& cache,
+  const ProgressCallback& progress, Result& result, bool& aborted, std::string& error)
+{
+  Reuse reuse;
+  reuse.Cache = &cache;
+  reuse.BackendName = backendName;
+  return Run(input, options, primary, nullptr, progress, result, nullptr, nullptr, aborted, error,
+    reuse);
 }
 
 } // namespace itao

@@ -98,6 +98,8 @@ struct Result
   double GeneralizedMutualInformation = 0.0;
   int BestViewpoint = -1;
   bool HistogramsCached = true; ///< false when pass 2 re-rendered
+  /// True when the run rendered nothing: it read a VisibilityCache's histograms.
+  bool VisibilityReused = false;
   // Wall-clock split of RunAmbientOcclusion (seconds).
   double SetupSeconds = 0.0;      ///< backends' SetScene
   /// Backends' Render calls, wall time. A backend that shares its threads
@@ -163,6 +165,22 @@ bool RunAmbientOcclusion(const SurfaceInput& input, const Options& options,
   VisibilityBackend* primary, VisibilityBackend* secondary, const ProgressCallback& progress,
   Result& result, Result* secondaryResult, CrossCheckStats* stats, bool& aborted,
   std::string& error);
+
+class VisibilityCache;
+
+/**
+ * RunAmbientOcclusion on one backend, with a cache of the visibility
+ * (itaoVisibilityCache.h): when `cache` holds the visibility of a run of
+ * the same surface with the same visibility settings on the backend named
+ * `backendName` (VisibilityBackend::GetName()), nothing is rendered (and
+ * `primary` may be null) and Result::VisibilityReused is set; the results
+ * are those of a fresh run, to the bit. A run that succeeds leaves its
+ * visibility in `cache` when it fits the cache's budget; one that fails or
+ * is aborted leaves `cache` empty.
+ */
+bool RunAmbientOcclusion(const SurfaceInput& input, const Options& options,
+  const std::string& backendName, VisibilityBackend* primary, VisibilityCache& cache,
+  const ProgressCallback& progress, Result& result, bool& aborted, std::string& error);
 
 /**
  * Builds the sparse histogram of one id image: a(o,v) = sum of the weights of
