@@ -8,6 +8,7 @@
 #include "itaoImportance.h"
 #include "itaoShading.h"
 #include "itaoVisibility.h"
+#include "itaoVisibilityCache.h"
 #include "itaoWeld.h"
 
 #include "vtkAbstractArray.h"
@@ -1018,6 +1019,63 @@ void ShadingWriter::AddShadedTexture(const std::string& fileName)
 } // namespace
 
 //------------------------------------------------------------------------------
+namespace
+{
+
+/// Preview: at most 162 viewpoints (not with Custom weights, which are per viewpoint), R <= 128.
+void ApplyPreview(itao::Options& opt)
+{
+  if (opt.Importance != itao::ImportanceMode::Custom)
+  {
+    opt.ViewpointSubdivision = std::min(opt.ViewpointSubdivision, 2);
+  }
+  opt.Resolution = std::min(opt.Resolution, 128);
+}
+
+/**
+ * The backends of `backend` (the filter's enum) into `gl` (OSMesa, EGL) and
+ * `rt` (Embree); false (with the error reported on `self`) when one is
+ * unavailable.
+ */
+bool CreateBackends(vtkInformationAmbientOcclusion* self, int backend, int threads,
+  std::unique_ptr<itao::VisibilityBackend>& gl, std::unique_ptr<itao::VisibilityBackend>& rt)
+{
+  using Self = vtkInformationAmbientOcclusion;
+  std::string error;
+  if (backend == Self::OSMESA || backend == Self::CROSS_CHECK)
+  {
+    gl = itao::CreateOSMesaBackend(error);
+    if (!gl)
+    {
+      vtkErrorWithObjectMacro(self, << "OSMesa backend unavailable: " << error
+                      << " (the Embree backend works without it: Backend = Embree).");
+    }
+  }
+  if (backend == Self::EGL)
+  {
+    gl = itao::CreateEGLBackend(error);
+    if (!gl)
+    {
+      vtkErrorWithObjectMacro(self, << "EGL backend unavailable: " << error
+                      << " (the other backends work without it).");
+    }
+  }
+  if (backend == Self::EMBREE || backend == Self::CROSS_CHECK)
+  {
+    rt = itao::CreateEmbreeBackend(threads, error);
+    if (!rt)
+    {
+      vtkErrorWithObjectMacro(self, << "Embree backend unavailable: " << error);
+    }
+  }
+  return backend == Self::OSMESA || backend == Self::EGL ? bool(gl)
+    : backend == Self::EMBREE                            ? bool(rt)
+                                                         : (gl && rt);
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------
 void vtkInformationAmbientOcclusion::SetNumberOfViewpointWeights(int n)
 {
   n = std::max(0, n);
@@ -1080,9 +1138,36 @@ void vtkInformationAmbientOcclusion::SetViewUp(double x, double y, double z)
 
 //------------------------------------------------------------------------------
 vtkInformationAmbientOcclusion::vtkInformationAmbientOcclusion()
+  : KeptVisibility(std::make_unique<itao::VisibilityCache>())
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
+  this->KeptVisibility->SetMemoryLimit(static_cast<std::size_t>(this->VisibilityReuseMemory) << 20);
+}
+
+//------------------------------------------------------------------------------
+void vtkInformationAmbientOcclusion::SetVisibilityReuseMemory(int mib)
+{
+  mib = std::max(0, std::min(mib, 65536));
+  if (mib != this->VisibilityReuseMemory)
+  {
+    this->VisibilityReuseMemory = mib;
+    this->KeptVisibility->SetMemoryLimit(static_cast<std::size_t>(mib) << 20);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkInformationAmbientOcclusion::ReleaseVisibility()
+{
+  // (not Modified: the output stays what it is)
+  this->KeptVisibility->Release();
+}
+
+//------------------------------------------------------------------------------
+double vtkInformationAmbientOcclusion::GetVisibilityReuseBytes() const
+{
+  return static_cast<double>(this->KeptVisibility->GetMemoryBytes());
 }
 
 vtkInformationAmbientOcclusion::~vtkInformationAmbientOcclusion() = default;
@@ -1180,6 +1265,7 @@ int vtkInformationAmbientOcclusion::RequestData(
 {
   const auto executeStart = std::chrono::steady_clock::now();
   this->SetupTime = this->VisibilityTime = this->ChannelTime = this->ExecuteTime = 0.0;
+  this->VisibilityReused = false;
   struct ExecuteTimer
   {
     vtkInformationAmbientOcclusion* Self;
@@ -1375,6 +1461,10 @@ int vtkInformationAmbientOcclusion::RequestData(
       this->AreaEstimator == PIXELS ? itao::AreaEstimator::Pixels : itao::AreaEstimator::Analytic;
     opt.CullBackFaces = this->CullBackFaces;
     opt.Importance = static_cast<itao::ImportanceMode>(this->ImportanceMode);
+    if (this->Preview)
+    {
+      ApplyPreview(opt);
+    }
     opt.NumberOfBestViews = this->NumberOfBestViews;
     opt.ImportanceFloor = this->ImportanceFloor;
     opt.ViewSelectionThreshold = this->ViewSelectionThreshold;
@@ -1388,7 +1478,7 @@ int vtkInformationAmbientOcclusion::RequestData(
       if (custom)
       {
         if (!CustomWeightsFromPoints(custom, centre, this->CustomViewpointPositionsAbsolute,
-              this->ViewpointSubdivision, opt.CustomWeights, why))
+              opt.ViewpointSubdivision, opt.CustomWeights, why))
         {
           vtkErrorMacro(<< why);
           return 1;
@@ -1433,7 +1523,7 @@ int vtkInformationAmbientOcclusion::RequestData(
       }
       std::string why;
       if (!ViewColorsFromInput(viewpointInput, viewpointColor, centre,
-            this->CustomViewpointPositionsAbsolute, this->ViewpointSubdivision, opt.ViewColors,
+            this->CustomViewpointPositionsAbsolute, opt.ViewpointSubdivision, opt.ViewColors,
             why))
       {
         vtkErrorMacro(<< "The viewpoint input's point array 'Color' (port 1): " << why
@@ -1452,7 +1542,7 @@ int vtkInformationAmbientOcclusion::RequestData(
       {
         std::vector<double> dirs;
         std::vector<uint32_t> sphereTris;
-        itao::MakeIcosphere(this->ViewpointSubdivision, dirs, sphereTris);
+        itao::MakeIcosphere(opt.ViewpointSubdivision, dirs, sphereTris);
         opt.ViewColors = texture.SampleDirections(dirs);
       }
       else
@@ -1464,36 +1554,15 @@ int vtkInformationAmbientOcclusion::RequestData(
 
     std::string error;
     std::unique_ptr<itao::VisibilityBackend> gl, rt;
-    if (this->Backend == OSMESA || this->Backend == CROSS_CHECK)
+    // The visibility of the last execution, when it is this one's, needs no backend.
+    const bool keeps = this->Backend != CROSS_CHECK && this->VisibilityReuseMemory > 0;
+    const std::string backendName = GetBackendName(this->Backend);
+    if (!keeps)
     {
-      gl = itao::CreateOSMesaBackend(error);
-      if (!gl)
-      {
-        vtkErrorMacro(<< "OSMesa backend unavailable: " << error
-                      << " (the Embree backend works without it: Backend = Embree).");
-      }
+      this->KeptVisibility->Release();
     }
-    if (this->Backend == EGL)
-    {
-      gl = itao::CreateEGLBackend(error);
-      if (!gl)
-      {
-        vtkErrorMacro(<< "EGL backend unavailable: " << error
-                      << " (the other backends work without it).");
-      }
-    }
-    if (this->Backend == EMBREE || this->Backend == CROSS_CHECK)
-    {
-      rt = itao::CreateEmbreeBackend(this->NumberOfThreads, error);
-      if (!rt)
-      {
-        vtkErrorMacro(<< "Embree backend unavailable: " << error);
-      }
-    }
-    const bool ready = this->Backend == OSMESA || this->Backend == EGL ? bool(gl)
-      : this->Backend == EMBREE                ? bool(rt)
-                                               : (gl && rt);
-    if (!ready)
+    if (!(keeps && this->KeptVisibility->Holds(in, opt, backendName)) &&
+      !CreateBackends(this, this->Backend, this->NumberOfThreads, gl, rt))
     {
       // The geometry passes through without AO arrays: nothing silently wrong.
       return 1;
@@ -1508,8 +1577,13 @@ int vtkInformationAmbientOcclusion::RequestData(
       // Under MPI every rank must reach every all-reduce: no abort mid-run.
       return ranks > 1 || !this->CheckAbort();
     };
-    if (!itao::RunAmbientOcclusion(in, opt, primary, secondary, progress, result,
-          secondary ? &second : nullptr, secondary ? &stats : nullptr, aborted, error))
+    const bool ran = keeps
+      ? itao::RunAmbientOcclusion(
+          in, opt, backendName, primary, *this->KeptVisibility, progress, result, aborted, error)
+      : itao::RunAmbientOcclusion(in, opt, primary, secondary, progress, result,
+          secondary ? &second : nullptr, secondary ? &stats : nullptr, aborted, error);
+    this->VisibilityReused = ran && result.VisibilityReused;
+    if (!ran)
     {
       if (aborted)
       {
@@ -1604,6 +1678,12 @@ int vtkInformationAmbientOcclusion::RequestData(
       AddScalarField<vtkDoubleArray>(
         fd, "GeneralizedMutualInformation", computed ? result.GeneralizedMutualInformation : 0.0);
     }
+    // What the execution cost (its time up to these arrays) and what it keeps.
+    AddScalarField<vtkDoubleArray>(fd, "ExecutionSeconds",
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - executeStart).count());
+    AddScalarField<vtkIntArray>(fd, "VisibilityReused", this->VisibilityReused ? 1 : 0);
+    AddScalarField<vtkDoubleArray>(fd, "VisibilityCacheBytes", this->GetVisibilityReuseBytes());
+    AddScalarField<vtkIntArray>(fd, "Preview", this->Preview ? 1 : 0);
     vtkNew<vtkStringArray> backendName;
     backendName->SetName("Backend");
     backendName->InsertNextValue(GetBackendName(this->Backend));
@@ -1805,6 +1885,9 @@ void vtkInformationAmbientOcclusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Backend: " << GetBackendName(this->Backend) << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "VisibilityCacheSize: " << this->VisibilityCacheSize << " MiB\n";
+  os << indent << "VisibilityReuseMemory: " << this->VisibilityReuseMemory << " MiB (holding "
+     << this->GetVisibilityReuseBytes() << " bytes)\n";
+  os << indent << "Preview: " << (this->Preview ? "On" : "Off") << "\n";
   os << indent << "SetupTime: " << this->SetupTime << " s\n";
   os << indent << "VisibilityTime: " << this->VisibilityTime << " s\n";
   os << indent << "ChannelTime: " << this->ChannelTime << " s\n";

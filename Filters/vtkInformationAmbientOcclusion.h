@@ -99,8 +99,14 @@
 #include "ITAOFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory> // for the kept visibility
 #include <string> // for ColorTextureFileName, ModelTextureFileName
 #include <vector> // for the custom viewpoint weights
+
+namespace itao
+{
+class VisibilityCache;
+}
 
 class ITAOFILTERS_EXPORT vtkInformationAmbientOcclusion : public vtkPolyDataAlgorithm
 {
@@ -567,6 +573,47 @@ public:
   vtkGetMacro(ExecuteTime, double);
   ///@}
 
+  // ---- Interactive tuning: visibility kept across executions, preview ----
+  ///@{
+  /**
+   * MiB the filter may keep of the visibility its last execution measured
+   * (every view's histogram a(o,v), itaoVisibilityCache.h; about 9 MB on the
+   * bunny at the default settings). While the surface (points, triangles,
+   * cells) and the visibility settings (ViewpointSubdivision, Resolution,
+   * DistanceFactor, Projection, PixelWeighting, AreaEstimator, CullBackFaces,
+   * Backend, VisibilityCacheSize, Preview) stay the same, an execution renders
+   * nothing and recomputes every output from it, identical to a fresh run:
+   * after a change of NormalizationClip, the importance settings,
+   * EntropicIndex, the colour texture and mapping, ComputeSaliency, ViewUp,
+   * the shading settings, or at a new time step that changes only
+   * attributes. The CrossCheck backend keeps nothing. 0 keeps nothing;
+   * 0..65536, default 256.
+   */
+  void SetVisibilityReuseMemory(int mib);
+  vtkGetMacro(VisibilityReuseMemory, int);
+  ///@}
+
+  /// Frees the kept visibility now (the next execution renders every view).
+  void ReleaseVisibility();
+
+  /// Bytes the kept visibility holds now.
+  double GetVisibilityReuseBytes() const;
+
+  /// True when the last execution rendered nothing (it reused the visibility).
+  vtkGetMacro(VisibilityReused, bool);
+
+  ///@{
+  /**
+   * Preview while tuning: at most 162 viewpoints (ViewpointSubdivision 2)
+   * and a resolution of at most 128, about a sixteenth of the default
+   * run's work (the viewpoint count stays with Custom importance, whose
+   * weights are per viewpoint). Off by default.
+   */
+  vtkSetMacro(Preview, bool);
+  vtkGetMacro(Preview, bool);
+  vtkBooleanMacro(Preview, bool);
+  ///@}
+
 protected:
   vtkInformationAmbientOcclusion();
   ~vtkInformationAmbientOcclusion() override;
@@ -613,8 +660,14 @@ protected:
   double ShadeRange[2] = { 0.0, 1.0 };
   std::string ModelTextureFileName;
 
+  // ---- Interactive tuning ----
+  int VisibilityReuseMemory = 256;
+  bool Preview = false;
+  bool VisibilityReused = false;
+
 private:
   std::vector<double> ViewpointWeights;
+  std::unique_ptr<itao::VisibilityCache> KeptVisibility;
 
   vtkInformationAmbientOcclusion(const vtkInformationAmbientOcclusion&) = delete;
   void operator=(const vtkInformationAmbientOcclusion&) = delete;

@@ -274,6 +274,51 @@ if memory allows, to avoid the second rendering.
         </Documentation>
       </IntVectorProperty>
 
+      <!-- Interactive tuning: the visibility kept across executions, preview -->
+      <IntVectorProperty name="Preview"
+                         label="Preview"
+                         command="SetPreview"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+While tuning: at most 162 viewpoints (Viewpoint Subdivision 2) and a
+resolution of at most 128, about a sixteenth of the default run's work (the
+viewpoint count stays with Custom importance). Turn it off for the final
+result. ParaView 5.11 cannot stop a running filter (its progress bar's abort
+button stays disabled), so a short run is the way to keep Apply responsive.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="VisibilityReuseMemory"
+                         label="Visibility Reuse Memory"
+                         command="SetVisibilityReuseMemory"
+                         number_of_elements="1"
+                         default_values="256"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="65536" />
+        <Documentation>
+MiB (0 to 65536, default 256) the filter may keep of the visibility its last
+run measured (about 9 MB on the bunny). While the geometry and the visibility
+settings (viewpoints, distance, projection, resolution, pixel weighting, area
+estimator, culling, backend, visibility cache size, preview) stay the same,
+Apply renders nothing: a change of the normalisation, the importance, the
+entropic index, the colour texture, saliency, view up or the shading, and a
+time step that changes only attributes, recompute every array from it,
+identical to a fresh run. The field data's VisibilityReused, ExecutionSeconds
+and VisibilityCacheBytes say what happened. 0 keeps nothing; CrossCheck keeps
+nothing.
+        </Documentation>
+      </IntVectorProperty>
+      <Property name="ReleaseVisibility"
+                label="Release Visibility"
+                command="ReleaseVisibility"
+                panel_widget="command_button"
+                panel_visibility="advanced">
+        <Documentation>
+Frees the kept visibility now (the next Apply renders every view).
+        </Documentation>
+      </Property>
+
       <!-- == Importance == -->
       <IntVectorProperty name="ImportanceMode"
                          label="Importance Mode"
@@ -640,6 +685,11 @@ visible cells, below 1 the rarely seen ones.
         <Property name="Backend" />
         <Property name="NumberOfThreads" />
         <Property name="VisibilityCacheSize" />
+      </PropertyGroup>
+      <PropertyGroup label="Interactive Tuning">
+        <Property name="Preview" />
+        <Property name="VisibilityReuseMemory" />
+        <Property name="ReleaseVisibility" />
       </PropertyGroup>
       <PropertyGroup label="Viewpoint Importance">
         <Property name="ImportanceMode" />

@@ -73,3 +73,7 @@ itao_filter_test(TestShadingFilter LABELS fast filter)
 target_link_libraries(TestShadingFilter PRIVATE ITAO::opencv)
 itao_filter_test(TestShadingCLI LABELS fast cli)
 target_link_libraries(TestShadingCLI PRIVATE ITAO::opencv)
+
+# Interactive tuning (issue 21): the visibility kept across executions and time steps.
+itao_filter_test(TestVisibilityReuse LABELS fast filter)
+itao_core_test(TestVisibilityCacheCore)
