@@ -1885,8 +1885,7 @@ void vtkInformationAmbientOcclusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Backend: " << GetBackendName(this->Backend) << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "VisibilityCacheSize: " << this->VisibilityCacheSize << " MiB\n";
-  os << indent << "VisibilityReuseMemory: " << this->VisibilityReuseMemory << " MiB (holding "
-     << this->GetVisibilityReuseBytes() << " bytes)\n";
+  os << indent << "VisibilityReuseMemory: " << this->VisibilityReuseMemory << " MiB\n";
   os << indent << "Preview: " << (this->Preview ? "On" : "Off") << "\n";
   os << indent << "SetupTime: " << this->SetupTime << " s\n";
   os << indent << "VisibilityTime: " << this->VisibilityTime << " s\n";

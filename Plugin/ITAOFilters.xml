@@ -284,8 +284,8 @@ if memory allows, to avoid the second rendering.
         <Documentation>
 While tuning: at most 162 viewpoints (Viewpoint Subdivision 2) and a
 resolution of at most 128, about a sixteenth of the default run's work (the
-viewpoint count stays with Custom importance). Turn it off for the final
-result. ParaView 5.11 cannot stop a running filter (its progress bar's abort
+viewpoint count stays with Custom importance). Off by default; turn it off
+for the final result. ParaView 5.11 cannot stop a running filter (its progress bar's abort
 button stays disabled), so a short run is the way to keep Apply responsive.
         </Documentation>
       </IntVectorProperty>

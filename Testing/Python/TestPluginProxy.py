@@ -70,24 +70,37 @@ t.check(len(members) >= 17, "PrintSelf reported only %r" % sorted(members))
 
 # Properties of the proxy (beyond the inputs), by XML name.
 names = []
+commands = []  # buttons (a plain vtkSMProperty: a method call, no value)
 it = proxy.NewPropertyIterator()
 it.Begin()
 while not it.IsAtEnd():
     prop = it.GetProperty()
-    if not prop.IsA("vtkSMInputProperty") and not prop.GetInformationOnly():
+    if prop.GetClassName() == "vtkSMProperty":
+        commands.append(it.GetKey())
+    elif not prop.IsA("vtkSMInputProperty") and not prop.GetInformationOnly():
         names.append(it.GetKey())
     it.Next()
+t.check(commands == ["ReleaseVisibility"], "command properties %r" % commands)
 t.check(sorted(names) == sorted(members),
         "XML properties %r differ from the class members %r" % (sorted(names), sorted(members)))
 
 advanced_expected = {"DistanceFactor", "Projection", "PixelWeighting", "AreaEstimator", "NumberOfThreads",
                      "VisibilityCacheSize", "ImportanceFloor", "EntropicIndex", "ViewUp",
-                     "ViewSelectionThreshold"}
+                     "ViewSelectionThreshold", "VisibilityReuseMemory", "ReleaseVisibility"}
 grouped = set()
 for g in range(proxy.GetNumberOfPropertyGroups()):
     group = proxy.GetPropertyGroup(g)
     for j in range(group.GetNumberOfProperties()):
         grouped.add(proxy.GetPropertyName(group.GetProperty(j)))
+
+for name in commands:
+    prop = proxy.GetProperty(name)
+    t.check(prop.GetCommand() == name, "%s: command %r" % (name, prop.GetCommand()))
+    proxy.InvokeCommand(name)  # the class's method (the interpreter reports a missing one)
+    t.check(prop.GetDocumentation() is not None, "%s: no documentation" % name)
+    t.check(prop.GetPanelVisibility() == "advanced", "%s: not advanced" % name)
+    t.check(name in grouped, "%s is in no property group" % name)
+
 
 def optional_array_default(name, prop):
     """For an optional input array (SetInputArrayToProcess with an
