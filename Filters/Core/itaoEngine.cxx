@@ -821,21 +821,38 @@ bool Run(const SurfaceInput& given, const Options& opt, VisibilityBackend* prima
   };
 
   // A run on the visibility of the last one (TakeEntry) reads its histograms
-  // back instead of rendering, in the same order into the same channel.
+  // back instead of rendering, in the same order into the same channel: view
+  // v's into the channel while the worker reads back the next one.
   auto replay = [&]() {
     Track& t = tracks[0];
-    for (std::size_t v = 0; v < nv; ++v)
+    ViewHistogram current, next;
+    std::size_t v = 0;
+    for (; v < nv && !owns(v); ++v)
     {
-      if (!owns(v))
+    }
+    if (v < nv)
+    {
+      fetch(t, v, current);
+    }
+    while (v < nv)
+    {
+      std::size_t w = v + 1;
+      for (; w < nv && !owns(w); ++w)
       {
-        continue;
       }
-      const ViewHistogram* hv = fetch(t, v, h);
-      t.Channel.AddView(v, baseWeight(v, *hv), *hv);
-      if (!step())
+      if (w < nv)
+      {
+        processing.Submit([&, w]() { fetch(t, w, next); });
+      }
+      t.Channel.AddView(v, baseWeight(v, current), current);
+      const bool going = step();
+      finishProcessing();
+      if (!going)
       {
         return false;
       }
+      std::swap(current, next);
+      v = w;
     }
     return true;
   };
