@@ -3,7 +3,7 @@
 //
 //   itao_benchmark MESH [--backend osmesa|embree|egl] [--subdivision S] [--resolution R]
 //                       [--threads N] [--refine K] [--decimate N]
-//                       [--mode filter|bare|bare-depth|stages|stages-live|accuracy]
+//                       [--mode filter|bare|bare-depth|stages|stages-live|accuracy|reuse]
 //                       [--estimator analytic|pixels] [--reference-resolution R2]
 //                       [--reference-estimator analytic|pixels]
 //
@@ -55,7 +55,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <memory>
+#include <utility>
 #include <numeric>
 #include <string>
 #include <sys/resource.h>
@@ -251,13 +253,69 @@ int Stages(const itao::Scene& scene, itao::VisibilityBackend& be, const std::vec
 }
 }
 
+/**
+ * --mode reuse: one full run of the filter, then one re-execution per change
+ * downstream of the visibility, each from the default settings and undone
+ * afterwards (NormalizationClip 3, ImportanceMode Uniform, ViewUp +Z, the
+ * colour texture MESH's directory/palettes/gradient-sky.png when there is
+ * one, ComputeSaliency, and EntropicIndex 2, whose generalised measures cost
+ * more maths); none renders. Prints each one's wall time and its ratio to the
+ * full run's, measured in this process.
+ */
+int Reuse(vtkSmartPointer<vtkInformationAmbientOcclusion> f, const std::string& mesh,
+  const std::string& backend, long long cells, int views)
+{
+  using Filter = vtkInformationAmbientOcclusion;
+  double t = Now();
+  f->Update();
+  const double full = Now() - t;
+  std::printf("reuse %s cells=%lld views=%d full=%.3f kept_mib=%.1f\n", backend.c_str(), cells,
+    views, full, f->GetVisibilityReuseBytes() / 1048576.0);
+  const std::string dir = mesh.find('/') == std::string::npos ? "." : mesh.substr(0, mesh.rfind('/'));
+  const std::string texture = dir + "/palettes/gradient-sky.png";
+  struct Change
+  {
+    const char* Name;
+    std::function<void()> Do, Undo;
+  };
+  const Change changes[] = {
+    { "NormalizationClip", [&]() { f->SetNormalizationClip(3.0); },
+      [&]() { f->SetNormalizationClip(1.0); } },
+    { "Uniform", [&]() { f->SetImportanceMode(Filter::UNIFORM); },
+      [&]() { f->SetImportanceMode(Filter::PROJECTED_AREA); } },
+    { "ViewUp", [&]() { f->SetViewUp(0.0, 0.0, 1.0); }, [&]() { f->SetViewUp(0.0, 1.0, 0.0); } },
+    { "ColorTexture", [&]() { f->SetColorTextureFileName(texture.c_str()); },
+      [&]() { f->SetColorTextureFileName(""); } },
+    { "ComputeSaliency", [&]() { f->SetComputeSaliency(true); },
+      [&]() { f->SetComputeSaliency(false); } },
+    { "EntropicIndex2", [&]() { f->SetEntropicIndex(2.0); }, [&]() { f->SetEntropicIndex(1.0); } },
+  };
+  double worst = 0.0;
+  for (const Change& change : changes)
+  {
+    change.Do();
+    t = Now();
+    f->Update();
+    const double again = Now() - t;
+    if (std::string(change.Name) != "EntropicIndex2")
+    {
+      worst = std::max(worst, again / full);
+    }
+    std::printf("  %s: %.3f s (engine %.3f s), reused=%d, ratio=%.4f\n", change.Name, again,
+      f->GetChannelTime(), f->GetVisibilityReused() ? 1 : 0, again / full);
+    change.Undo();
+  }
+  std::printf("reuse worst ratio at entropic index 1=%.4f (target <= 0.10)\n", worst);
+  return 0;
+}
+
 int main(int argc, char* argv[])
 {
   if (argc < 2)
   {
     std::fprintf(stderr, "usage: itao_benchmark MESH [--backend osmesa|embree|egl] [--subdivision S] "
                          "[--resolution R] [--threads N] [--refine K] [--decimate N] "
-                         "[--mode filter|bare|bare-depth|stages|stages-live|accuracy] [--estimator analytic|pixels] "
+                         "[--mode filter|bare|bare-depth|stages|stages-live|accuracy|reuse] [--estimator analytic|pixels] "
                          "[--reference-resolution R2] [--reference-estimator analytic|pixels] "
                          "[--cache-mib MB]\n");
     return 2;
@@ -484,6 +542,11 @@ int main(int argc, char* argv[])
       referenceEstimator.c_str(), rms(lo.cellAO, hi.cellAO), rms(lo.pointAO, hi.pointAO),
       std::sqrt(d2 / nb), r);
     return 0;
+  }
+
+  if (mode == "reuse")
+  {
+    return Reuse(makeFilter(resolution, estimator), mesh, backend, cells, views);
   }
 
   auto f = makeFilter(resolution, estimator);
