@@ -577,7 +577,7 @@ public:
   ///@{
   /**
    * MiB the filter may keep of the visibility its last execution measured
-   * (every view's histogram a(o,v), itaoVisibilityCache.h; about 9 MB on the
+   * (every view's histogram a(o,v), itaoVisibilityCache.h; 13 MiB on the
    * bunny at the default settings). While the surface (points, triangles,
    * cells) and the visibility settings (ViewpointSubdivision, Resolution,
    * DistanceFactor, Projection, PixelWeighting, AreaEstimator, CullBackFaces,

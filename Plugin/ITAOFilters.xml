@@ -298,7 +298,7 @@ button stays disabled), so a short run is the way to keep Apply responsive.
         <IntRangeDomain name="range" min="0" max="65536" />
         <Documentation>
 MiB (0 to 65536, default 256) the filter may keep of the visibility its last
-run measured (about 9 MB on the bunny). While the geometry and the visibility
+run measured (13 MiB on the bunny). While the geometry and the visibility
 settings (viewpoints, distance, projection, resolution, pixel weighting, area
 estimator, culling, backend, visibility cache size, preview) stay the same,
 Apply renders nothing: a change of the normalisation, the importance, the
