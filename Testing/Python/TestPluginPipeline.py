@@ -118,4 +118,29 @@ t.check(np.array_equal(colours[0], colours[1]), "the input's colours are not the
 t.check(np.array_equal(color_pmi[0], color_pmi[1], equal_nan=True),
         "ColorPMI from the input's colours differs from the texture's")
 print("ok colour AO from the Viewpoint Importance input's Color array equals the texture's")
+
+# Kept visibility (issue 21) through the proxy: a downstream change renders
+# nothing and gives a fresh proxy's arrays; Release Visibility (the button's
+# command) makes the next Apply render again.
+def field(proxy, name):
+    return sm.Fetch(proxy).GetFieldData().GetArray(name).GetValue(0)
+
+
+ao.NormalizationClip = 3.0
+ao.UpdatePipeline()
+t.check(field(ao, "VisibilityReused") == 1, "a NormalizationClip change rendered again")
+t.check(field(ao, "VisibilityCacheBytes") > 0, "nothing kept")
+fresh = InformationAmbientOcclusion(Input=mesh, ViewpointSubdivision=3, Resolution=128,
+                                    Backend="OSMesa", NormalizationClip=3.0)
+fresh.UpdatePipeline()
+t.check(field(fresh, "VisibilityReused") == 0, "a new proxy reused")
+for name in ("InformationAO", "PMI", "VisibleArea"):
+    t.check(np.array_equal(t.to_numpy(sm.Fetch(ao).GetCellData().GetArray(name)),
+                           t.to_numpy(sm.Fetch(fresh).GetCellData().GetArray(name)), equal_nan=True),
+            "%s on kept visibility differs from a fresh run's" % name)
+ao.SMProxy.InvokeCommand("ReleaseVisibility")
+ao.NormalizationClip = 2.0
+ao.UpdatePipeline()
+t.check(field(ao, "VisibilityReused") == 0, "released, yet reused")
+print("ok a downstream change on kept visibility: no rendering, the fresh run's arrays")
 print("TestPluginPipeline: passed")
