@@ -67,6 +67,11 @@ void ExpectSameArrays(vtkFieldData* a, vtkFieldData* b, const std::string& what)
     {
       continue; // the Backend string
     }
+    const std::string name = x->GetName();
+    if (name == "ExecutionSeconds" || name == "VisibilityReused" || name == "VisibilityCacheBytes")
+    {
+      continue; // what the execution cost, not what it computed
+    }
     vtkDataArray* y = vtkDataArray::SafeDownCast(b->GetAbstractArray(x->GetName()));
     ASSERT_NE(y, nullptr) << what << " " << x->GetName();
     ASSERT_EQ(x->GetDataType(), y->GetDataType()) << what << " " << x->GetName();
