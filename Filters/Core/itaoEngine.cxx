@@ -352,7 +352,8 @@ bool ReorderSpatially(const SurfaceInput& in, SurfaceInput& out, std::vector<uin
 namespace
 {
 
-/// Where a run keeps its visibility for the next one (RunWithCache), or nothing.
+/// Where a run keeps its visibility for the next one (the RunAmbientOcclusion
+/// overload with a VisibilityCache), or nothing.
 struct Reuse
 {
   VisibilityCache* Cache = nullptr;
