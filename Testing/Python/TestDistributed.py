@@ -90,6 +90,23 @@ for r in range(ranks):
     print("ok rank %d viewpoints: VMI, p(v), H(v) equal the serial ones" % r)
 
 
+# Kept visibility under MPI (issue 21): a downstream change renders nothing on
+# any rank (each keeps its own views) and gives a fresh proxy's arrays exactly.
+ao.NormalizationClip = 3.0
+ao.UpdatePipeline()
+fresh = InformationAmbientOcclusion(Input=surface, ViewpointSubdivision=2, Resolution=128,
+                                    Backend="OSMesa", NormalizationClip=3.0)
+fresh.UpdatePipeline()
+for r in range(ranks):
+    kept, new = sm.Fetch(ao, r), sm.Fetch(fresh, r)
+    t.check(kept.GetFieldData().GetArray("VisibilityReused").GetValue(0) == 1,
+            "rank %d rendered again after a NormalizationClip change" % r)
+    t.check(new.GetFieldData().GetArray("VisibilityReused").GetValue(0) == 0, "rank %d: a new proxy reused" % r)
+    for name in ("InformationAO", "PMI"):
+        t.check(np.array_equal(t.to_numpy(kept.GetCellData().GetArray(name)),
+                               t.to_numpy(new.GetCellData().GetArray(name)), equal_nan=True),
+                "rank %d %s on kept visibility differs from a fresh run's" % (r, name))
+print("ok every rank: a NormalizationClip change on kept visibility, the fresh run's arrays")
 # --- An unstructured grid: reader -> RedistributeDataSet -> the filter. ---
 
 def cup_grid(path):
