@@ -77,6 +77,15 @@
  * sample point and view, from which the histograms are rebuilt exactly;
  * otherwise the sparse per-view histograms.
  *
+ * Re-execution: the filter keeps that visibility after a run (within
+ * VisibilityReuseMemory); an execution on the same surface with the same
+ * visibility settings, after a change downstream of the visibility or at a
+ * time step that changes only attributes, renders nothing and gives a fresh
+ * run's arrays exactly. The field data says what an execution cost
+ * (ExecutionSeconds, VisibilityReused, VisibilityCacheBytes). An abort
+ * (SetAbortExecute from a ProgressEvent observer) stops the run within one
+ * view and leaves an empty output and nothing kept.
+ *
  * Backends: OSMesa (default; software OpenGL 3.3 loaded at run time, on a
  * thread of its own so that the application's OpenGL is untouched), Embree
  * (ray casting), CrossCheck (both; the OSMesa result is output), EGL (the
