@@ -77,6 +77,15 @@
  * sample point and view, from which the histograms are rebuilt exactly;
  * otherwise the sparse per-view histograms.
  *
+ * Re-execution: the filter keeps that visibility after a run (within
+ * VisibilityReuseMemory); an execution on the same surface with the same
+ * visibility settings, after a change downstream of the visibility or at a
+ * time step that changes only attributes, renders nothing and gives a fresh
+ * run's arrays exactly. The field data says what an execution cost
+ * (ExecutionSeconds, VisibilityReused, VisibilityCacheBytes). An abort
+ * (SetAbortExecute from a ProgressEvent observer) stops the run within one
+ * view and leaves an empty output and nothing kept.
+ *
  * Backends: OSMesa (default; software OpenGL 3.3 loaded at run time, on a
  * thread of its own so that the application's OpenGL is untouched), Embree
  * (ray casting), CrossCheck (both; the OSMesa result is output), EGL (the
@@ -105,6 +114,7 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <cmath>  // for std::isnan in vtkITAOSetClampMacro
+#include <memory> // for the kept visibility
 #include <string> // for ColorTextureFileName, ModelTextureFileName
 #include <vector> // for the custom viewpoint weights
 
@@ -138,6 +148,11 @@
   }                                                                                                \
   virtual type Get##name##MinValue() { return (min); }                                             \
   virtual type Get##name##MaxValue() { return (max); }
+
+namespace itao
+{
+class VisibilityCache;
+}
 
 class ITAOFILTERS_EXPORT vtkInformationAmbientOcclusion : public vtkPolyDataAlgorithm
 {
@@ -604,6 +619,47 @@ public:
   vtkGetMacro(ExecuteTime, double);
   ///@}
 
+  // ---- Interactive tuning: visibility kept across executions, preview ----
+  ///@{
+  /**
+   * MiB the filter may keep of the visibility its last execution measured
+   * (every view's histogram a(o,v), itaoVisibilityCache.h; 13 MiB on the
+   * bunny at the default settings). While the surface (points, triangles,
+   * cells) and the visibility settings (ViewpointSubdivision, Resolution,
+   * DistanceFactor, Projection, PixelWeighting, AreaEstimator, CullBackFaces,
+   * Backend, VisibilityCacheSize, Preview) stay the same, an execution renders
+   * nothing and recomputes every output from it, identical to a fresh run:
+   * after a change of NormalizationClip, the importance settings,
+   * EntropicIndex, the colour texture and mapping, ComputeSaliency, ViewUp,
+   * the shading settings, or at a new time step that changes only
+   * attributes. The CrossCheck backend keeps nothing. 0 keeps nothing;
+   * 0..65536, default 256.
+   */
+  void SetVisibilityReuseMemory(int mib);
+  vtkGetMacro(VisibilityReuseMemory, int);
+  ///@}
+
+  /// Frees the kept visibility now (the next execution renders every view).
+  void ReleaseVisibility();
+
+  /// Bytes the kept visibility holds now.
+  double GetVisibilityReuseBytes() const;
+
+  /// True when the last execution rendered nothing (it reused the visibility).
+  vtkGetMacro(VisibilityReused, bool);
+
+  ///@{
+  /**
+   * Preview while tuning: at most 162 viewpoints (ViewpointSubdivision 2)
+   * and a resolution of at most 128, about a sixteenth of the default
+   * run's work (the viewpoint count stays with Custom importance, whose
+   * weights are per viewpoint). Off by default.
+   */
+  vtkSetMacro(Preview, bool);
+  vtkGetMacro(Preview, bool);
+  vtkBooleanMacro(Preview, bool);
+  ///@}
+
 protected:
   vtkInformationAmbientOcclusion();
   ~vtkInformationAmbientOcclusion() override;
@@ -650,8 +706,14 @@ protected:
   double ShadeRange[2] = { 0.0, 1.0 };
   std::string ModelTextureFileName;
 
+  // ---- Interactive tuning ----
+  int VisibilityReuseMemory = 256;
+  bool Preview = false;
+  bool VisibilityReused = false;
+
 private:
   std::vector<double> ViewpointWeights;
+  std::unique_ptr<itao::VisibilityCache> KeptVisibility;
 
   vtkInformationAmbientOcclusion(const vtkInformationAmbientOcclusion&) = delete;
   void operator=(const vtkInformationAmbientOcclusion&) = delete;
