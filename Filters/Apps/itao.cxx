@@ -2,6 +2,7 @@
 // itao: information-theoretic ambient occlusion of a mesh, from the command line.
 #include "vtkInformationAmbientOcclusion.h"
 
+#include "itaoInput.h"
 #include "itaoPicture.h"
 #include "itaoTexture.h"
 #include "itaoTypes.h"
@@ -562,36 +563,6 @@ bool ReadWeights(const std::string& file, vtkInformationAmbientOcclusion* filter
 }
 
 
-/// A reader for the extension (all of them have SetFileName), or null. The
-/// legacy .vtk reader takes any data set type (polydata, unstructured,
-/// structured and rectilinear grids, structured points).
-vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& ext, const std::string& file)
-{
-  auto make = [&file](auto reader) -> vtkSmartPointer<vtkAlgorithm> {
-    reader->SetFileName(file.c_str());
-    return reader;
-  };
-  if (ext == ".obj")
-    return make(vtkSmartPointer<vtkOBJReader>::New());
-  if (ext == ".ply")
-    return make(vtkSmartPointer<vtkPLYReader>::New());
-  if (ext == ".stl")
-    return make(vtkSmartPointer<vtkSTLReader>::New());
-  if (ext == ".vtp")
-    return make(vtkSmartPointer<vtkXMLPolyDataReader>::New());
-  if (ext == ".vtu")
-    return make(vtkSmartPointer<vtkXMLUnstructuredGridReader>::New());
-  if (ext == ".vts")
-    return make(vtkSmartPointer<vtkXMLStructuredGridReader>::New());
-  if (ext == ".vtr")
-    return make(vtkSmartPointer<vtkXMLRectilinearGridReader>::New());
-  if (ext == ".vti")
-    return make(vtkSmartPointer<vtkXMLImageDataReader>::New());
-  if (ext == ".vtk")
-    return make(vtkSmartPointer<vtkDataSetReader>::New());
-  return nullptr;
-}
-
 /// Why `data` (what the reader gave) has nothing to occlude, or "": polydata
 /// needs polygons; another data set needs cells (its outer surface is
 /// extracted by the filter, and checked after it).
@@ -869,21 +840,16 @@ int main(int argc, char* argv[])
     return Fail(input + " is empty");
   }
 
-  // Read.
-  MessageTrap readErrors;
+  // Read (see itaoInput.h: ITAO's own readers, or VTK's in a child process).
   const std::string inExt = Extension(input);
-  vtkSmartPointer<vtkAlgorithm> reader = MakeReader(inExt, input);
-  if (!reader)
+  std::string readError;
+  vtkSmartPointer<vtkDataSet> inputData = itao::ReadInputFile(input, inExt, readError);
+  vtkDataSet* mesh = inputData;
+  if (!mesh)
   {
-    return Fail(
-      "unknown input format '" + inExt + "' (.obj .ply .stl .vtp .vtu .vts .vtr .vti .vtk)");
-  }
-  readErrors.Watch(reader);
-  reader->Update();
-  vtkDataSet* mesh = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
-  if (!readErrors.First.empty())
-  {
-    return Fail("cannot read " + input + ": " + readErrors.First);
+    return Fail(readError.rfind("unknown input format", 0) == 0
+        ? readError
+        : "cannot read " + input + ": " + readError);
   }
   if (std::string why = NoSurfaceReason(mesh); !why.empty())
   {

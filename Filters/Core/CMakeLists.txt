@@ -19,6 +19,7 @@ add_library(ITAOCore STATIC
   itaoTexture.cxx
   itaoColorAO.cxx
   itaoClassicAO.cxx
+  itaoMeshReader.cxx
   )
 set_target_properties(ITAOCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ITAOCore PUBLIC

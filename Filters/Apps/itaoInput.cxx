@@ -1,0 +1,624 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "itaoInput.h"
+
+#include "itaoMeshReader.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkCommand.h"
+#include "vtkDataSetReader.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkOBJReader.h"
+#include "vtkPLYReader.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkRectilinearGrid.h"
+#include "vtkSTLReader.h"
+#include "vtkStructuredGrid.h"
+#include "vtkTypeInt64Array.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLDataSetWriter.h"
+#include "vtkXMLImageDataReader.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLRectilinearGridReader.h"
+#include "vtkXMLStructuredGridReader.h"
+#include "vtkXMLUnstructuredGridReader.h"
+#include "vtkXMLWriter.h"
+
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <dirent.h>
+#include <exception>
+#include <fcntl.h>
+#include <new>
+#include <string>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace itao
+{
+
+const char* const InputExtensions = ".obj .ply .stl .vtp .vtu .vts .vtr .vti .vtk";
+
+namespace
+{
+
+/// The first error text of the watched VTK objects (without VTK's source prefix).
+struct FirstError
+{
+  std::string Text;
+  vtkNew<vtkCallbackCommand> Command;
+  FirstError()
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback([](vtkObject*, unsigned long, void* cd, void* data) {
+      auto* self = static_cast<FirstError*>(cd);
+      if (self->Text.empty() && data)
+      {
+        std::string text = static_cast<const char*>(data);
+        const auto pos = text.find("): ");
+        if (pos != std::string::npos)
+        {
+          text = text.substr(pos + 3);
+        }
+        for (char& c : text)
+        {
+          c = c == '\n' || c == '\r' ? ' ' : c;
+        }
+        while (!text.empty() && text.back() == ' ')
+        {
+          text.pop_back();
+        }
+        self->Text = text;
+      }
+    });
+  }
+  void Watch(vtkObject* o) { o->AddObserver(vtkCommand::ErrorEvent, this->Command); }
+};
+
+/// VTK's reader for the extension, or null.
+vtkSmartPointer<vtkAlgorithm> MakeVTKReader(const std::string& ext, const std::string& file)
+{
+  auto make = [&file](auto reader) -> vtkSmartPointer<vtkAlgorithm> {
+    reader->SetFileName(file.c_str());
+    return reader;
+  };
+  if (ext == ".obj")
+    return make(vtkSmartPointer<vtkOBJReader>::New());
+  if (ext == ".ply")
+    return make(vtkSmartPointer<vtkPLYReader>::New());
+  if (ext == ".stl")
+    return make(vtkSmartPointer<vtkSTLReader>::New());
+  if (ext == ".vtp")
+    return make(vtkSmartPointer<vtkXMLPolyDataReader>::New());
+  if (ext == ".vtu")
+    return make(vtkSmartPointer<vtkXMLUnstructuredGridReader>::New());
+  if (ext == ".vts")
+    return make(vtkSmartPointer<vtkXMLStructuredGridReader>::New());
+  if (ext == ".vtr")
+    return make(vtkSmartPointer<vtkXMLRectilinearGridReader>::New());
+  if (ext == ".vti")
+    return make(vtkSmartPointer<vtkXMLImageDataReader>::New());
+  if (ext == ".vtk")
+    return make(vtkSmartPointer<vtkDataSetReader>::New());
+  return nullptr;
+}
+
+/// The XML extension VTK's writer gives the data set's type.
+const char* XMLExtension(vtkDataSet* d)
+{
+  if (vtkPolyData::SafeDownCast(d))
+    return ".vtp";
+  if (vtkUnstructuredGrid::SafeDownCast(d))
+    return ".vtu";
+  if (vtkStructuredGrid::SafeDownCast(d))
+    return ".vts";
+  if (vtkRectilinearGrid::SafeDownCast(d))
+    return ".vtr";
+  if (vtkImageData::SafeDownCast(d))
+    return ".vti";
+  return nullptr;
+}
+
+/// The polydata of one of ITAO's readers.
+vtkSmartPointer<vtkPolyData> ToPolyData(MeshData& m)
+{
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  const vtkIdType np = static_cast<vtkIdType>(m.NumberOfPoints());
+  vtkNew<vtkFloatArray> xyz;
+  xyz->SetNumberOfComponents(3);
+  xyz->SetNumberOfTuples(np);
+  std::copy(m.Points.begin(), m.Points.end(), xyz->GetPointer(0));
+  vtkNew<vtkPoints> points;
+  points->SetData(xyz);
+  pd->SetPoints(points);
+  vtkNew<vtkTypeInt64Array> offsets, connectivity;
+  offsets->SetNumberOfValues(static_cast<vtkIdType>(m.Offsets.size()));
+  std::copy(m.Offsets.begin(), m.Offsets.end(), offsets->GetPointer(0));
+  connectivity->SetNumberOfValues(static_cast<vtkIdType>(m.Connectivity.size()));
+  std::copy(m.Connectivity.begin(), m.Connectivity.end(), connectivity->GetPointer(0));
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(offsets, connectivity);
+  if (m.NumberOfPolygons() > 0)
+  {
+    pd->SetPolys(polys);
+  }
+  auto floats = [](const std::vector<float>& v, int comps, const char* name) {
+    auto a = vtkSmartPointer<vtkFloatArray>::New();
+    a->SetName(name);
+    a->SetNumberOfComponents(comps);
+    a->SetNumberOfTuples(static_cast<vtkIdType>(v.size() / comps));
+    std::copy(v.begin(), v.end(), a->GetPointer(0));
+    return a;
+  };
+  auto bytes = [](const std::vector<uint8_t>& v, int comps) {
+    auto a = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    a->SetName(comps == 4 ? "RGBA" : "RGB");
+    a->SetNumberOfComponents(comps);
+    a->SetNumberOfTuples(static_cast<vtkIdType>(v.size() / comps));
+    std::copy(v.begin(), v.end(), a->GetPointer(0));
+    return a;
+  };
+  if (m.PointColorComponents)
+  {
+    pd->GetPointData()->SetScalars(bytes(m.PointColors, m.PointColorComponents));
+  }
+  if (!m.Normals.empty())
+  {
+    pd->GetPointData()->SetNormals(floats(m.Normals, 3, "Normals"));
+  }
+  if (!m.TCoords.empty())
+  {
+    pd->GetPointData()->SetTCoords(floats(m.TCoords, 2, "TCoords"));
+  }
+  if (m.CellColorComponents)
+  {
+    pd->GetCellData()->AddArray(bytes(m.CellColors, m.CellColorComponents));
+  }
+  if (!m.GroupIds.empty())
+  {
+    pd->GetCellData()->AddArray(floats(m.GroupIds, 1, "GroupIds"));
+  }
+  m = MeshData();
+  return pd;
+}
+
+/// Offsets that start at 0, never decrease and end at the connectivity's size.
+bool CheckOffsets(vtkCellArray* cells, const char* what, std::string& error)
+{
+  if (!cells)
+  {
+    return true;
+  }
+  vtkDataArray* off = cells->GetOffsetsArray();
+  vtkDataArray* conn = cells->GetConnectivityArray();
+  const vtkIdType n = off ? off->GetNumberOfValues() : 0;
+  const vtkIdType size = conn ? conn->GetNumberOfValues() : 0;
+  if (n == 0)
+  {
+    if (size == 0)
+      return true;
+    error = std::string("the ") + what + " have connectivity but no offsets";
+    return false;
+  }
+  double previous = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double o = off->GetComponent(i, 0);
+    if ((i == 0 && o != 0) || o < previous || o > size)
+    {
+      error = std::string("the ") + what + " have broken offsets (cell " + std::to_string(i) +
+        " at " + std::to_string(static_cast<long long>(o)) + " of " + std::to_string(size) + ")";
+      return false;
+    }
+    previous = o;
+  }
+  if (previous != size)
+  {
+    error = std::string("the ") + what + " have broken offsets (they end at " +
+      std::to_string(static_cast<long long>(previous)) + ", the connectivity at " +
+      std::to_string(size) + ")";
+    return false;
+  }
+  return true;
+}
+
+/// Points of a cell of fixed size, 0 for the cells of any size (or higher order), -1 unknown.
+int FixedPoints(int type)
+{
+  switch (type)
+  {
+    case VTK_EMPTY_CELL: return -1;
+    case VTK_VERTEX: return 1;
+    case VTK_LINE: return 2;
+    case VTK_TRIANGLE: return 3;
+    case VTK_PIXEL:
+    case VTK_QUAD:
+    case VTK_TETRA: return 4;
+    case VTK_VOXEL:
+    case VTK_HEXAHEDRON: return 8;
+    case VTK_WEDGE: return 6;
+    case VTK_PYRAMID: return 5;
+    case VTK_PENTAGONAL_PRISM: return 10;
+    case VTK_HEXAGONAL_PRISM: return 12;
+    case VTK_QUADRATIC_EDGE: return 3;
+    case VTK_QUADRATIC_TRIANGLE: return 6;
+    case VTK_QUADRATIC_QUAD: return 8;
+    case VTK_QUADRATIC_TETRA: return 10;
+    case VTK_QUADRATIC_HEXAHEDRON: return 20;
+    case VTK_QUADRATIC_WEDGE: return 15;
+    case VTK_QUADRATIC_PYRAMID: return 13;
+    case VTK_BIQUADRATIC_QUAD: return 9;
+    case VTK_TRIQUADRATIC_HEXAHEDRON: return 27;
+    case VTK_QUADRATIC_LINEAR_QUAD: return 6;
+    case VTK_QUADRATIC_LINEAR_WEDGE: return 12;
+    case VTK_BIQUADRATIC_QUADRATIC_WEDGE: return 18;
+    case VTK_BIQUADRATIC_QUADRATIC_HEXAHEDRON: return 24;
+    case VTK_BIQUADRATIC_TRIANGLE: return 7;
+    case VTK_CUBIC_LINE: return 4;
+    case VTK_QUADRATIC_POLYGON:
+    case VTK_POLY_VERTEX:
+    case VTK_POLY_LINE:
+    case VTK_TRIANGLE_STRIP:
+    case VTK_POLYGON:
+    case VTK_POLYHEDRON:
+      return 0;
+    default:
+      return type >= VTK_LAGRANGE_CURVE && type < VTK_NUMBER_OF_CELL_TYPES ? 0 : -1;
+  }
+}
+
+bool CheckGridCells(vtkUnstructuredGrid* ug, std::string& error)
+{
+  vtkCellArray* cells = ug->GetCells();
+  if (!CheckOffsets(cells, "cells", error))
+  {
+    return false;
+  }
+  const vtkIdType nc = cells ? cells->GetNumberOfCells() : 0;
+  vtkUnsignedCharArray* types = ug->GetCellTypesArray();
+  if (nc > 0 && (!types || types->GetNumberOfValues() != nc))
+  {
+    error = "the cell types do not match the cells";
+    return false;
+  }
+  const vtkIdType np = ug->GetNumberOfPoints();
+  vtkIdTypeArray* faces = ug->GetFaces();
+  vtkIdTypeArray* locations = ug->GetFaceLocations();
+  for (vtkIdType c = 0; c < nc; ++c)
+  {
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    cells->GetCellAtId(c, n, ids);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= np)
+      {
+        error = "cell " + std::to_string(c) + " refers to point " + std::to_string(ids[k]) +
+          " of " + std::to_string(np);
+        return false;
+      }
+    }
+    const int type = types->GetValue(c);
+    const int fixed = FixedPoints(type);
+    if (fixed < 0 || (fixed > 0 && n != fixed))
+    {
+      error = "cell " + std::to_string(c) + " of type " + std::to_string(type) + " has " +
+        std::to_string(n) + " points";
+      return false;
+    }
+    if (type == VTK_POLYHEDRON)
+    {
+      // The face stream: number of faces, then for each its size and ids.
+      const vtkIdType nf = faces ? faces->GetNumberOfValues() : 0;
+      const vtkIdType at = locations && locations->GetNumberOfValues() > c ? locations->GetValue(c) : -1;
+      if (at < 0 || at >= nf)
+      {
+        error = "polyhedron " + std::to_string(c) + " has no faces";
+        return false;
+      }
+      vtkIdType pos = at;
+      const vtkIdType count = faces->GetValue(pos++);
+      for (vtkIdType f = 0; f < count; ++f)
+      {
+        const vtkIdType m = pos < nf ? faces->GetValue(pos++) : -1;
+        if (m < 0 || m > nf - pos)
+        {
+          error = "polyhedron " + std::to_string(c) + " has broken faces";
+          return false;
+        }
+        for (vtkIdType k = 0; k < m; ++k, ++pos)
+        {
+          if (faces->GetValue(pos) < 0 || faces->GetValue(pos) >= np)
+          {
+            error = "polyhedron " + std::to_string(c) + " has a face with a point out of range";
+            return false;
+          }
+        }
+      }
+      if (count < 0)
+      {
+        error = "polyhedron " + std::to_string(c) + " has broken faces";
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+/// Tells the parent `status` (0 read, 1 error) and a line of text, then ends the child.
+[[noreturn]] void ChildExit(int fd, int status, const std::string& text)
+{
+  const std::string line = std::to_string(status) + " " + text;
+  ssize_t ignored = write(fd, line.data(), line.size());
+  (void)ignored;
+  _exit(status);
+}
+
+/// What the child runs: VTK's reader, the checks, the XML file in `dir`.
+[[noreturn]] void ChildRead(const std::string& fileName, const std::string& ext,
+  const std::string& dir, int fd, std::size_t memoryLimit, unsigned timeLimit)
+{
+  alarm(timeLimit);
+#if !defined(__SANITIZE_ADDRESS__)
+  {
+    // The process's address space now, plus the limit.
+    long pages = 0;
+    if (std::FILE* f = std::fopen("/proc/self/statm", "r"))
+    {
+      if (std::fscanf(f, "%ld", &pages) != 1)
+        pages = 0;
+      std::fclose(f);
+    }
+    const rlim_t now = static_cast<rlim_t>(pages) * static_cast<rlim_t>(sysconf(_SC_PAGE_SIZE));
+    struct rlimit lim;
+    lim.rlim_cur = lim.rlim_max = now + memoryLimit;
+    setrlimit(RLIMIT_AS, &lim);
+  }
+#else
+  (void)memoryLimit;
+#endif
+  try
+  {
+    vtkSmartPointer<vtkAlgorithm> reader = MakeVTKReader(ext, fileName);
+    FirstError errors;
+    errors.Watch(reader);
+    reader->Update();
+    if (!errors.Text.empty())
+    {
+      ChildExit(fd, 1, errors.Text);
+    }
+    vtkDataSet* data = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+    const char* xml = data ? XMLExtension(data) : nullptr;
+    if (!xml)
+    {
+      ChildExit(fd, 1, "holds no data set (not a mesh file)");
+    }
+    std::string why;
+    if (!CheckCellArrays(data, why))
+    {
+      ChildExit(fd, 1, why);
+    }
+    vtkNew<vtkXMLDataSetWriter> writer;
+    FirstError writeErrors;
+    writeErrors.Watch(writer);
+    writer->SetInputData(data);
+    writer->SetFileName((dir + "/data" + xml).c_str());
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    writer->SetCompressorTypeToNone();
+    if (!writer->Write() || !writeErrors.Text.empty())
+    {
+      ChildExit(fd, 1, "cannot pass the data on through " + dir + " (" + writeErrors.Text + ")");
+    }
+    ChildExit(fd, 0, xml);
+  }
+  catch (const std::bad_alloc&)
+  {
+    ChildExit(fd, 1, "VTK's reader needs more than the memory limit (raise it with ITAO_MEMORY_LIMIT_MB)");
+  }
+  catch (const std::exception& e)
+  {
+    ChildExit(fd, 1, std::string("VTK's reader failed: ") + e.what());
+  }
+  catch (...)
+  {
+    ChildExit(fd, 1, "VTK's reader failed with an exception");
+  }
+}
+
+unsigned ReadTimeLimit()
+{
+  if (const char* env = std::getenv("ITAO_READ_TIME_LIMIT"))
+  {
+    char* end = nullptr;
+    const double s = std::strtod(env, &end);
+    if (end != env && *end == 0 && s >= 1 && s < 1e7)
+    {
+      return static_cast<unsigned>(s);
+    }
+  }
+  return 300;
+}
+
+/// Removes the temporary directory and what the child left in it.
+void RemoveDirectory(const std::string& dir)
+{
+  if (DIR* d = opendir(dir.c_str()))
+  {
+    while (dirent* e = readdir(d))
+    {
+      const std::string name = e->d_name;
+      if (name != "." && name != "..")
+      {
+        unlink((dir + "/" + name).c_str());
+      }
+    }
+    closedir(d);
+  }
+  rmdir(dir.c_str());
+}
+
+/// VTK's reader for `ext`, run in a child process; the data it passes back.
+vtkSmartPointer<vtkDataSet> ReadInChild(
+  const std::string& fileName, const std::string& ext, std::string& error)
+{
+  const char* tmp = std::getenv("TMPDIR");
+  std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/itao-read-XXXXXX";
+  std::vector<char> buf(pattern.begin(), pattern.end());
+  buf.push_back(0);
+  if (!mkdtemp(buf.data()))
+  {
+    error = "cannot make a temporary directory in " + std::string(tmp && *tmp ? tmp : "/tmp") +
+      ": " + std::strerror(errno);
+    return nullptr;
+  }
+  const std::string dir = buf.data();
+  int fds[2];
+  if (pipe(fds) != 0)
+  {
+    RemoveDirectory(dir);
+    error = std::string("cannot make a pipe: ") + std::strerror(errno);
+    return nullptr;
+  }
+  const std::size_t memoryLimit = InputMemoryLimit();
+  const unsigned timeLimit = ReadTimeLimit();
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0)
+  {
+    close(fds[0]);
+    close(fds[1]);
+    RemoveDirectory(dir);
+    error = std::string("cannot start the reading process: ") + std::strerror(errno);
+    return nullptr;
+  }
+  if (pid == 0)
+  {
+    close(fds[0]);
+    ChildRead(fileName, ext, dir, fds[1], memoryLimit, timeLimit);
+  }
+  close(fds[1]);
+  std::string message;
+  char chunk[4096];
+  for (;;)
+  {
+    const ssize_t n = read(fds[0], chunk, sizeof(chunk));
+    if (n > 0 && message.size() < 65536)
+      message.append(chunk, n);
+    else if (n == 0 || (n < 0 && errno != EINTR))
+      break;
+  }
+  close(fds[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+  {
+  }
+  vtkSmartPointer<vtkDataSet> result;
+  if (WIFSIGNALED(status))
+  {
+    const int sig = WTERMSIG(status);
+    error = sig == SIGALRM
+      ? "VTK's reader ran past the time limit of " + std::to_string(timeLimit) +
+        " s (raise it with ITAO_READ_TIME_LIMIT)"
+      : std::string("VTK's reader crashed on this file (") + strsignal(sig) +
+        "; a corrupt file, or one past the memory limit, ITAO_MEMORY_LIMIT_MB)";
+  }
+  else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || message.size() < 3 ||
+    message[0] != '0')
+  {
+    error = message.size() > 2 ? message.substr(2) : "VTK's reader failed";
+  }
+  else
+  {
+    const std::string xml = message.substr(2);
+    vtkSmartPointer<vtkAlgorithm> back = MakeVTKReader(xml, dir + "/data" + xml);
+    FirstError errors;
+    if (back)
+    {
+      errors.Watch(back);
+      back->Update();
+      result = vtkDataSet::SafeDownCast(back->GetOutputDataObject(0));
+    }
+    if (!back || !result || !errors.Text.empty())
+    {
+      error = "cannot read back what VTK's reader passed on (" + errors.Text + ")";
+      result = nullptr;
+    }
+  }
+  RemoveDirectory(dir);
+  return result;
+}
+
+} // namespace
+
+bool CheckCellArrays(vtkDataSet* data, std::string& error)
+{
+  if (auto* pd = vtkPolyData::SafeDownCast(data))
+  {
+    return CheckOffsets(pd->GetVerts(), "vertices", error) &&
+      CheckOffsets(pd->GetLines(), "lines", error) &&
+      CheckOffsets(pd->GetPolys(), "polygons", error) &&
+      CheckOffsets(pd->GetStrips(), "strips", error);
+  }
+  if (auto* ug = vtkUnstructuredGrid::SafeDownCast(data))
+  {
+    return CheckGridCells(ug, error);
+  }
+  return true;
+}
+
+vtkSmartPointer<vtkDataSet> ReadInputFile(
+  const std::string& fileName, const std::string& ext, std::string& error)
+{
+  const MeshFormat* format = nullptr;
+  static const MeshFormat obj = MeshFormat::OBJ, ply = MeshFormat::PLY, stl = MeshFormat::STL;
+  if (ext == ".obj")
+    format = &obj;
+  else if (ext == ".ply")
+    format = &ply;
+  else if (ext == ".stl")
+    format = &stl;
+  if (format)
+  {
+    MeshData mesh;
+    const MeshReadStatus s = ReadMeshFile(*format, fileName, InputMemoryLimit(), mesh, error);
+    if (s == MeshReadStatus::Failed)
+    {
+      return nullptr;
+    }
+    if (s == MeshReadStatus::Read)
+    {
+      try
+      {
+        return ToPolyData(mesh);
+      }
+      catch (const std::bad_alloc&)
+      {
+        error = "out of memory";
+        return nullptr;
+      }
+    }
+    error.clear(); // NotHandled: VTK's reader, below
+  }
+  if (!MakeVTKReader(ext, fileName))
+  {
+    error = "unknown input format '" + ext + "' (" + InputExtensions + ")";
+    return nullptr;
+  }
+  return ReadInChild(fileName, ext, error);
+}
+
+} // namespace itao
