@@ -919,10 +919,10 @@ private:
     for (const PlyElement& e : this->Elements)
     {
       // An ascii value takes a character and a separator at least.
-      const uint64_t each = this->Enc == PlyValues::Ascii
-        ? 2 * std::max<uint64_t>(1, e.Properties.size())
-        : e.MinimumSize();
-      if (each != 0 && e.Count > (this->BodySize + 1 - std::min<uint64_t>(needed, this->BodySize)) / each)
+      const bool ascii = this->Enc == PlyValues::Ascii;
+      const uint64_t each = ascii ? 2 * std::max<uint64_t>(1, e.Properties.size()) : e.MinimumSize();
+      const uint64_t room = this->BodySize + (ascii ? 1 : 0) - std::min<uint64_t>(needed, this->BodySize);
+      if (each != 0 && e.Count > room / each)
       {
         why = "element '" + e.Name + "' declares " + std::to_string(e.Count) +
           " items, more than the " + std::to_string(this->BodySize) +
@@ -983,7 +983,7 @@ private:
       }
     }
     const int colors = r < 0 ? 0 : a < 0 ? 3 : 4;
-    const uint64_t n = e.Count;
+    const uint64_t n = e.Properties.empty() ? 0 : e.Count; // no properties: no data
     if (vertex)
     {
       if (!this->Memory.Take(n, 12 + (nx >= 0 ? 12 : 0) + (u >= 0 ? 8 : 0) + colors, "the vertices", why))
@@ -1253,7 +1253,8 @@ MeshReadStatus ReadAsciiSTL(const char* data, std::size_t size, MeshData& mesh, 
   {
     if (!word(w))
     {
-      return MeshReadStatus::Read; // no endsolid: VTK accepts it too
+      why = "no endsolid (truncated file?)"; // VTK refuses it too
+      return MeshReadStatus::Failed;
     }
     if (w == "endsolid")
     {

@@ -65,3 +65,6 @@ itao_filter_test(TestFilterAnyDataSet LABELS fast filter)
 target_link_libraries(TestFilterAnyDataSet PRIVATE VTK::FiltersGeometry)
 itao_filter_test(TestCLIDataSets LABELS fast cli)
 target_link_libraries(TestCLIDataSets PRIVATE VTK::FiltersGeometry)
+
+# Reliability at the edges (issue 24): ITAO's own mesh readers against VTK's.
+itao_filter_test(TestMeshReaders LABELS fast reliability)
