@@ -18,3 +18,15 @@ else ()
   add_test(NAME FuzzFilterSmoke COMMAND itao_fuzz --seed 1 --runs 150)
   set_tests_properties(FuzzFilterSmoke PROPERTIES LABELS "fast;fuzz")
 endif ()
+
+# The input side of itao (issue 24): a generator of truncated, bit-flipped and
+# crafted files of every format itao reads, run through ITAO's readers in
+# process and through the itao program (see Documentation/Reliability.md).
+add_executable(itao_fuzz_inputs FuzzInputs.cxx)
+target_link_libraries(itao_fuzz_inputs PRIVATE
+  ITAOCore ITAO::opencv VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  VTK::IOGeometry VTK::IOPLY VTK::IOXML VTK::IOLegacy)
+add_test(NAME FuzzInputsSmoke
+  COMMAND itao_fuzz_inputs --itao $<TARGET_FILE:itao> --seed 1 --runs 150 --in-process 4000
+          --keep ${CMAKE_CURRENT_BINARY_DIR}/fuzz-failures)
+set_tests_properties(FuzzInputsSmoke PROPERTIES LABELS "fast;fuzz;reliability" TIMEOUT 600)
