@@ -5,5 +5,7 @@ set(classes
   vtkInformationAmbientOcclusion)
 
 vtk_module_add_module(ITAO::Filters
-  CLASSES ${classes})
+  CLASSES ${classes}
+  SOURCES itaoCellArrays.cxx
+  HEADERS itaoCellArrays.h)
 vtk_module_link(ITAO::Filters PRIVATE ITAOCore)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkInformationAmbientOcclusion.h"
 
+#include "itaoCellArrays.h"
+
 #include "itaoClassicAO.h"
 #include "itaoColorAO.h"
 #include "itaoEngine.h"
@@ -521,7 +523,17 @@ void WarnIfSurfaceEmpty(vtkAlgorithm* self, vtkDataSet* ds, vtkPolyData* surface
 bool CollectBlocks(vtkAlgorithm* self, vtkDataObject* inputObject, vtkDataObject* outputObject,
   std::vector<Block>& blocks)
 {
-  auto add = [&blocks](vtkDataSet* ds, vtkPolyData* output) {
+  bool valid = true;
+  auto add = [&blocks, &valid, self](vtkDataSet* ds, vtkPolyData* output) {
+    // Broken offsets would make every cell traversal read out of bounds:
+    // the whole input is refused (ids out of range are skipped per cell).
+    std::string why;
+    if (!itao::CheckCellArrays(ds, why))
+    {
+      vtkErrorWithObjectMacro(self, << "Invalid input " << ds->GetClassName() << ": " << why << ".");
+      valid = false;
+      return;
+    }
     Block b;
     if (vtkPolyData* pd = vtkPolyData::SafeDownCast(ds))
     {
@@ -587,6 +599,11 @@ bool CollectBlocks(vtkAlgorithm* self, vtkDataObject* inputObject, vtkDataObject
     return false;
   }
 
+  if (!valid)
+  {
+    blocks.clear();
+    return false;
+  }
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   if (controller && controller->GetNumberOfProcesses() > 1)
   {

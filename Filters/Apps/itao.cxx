@@ -962,14 +962,15 @@ int main(int argc, char* argv[])
     const bool colour = result->GetPointData()->GetArray("ColorAOFloat") != nullptr;
     const std::string shade =
       !pngArray.empty() ? pngArray : (colour ? "ColorAOFloat" : "InformationAO");
-    vtkSmartPointer<vtkPolyData> pictured = result;
+    // The filter skips cells with point ids out of range but passes them on.
+    vtkSmartPointer<vtkPolyData> pictured = itao::WithValidPolygonsOnly(result);
     if (pngCells || pngWireframe)
     {
       if (pngCells && !result->GetCellData()->GetArray(shade.c_str()))
       {
         return Fail("--png-cells: no cell array '" + shade + "'");
       }
-      pictured = ExplodeTriangles(result, shade.c_str(), pngWireframe);
+      pictured = ExplodeTriangles(pictured, shade.c_str(), pngWireframe);
     }
     else if (!result->GetPointData()->GetArray(shade.c_str()))
     {

@@ -21,6 +21,7 @@
 #define itaoInput_h
 
 #include "vtkDataSet.h"
+#include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
 #include <string>
@@ -40,14 +41,13 @@ vtkSmartPointer<vtkDataSet> ReadInputFile(
   const std::string& fileName, const std::string& ext, std::string& error);
 
 /**
- * Checks the cell arrays of `data` (polydata: verts, lines, polys, strips;
- * unstructured grid: cells, types, polyhedron faces): offsets start at 0,
- * never decrease, end at the connectivity's size; for an unstructured grid
- * also every id in range and every cell's size fits its type. Point ids of
- * polydata may be out of range (the filter skips and counts such cells).
- * False with `error` set on the first problem.
+ * For the pictures of itao: `mesh` itself if every polygon and strip has its
+ * point ids in range, else a copy (same points and point data) without the
+ * cells that do not, nor vertices and lines, with the cell data of the cells
+ * kept. The picture code then never reads a point that is not there (the
+ * filter skips such cells, but passes them through to its output).
  */
-bool CheckCellArrays(vtkDataSet* data, std::string& error);
+vtkSmartPointer<vtkPolyData> WithValidPolygonsOnly(vtkPolyData* mesh);
 
 } // namespace itao
 
