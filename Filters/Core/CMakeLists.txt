@@ -20,6 +20,7 @@ add_library(ITAOCore STATIC
   itaoColorAO.cxx
   itaoClassicAO.cxx
   itaoMeshReader.cxx
+  itaoImageHeader.cxx
   )
 set_target_properties(ITAOCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ITAOCore PUBLIC

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "itaoTexture.h"
 
+#include "itaoImageHeader.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -337,6 +339,30 @@ bool EnvironmentTexture::Load(
     error = name + ": " + why;
     return false;
   }
+  // The declared size against the limit before anything is decoded.
+  if (!CheckImageSize(bytes, why))
+  {
+    error = name + ": " + why;
+    return false;
+  }
+  try
+  {
+    return this->Decode(bytes, static_cast<int>(format), mapping, upAxis, name, error);
+  }
+  catch (const std::bad_alloc&)
+  {
+    this->RGB.clear();
+    this->Width = this->Height = 0;
+    error = name + ": out of memory decoding it (lower its size, or ITAO_MAX_IMAGE_PIXELS)";
+    return false;
+  }
+}
+
+bool EnvironmentTexture::Decode(const std::vector<unsigned char>& bytes, int formatCode,
+  TextureMapping mapping, int upAxis, const std::string& name, std::string& error)
+{
+  const Format format = static_cast<Format>(formatCode);
+  std::string why;
   cv::Mat img;
   std::string printed;
   {
@@ -350,9 +376,26 @@ bool EnvironmentTexture::Load(
     catch (const cv::Exception& e)
     {
       why = e.what();
+      for (char& c : why)
+      {
+        c = c == '\n' || c == '\r' ? ' ' : c;
+      }
+      while (!why.empty() && why.back() == ' ')
+      {
+        why.pop_back();
+      }
     }
     printed = capture.Finish();
     cv::utils::logging::setLogLevel(level);
+  }
+  // libjpeg reports a truncated or corrupt scan only as a warning on stderr
+  // (OpenCV returns the image, grey where the data ended): refused here.
+  if (format == Format::JPEG && !img.empty() &&
+    (printed.find("Premature end of JPEG") != std::string::npos ||
+      printed.find("Corrupt JPEG data") != std::string::npos))
+  {
+    error = name + ": corrupt or truncated JPEG data (" + printed + ")";
+    return false;
   }
   if (img.empty() || img.dims != 2)
   {

@@ -92,6 +92,9 @@ public:
   static void Frame(int upAxis, double a[3], double b[3], double u[3]);
 
 private:
+  /// Load's decoding, after the checks of the file and of its declared size.
+  bool Decode(const std::vector<unsigned char>& bytes, int format, TextureMapping mapping,
+    int upAxis, const std::string& name, std::string& error);
   void Texel(int i, int j, double rgb[3]) const;
   void SampleEquirectangular(double a, double b, double u, double rgb[3]) const;
   void SampleCube(double a, double b, double u, double rgb[3]) const;
