@@ -138,8 +138,12 @@ bool ComputeClassicAO(const Scene& scene, const std::vector<uint32_t>& triangleC
   std::vector<CellFrame> frames(numberOfCells);
   std::vector<double> area(numberOfCells, 0.0);
   double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
-  for (std::size_t p = 0; p < np; ++p)
+  // The box of the triangles' corners only: a point that no triangle uses may
+  // be non-finite or huge (the filter skips its cells), and an infinite
+  // radius would put every ray's origin at infinity (Embree asserts on it).
+  for (std::size_t i = 0; i < 3 * nt; ++i)
   {
+    const std::size_t p = scene.Triangles[i];
     for (int k = 0; k < 3; ++k)
     {
       lo[k] = std::min(lo[k], double(scene.Points[3 * p + k]));
