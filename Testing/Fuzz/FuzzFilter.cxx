@@ -35,6 +35,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkTypeInt64Array.h"
 
 #include <chrono>
 #include <cmath>
@@ -373,6 +374,73 @@ void vtkErrorToTrap(vtkObject*, unsigned long, void* clientData, void* callData)
 }
 
 
+/**
+ * Hostile case (issue 24): the polygons of `mesh` given as offsets and
+ * connectivity with one offset broken (first not 0, decreasing, negative,
+ * past the end, last short of the end), as a legacy file with a negative
+ * point count gives them. The filter must refuse the input with an error.
+ */
+void BreakOffsets(vtkPolyData* mesh, Bytes& in)
+{
+  vtkNew<vtkTypeInt64Array> offsets, conn;
+  vtkCellArray* polys = mesh->GetPolys();
+  for (vtkIdType i = 0; i <= polys->GetNumberOfCells(); ++i)
+    offsets->InsertNextValue(polys->GetNumberOfCells() ? polys->GetOffsetsArray()->GetComponent(i, 0) : 0);
+  for (vtkIdType i = 0; i < polys->GetNumberOfConnectivityIds(); ++i)
+    conn->InsertNextValue(static_cast<vtkTypeInt64>(polys->GetConnectivityArray()->GetComponent(i, 0)));
+  if (offsets->GetNumberOfValues() < 2)
+  {
+    offsets->InsertNextValue(3);
+    for (int k = 0; k < 3; ++k)
+      conn->InsertNextValue(0);
+  }
+  const vtkIdType n = offsets->GetNumberOfValues();
+  const vtkIdType k = in.Range(0, static_cast<int>(std::min<vtkIdType>(n - 1, 30000)));
+  const vtkTypeInt64 size = conn->GetNumberOfValues();
+  // Each value breaks the array wherever it goes: negative, past the end, or
+  // (the last choice) a first offset not 0 / an offset below the one before.
+  const vtkTypeInt64 bad[] = { -2147483648LL, -1, size + 1, size + 1000000,
+    k == 0 ? 1 : offsets->GetValue(k - 1) - 1 };
+  offsets->SetValue(k, bad[in.U8() % 5]);
+  vtkNew<vtkCellArray> broken;
+  broken->SetData(offsets, conn);
+  mesh->SetPolys(broken);
+}
+
+/// Hostile case: one double property set to NaN, an infinity or an extreme value.
+void HostileProperty(vtkInformationAmbientOcclusion* f, Bytes& in, std::string& what)
+{
+  const double values[] = { std::numeric_limits<double>::quiet_NaN(),
+    std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), 1e308,
+    -1e308, std::numeric_limits<double>::denorm_min() };
+  const double v = values[in.U8() % 6];
+  switch (in.U8() % 7)
+  {
+    case 0: f->SetDistanceFactor(v); what = "DistanceFactor"; break;
+    case 1: f->SetImportanceFloor(v); what = "ImportanceFloor"; break;
+    case 2: f->SetNormalizationClip(v); what = "NormalizationClip"; break;
+    case 3: f->SetEntropicIndex(v); what = "EntropicIndex"; break;
+    case 4: f->SetViewSelectionThreshold(v); what = "ViewSelectionThreshold"; break;
+    case 5: f->SetClassicAOMaxDistance(v); f->ComputeClassicAOOn(); what = "ClassicAOMaxDistance"; break;
+    default: f->SetViewUp(v, 0, 1); what = "ViewUp"; break;
+  }
+  what += "=" + std::to_string(v);
+}
+
+/// Whether every double property of `f` is finite (a setter refused the hostile value).
+bool PropertiesFinite(vtkInformationAmbientOcclusion* f)
+{
+  const double* up = f->GetViewUp();
+  for (double v : { f->GetDistanceFactor(), f->GetImportanceFloor(), f->GetNormalizationClip(),
+         f->GetEntropicIndex(), f->GetViewSelectionThreshold(), f->GetClassicAOMaxDistance(),
+         up[0], up[1], up[2] })
+  {
+    if (!std::isfinite(v))
+      return false;
+  }
+  return f->GetDistanceFactor() <= 1e6 && f->GetClassicAOMaxDistance() <= 1e6;
+}
+
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)
@@ -419,6 +487,42 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)
     inputs.push_back(c.Mesh);
     firstCell.push_back(0);
     f->SetInputData(c.Mesh);
+  }
+  // Hostile cases of issue 24 (read after everything above, so that the
+  // other cases decode as before): broken offsets, a NaN/Inf property.
+  const int hostile = in.U8() % 16;
+  if (hostile == 0 && !multiblock)
+  {
+    BreakOffsets(c.Mesh, in);
+    f->Update();
+    FUZZ_CHECK(trap.Errors > 0 && trap.First.find("broken offsets") != std::string::npos,
+      "broken offsets not refused: " + trap.First);
+    return 0;
+  }
+  if (hostile == 1)
+  {
+    std::string what;
+    HostileProperty(f, in, what);
+    if (Verbose)
+    {
+      std::fprintf(stderr, "  hostile property %s\n", what.c_str());
+    }
+    if (!PropertiesFinite(f))
+    {
+      // Accepted by the setter (the setters' NaN refusal is other work):
+      // then at least no crash and the geometry passed through.
+      f->Update();
+      for (std::size_t b = 0; b < inputs.size(); ++b)
+      {
+        vtkPolyData* out = multiblock
+          ? vtkPolyData::SafeDownCast(vtkMultiBlockDataSet::SafeDownCast(f->GetOutputDataObject(0))->GetBlock(static_cast<unsigned>(b)))
+          : vtkPolyData::SafeDownCast(f->GetOutputDataObject(0));
+        FUZZ_CHECK(out && out->GetNumberOfCells() == inputs[b]->GetNumberOfCells(),
+          "cells not passed through with " + what);
+      }
+      return 0;
+    }
+    trap = ErrorTrap(); // the setter's refusal is an error of its own, before Update
   }
   if (Verbose)
   {
