@@ -20,8 +20,11 @@ option(ITAO_BUILD_BENCHMARKS "Build the on-demand benchmarks of Testing/Benchmar
 
 option(ITAO_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer (see Documentation/Reliability.md)" OFF)
 if (ITAO_ENABLE_SANITIZERS)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # float-cast-overflow (not part of "undefined"): a double too large for the
+  # integer it is cast to, e.g. an option value or a file's count (issue 24).
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow
+    -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif ()
 
 find_package(Threads REQUIRED)
