@@ -930,6 +930,10 @@ private:
         return MeshReadStatus::Failed;
       }
       needed += e.Count * each;
+    }
+    // Only a file whose counts hold goes on to VTK's reader.
+    for (const PlyElement& e : this->Elements)
+    {
       if (e.Name == "tristrips" || (e.Name == "face" && e.FindList("texcoord") >= 0))
       {
         return MeshReadStatus::NotHandled;

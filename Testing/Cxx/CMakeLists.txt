@@ -68,3 +68,5 @@ target_link_libraries(TestCLIDataSets PRIVATE VTK::FiltersGeometry)
 
 # Reliability at the edges (issue 24): ITAO's own mesh readers against VTK's.
 itao_filter_test(TestMeshReaders LABELS fast reliability)
+itao_filter_test(TestInputSafety LABELS fast cli reliability)
+target_link_libraries(TestInputSafety PRIVATE ITAO::opencv)
