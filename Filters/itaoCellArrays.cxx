@@ -5,7 +5,13 @@
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
 #include "vtkIdTypeArray.h"
+#include "vtkAbstractArray.h"
+#include "vtkCellData.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkRectilinearGrid.h"
+#include "vtkStructuredGrid.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -184,16 +190,68 @@ bool CheckGridCells(vtkUnstructuredGrid* ug, std::string& error)
 
 bool CheckCellArrays(vtkDataSet* data, std::string& error)
 {
+  bool cellsOk = true;
   if (auto* pd = vtkPolyData::SafeDownCast(data))
   {
-    return CheckOffsets(pd->GetVerts(), "vertices", error) &&
+    cellsOk = CheckOffsets(pd->GetVerts(), "vertices", error) &&
       CheckOffsets(pd->GetLines(), "lines", error) &&
       CheckOffsets(pd->GetPolys(), "polygons", error) &&
       CheckOffsets(pd->GetStrips(), "strips", error);
   }
-  if (auto* ug = vtkUnstructuredGrid::SafeDownCast(data))
+  else if (auto* ug = vtkUnstructuredGrid::SafeDownCast(data))
   {
-    return CheckGridCells(ug, error);
+    cellsOk = CheckGridCells(ug, error);
+  }
+  else if (auto* sg = vtkStructuredGrid::SafeDownCast(data))
+  {
+    int d[3];
+    sg->GetDimensions(d);
+    const long long want = static_cast<long long>(d[0]) * d[1] * d[2];
+    if (d[0] < 0 || d[1] < 0 || d[2] < 0 || want != sg->GetNumberOfPoints())
+    {
+      error = "the structured grid's dimensions (" + std::to_string(d[0]) + " x " +
+        std::to_string(d[1]) + " x " + std::to_string(d[2]) + ") do not match its " +
+        std::to_string(sg->GetNumberOfPoints()) + " points";
+      return false;
+    }
+  }
+  else if (auto* rg = vtkRectilinearGrid::SafeDownCast(data))
+  {
+    int d[3];
+    rg->GetDimensions(d);
+    vtkDataArray* c[3] = { rg->GetXCoordinates(), rg->GetYCoordinates(), rg->GetZCoordinates() };
+    for (int k = 0; k < 3; ++k)
+    {
+      if (d[k] < 0 || !c[k] || c[k]->GetNumberOfTuples() != d[k])
+      {
+        error = "the rectilinear grid's coordinates do not match its dimensions";
+        return false;
+      }
+    }
+  }
+  if (!cellsOk)
+  {
+    return false;
+  }
+  // Attribute arrays sized to the points and cells: a shorter one would be
+  // read past its end wherever point or cell data are copied.
+  const vtkIdType np = data->GetNumberOfPoints(), nc = data->GetNumberOfCells();
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    vtkDataSetAttributes* attributes =
+      pass ? static_cast<vtkDataSetAttributes*>(data->GetCellData()) : data->GetPointData();
+    const vtkIdType want = pass ? nc : np;
+    for (int i = 0; i < attributes->GetNumberOfArrays(); ++i)
+    {
+      vtkAbstractArray* a = attributes->GetAbstractArray(i);
+      if (a && a->GetNumberOfTuples() != want)
+      {
+        error = std::string(pass ? "cell" : "point") + " array '" +
+          (a->GetName() ? a->GetName() : "") + "' has " + std::to_string(a->GetNumberOfTuples()) +
+          " tuples for " + std::to_string(want) + (pass ? " cells" : " points");
+        return false;
+      }
+    }
   }
   return true;
 }

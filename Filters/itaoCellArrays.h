@@ -24,7 +24,10 @@ namespace itao
  * never decrease, end at the connectivity's size; for an unstructured grid
  * also every id in range and every cell's size fits its type. Point ids of
  * polydata may be out of range (the filter skips and counts such cells).
- * False with `error` set on the first problem.
+ * Structured grids: dimensions that match the points; rectilinear grids:
+ * coordinate arrays that match the dimensions. Every point and cell data
+ * array has one tuple per point or cell. False with `error` set on the
+ * first problem.
  */
 ITAOFILTERS_EXPORT bool CheckCellArrays(vtkDataSet* data, std::string& error);
 

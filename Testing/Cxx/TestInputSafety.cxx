@@ -9,6 +9,8 @@
 #include "vtkCellArray.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkFloatArray.h"
+#include "vtkPointData.h"
 #include "vtkTypeInt64Array.h"
 
 #include <opencv2/core.hpp>
@@ -99,6 +101,10 @@ TEST_F(InputSafety, IssueReproducersExitOneWithAReason)
       "# vtk DataFile Version 4.2\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 3 float\n"
       "0 0 0 1 0 0 0 1 0\nCELLS 1 9\n8 0 1 2 3 4 5 6 7\nCELL_TYPES 1\n12\n",
       "refers to point 3 of 3" },
+    { "sg.vtk",
+      "# vtk DataFile Version 4.2\nx\nASCII\nDATASET STRUCTURED_GRID\nDIMENSIONS 10 10 10\n"
+      "POINTS 8 float\n0 0 0 1 0 0 0 1 0 1 1 0 0 0 1 1 0 1 0 1 1 1 1 1\n",
+      "do not match its 8 points" },
   };
   for (const auto& c : cases)
   {
@@ -161,6 +167,31 @@ TEST_F(InputSafety, FilterRefusesBrokenOffsets)
     EXPECT_NE(first.find("broken offsets"), std::string::npos) << bad << ": " << first;
     EXPECT_EQ(f->GetOutput()->GetCellData()->GetArray("PMI"), nullptr);
   }
+}
+
+TEST_F(InputSafety, FilterRefusesArraysOfTheWrongSize)
+{
+  vtkSmartPointer<vtkPolyData> box = itaotest::Box(
+    std::vector<double>{ -1, -1, -1 }.data(), std::vector<double>{ 1, 1, 1 }.data(), 2);
+  vtkNew<vtkFloatArray> shortArray;
+  shortArray->SetName("Short");
+  shortArray->SetNumberOfTuples(box->GetNumberOfPoints() - 1);
+  shortArray->FillValue(1.0f);
+  box->GetPointData()->AddArray(shortArray);
+  auto f = itaotest::MakeFilter(vtkInformationAmbientOcclusion::EMBREE, 0, 32);
+  std::string first;
+  vtkNew<vtkCallbackCommand> cb;
+  cb->SetClientData(&first);
+  cb->SetCallback([](vtkObject*, unsigned long, void* cd, void* data) {
+    auto* s = static_cast<std::string*>(cd);
+    if (s->empty())
+      *s = static_cast<const char*>(data);
+  });
+  f->AddObserver(vtkCommand::ErrorEvent, cb);
+  f->SetInputData(box);
+  f->Update();
+  EXPECT_NE(first.find("point array 'Short' has " + std::to_string(box->GetNumberOfPoints() - 1)),
+    std::string::npos) << first;
 }
 
 TEST_F(InputSafety, PicturesOfAMeshWithABadPointId)
