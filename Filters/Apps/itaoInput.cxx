@@ -211,6 +211,15 @@ vtkSmartPointer<vtkPolyData> ToPolyData(MeshData& m)
   const std::string& dir, int fd, std::size_t memoryLimit, unsigned timeLimit)
 {
   alarm(timeLimit);
+  // What the child has to say goes through the pipe; whatever VTK or a
+  // sanitizer prints on its way down is not the user's one line.
+  const int devnull = open("/dev/null", O_WRONLY);
+  if (devnull >= 0)
+  {
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    close(devnull);
+  }
 #if !defined(__SANITIZE_ADDRESS__)
   {
     // The process's address space now, plus the limit.

@@ -121,15 +121,24 @@ TEST_F(InputSafety, IssueReproducersExitOneWithAReason)
 
 TEST_F(InputSafety, ChildMemoryLimitEndsARunawayRead)
 {
-  // 200 million points declared: VTK's legacy reader allocates 2.4 GB first.
+  // 60 million points declared: VTK's legacy reader allocates 720 MB first,
+  // past a limit of 200 MB above the child's size.
   Write("runaway.vtk", "# vtk DataFile Version 4.2\nx\nASCII\nDATASET POLYDATA\n"
-                       "POINTS 200000000 float\n0 0 0 1 0 0 0 1 0\n");
+                       "POINTS 60000000 float\n0 0 0 1 0 0 0 1 0\n");
   std::string err;
-  setenv("ITAO_MEMORY_LIMIT_MB", "300", 1);
+  setenv("ITAO_MEMORY_LIMIT_MB", "200", 1);
   EXPECT_EQ(Itao(Path("runaway.vtk") + " -o " + Path("runaway.vtp") + Fast, err), 1) << err;
   unsetenv("ITAO_MEMORY_LIMIT_MB");
   EXPECT_TRUE(OneLine(err)) << err;
+#if defined(__SANITIZE_ADDRESS__)
+  // Under AddressSanitizer the child has no address-space limit (ASan
+  // reserves terabytes): the allocation succeeds and VTK reads 3 of the 60
+  // million points, which itao refuses as a mesh without polygons.
+  EXPECT_NE(err.find("holds no polygons"), std::string::npos) << err;
+#else
   EXPECT_NE(err.find("cannot read"), std::string::npos) << err;
+  EXPECT_NE(err.find("memory limit"), std::string::npos) << err;
+#endif
 }
 
 TEST_F(InputSafety, FilterRefusesBrokenOffsets)
