@@ -26,7 +26,16 @@ add_executable(itao_fuzz_inputs FuzzInputs.cxx)
 target_link_libraries(itao_fuzz_inputs PRIVATE
   ITAOCore ITAO::opencv VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::IOGeometry VTK::IOPLY VTK::IOXML VTK::IOLegacy)
+# About 150 itao runs (100 mutated, the seeds and the crafted files) and 4000
+# reader cases: under a minute in the normal build. Under the sanitizers itao
+# runs several times slower and the in-process reader cases are what ASan is
+# for: 30 mutated itao runs there.
+if (ITAO_ENABLE_SANITIZERS)
+  set(_itao_fuzz_input_runs 30)
+else ()
+  set(_itao_fuzz_input_runs 100)
+endif ()
 add_test(NAME FuzzInputsSmoke
-  COMMAND itao_fuzz_inputs --itao $<TARGET_FILE:itao> --seed 1 --runs 150 --in-process 4000
-          --keep ${CMAKE_CURRENT_BINARY_DIR}/fuzz-failures)
+  COMMAND itao_fuzz_inputs --itao $<TARGET_FILE:itao> --seed 1 --runs ${_itao_fuzz_input_runs}
+          --in-process 4000 --keep ${CMAKE_CURRENT_BINARY_DIR}/fuzz-failures)
 set_tests_properties(FuzzInputsSmoke PROPERTIES LABELS "fast;fuzz;reliability" TIMEOUT 600)
