@@ -101,6 +101,29 @@ TEST_F(InputSafety, IssueReproducersExitOneWithAReason)
       "# vtk DataFile Version 4.2\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 3 float\n"
       "0 0 0 1 0 0 0 1 0\nCELLS 1 9\n8 0 1 2 3 4 5 6 7\nCELL_TYPES 1\n12\n",
       "refers to point 3 of 3" },
+    // Found by the long fuzz run: VTK reads this without the X coordinates.
+    { "nocoords.vtr",
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"RectilinearGrid\" version=\"0.1\" byte_order=\"LittleEndian\" header_type=\"UInt32\" compressor=\"vtkZLibDataCompressor\">\n"
+      "  <RectilinearGrid WholeExtent=\"0 1 0 1 0 1\">\n"
+      "    <Piece Extent=\"0 1 0 1 0 1\"                                                       >\n"
+      "      <PointData>\n"
+      "      </PointData>\n"
+      "      <CellData>\n"
+      "      </CellData>\n"
+      "      <Coordinates>\n"
+      "        <DataArray type=\"Floatnan\" Name=\"Array 0x560d9aee39d0\" format=\"appended\" RangeMin=\"\"                     RangeMax=\"\"                     offset=\"0\"                   />\n"
+      "        <DataArray type=\"Float32\" Name=\"Array 0x560d9aee39d0\" format=\"appended\" RangeMin=\"\"                     RangeMax=\"\"                     offset=\"44\"                  />\n"
+      "        <DataArray type=\"Float32\" Name=\"Array 0x560d9aee39d0\" format=\"appended\" RangeMin=\"\"                     RangeMax=\"\"                     offset=\"88\"                  />\n"
+      "      </Coordinates>\n"
+      "    </Piece>\n"
+      "  </RectilinearGrid>\n"
+      "  <AppendedData encoding=\"base64\">\n"
+      "   _AQAAAACAAAAIAAAADQAAAA==eJxjYACBBnsAAUcAwA==AQAAAACAAAAIAAAADQAAAA==eJxjYACBBnsAAUcAwA==AQAAAACAAAAIAAAADQAAAA==eJxjYACBBnsAAUcAwA==\n"
+      "  </AppendedData>\n"
+      "</VTKFile>\n"
+      "",
+      "coordinates do not match" },
     { "sg.vtk",
       "# vtk DataFile Version 4.2\nx\nASCII\nDATASET STRUCTURED_GRID\nDIMENSIONS 10 10 10\n"
       "POINTS 8 float\n0 0 0 1 0 0 0 1 0 1 1 0 0 0 1 1 0 1 0 1 1 1 1 1\n",
