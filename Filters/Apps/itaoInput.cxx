@@ -391,8 +391,13 @@ vtkSmartPointer<vtkDataSet> ReadInChild(
   }
   else
   {
+    // Opened, then the directory removed at once: nothing is left behind in
+    // $TMPDIR whatever happens to this process later.
     const std::string xml = message.substr(2);
-    vtkSmartPointer<vtkAlgorithm> back = MakeVTKReader(xml, dir + "/data" + xml);
+    const int fd = open((dir + "/data" + xml).c_str(), O_RDONLY);
+    RemoveDirectory(dir);
+    vtkSmartPointer<vtkAlgorithm> back =
+      fd >= 0 ? MakeVTKReader(xml, "/proc/self/fd/" + std::to_string(fd)) : nullptr;
     FirstError errors;
     if (back)
     {
@@ -400,11 +405,16 @@ vtkSmartPointer<vtkDataSet> ReadInChild(
       back->Update();
       result = vtkDataSet::SafeDownCast(back->GetOutputDataObject(0));
     }
+    if (fd >= 0)
+    {
+      close(fd);
+    }
     if (!back || !result || !errors.Text.empty())
     {
       error = "cannot read back what VTK's reader passed on (" + errors.Text + ")";
       result = nullptr;
     }
+    return result;
   }
   RemoveDirectory(dir);
   return result;
