@@ -22,6 +22,8 @@ add_library(ITAOCore STATIC
   itaoClassicAO.cxx
   itaoShading.cxx
   itaoAtomicFile.cxx
+  itaoMeshReader.cxx
+  itaoImageHeader.cxx
   )
 set_target_properties(ITAOCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ITAOCore PUBLIC

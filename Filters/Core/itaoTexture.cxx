@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "itaoTexture.h"
 
+#include "itaoImageHeader.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -294,12 +296,14 @@ bool EnvironmentTexture::SetImage(int width, int height, const std::vector<float
   return true;
 }
 
-bool ReadImage(const std::string& fileName, int& width, int& height, std::vector<float>& rgb,
-  std::string& error)
+namespace
 {
-  width = height = 0;
-  rgb.clear();
-  const std::string name = "texture '" + fileName + "'";
+/// Opens `fileName` as an image file (a regular, non-empty, readable file in
+/// one of the four formats whose header checks pass and whose declared size
+/// is within ITAO_MAX_IMAGE_PIXELS) and reads its bytes; false with `error`.
+bool ReadImageBytes(const std::string& fileName, const std::string& name,
+  std::vector<unsigned char>& bytes, Format& format, std::string& error)
+{
   struct stat st;
   if (fileName.empty() || stat(fileName.c_str(), &st) != 0)
   {
@@ -322,9 +326,8 @@ bool ReadImage(const std::string& fileName, int& width, int& height, std::vector
     error = name + ": cannot open it for reading";
     return false;
   }
-  std::vector<unsigned char> bytes(
-    (std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const Format format = Sniff(bytes);
+  bytes.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  format = Sniff(bytes);
   std::string why;
   if (format == Format::Unknown)
   {
@@ -332,13 +335,21 @@ bool ReadImage(const std::string& fileName, int& width, int& height, std::vector
     return false;
   }
   if ((format == Format::PNG && !CheckPNG(bytes, why)) ||
-    (format == Format::JPEG && !CheckJPEG(bytes, why)))
+    (format == Format::JPEG && !CheckJPEG(bytes, why)) || !CheckImageSize(bytes, why))
   {
+    // The declared size against the limit before anything is decoded.
     error = name + ": " + why;
     return false;
   }
-  cv::Mat img;
-  std::string printed;
+  return true;
+}
+
+/// OpenCV's decoding of `bytes`, quiet; a JPEG that libjpeg only warns about
+/// (a truncated or corrupt scan, returned grey where the data ended) is refused.
+bool DecodeImage(const std::vector<unsigned char>& bytes, Format format, const std::string& name,
+  cv::Mat& img, std::string& error)
+{
+  std::string why, printed;
   {
     const auto level = cv::utils::logging::getLogLevel();
     cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
@@ -350,9 +361,24 @@ bool ReadImage(const std::string& fileName, int& width, int& height, std::vector
     catch (const cv::Exception& e)
     {
       why = e.what();
+      for (char& c : why)
+      {
+        c = c == '\n' || c == '\r' ? ' ' : c;
+      }
+      while (!why.empty() && why.back() == ' ')
+      {
+        why.pop_back();
+      }
     }
     printed = capture.Finish();
     cv::utils::logging::setLogLevel(level);
+  }
+  if (format == Format::JPEG && !img.empty() &&
+    (printed.find("Premature end of JPEG") != std::string::npos ||
+      printed.find("Corrupt JPEG data") != std::string::npos))
+  {
+    error = name + ": corrupt or truncated JPEG data (" + printed + ")";
+    return false;
   }
   if (img.empty() || img.dims != 2)
   {
@@ -363,9 +389,14 @@ bool ReadImage(const std::string& fileName, int& width, int& height, std::vector
     error = name + ": corrupt or unsupported image data" + (why.empty() ? "" : " (" + why + ")");
     return false;
   }
-  const int depth = img.depth();
+  return true;
+}
+
+/// `img` as RGB floats in [0, 1], row 0 at the top; false for an unsupported pixel type.
+bool ToRGB(const cv::Mat& img, const std::string& name, std::vector<float>& rgb, std::string& error)
+{
   double scale = 1.0;
-  switch (depth)
+  switch (img.depth())
   {
     case CV_8U:
       scale = 1.0 / 255.0;
@@ -406,8 +437,36 @@ bool ReadImage(const std::string& fileName, int& width, int& height, std::vector
   {
     c = std::isfinite(c) ? std::min(std::max(c, 0.0f), 1.0f) : 0.0f; // float TIFFs
   }
-  width = f.cols;
-  height = f.rows;
+  return true;
+}
+} // namespace
+
+bool ReadImage(const std::string& fileName, int& width, int& height, std::vector<float>& rgb,
+  std::string& error)
+{
+  width = height = 0;
+  rgb.clear();
+  const std::string name = "texture '" + fileName + "'";
+  std::vector<unsigned char> bytes;
+  Format format = Format::Unknown;
+  cv::Mat img;
+  try
+  {
+    if (!ReadImageBytes(fileName, name, bytes, format, error) ||
+      !DecodeImage(bytes, format, name, img, error) || !ToRGB(img, name, rgb, error))
+    {
+      rgb.clear();
+      return false;
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    rgb.clear();
+    error = name + ": out of memory decoding it (lower its size, or ITAO_MAX_IMAGE_PIXELS)";
+    return false;
+  }
+  width = img.cols;
+  height = img.rows;
   return true;
 }
 

@@ -81,3 +81,8 @@ target_link_libraries(TestShadingCLI PRIVATE ITAO::opencv)
 # Interactive tuning (issue 21): the visibility kept across executions and time steps.
 itao_filter_test(TestVisibilityReuse LABELS fast filter)
 itao_core_test(TestVisibilityCacheCore)
+
+# Reliability at the edges (issue 24): ITAO's own mesh readers against VTK's.
+itao_filter_test(TestMeshReaders LABELS fast reliability)
+itao_filter_test(TestInputSafety LABELS fast cli reliability)
+target_link_libraries(TestInputSafety PRIVATE ITAO::opencv)
