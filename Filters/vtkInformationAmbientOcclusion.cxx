@@ -537,6 +537,22 @@ void WarnIfSurfaceEmpty(vtkAlgorithm* self, vtkDataSet* ds, vtkPolyData* surface
 }
 
 /**
+ * Under MPI: whether every rank's input is `valid` (collective). A rank whose
+ * own input is valid says why it stops too, so that no rank waits alone in
+ * a later collective for one that refused its input.
+ */
+bool AllRanksValid(vtkAlgorithm* self, vtkMultiProcessController* c, bool valid)
+{
+  int mine = valid ? 1 : 0, all = 0;
+  c->AllReduce(&mine, &all, 1, vtkCommunicator::MIN_OP);
+  if (valid && !all)
+  {
+    vtkErrorWithObjectMacro(self, << "The input of another rank is invalid: nothing is computed.");
+  }
+  return all != 0;
+}
+
+/**
  * The blocks of the scene: the input itself, or every data set leaf of a
  * composite input (they occlude each other: one scene, one channel), each
  * with its output (`outputObject`, or the leaf put in its place in the output
@@ -623,12 +639,16 @@ bool CollectBlocks(vtkAlgorithm* self, vtkDataObject* inputObject, vtkDataObject
     return false;
   }
 
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (controller && controller->GetNumberOfProcesses() > 1 && !AllRanksValid(self, controller, valid))
+  {
+    valid = false;
+  }
   if (!valid)
   {
     blocks.clear();
     return false;
   }
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   if (controller && controller->GetNumberOfProcesses() > 1)
   {
     if (vtkIdType removed = RemovePartitionInterfaces(controller, blocks))

@@ -120,6 +120,13 @@ if (ITAO_MPIEXEC)
       --subdivision 2 --resolution 128 -q)
   set_tests_properties(ITAODistributedReference PROPERTIES
     FIXTURES_SETUP itao_distributed_reference LABELS "paraview;mpi")
+  # A rank with an invalid input: every rank stops (no hang), none computes.
+  add_test(NAME TestDistributedInvalid
+    COMMAND ${ITAO_MPIEXEC} --allow-run-as-root --oversubscribe -np 2
+      ${ITAO_PVBATCH} "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributedInvalid.py"
+      --plugin "${plugin}" --data "${data}")
+  set_tests_properties(TestDistributedInvalid PROPERTIES LABELS "paraview;mpi" TIMEOUT 120
+    ENVIRONMENT "${common_env};OMPI_MCA_rmaps_base_oversubscribe=1")
   foreach (case "2;2" "3;5")
     list(GET case 0 np)
     list(GET case 1 partitions)
