@@ -11,6 +11,7 @@
 #include "vtkCellType.h"
 #include "vtkCommand.h"
 #include "vtkDataSetReader.h"
+#include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
@@ -139,10 +140,16 @@ vtkSmartPointer<vtkPolyData> ToPolyData(MeshData& m)
 {
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   const vtkIdType np = static_cast<vtkIdType>(m.NumberOfPoints());
-  vtkNew<vtkFloatArray> xyz;
+  // The precision of the format's VTK reader: double for OBJ, float for PLY and STL.
+  vtkSmartPointer<vtkDataArray> xyz = m.DoublePoints
+    ? vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkDoubleArray>::New())
+    : vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkFloatArray>::New());
   xyz->SetNumberOfComponents(3);
   xyz->SetNumberOfTuples(np);
-  std::copy(m.Points.begin(), m.Points.end(), xyz->GetPointer(0));
+  for (vtkIdType k = 0; k < 3 * np; ++k)
+  {
+    xyz->SetComponent(k / 3, static_cast<int>(k % 3), m.Points[static_cast<std::size_t>(k)]);
+  }
   vtkNew<vtkPoints> points;
   points->SetData(xyz);
   pd->SetPoints(points);

@@ -13,6 +13,7 @@
 #include <new>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <type_traits>
 #include <unordered_map>
 
 namespace itao
@@ -85,6 +86,43 @@ bool ParseFloat(const char* p, const char* end, float& v, const char** stop)
     const double d = std::strtod(buf, nullptr);
     const double m = std::numeric_limits<float>::max();
     v = d > m ? static_cast<float>(m) : d < -m ? static_cast<float>(-m) : static_cast<float>(d);
+  }
+  *stop = r.ptr;
+  return true;
+}
+
+/// A decimal number as `double` the way an istream reads it (overflow: +-DBL_MAX):
+/// vtkOBJReader's vertex coordinates.
+bool ParseDouble(const char* p, const char* end, double& v, const char** stop)
+{
+  const char* s = p;
+  if (s < end && *s == '+')
+  {
+    ++s;
+    if (s < end && *s == '-')
+    {
+      return false;
+    }
+  }
+  const char* digits = s < end && *s == '-' ? s + 1 : s;
+  if (digits >= end || !(std::isdigit(static_cast<unsigned char>(*digits)) || *digits == '.'))
+  {
+    return false; // no "inf", "nan", hex floats
+  }
+  auto r = std::from_chars(s, end, v, std::chars_format::general);
+  if (r.ec == std::errc::invalid_argument)
+  {
+    return false;
+  }
+  if (r.ec == std::errc::result_out_of_range)
+  {
+    char buf[512];
+    const std::size_t n = std::min<std::size_t>(r.ptr - s, sizeof(buf) - 1);
+    std::memcpy(buf, s, n);
+    buf[n] = 0;
+    const double d = std::strtod(buf, nullptr);
+    const double m = std::numeric_limits<double>::max();
+    v = d > m ? m : d < -m ? -m : d;
   }
   *stop = r.ptr;
   return true;
@@ -192,8 +230,9 @@ private:
     return MeshReadStatus::Failed;
   }
 
-  /// Reads `n` floats after the command; false if fewer are there.
-  bool Floats(const char* p, const char* eol, int n, float* v)
+  /// Reads `n` numbers (float or double) after the command; false if fewer are there.
+  template <typename Real>
+  bool Floats(const char* p, const char* eol, int n, Real* v)
   {
     for (int k = 0; k < n; ++k)
     {
@@ -202,7 +241,16 @@ private:
         ++p;
       }
       const char* q = nullptr;
-      if (!ParseFloat(p, eol, v[k], &q))
+      bool parsed = false;
+      if constexpr (std::is_same<Real, double>::value)
+      {
+        parsed = ParseDouble(p, eol, v[k], &q);
+      }
+      else
+      {
+        parsed = ParseFloat(p, eol, v[k], &q);
+      }
+      if (!parsed)
       {
         return false;
       }
@@ -230,7 +278,7 @@ private:
     }
     if (is("v"))
     {
-      float xyz[3];
+      double xyz[3]; // vtkOBJReader keeps double points
       if (!this->Floats(p, eol, 3, xyz))
       {
         return this->Fail(why, "a vertex needs three numbers");
@@ -375,6 +423,7 @@ private:
   {
     const std::size_t np = this->V.size() / 3;
     mesh.Points = std::move(this->V);
+    mesh.DoublePoints = true;
     mesh.Connectivity = std::move(this->FV);
     mesh.Offsets = std::move(this->FVOff);
     // VTK attaches the arrays as they are in the file; one whose size is not
@@ -400,7 +449,7 @@ private:
       return MeshReadStatus::Failed;
     }
     const std::vector<float> tc = this->HasT ? this->ReferencedTCoords() : std::vector<float>();
-    mesh.Points.reserve(3 * corners);
+    mesh.Points.reserve(3 * corners); // float points, as vtkOBJReader's split path gives
     mesh.Connectivity.reserve(corners);
     const std::size_t faces = this->FVOff.size() - 1;
     for (std::size_t f = 0; f < faces; ++f)
@@ -416,7 +465,10 @@ private:
       {
         const int64_t v = this->FV[b + k];
         mesh.Connectivity.push_back(static_cast<int64_t>(mesh.Points.size() / 3));
-        mesh.Points.insert(mesh.Points.end(), &this->V[3 * v], &this->V[3 * v] + 3);
+        for (int c = 0; c < 3; ++c)
+        {
+          mesh.Points.push_back(static_cast<float>(this->V[3 * v + c]));
+        }
         if (hasFT)
         {
           const int64_t t = this->FT[tb + k];
@@ -439,7 +491,8 @@ private:
   Budget Memory;
   std::size_t Line = 0;
   int Group = -1;
-  std::vector<float> V, VT, VN, Groups;
+  std::vector<double> V;
+  std::vector<float> VT, VN, Groups;
   std::vector<int64_t> FV, FT, FN;
   std::vector<int64_t> FVOff{ 0 }, FTOff{ 0 }, FNOff{ 0 };
   bool HasT = false, HasN = false, TSame = true, NSame = true;
@@ -1021,7 +1074,7 @@ private:
       }
       if (vertex)
       {
-        float* pt = &mesh.Points[3 * i];
+        double* pt = &mesh.Points[3 * i];
         pt[0] = ToFloat(row[x]), pt[1] = ToFloat(row[y]), pt[2] = ToFloat(row[z]);
         if (nx >= 0)
         {

@@ -15,7 +15,7 @@
  *
  * What they give (the arrays of VTK's readers, so that a mesh read here or by
  * VTK is the same for the filter and for what the filter passes through):
- * - OBJ: points (float), polygons, point "TCoords" and "Normals" where the
+ * - OBJ: points (double, or float when split, as vtkOBJReader), polygons, point "TCoords" and "Normals" where the
  *   faces reference them, cell "GroupIds" (float, 0 before the first `g`).
  *   Where a face's `vt` or `vn` index differs from its `v` index, every face
  *   corner becomes a point of its own, as VTK does. Files with `usemtl`, `l`,
@@ -47,7 +47,11 @@ namespace itao
 /// A polygon mesh and the attributes that the readers carry (empty: absent).
 struct MeshData
 {
-  std::vector<float> Points;               ///< x y z per point
+  std::vector<double> Points;              ///< x y z per point
+  /// The precision of the points the VTK reader of the format gives: double
+  /// for an OBJ whose faces use the vertices as they are (vtkOBJReader), float
+  /// for an OBJ split at its texture coordinates or normals, PLY and STL.
+  bool DoublePoints = false;
   std::vector<int64_t> Offsets{ 0 };       ///< polygon i is Connectivity[Offsets[i], Offsets[i+1])
   std::vector<int64_t> Connectivity;       ///< point ids, each in [0, points)
   std::vector<float> Normals;              ///< 3 per point ("Normals")

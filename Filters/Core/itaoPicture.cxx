@@ -203,33 +203,6 @@ bool RenderPicture(const Scene& scene, const std::vector<float>& pointRGB, const
 }
 } // namespace
 
-bool WritePicture(const std::string& fileName, const std::vector<uint8_t>& rgb, int width,
-  int height, std::string& error)
-{
-  if (rgb.size() != static_cast<std::size_t>(width) * height * 3)
-  {
-    error = "picture size mismatch";
-    return false;
-  }
-  const cv::Mat view(height, width, CV_8UC3, const_cast<uint8_t*>(rgb.data()));
-  cv::Mat bgr;
-  cv::cvtColor(view, bgr, cv::COLOR_RGB2BGR);
-  try
-  {
-    if (!cv::imwrite(fileName, bgr))
-    {
-      error = "OpenCV could not write " + fileName;
-      return false;
-    }
-  }
-  catch (const cv::Exception& e)
-  {
-    error = "OpenCV could not write " + fileName + ": " + e.what();
-    return false;
-  }
-  return true;
-}
-
 bool EncodePicture(const std::string& extension, const std::vector<uint8_t>& rgb, int width,
   int height, std::vector<uint8_t>& bytes, std::string& error)
 {

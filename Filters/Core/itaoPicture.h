@@ -37,13 +37,6 @@ bool RenderToonPicture(const Scene& scene, const std::vector<float>& pointRGB, c
   int bands, std::vector<uint8_t>& rgb, std::string& error);
 
 /**
- * Writes an RGB picture (top row first) with OpenCV; the format follows the
- * file name's extension (.png, .jpg, ...). Returns false with `error` set.
- */
-bool WritePicture(const std::string& fileName, const std::vector<uint8_t>& rgb, int width,
-  int height, std::string& error);
-
-/**
  * Encodes an RGB picture (top row first) in memory with OpenCV, in the format
  * of `extension` (".png", ".jpg", ...), for a writer that checks every byte
  * (itao::AtomicFile). Returns false with `error` set.

@@ -113,7 +113,15 @@ std::size_t ExpectSameMesh(const std::string& f)
   EXPECT_EQ(s, itao::MeshReadStatus::Read) << why;
   vtkSmartPointer<vtkPolyData> v = ReadWithVTK(f);
   EXPECT_EQ(static_cast<vtkIdType>(m.NumberOfPoints()), v->GetNumberOfPoints());
-  EXPECT_TRUE(Floats(v->GetPoints() ? v->GetPoints()->GetData() : nullptr) == m.Points);
+  // The same values and the same precision as VTK's reader (double for OBJ).
+  EXPECT_TRUE(v->GetPoints() != nullptr);
+  EXPECT_EQ(v->GetPoints() && v->GetPoints()->GetDataType() == VTK_DOUBLE, m.DoublePoints);
+  vtkDataArray* vp = v->GetPoints() ? v->GetPoints()->GetData() : nullptr;
+  std::vector<double> vtkPoints;
+  for (vtkIdType i = 0; vp && i < vp->GetNumberOfTuples(); ++i)
+    for (int c = 0; c < 3; ++c)
+      vtkPoints.push_back(vp->GetComponent(i, c));
+  EXPECT_TRUE(vtkPoints == m.Points);
   vtkCellArray* polys = v->GetPolys();
   EXPECT_EQ(static_cast<vtkIdType>(m.NumberOfPolygons()), polys->GetNumberOfCells());
   std::vector<int64_t> offsets, conn;
