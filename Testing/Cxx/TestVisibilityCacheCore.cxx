@@ -55,7 +55,10 @@ template <typename T>
 void ExpectSameBits(const std::vector<T>& a, const std::vector<T>& b, const std::string& what)
 {
   ASSERT_EQ(a.size(), b.size()) << what;
-  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(T)), 0) << what << " differs";
+  if (!a.empty()) // memcmp of an empty vector's null data is undefined
+  {
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(T)), 0) << what << " differs";
+  }
 }
 
 void ExpectSameResults(const itao::Result& a, const itao::Result& b, const std::string& what)
