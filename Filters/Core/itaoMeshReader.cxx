@@ -13,7 +13,6 @@
 #include <new>
 #include <sys/stat.h>
 #include <unistd.h>
-#include <type_traits>
 #include <unordered_map>
 
 namespace itao
@@ -55,45 +54,10 @@ bool IsSpace(char c)
   return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
 }
 
-/// A decimal number as `float` the way an istream reads it (overflow: +-FLT_MAX).
-bool ParseFloat(const char* p, const char* end, float& v, const char** stop)
-{
-  const char* s = p;
-  if (s < end && *s == '+')
-  {
-    ++s;
-    if (s < end && *s == '-')
-    {
-      return false;
-    }
-  }
-  const char* digits = s < end && *s == '-' ? s + 1 : s;
-  if (digits >= end || !(std::isdigit(static_cast<unsigned char>(*digits)) || *digits == '.'))
-  {
-    return false; // no "inf", "nan", hex floats
-  }
-  auto r = std::from_chars(s, end, v, std::chars_format::general);
-  if (r.ec == std::errc::invalid_argument)
-  {
-    return false;
-  }
-  if (r.ec == std::errc::result_out_of_range)
-  {
-    char buf[128];
-    const std::size_t n = std::min<std::size_t>(r.ptr - s, sizeof(buf) - 1);
-    std::memcpy(buf, s, n);
-    buf[n] = 0;
-    const double d = std::strtod(buf, nullptr);
-    const double m = std::numeric_limits<float>::max();
-    v = d > m ? static_cast<float>(m) : d < -m ? static_cast<float>(-m) : static_cast<float>(d);
-  }
-  *stop = r.ptr;
-  return true;
-}
-
-/// A decimal number as `double` the way an istream reads it (overflow: +-DBL_MAX):
-/// vtkOBJReader's vertex coordinates.
-bool ParseDouble(const char* p, const char* end, double& v, const char** stop)
+/// A decimal number as `Real` (float, or double for vtkOBJReader's vertex
+/// coordinates) the way an istream reads it (overflow: +-the largest value).
+template <typename Real>
+bool ParseReal(const char* p, const char* end, Real& v, const char** stop)
 {
   const char* s = p;
   if (s < end && *s == '+')
@@ -121,11 +85,16 @@ bool ParseDouble(const char* p, const char* end, double& v, const char** stop)
     std::memcpy(buf, s, n);
     buf[n] = 0;
     const double d = std::strtod(buf, nullptr);
-    const double m = std::numeric_limits<double>::max();
-    v = d > m ? m : d < -m ? -m : d;
+    const double m = std::numeric_limits<Real>::max();
+    v = static_cast<Real>(d > m ? m : d < -m ? -m : d);
   }
   *stop = r.ptr;
   return true;
+}
+
+bool ParseFloat(const char* p, const char* end, float& v, const char** stop)
+{
+  return ParseReal(p, end, v, stop);
 }
 
 /// A decimal integer (its leading digits, as sscanf %d reads them); false if none or too big.
@@ -241,16 +210,7 @@ private:
         ++p;
       }
       const char* q = nullptr;
-      bool parsed = false;
-      if constexpr (std::is_same<Real, double>::value)
-      {
-        parsed = ParseDouble(p, eol, v[k], &q);
-      }
-      else
-      {
-        parsed = ParseFloat(p, eol, v[k], &q);
-      }
-      if (!parsed)
+      if (!ParseReal(p, eol, v[k], &q))
       {
         return false;
       }
