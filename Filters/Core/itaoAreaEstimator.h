@@ -39,7 +39,7 @@
 #ifndef itaoAreaEstimator_h
 #define itaoAreaEstimator_h
 
-#include "itaoChannel.h"
+#include "itaoViewHistogram.h"
 #include "itaoTypes.h"
 
 #include <cstddef>

@@ -30,6 +30,7 @@
 #define itaoChannel_h
 
 #include "itaoTypes.h"
+#include "itaoViewHistogram.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -38,19 +39,6 @@
 
 namespace itao
 {
-
-/// The visible cells of one viewpoint and their weighted areas a(o,v) > 0.
-struct ViewHistogram
-{
-  std::vector<uint32_t> Cells;
-  std::vector<double> Areas;
-  double Total = 0.0; ///< a(v)
-
-  std::size_t MemoryBytes() const
-  {
-    return this->Cells.capacity() * sizeof(uint32_t) + this->Areas.capacity() * sizeof(double);
-  }
-};
 
 /// The per-view measures of the second pass.
 struct ViewMeasures
