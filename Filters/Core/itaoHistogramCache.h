@@ -30,10 +30,9 @@ namespace itao
 /**
  * The histograms of pass 1 for the later passes, packed into blocks of 4 MiB
  * or more rather than two vectors per view (each of which the allocator
- * mapped and unmapped on its own), mapped with their pages at once on Linux.
- * Transparent huge pages were tried for the blocks: on this project's
- * virtual machines their zeroing cost more kernel time than the faults of
- * 4 KiB pages they saved.
+ * mapped and unmapped on its own), mapped with their pages at once on Linux
+ * (in 4 KiB pages: no transparent huge pages, whose zeroing costs the
+ * kernel more than the page faults they save).
  *
  * Each view is stored in two parts, and read back exactly as it was given:
  * - with the analytic estimator's one-sample triangles ("singles", most
