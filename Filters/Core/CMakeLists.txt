@@ -8,6 +8,7 @@ add_library(ITAOCore STATIC
   itaoMath.cxx
   itaoChannel.cxx
   itaoEngine.cxx
+  itaoParallel.cxx
   itaoVisibilityCache.cxx
   itaoImportance.cxx
   itaoSaliency.cxx

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "itaoClassicAO.h"
+#include "itaoParallel.h"
 #include "itaoEmbreeUtilities.h"
 
 #include <embree3/rtcore.h>
@@ -12,7 +13,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <thread>
 #include <vector>
 
 namespace itao
@@ -307,27 +307,13 @@ bool ComputeClassicAO(const Scene& scene, const std::vector<uint32_t>& triangleC
     }
   };
 
-  int threads = options.NumberOfThreads > 0
-    ? options.NumberOfThreads
-    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = static_cast<int>(
-    std::min<std::size_t>(threads, std::max<std::size_t>(1, numberOfCells / Chunk + 1)));
-  std::vector<std::thread> pool;
-  try
+  const int threads = static_cast<int>(
+    std::min<std::size_t>(ResolveThreadCount(options.NumberOfThreads),
+      std::max<std::size_t>(1, numberOfCells / Chunk + 1)));
   {
-    for (int k = 1; k < threads; ++k)
-    {
-      pool.emplace_back(work, false);
-    }
-  }
-  catch (...)
-  {
-    // Fewer threads than asked: the work is shared by those that started.
-  }
-  work(true);
-  for (auto& th : pool)
-  {
-    th.join();
+    // Fewer threads than asked when some cannot start: the work is shared by those that did.
+    ThreadPool pool(threads, ThreadPool::StartFailure::RunWithFewer);
+    pool.Run([&work](int participant) { work(participant == 0); });
   }
   rtcReleaseScene(rtScene);
   rtcReleaseDevice(device);

@@ -6,6 +6,7 @@
  */
 #include "itaoVisibility.h"
 #include "itaoEmbreeUtilities.h"
+#include "itaoParallel.h"
 
 #include <embree3/rtcore.h>
 
@@ -48,117 +49,6 @@ public:
 
 private:
   unsigned int Saved;
-};
-
-/**
- * A fixed set of worker threads that run one job at a time together with the
- * calling thread. `Run(job, data)` returns when every participant has returned
- * from `job(data)`; the job distributes its work itself (an atomic counter).
- */
-class ThreadPool
-{
-public:
-  using Job = void (*)(void* data);
-
-  /// Starts numberOfThreads - 1 workers; throws std::system_error when a
-  /// thread cannot be started (after stopping the ones already running).
-  explicit ThreadPool(int numberOfThreads)
-  {
-    try
-    {
-      for (int t = 1; t < numberOfThreads; ++t)
-      {
-        this->Workers.emplace_back([this]() { this->WorkerLoop(); });
-      }
-    }
-    catch (...)
-    {
-      this->Stop();
-      throw;
-    }
-  }
-
-  ~ThreadPool() { this->Stop(); }
-
-  ThreadPool(const ThreadPool&) = delete;
-  ThreadPool& operator=(const ThreadPool&) = delete;
-
-  void Run(Job job, void* data)
-  {
-    if (!this->Workers.empty())
-    {
-      {
-        std::lock_guard<std::mutex> lock(this->Mutex);
-        this->CurrentJob = job;
-        this->CurrentData = data;
-        this->Busy = static_cast<int>(this->Workers.size());
-        ++this->Generation;
-      }
-      this->StartCondition.notify_all();
-    }
-    job(data);
-    if (!this->Workers.empty())
-    {
-      std::unique_lock<std::mutex> lock(this->Mutex);
-      this->DoneCondition.wait(lock, [this]() { return this->Busy == 0; });
-    }
-  }
-
-private:
-  void Stop()
-  {
-    {
-      std::lock_guard<std::mutex> lock(this->Mutex);
-      this->Quit = true;
-    }
-    this->StartCondition.notify_all();
-    for (auto& w : this->Workers)
-    {
-      w.join();
-    }
-    this->Workers.clear();
-  }
-
-  void WorkerLoop()
-  {
-    ScopedDenormalsOff denormals;
-    std::uint64_t seen = 0;
-    for (;;)
-    {
-      Job job;
-      void* data;
-      {
-        std::unique_lock<std::mutex> lock(this->Mutex);
-        this->StartCondition.wait(
-          lock, [this, seen]() { return this->Quit || this->Generation != seen; });
-        if (this->Quit)
-        {
-          return;
-        }
-        seen = this->Generation;
-        job = this->CurrentJob;
-        data = this->CurrentData;
-      }
-      job(data);
-      {
-        std::lock_guard<std::mutex> lock(this->Mutex);
-        if (--this->Busy == 0)
-        {
-          this->DoneCondition.notify_one();
-        }
-      }
-    }
-  }
-
-  std::vector<std::thread> Workers;
-  std::mutex Mutex;
-  std::condition_variable StartCondition;
-  std::condition_variable DoneCondition;
-  Job CurrentJob = nullptr;
-  void* CurrentData = nullptr;
-  std::uint64_t Generation = 0;
-  int Busy = 0;
-  bool Quit = false;
 };
 
 /// Intersection filter that rejects back-facing hits (the ray goes on).
@@ -418,7 +308,10 @@ private:
 
     {
       ScopedDenormalsOff denormals;
-      this->Pool.Run(&EmbreeBackend::RenderTiles, &frame);
+      this->Pool.Run([&frame](int) {
+        ScopedDenormalsOff tracingMode;
+        EmbreeBackend::RenderTiles(&frame);
+      });
     }
     if (frame.JobFailure)
     {
