@@ -10,6 +10,8 @@ add_library(ITAOCore STATIC
   itaoEngine.cxx
   itaoParallel.cxx
   itaoVisibilityCache.cxx
+  itaoViewStore.cxx
+  itaoEngineRun.cxx
   itaoImportance.cxx
   itaoSaliency.cxx
   itaoWeld.cxx

@@ -3,7 +3,7 @@
  * @file itaoEngine.h
  * @brief The VTK-free driver: viewpoints -> id images -> histograms -> channel.
  *
- * `RunAmbientOcclusion` renders every viewpoint of the icosphere with one
+ * `RunEngine` renders every viewpoint of the icosphere with one
  * backend (or two, for the cross-check), turns each id image into the
  * per-cell visible areas a(o,v) of that view, streams them through an
  * InformationChannel (pass 1) and computes the per-view measures (pass 2)
@@ -100,7 +100,7 @@ struct Result
   bool HistogramsCached = true; ///< false when pass 2 re-rendered
   /// True when the run rendered nothing: it read a VisibilityCache's histograms.
   bool VisibilityReused = false;
-  // Wall-clock split of RunAmbientOcclusion (seconds).
+  // Wall-clock split of RunEngine (seconds).
   double SetupSeconds = 0.0;      ///< backends' SetScene
   /// Backends' Render calls, wall time. A backend that shares its threads
   /// (Embree) runs the previous view's histogram and channel sums among its
@@ -149,38 +149,66 @@ using ProgressCallback = std::function<bool(double)>;
  * is): in them the filter took 1-5 % longer on the bunny and 10-25 % longer
  * on the bunny refined to 1.1M triangles (Testing/Benchmarks/RESULTS.md).
  *
- * RunAmbientOcclusion works in this order and gives its per-cell results
+ * RunEngine works in this order and gives its per-cell results
  * in `in`'s. Returns false (and leaves `out` alone) when a triangle's cell
  * is out of range or an array's length is not a multiple of 3: the input
  * goes on as it is.
  */
 bool ReorderSpatially(const SurfaceInput& in, SurfaceInput& out, std::vector<uint32_t>& oldCell);
 
-/**
- * Runs the whole computation. `primary` is required; `secondary` (may be
- * null) turns on the cross-check, filling `secondaryResult` and `stats`.
- * Returns false with `error` set on failure or abort (then `aborted` is true).
- */
-bool RunAmbientOcclusion(const SurfaceInput& input, const Options& options,
-  VisibilityBackend* primary, VisibilityBackend* secondary, const ProgressCallback& progress,
-  Result& result, Result* secondaryResult, CrossCheckStats* stats, bool& aborted,
-  std::string& error);
-
 class VisibilityCache;
 
 /**
- * RunAmbientOcclusion on one backend, with a cache of the visibility
- * (itaoVisibilityCache.h): when `cache` holds the visibility of a run of
- * the same surface with the same visibility settings on the backend named
- * `backendName` (VisibilityBackend::GetName()), nothing is rendered (and
- * `primary` may be null) and Result::VisibilityReused is set; the results
- * are those of a fresh run, to the bit. A run that succeeds leaves its
- * visibility in `cache` when it fits the cache's budget; one that fails or
- * is aborted leaves `cache` empty.
+ * What a run uses besides its input and options, and what it reports
+ * besides its Result. Every pointer may be null unless said otherwise.
  */
-bool RunAmbientOcclusion(const SurfaceInput& input, const Options& options,
-  const std::string& backendName, VisibilityBackend* primary, VisibilityCache& cache,
-  const ProgressCallback& progress, Result& result, bool& aborted, std::string& error);
+struct EngineServices
+{
+  /// Renders the views. Required, unless `Cache` holds this run's visibility.
+  VisibilityBackend* Primary = nullptr;
+  /// A second backend renders every view too: a cross-check (needs SecondaryResult).
+  VisibilityBackend* Secondary = nullptr;
+  /// With Secondary: the results on it (required then).
+  Result* SecondaryResult = nullptr;
+  /// With Secondary: how the two backends agree.
+  CrossCheckStats* Stats = nullptr;
+  /**
+   * The visibility of the last run (itaoVisibilityCache.h), not used with
+   * Secondary. When it holds the visibility of a run of the same surface
+   * with the same visibility settings on the backend named BackendName,
+   * nothing is rendered and Result::VisibilityReused is set; the results are
+   * those of a fresh run, to the bit. A run that succeeds leaves its
+   * visibility here when it fits the cache's budget; one that fails or is
+   * aborted leaves it empty.
+   */
+  VisibilityCache* Cache = nullptr;
+  /// The Primary's VisibilityBackend::GetName(), the Cache's key (empty: Primary's name).
+  std::string BackendName;
+  /// Called on the calling thread with the progress in [0,1]; returning false aborts.
+  ProgressCallback Progress;
+  /**
+   * The threads of the engine's own passes (the histograms beside the
+   * rendering, the per-view measures); 0 (default): the hardware threads.
+   * A backend's threads are its own (CreateEmbreeBackend). The results do
+   * not depend on it.
+   */
+  int NumberOfThreads = 0;
+  /// Set to true when the run was aborted by Progress, else to false.
+  bool* Aborted = nullptr;
+};
+
+/**
+ * Computes every output of `input` with `options` (the core's entry point).
+ * Renders every viewpoint with services.Primary (and services.Secondary),
+ * streams the views' histograms through an InformationChannel (pass 1),
+ * computes the per-view measures (pass 2), the saliency and a view selection
+ * when asked, and the per-cell results in `input`'s cell order (the run
+ * itself works in ReorderSpatially's). Returns false with `error` set on
+ * failure or abort (then *services.Aborted is true); `result` is then
+ * incomplete.
+ */
+bool RunEngine(const SurfaceInput& input, const Options& options, const EngineServices& services,
+  Result& result, std::string& error);
 
 /**
  * Builds the sparse histogram of one id image: a(o,v) = sum of the weights of

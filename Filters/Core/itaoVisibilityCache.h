@@ -3,7 +3,7 @@
  * @file itaoVisibilityCache.h
  * @brief The visibility one run measured, kept for the next runs on the same geometry.
  *
- * RunAmbientOcclusion (itaoEngine.h), given a VisibilityCache, leaves in it
+ * RunEngine (itaoEngine.h), given a VisibilityCache, leaves in it
  * what its later passes read (the histograms a(o,v) of every view in the
  * engine's compact form, or the analytic estimator's visibility bits, and
  * the estimator itself), keyed by a VisibilityKey: the input surface (its
@@ -79,7 +79,7 @@ public:
   VisibilityCache(const VisibilityCache&) = delete;
   VisibilityCache& operator=(const VisibilityCache&) = delete;
 
-  /// What the engine keeps (filled and read by RunAmbientOcclusion only).
+  /// What the engine keeps (filled and read by RunEngine only).
   struct Entry
   {
     VisibilityKey Key;

@@ -428,7 +428,7 @@ int main(int argc, char* argv[])
     if (mode == "stages" || mode == "stages-live")
     {
       // The per-view work as the filter does it: on the triangles in the
-      // engine's spatial order (RunAmbientOcclusion's ReorderSpatially).
+      // engine's spatial order (RunEngine's ReorderSpatially).
       itao::SurfaceInput given, reordered;
       given.Triangles = scene;
       given.NumberOfCells = scene.GetNumberOfTriangles();

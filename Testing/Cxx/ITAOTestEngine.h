@@ -12,17 +12,16 @@
 namespace itaotest
 {
 
-/// RunAmbientOcclusion(in, opt) with one Embree backend; a failure is a test failure.
+/// RunEngine(in, opt) with one Embree backend; a failure is a test failure.
 inline itao::Result RunEngine(const itao::SurfaceInput& in, const itao::Options& opt)
 {
   std::string error;
   auto backend = itao::CreateEmbreeBackend(1, error);
   EXPECT_TRUE(backend) << error;
   itao::Result r;
-  bool aborted = false;
-  EXPECT_TRUE(itao::RunAmbientOcclusion(
-    in, opt, backend.get(), nullptr, nullptr, r, nullptr, nullptr, aborted, error))
-    << error;
+  itao::EngineServices services;
+  services.Primary = backend.get();
+  EXPECT_TRUE(itao::RunEngine(in, opt, services, r, error)) << error;
   return r;
 }
 

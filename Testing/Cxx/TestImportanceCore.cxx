@@ -566,11 +566,10 @@ protected:
   {
     Result r;
     auto b = this->Backend();
-    bool aborted = false;
+    EngineServices services;
+    services.Primary = b.get();
     std::string error;
-    EXPECT_TRUE(b && RunAmbientOcclusion(in, opt, b.get(), nullptr, nullptr, r, nullptr, nullptr,
-                       aborted, error))
-      << error;
+    EXPECT_TRUE(b && RunEngine(in, opt, services, r, error)) << error;
     return r;
   }
   /// `opt` with a cache budget of `budget` bytes, then with none (every later
@@ -750,9 +749,11 @@ TEST_P(EngineBackends, CustomWeightErrors)
     }
     Result r;
     bool aborted = false;
+    EngineServices services;
+    services.Primary = b.get();
+    services.Aborted = &aborted;
     std::string error;
-    EXPECT_FALSE(
-      RunAmbientOcclusion(in, opt, b.get(), nullptr, nullptr, r, nullptr, nullptr, aborted, error));
+    EXPECT_FALSE(RunEngine(in, opt, services, r, error));
     EXPECT_FALSE(aborted);
     EXPECT_NE(error.find("Custom importance"), std::string::npos) << error;
   }

@@ -99,11 +99,12 @@ itao::Result RunCached(const itao::SurfaceInput& in, const itao::Options& opt,
   itao::VisibilityBackend* backend, itao::VisibilityCache& cache)
 {
   itao::Result r;
-  bool aborted = false;
+  itao::EngineServices services;
+  services.Primary = backend;
+  services.Cache = &cache;
+  services.BackendName = "Embree";
   std::string error;
-  EXPECT_TRUE(
-    itao::RunAmbientOcclusion(in, opt, "Embree", backend, cache, nullptr, r, aborted, error))
-    << error;
+  EXPECT_TRUE(itao::RunEngine(in, opt, services, r, error)) << error;
   return r;
 }
 
@@ -111,11 +112,10 @@ itao::Result RunFresh(const itao::SurfaceInput& in, const itao::Options& opt)
 {
   auto backend = Embree();
   itao::Result r;
-  bool aborted = false;
+  itao::EngineServices services;
+  services.Primary = backend.get();
   std::string error;
-  EXPECT_TRUE(itao::RunAmbientOcclusion(
-    in, opt, backend.get(), nullptr, nullptr, r, nullptr, nullptr, aborted, error))
-    << error;
+  EXPECT_TRUE(itao::RunEngine(in, opt, services, r, error)) << error;
   return r;
 }
 
@@ -287,17 +287,23 @@ TEST(VisibilityCache, KeepsNothingPastTheBudgetOrAnAbort)
     int calls = 0;
     itao::Result r;
     bool aborted = false;
+    itao::EngineServices services;
+    services.Primary = backend.get();
+    services.Cache = &cache;
+    services.BackendName = "Embree";
+    services.Progress = [&calls](double) { return ++calls < 10; };
+    services.Aborted = &aborted;
     std::string error;
-    EXPECT_FALSE(itao::RunAmbientOcclusion(in, opt, "Embree", backend.get(), cache,
-      [&calls](double) { return ++calls < 10; }, r, aborted, error));
+    EXPECT_FALSE(itao::RunEngine(in, opt, services, r, error));
     EXPECT_TRUE(aborted);
     EXPECT_EQ(calls, 10) << "stopped at the first refusal";
     EXPECT_EQ(cache.GetEntry(), nullptr) << (reusing ? "aborted reuse" : "aborted fresh run");
   }
   itao::Result r;
-  bool aborted = false;
+  itao::EngineServices services;
+  services.Cache = &cache;
+  services.BackendName = "Embree";
   std::string error;
-  EXPECT_FALSE(
-    itao::RunAmbientOcclusion(in, opt, "Embree", nullptr, cache, nullptr, r, aborted, error));
+  EXPECT_FALSE(itao::RunEngine(in, opt, services, r, error));
   EXPECT_FALSE(error.empty());
 }
