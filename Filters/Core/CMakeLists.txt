@@ -8,7 +8,10 @@ add_library(ITAOCore STATIC
   itaoMath.cxx
   itaoChannel.cxx
   itaoEngine.cxx
+  itaoParallel.cxx
   itaoVisibilityCache.cxx
+  itaoViewStore.cxx
+  itaoEngineRun.cxx
   itaoImportance.cxx
   itaoSaliency.cxx
   itaoWeld.cxx
