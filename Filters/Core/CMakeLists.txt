@@ -24,6 +24,9 @@ add_library(ITAOCore STATIC
   itaoAtomicFile.cxx
   itaoMeshReader.cxx
   itaoImageHeader.cxx
+  itaoBackendFactory.cxx
+  itaoSceneNormalization.cxx
+  itaoCompute.cxx
   )
 set_target_properties(ITAOCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ITAOCore PUBLIC

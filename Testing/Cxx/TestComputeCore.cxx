@@ -1,0 +1,315 @@
+// itao::Compute, the VTK-free entry point: on a surface far from the origin
+// and not of unit size it gives, to the bit, what the engine gives on the
+// surface normalised by hand; its point values are the area-weighted
+// averages of the cells around each point; classic AO runs in the input's
+// units; invalid surfaces, missing weights and aborts are reported; the
+// backend kinds convert only from their own values.
+#include "itaoBackendFactory.h"
+#include "itaoClassicAO.h"
+#include "itaoCompute.h"
+#include "itaoEngine.h"
+#include "itaoSceneNormalization.h"
+#include "itaoTypes.h"
+#include "itaoVisibility.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <numeric>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+/// Two icospheres of `level` (one cell per triangle) around (1000, -20, 5),
+/// 40 units across: the second smaller and beside the first.
+itao::Surface Spheres(int level)
+{
+  itao::Surface s;
+  std::vector<double> pts;
+  std::vector<uint32_t> tris;
+  itao::MakeIcosphere(level, pts, tris);
+  const double centre[2][3] = { { 988.0, -20.0, 5.0 }, { 1018.0, -16.0, 5.0 } };
+  const double radius[2] = { 20.0, 12.0 };
+  for (int k = 0; k < 2; ++k)
+  {
+    const uint32_t first = static_cast<uint32_t>(s.Points.size() / 3);
+    for (std::size_t p = 0; p < pts.size(); ++p)
+    {
+      s.Points.push_back(centre[k][p % 3] + radius[k] * pts[p]);
+    }
+    for (const uint32_t t : tris)
+    {
+      s.Triangles.push_back(first + t);
+    }
+  }
+  return s;
+}
+
+itao::ComputeOptions EmbreeOptions()
+{
+  itao::ComputeOptions o;
+  o.Backend = itao::BackendKind::Embree;
+  o.NumberOfThreads = 1;
+  o.Engine.ViewpointSubdivision = 1;
+  o.Engine.Resolution = 64;
+  return o;
+}
+
+template <typename T>
+void ExpectSameBits(const std::vector<T>& a, const std::vector<T>& b, const char* what)
+{
+  ASSERT_EQ(a.size(), b.size()) << what;
+  if (!a.empty())
+  {
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(T)), 0) << what << " differs";
+  }
+}
+
+} // namespace
+
+TEST(Compute, EqualsTheEngineOnTheSurfaceNormalisedByHand)
+{
+  const itao::Surface s = Spheres(2);
+  itao::ComputeResult r;
+  std::string error;
+  ASSERT_TRUE(itao::Compute(s, EmbreeOptions(), {}, r, error)) << error;
+  ASSERT_TRUE(r.Computed);
+  EXPECT_EQ(r.BackendName, "Embree");
+  EXPECT_FALSE(r.CrossChecked);
+  EXPECT_TRUE(r.ClassicAO.empty());
+  EXPECT_TRUE(r.PointPMI.empty());
+
+  double centre[3], radius = 0.0;
+  ASSERT_TRUE(itao::BoundingSphere(s.Points, s.Triangles, centre, radius));
+  EXPECT_NEAR(centre[0], 999.0, 2.0); // x from about 968 to 1030
+  EXPECT_NEAR(radius, 32.0, 2.0);
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_EQ(r.Centre[k], centre[k]);
+  }
+  EXPECT_EQ(r.Radius, radius);
+  itao::SurfaceInput in;
+  in.Triangles.Points = itao::NormalizePoints(s.Points, centre, radius);
+  in.Triangles.Triangles = s.Triangles;
+  in.NumberOfCells = s.Triangles.size() / 3;
+  in.TriangleCell.resize(in.NumberOfCells);
+  std::iota(in.TriangleCell.begin(), in.TriangleCell.end(), 0u);
+  auto backend = itao::CreateBackend(itao::BackendKind::Embree, 1, error);
+  ASSERT_TRUE(backend) << error;
+  itao::Result expected;
+  bool aborted = false;
+  ASSERT_TRUE(itao::RunAmbientOcclusion(in, EmbreeOptions().Engine, backend.get(), nullptr,
+    nullptr, expected, nullptr, nullptr, aborted, error))
+    << error;
+  ExpectSameBits(r.Channel.PMI, expected.PMI, "PMI");
+  ExpectSameBits(r.Channel.AmbientOcclusion, expected.AmbientOcclusion, "AO");
+  ExpectSameBits(r.Channel.VMI, expected.VMI, "VMI");
+  EXPECT_EQ(r.Channel.MutualInformation, expected.MutualInformation);
+  EXPECT_GT(r.Channel.MutualInformation, 0.0);
+  const double up[3] = { 0.0, 0.0, 1.0 };
+  EXPECT_EQ(r.PictureViewpoint, itao::PictureViewpoint(expected.ViewDirections, expected.VMI, up));
+  EXPECT_GE(r.PictureViewpoint, 0);
+}
+
+TEST(Compute, PointValuesAreAreaWeightedAveragesOfTheCellsAround)
+{
+  itao::Surface s = Spheres(2);
+  const std::size_t nt = s.Triangles.size() / 3;
+  for (std::size_t t = 0; t <= nt; ++t)
+  {
+    s.CellOffsets.push_back(static_cast<uint32_t>(3 * t));
+  }
+  s.CellConnectivity = s.Triangles;
+  itao::ComputeResult r;
+  std::string error;
+  ASSERT_TRUE(itao::Compute(s, EmbreeOptions(), {}, r, error)) << error;
+  const std::size_t np = s.Points.size() / 3;
+  ASSERT_EQ(r.PointPMI.size(), np);
+  ASSERT_EQ(r.PointInformationAO.size(), np);
+  std::vector<double> sum(np, 0.0), wsum(np, 0.0), aoSum(np, 0.0), aoWsum(np, 0.0);
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    const uint32_t* ids = &s.Triangles[3 * t];
+    double area = 0.0;
+    itao::KeepTriangle(&s.Points[3 * ids[0]], &s.Points[3 * ids[1]], &s.Points[3 * ids[2]], area);
+    const double pmi = r.Channel.PMI[t];
+    if (!std::isfinite(pmi))
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      sum[ids[k]] += area * pmi;
+      wsum[ids[k]] += area;
+      aoSum[ids[k]] += area * r.Channel.AmbientOcclusion[t];
+      aoWsum[ids[k]] += area;
+    }
+  }
+  std::size_t finite = 0;
+  for (std::size_t p = 0; p < np; ++p)
+  {
+    if (wsum[p] > 0.0)
+    {
+      ++finite;
+      EXPECT_NEAR(r.PointPMI[p], sum[p] / wsum[p], 1e-12 * (1.0 + std::abs(sum[p] / wsum[p])));
+      EXPECT_NEAR(r.PointInformationAO[p], aoSum[p] / aoWsum[p], 1e-6);
+    }
+    else
+    {
+      EXPECT_TRUE(std::isnan(r.PointPMI[p]));
+      EXPECT_EQ(r.PointInformationAO[p], 0.0f);
+    }
+  }
+  EXPECT_GT(finite, np / 2);
+}
+
+TEST(Compute, ClassicAOInTheInputsUnits)
+{
+  const itao::Surface s = Spheres(1);
+  itao::ComputeOptions o = EmbreeOptions();
+  o.ClassicAO.Enabled = true;
+  o.ClassicAO.Samples = 32;
+  o.ClassicAO.MaxDistance = 10.0; // input units
+  itao::ComputeResult r;
+  std::string error;
+  ASSERT_TRUE(itao::Compute(s, o, {}, r, error)) << error;
+  ASSERT_EQ(r.ClassicAO.size(), s.Triangles.size() / 3);
+
+  itao::PreparedSurface prepared;
+  ASSERT_TRUE(itao::PrepareSurface(s, {}, prepared, error)) << error;
+  itao::ClassicAOOptions classic;
+  classic.Samples = 32;
+  classic.MaxDistance = 10.0 / prepared.Radius;
+  classic.NumberOfThreads = 1;
+  std::vector<double> expected;
+  ASSERT_TRUE(itao::ComputeClassicAO(prepared.Normalized.Triangles, prepared.Normalized.TriangleCell,
+    prepared.Normalized.NumberOfCells, classic, expected, error))
+    << error;
+  ExpectSameBits(r.ClassicAO, expected, "ClassicAO");
+  double lo = 1.0;
+  for (double a : r.ClassicAO)
+  {
+    EXPECT_GE(a, 0.0);
+    EXPECT_LE(a, 1.0);
+    lo = std::min(lo, a);
+  }
+  EXPECT_LT(lo, 1.0) << "the spheres occlude each other";
+}
+
+TEST(Compute, NothingToOccludeIsNoError)
+{
+  itao::ComputeResult r;
+  std::string error;
+  ASSERT_TRUE(itao::Compute(itao::Surface(), EmbreeOptions(), {}, r, error)) << error;
+  EXPECT_FALSE(r.Computed);
+
+  itao::Surface collapsed;
+  collapsed.Points = { 1, 2, 3, 1, 2, 3, 1, 2, 3 };
+  collapsed.Triangles = { 0, 1, 2 };
+  std::vector<std::string> warnings;
+  itao::Services services;
+  services.Warning = [&warnings](const std::string& w) { warnings.push_back(w); };
+  ASSERT_TRUE(itao::Compute(collapsed, EmbreeOptions(), services, r, error)) << error;
+  EXPECT_FALSE(r.Computed);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("no extent"), std::string::npos) << warnings[0];
+}
+
+TEST(Compute, InvalidInputsAreErrors)
+{
+  itao::ComputeResult r;
+  std::string error;
+  itao::Surface s = Spheres(0);
+  s.Triangles.back() = 1000;
+  EXPECT_FALSE(itao::Compute(s, EmbreeOptions(), {}, r, error));
+  EXPECT_NE(error.find("point index is out of range"), std::string::npos) << error;
+
+  s = Spheres(0);
+  s.TriangleCell.assign(s.Triangles.size() / 3, 0u);
+  s.TriangleCell.back() = 7;
+  s.NumberOfCells = 5;
+  EXPECT_FALSE(itao::Compute(s, EmbreeOptions(), {}, r, error));
+  EXPECT_NE(error.find("cell is out of range"), std::string::npos) << error;
+
+  s = Spheres(0);
+  s.CellOffsets = { 0, 3 };
+  EXPECT_FALSE(itao::Compute(s, EmbreeOptions(), {}, r, error));
+  EXPECT_NE(error.find("CellOffsets"), std::string::npos) << error;
+
+  itao::ComputeOptions o = EmbreeOptions();
+  o.Engine.Importance = itao::ImportanceMode::Custom;
+  EXPECT_FALSE(itao::Compute(Spheres(0), o, {}, r, error));
+  EXPECT_NE(error.find("no weights"), std::string::npos) << error;
+}
+
+TEST(Compute, AnAbortIsReported)
+{
+  itao::Services services;
+  services.Progress = [](double) { return false; };
+  itao::ComputeResult r;
+  std::string error;
+  EXPECT_FALSE(itao::Compute(Spheres(1), EmbreeOptions(), services, r, error));
+  EXPECT_TRUE(r.Aborted);
+}
+
+TEST(Compute, CustomWeightsFromPointsGoToTheNearestViewpoint)
+{
+  std::vector<double> dirs;
+  std::vector<uint32_t> tris;
+  itao::MakeIcosphere(1, dirs, tris);
+  // Two points near viewpoint 3, one near viewpoint 7; positions about a centre.
+  const double c[3] = { 10.0, 0.0, 0.0 };
+  std::vector<double> points;
+  for (int v : { 3, 3, 7 })
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      points.push_back(c[k] + 5.0 * dirs[3 * v + k]);
+    }
+  }
+  std::vector<double> weights;
+  std::string error;
+  ASSERT_TRUE(itao::CustomWeightsFromPoints(points, { 1.0, 2.0, 0.5 }, c, 1, weights, error))
+    << error;
+  ASSERT_EQ(weights.size(), dirs.size() / 3);
+  EXPECT_EQ(weights[3], 3.0);
+  EXPECT_EQ(weights[7], 0.5);
+  EXPECT_EQ(std::accumulate(weights.begin(), weights.end(), 0.0), 3.5);
+  points[0] = c[0];
+  points[1] = c[1];
+  points[2] = c[2];
+  EXPECT_FALSE(itao::CustomWeightsFromPoints(points, { 1.0, 2.0, 0.5 }, c, 1, weights, error));
+  EXPECT_NE(error.find("point 0"), std::string::npos) << error;
+}
+
+TEST(BackendFactory, KindsConvertOnlyFromTheirValuesAndNames)
+{
+  for (int v = 0; v < 4; ++v)
+  {
+    itao::BackendKind k = itao::BackendKind::Embree;
+    ASSERT_TRUE(itao::BackendKindFromInt(v, k));
+    EXPECT_EQ(static_cast<int>(k), v);
+    itao::BackendKind byName = itao::BackendKind::OSMesa;
+    ASSERT_TRUE(itao::BackendKindFromName(itao::BackendKindName(k), byName));
+    EXPECT_EQ(byName, k);
+  }
+  itao::BackendKind k = itao::BackendKind::EGL;
+  EXPECT_FALSE(itao::BackendKindFromInt(4, k));
+  EXPECT_FALSE(itao::BackendKindFromInt(-1, k));
+  EXPECT_FALSE(itao::BackendKindFromName("vulkan", k));
+  EXPECT_EQ(k, itao::BackendKind::EGL);
+  ASSERT_TRUE(itao::BackendKindFromName("crosscheck", k));
+  EXPECT_EQ(k, itao::BackendKind::CrossCheck);
+  std::string error;
+  EXPECT_FALSE(itao::CreateBackend(itao::BackendKind::CrossCheck, 1, error));
+  EXPECT_FALSE(error.empty());
+  itao::Backends backends;
+  std::vector<std::string> errors;
+  ASSERT_TRUE(itao::CreateBackends(itao::BackendKind::Embree, 1, backends, errors));
+  EXPECT_TRUE(errors.empty());
+  EXPECT_STREQ(backends.Primary->GetName(), "Embree");
+  EXPECT_FALSE(backends.Secondary);
+}
