@@ -3,13 +3,14 @@
 
 #include "itaoCellArrays.h"
 
-#include "itaoClassicAO.h"
-#include "itaoColorAO.h"
+#include "itaoBackendFactory.h"
+#include "itaoCompute.h"
 #include "itaoEngine.h"
-#include "itaoTexture.h"
 #include "itaoImportance.h"
+#include "itaoPointValues.h"
+#include "itaoSceneNormalization.h"
 #include "itaoShading.h"
-#include "itaoVisibility.h"
+#include "itaoTexture.h"
 #include "itaoVisibilityCache.h"
 #include "itaoWeld.h"
 
@@ -53,7 +54,6 @@
 #include <cstring>
 #include <limits>
 #include <memory>
-#include <new>
 #include <string>
 #include <unordered_set>
 #include <utility>
@@ -64,26 +64,83 @@ vtkStandardNewMacro(vtkInformationAmbientOcclusion);
 namespace
 {
 
-/**
- * Calls `step` (which returns false with `error` set on failure); a
- * std::bad_alloc thrown inside it becomes false with `error` saying that
- * `what` ran out of memory, instead of ending the application.
- */
-template <typename Step>
-bool WithoutBadAlloc(const char* what, std::string& error, Step&& step)
+//------------------------------------------------------------------------------
+// The filter's enum properties as the core's enums.
+
+itao::Projection ToProjection(int projection)
 {
-  try
+  switch (projection)
   {
-    return step();
-  }
-  catch (const std::bad_alloc&)
-  {
-    error = std::string(what) + " ran out of memory";
-    return false;
+    case vtkInformationAmbientOcclusion::ORTHOGRAPHIC:
+      return itao::Projection::Orthographic;
+    case vtkInformationAmbientOcclusion::PERSPECTIVE:
+    default:
+      return itao::Projection::Perspective;
   }
 }
 
-/// Triangles of the input in original (double) coordinates, before normalisation.
+itao::AreaEstimator ToAreaEstimator(int estimator)
+{
+  switch (estimator)
+  {
+    case vtkInformationAmbientOcclusion::PIXELS:
+      return itao::AreaEstimator::Pixels;
+    case vtkInformationAmbientOcclusion::ANALYTIC:
+    default:
+      return itao::AreaEstimator::Analytic;
+  }
+}
+
+itao::ImportanceMode ToImportanceMode(int mode)
+{
+  switch (mode)
+  {
+    case vtkInformationAmbientOcclusion::UNIFORM:
+      return itao::ImportanceMode::Uniform;
+    case vtkInformationAmbientOcclusion::BEST_VIEWS:
+      return itao::ImportanceMode::BestViews;
+    case vtkInformationAmbientOcclusion::SALIENT_VIEWS:
+      return itao::ImportanceMode::SalientViews;
+    case vtkInformationAmbientOcclusion::CUSTOM:
+      return itao::ImportanceMode::Custom;
+    case vtkInformationAmbientOcclusion::PROJECTED_AREA:
+    default:
+      return itao::ImportanceMode::ProjectedArea;
+  }
+}
+
+itao::TextureMapping ToTextureMapping(int mapping)
+{
+  switch (mapping)
+  {
+    case vtkInformationAmbientOcclusion::CUBE_MAP:
+      return itao::TextureMapping::CubeMap;
+    case vtkInformationAmbientOcclusion::EQUIRECTANGULAR:
+    default:
+      return itao::TextureMapping::Equirectangular;
+  }
+}
+
+itao::ColorMap ToColorMap(int map)
+{
+  switch (map)
+  {
+    case vtkInformationAmbientOcclusion::VIRIDIS:
+      return itao::ColorMap::Viridis;
+    case vtkInformationAmbientOcclusion::INFERNO:
+      return itao::ColorMap::Inferno;
+    case vtkInformationAmbientOcclusion::GRAYSCALE:
+      return itao::ColorMap::Grayscale;
+    case vtkInformationAmbientOcclusion::COOL_TO_WARM:
+    default:
+      return itao::ColorMap::CoolToWarm;
+  }
+}
+
+//------------------------------------------------------------------------------
+// Triangulation of the blocks.
+
+/// Triangles of one block in its own (double) coordinates, before normalisation.
 struct SurfaceBuilder
 {
   std::vector<double> Points;       ///< the input's points, x, y, z each
@@ -98,7 +155,7 @@ struct SurfaceBuilder
 };
 
 /// The points of `pts` as doubles, 3 per point (read once: GetPoint per
-/// corner of every triangle was most of the conversion's time).
+/// corner of every triangle would cost more than the conversion).
 void ReadPoints(vtkPoints* pts, std::vector<double>& out)
 {
   const vtkIdType n = pts ? pts->GetNumberOfPoints() : 0;
@@ -168,10 +225,164 @@ void ForEachSurfaceCell(vtkPolyData* pd, F&& f)
 }
 
 /**
- * Triangulates the polygonal cells of `pd` (polys: triangles, quads,
- * polygons; strips), recording for each triangle the cell it came from.
- * Vertices and lines contribute no triangle.
+ * Triangulates the polygonal cells of one block (polys: triangles, quads,
+ * pixels, polygons; strips) into a SurfaceBuilder, recording for each
+ * triangle the cell it came from. Vertices and lines contribute no triangle;
+ * zero-area triangles are dropped (itao::KeepTriangle).
  */
+class Triangulator
+{
+public:
+  Triangulator(vtkPoints* points, SurfaceBuilder& surface);
+  /// Adds the triangles of one cell (the arguments of ForEachSurfaceCell's f).
+  void AddCell(vtkIdType cell, int type, vtkIdType n, const vtkIdType* ids);
+
+private:
+  /// Whether the cell is a polygon with every point id in range and every
+  /// point finite; counts the surface, invalid and skipped cells.
+  bool Usable(int type, vtkIdType n, const vtkIdType* ids);
+  void AddTriangle(vtkIdType cell, vtkIdType a, vtkIdType b, vtkIdType c);
+  void AddStrip(vtkIdType cell, vtkIdType n, const vtkIdType* ids);
+  void AddPolygon(vtkIdType cell, vtkIdType n, const vtkIdType* ids);
+
+  vtkPoints* Points;
+  SurfaceBuilder& Surface;
+  std::vector<char> FinitePoint; ///< per point: its coordinates are finite
+  vtkNew<vtkIdList> Local;
+  vtkNew<vtkPolygon> Polygon;
+};
+
+Triangulator::Triangulator(vtkPoints* points, SurfaceBuilder& surface)
+  : Points(points)
+  , Surface(surface)
+  , FinitePoint(surface.Points.size() / 3)
+{
+  const double* x = surface.Points.data();
+  for (std::size_t p = 0; p < this->FinitePoint.size(); ++p)
+  {
+    this->FinitePoint[p] =
+      std::isfinite(x[3 * p]) && std::isfinite(x[3 * p + 1]) && std::isfinite(x[3 * p + 2]);
+  }
+}
+
+bool Triangulator::Usable(int type, vtkIdType n, const vtkIdType* ids)
+{
+  if (type != VTK_TRIANGLE && type != VTK_QUAD && type != VTK_POLYGON &&
+    type != VTK_TRIANGLE_STRIP && type != VTK_PIXEL)
+  {
+    return false;
+  }
+  if (n < 3)
+  {
+    return false;
+  }
+  ++this->Surface.SurfaceCells;
+  const vtkIdType np = static_cast<vtkIdType>(this->FinitePoint.size());
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    if (ids[k] < 0 || ids[k] >= np)
+    {
+      ++this->Surface.InvalidCells;
+      return false;
+    }
+  }
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    if (!this->FinitePoint[ids[k]])
+    {
+      ++this->Surface.SkippedCells;
+      return false;
+    }
+  }
+  return true;
+}
+
+void Triangulator::AddTriangle(vtkIdType cell, vtkIdType a, vtkIdType b, vtkIdType c)
+{
+  const double* x = this->Surface.Points.data();
+  double area = 0.0;
+  if (!itao::KeepTriangle(x + 3 * a, x + 3 * b, x + 3 * c, area))
+  {
+    return;
+  }
+  this->Surface.Tris.push_back(a);
+  this->Surface.Tris.push_back(b);
+  this->Surface.Tris.push_back(c);
+  this->Surface.TriCell.push_back(static_cast<uint32_t>(cell));
+  this->Surface.CellArea[cell] += area;
+}
+
+void Triangulator::AddStrip(vtkIdType cell, vtkIdType n, const vtkIdType* ids)
+{
+  for (vtkIdType k = 0; k + 2 < n; ++k)
+  {
+    // Alternate the winding so every triangle keeps the strip's orientation.
+    if (k % 2 == 0)
+    {
+      this->AddTriangle(cell, ids[k], ids[k + 1], ids[k + 2]);
+    }
+    else
+    {
+      this->AddTriangle(cell, ids[k + 1], ids[k], ids[k + 2]);
+    }
+  }
+}
+
+void Triangulator::AddPolygon(vtkIdType cell, vtkIdType n, const vtkIdType* ids)
+{
+  if (n == 3)
+  {
+    this->AddTriangle(cell, ids[0], ids[1], ids[2]);
+    return;
+  }
+  this->Polygon->Initialize(static_cast<int>(n), ids, this->Points);
+  this->Local->Reset();
+  if (this->Polygon->Triangulate(this->Local) && this->Local->GetNumberOfIds() == 3 * (n - 2))
+  {
+    for (vtkIdType k = 0; k + 2 < this->Local->GetNumberOfIds(); k += 3)
+    {
+      this->AddTriangle(cell, ids[this->Local->GetId(k)], ids[this->Local->GetId(k + 1)],
+        ids[this->Local->GetId(k + 2)]);
+    }
+    return;
+  }
+  // Degenerate polygon: a fan covers whatever area it has.
+  for (vtkIdType k = 1; k + 1 < n; ++k)
+  {
+    this->AddTriangle(cell, ids[0], ids[k], ids[k + 1]);
+  }
+}
+
+void Triangulator::AddCell(vtkIdType cell, int type, vtkIdType n, const vtkIdType* ids)
+{
+  if (!this->Usable(type, n, ids))
+  {
+    return;
+  }
+  switch (type)
+  {
+    case VTK_TRIANGLE:
+      this->AddTriangle(cell, ids[0], ids[1], ids[2]);
+      break;
+    case VTK_QUAD:
+      this->AddTriangle(cell, ids[0], ids[1], ids[2]);
+      this->AddTriangle(cell, ids[0], ids[2], ids[3]);
+      break;
+    case VTK_PIXEL: // 0 1 3 2 around
+      this->AddTriangle(cell, ids[0], ids[1], ids[3]);
+      this->AddTriangle(cell, ids[0], ids[3], ids[2]);
+      break;
+    case VTK_TRIANGLE_STRIP:
+      this->AddStrip(cell, n, ids);
+      break;
+    default: // VTK_POLYGON
+      this->AddPolygon(cell, n, ids);
+      break;
+  }
+}
+
+/// The triangles of `pd` into `s` (Triangulator), with its points, their
+/// weld and the area of every cell.
 void Triangulate(vtkPolyData* pd, SurfaceBuilder& s)
 {
   const vtkIdType nc = pd->GetNumberOfCells();
@@ -183,132 +394,13 @@ void Triangulate(vtkPolyData* pd, SurfaceBuilder& s)
   {
     return;
   }
-  const double* x = s.Points.data();
-  const vtkIdType np = pts->GetNumberOfPoints();
-  std::vector<char> finitePoint(np);
-  for (vtkIdType p = 0; p < np; ++p)
-  {
-    finitePoint[p] =
-      std::isfinite(x[3 * p]) && std::isfinite(x[3 * p + 1]) && std::isfinite(x[3 * p + 2]);
-  }
-  vtkNew<vtkIdList> local;
-  vtkNew<vtkPolygon> polygon;
-  auto addTri = [&](vtkIdType cell, vtkIdType a, vtkIdType b, vtkIdType c) {
-    // Zero-area triangles (repeated or collinear points) are dropped: once
-    // normalised to float and projected, the rasteriser may give such a
-    // sliver a few pixels, stealing them from the real surface.
-    const double* p = x + 3 * a;
-    const double* q = x + 3 * b;
-    const double* r = x + 3 * c;
-    const double u[3] = { q[0] - p[0], q[1] - p[1], q[2] - p[2] };
-    const double v[3] = { r[0] - p[0], r[1] - p[1], r[2] - p[2] };
-    const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-      u[0] * v[1] - u[1] * v[0] };
-    const double area = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    double e2 = 0.0;
-    const double* corner[3] = { p, q, r };
-    for (int k = 0; k < 3; ++k)
-    {
-      const double* e = corner[k];
-      const double* f = corner[(k + 1) % 3];
-      e2 = std::max(e2, (e[0] - f[0]) * (e[0] - f[0]) + (e[1] - f[1]) * (e[1] - f[1]) +
-          (e[2] - f[2]) * (e[2] - f[2]));
-    }
-    if (!(area > 1e-12 * e2))
-    {
-      return;
-    }
-    s.Tris.push_back(a);
-    s.Tris.push_back(b);
-    s.Tris.push_back(c);
-    s.TriCell.push_back(static_cast<uint32_t>(cell));
-    s.CellArea[cell] += area;
-  };
-  ForEachSurfaceCell(pd, [&](vtkIdType cell, int type, vtkIdType n, const vtkIdType* ids) {
-    if (type != VTK_TRIANGLE && type != VTK_QUAD && type != VTK_POLYGON &&
-      type != VTK_TRIANGLE_STRIP && type != VTK_PIXEL)
-    {
-      return;
-    }
-    if (n < 3)
-    {
-      return;
-    }
-    ++s.SurfaceCells;
-    bool inRange = true;
-    for (vtkIdType k = 0; k < n && inRange; ++k)
-    {
-      inRange = ids[k] >= 0 && ids[k] < np;
-    }
-    if (!inRange)
-    {
-      ++s.InvalidCells;
-      return;
-    }
-    bool finite = true;
-    for (vtkIdType k = 0; k < n && finite; ++k)
-    {
-      finite = finitePoint[ids[k]] != 0;
-    }
-    if (!finite)
-    {
-      ++s.SkippedCells;
-      return;
-    }
-    switch (type)
-    {
-      case VTK_TRIANGLE:
-        addTri(cell, ids[0], ids[1], ids[2]);
-        break;
-      case VTK_QUAD:
-        addTri(cell, ids[0], ids[1], ids[2]);
-        addTri(cell, ids[0], ids[2], ids[3]);
-        break;
-      case VTK_PIXEL: // 0 1 3 2 around
-        addTri(cell, ids[0], ids[1], ids[3]);
-        addTri(cell, ids[0], ids[3], ids[2]);
-        break;
-      case VTK_TRIANGLE_STRIP:
-        for (vtkIdType k = 0; k + 2 < n; ++k)
-        {
-          // Alternate the winding so every triangle keeps the strip's orientation.
-          if (k % 2 == 0)
-          {
-            addTri(cell, ids[k], ids[k + 1], ids[k + 2]);
-          }
-          else
-          {
-            addTri(cell, ids[k + 1], ids[k], ids[k + 2]);
-          }
-        }
-        break;
-      default: // VTK_POLYGON
-        if (n == 3)
-        {
-          addTri(cell, ids[0], ids[1], ids[2]);
-          break;
-        }
-        polygon->Initialize(static_cast<int>(n), ids, pts);
-        local->Reset();
-        if (polygon->Triangulate(local) && local->GetNumberOfIds() == 3 * (n - 2))
-        {
-          for (vtkIdType k = 0; k + 2 < local->GetNumberOfIds(); k += 3)
-          {
-            addTri(cell, ids[local->GetId(k)], ids[local->GetId(k + 1)], ids[local->GetId(k + 2)]);
-          }
-        }
-        else
-        {
-          // Degenerate polygon: a fan covers whatever area it has.
-          for (vtkIdType k = 1; k + 1 < n; ++k)
-          {
-            addTri(cell, ids[0], ids[k], ids[k + 1]);
-          }
-        }
-        break;
-    }
-  });
+  Triangulator triangulator(pts, s);
+  ForEachSurfaceCell(pd, [&triangulator](vtkIdType cell, int type, vtkIdType n,
+                           const vtkIdType* ids) { triangulator.AddCell(cell, type, n, ids); });
 }
+
+//------------------------------------------------------------------------------
+// The blocks of the scene, across the ranks.
 
 /// One dataset leaf of the input (the whole input when it is a dataset) and its output.
 struct Block
@@ -320,45 +412,6 @@ struct Block
   vtkIdType CellOffset = 0;  ///< first cell of this block in the scene's cell numbering
   vtkIdType PointOffset = 0; ///< first point of this block in the scene's point numbering
 };
-
-/**
- * Bounding sphere of the triangles of the scene (`points`: x, y, z per point;
- * `tris`: three point indices per triangle): centre of the bounding box of
- * their points, radius to the farthest.
- */
-bool BoundingSphere(
-  const std::vector<double>& points, const std::vector<vtkIdType>& tris, double c[3], double& r)
-{
-  if (tris.empty())
-  {
-    return false;
-  }
-  double lo[3] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
-    std::numeric_limits<double>::max() };
-  double hi[3] = { -lo[0], -lo[1], -lo[2] };
-  for (vtkIdType id : tris)
-  {
-    const double* x = &points[3 * id];
-    for (int k = 0; k < 3; ++k)
-    {
-      lo[k] = std::min(lo[k], x[k]);
-      hi[k] = std::max(hi[k], x[k]);
-    }
-  }
-  for (int k = 0; k < 3; ++k)
-  {
-    c[k] = 0.5 * (lo[k] + hi[k]);
-  }
-  double r2 = 0.0;
-  for (vtkIdType id : tris)
-  {
-    const double* x = &points[3 * id];
-    r2 = std::max(r2, (x[0] - c[0]) * (x[0] - c[0]) + (x[1] - c[1]) * (x[1] - c[1]) +
-        (x[2] - c[2]) * (x[2] - c[2]));
-  }
-  r = std::sqrt(r2);
-  return r > 0.0 && std::isfinite(r);
-}
 
 /**
  * The whole scene as flat arrays: this process's blocks, or, under MPI, the
@@ -392,6 +445,7 @@ void GatherV(vtkMultiProcessController* c, const std::vector<T>& mine, std::vect
     *counts = lengths;
   }
 }
+
 
 /**
  * The outer surface of a data set that is not polydata, its point and cell
@@ -552,42 +606,85 @@ bool AllRanksValid(vtkAlgorithm* self, vtkMultiProcessController* c, bool valid)
   return all != 0;
 }
 
+
 /**
- * The blocks of the scene: the input itself, or every data set leaf of a
- * composite input (they occlude each other: one scene, one channel), each
- * with its output (`outputObject`, or the leaf put in its place in the output
- * composite). Polydata are taken as they are; any other data set is replaced
- * by its outer surface (OuterSurface), in the output too. False, with an
- * error, for an input that the output cannot follow. Collective under MPI.
+ * Adds the block of data set `ds` (its output `output`) to `blocks`:
+ * polydata as it is, any other data set by its outer surface. False, with an
+ * error, when its cell arrays are broken (their offsets would make every
+ * cell traversal read out of bounds; ids out of range are skipped per cell).
  */
-bool CollectBlocks(vtkAlgorithm* self, vtkDataObject* inputObject, vtkDataObject* outputObject,
-  std::vector<Block>& blocks)
+bool AddBlock(vtkAlgorithm* self, vtkDataSet* ds, vtkPolyData* output, std::vector<Block>& blocks)
 {
+  std::string why;
+  if (!itao::CheckCellArrays(ds, why))
+  {
+    vtkErrorWithObjectMacro(self, << "Invalid input " << ds->GetClassName() << ": " << why << ".");
+    return false;
+  }
+  Block b;
+  if (vtkPolyData* pd = vtkPolyData::SafeDownCast(ds))
+  {
+    b.Input = pd;
+  }
+  else
+  {
+    b.Extracted = OuterSurface(ds);
+    b.Input = b.Extracted;
+  }
+  b.Output = output;
+  blocks.push_back(std::move(b));
+  return true;
+}
+
+/**
+ * The blocks of the data set leaves of a composite input, each with a new
+ * polydata in its place in the output composite (`sources`: the leaf of each
+ * block); other leaves pass through, with a warning. False when a leaf is
+ * invalid (every leaf is still looked at).
+ */
+bool CollectLeaves(vtkAlgorithm* self, vtkCompositeDataSet* input, vtkCompositeDataSet* output,
+  std::vector<Block>& blocks, std::vector<vtkDataSet*>& sources)
+{
+  output->CopyStructure(input);
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(input->NewIterator());
+  int others = 0;
   bool valid = true;
-  auto add = [&blocks, &valid, self](vtkDataSet* ds, vtkPolyData* output) {
-    // Broken offsets would make every cell traversal read out of bounds:
-    // the whole input is refused (ids out of range are skipped per cell).
-    std::string why;
-    if (!itao::CheckCellArrays(ds, why))
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    vtkDataObject* leaf = it->GetCurrentDataObject();
+    if (vtkDataSet* ds = vtkDataSet::SafeDownCast(leaf))
     {
-      vtkErrorWithObjectMacro(self, << "Invalid input " << ds->GetClassName() << ": " << why << ".");
-      valid = false;
-      return;
+      auto polydata = vtkSmartPointer<vtkPolyData>::New();
+      output->SetDataSet(it, polydata);
+      valid = AddBlock(self, ds, polydata, blocks) && valid;
+      sources.push_back(ds);
     }
-    Block b;
-    if (vtkPolyData* pd = vtkPolyData::SafeDownCast(ds))
+    else if (leaf)
     {
-      b.Input = pd;
+      output->SetDataSet(it, leaf);
+      ++others;
     }
-    else
-    {
-      b.Extracted = OuterSurface(ds);
-      b.Input = b.Extracted;
-    }
-    b.Output = output;
-    blocks.push_back(std::move(b));
-  };
-  std::vector<vtkDataSet*> sources; // the data set of each block
+  }
+  if (others > 0)
+  {
+    vtkWarningWithObjectMacro(self, << others
+                                    << " block(s) are not data sets: passed through, not part "
+                                       "of the scene.");
+  }
+  return valid;
+}
+
+/**
+ * The blocks of `inputObject` (a data set, or a composite of them) with
+ * their outputs. False, with an error, for an input that the output cannot
+ * follow (then `blocks` is left alone). `valid` is false when a block is
+ * invalid.
+ */
+bool CollectInputBlocks(vtkAlgorithm* self, vtkDataObject* inputObject,
+  vtkDataObject* outputObject, std::vector<Block>& blocks, std::vector<vtkDataSet*>& sources,
+  bool& valid)
+{
   vtkCompositeDataSet* inputComposite = vtkCompositeDataSet::SafeDownCast(inputObject);
   vtkCompositeDataSet* outputComposite = vtkCompositeDataSet::SafeDownCast(outputObject);
   vtkDataSet* inputDataSet = vtkDataSet::SafeDownCast(inputObject);
@@ -600,47 +697,40 @@ bool CollectBlocks(vtkAlgorithm* self, vtkDataObject* inputObject, vtkDataObject
   }
   if (inputComposite && outputComposite)
   {
-    outputComposite->CopyStructure(inputComposite);
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(inputComposite->NewIterator());
-    int others = 0;
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      vtkDataObject* leaf = it->GetCurrentDataObject();
-      if (vtkDataSet* ds = vtkDataSet::SafeDownCast(leaf))
-      {
-        auto output = vtkSmartPointer<vtkPolyData>::New();
-        outputComposite->SetDataSet(it, output);
-        add(ds, output);
-        sources.push_back(ds);
-      }
-      else if (leaf)
-      {
-        outputComposite->SetDataSet(it, leaf);
-        ++others;
-      }
-    }
-    if (others > 0)
-    {
-      vtkWarningWithObjectMacro(self, << others
-                                      << " block(s) are not data sets: passed through, not part "
-                                         "of the scene.");
-    }
+    valid = CollectLeaves(self, inputComposite, outputComposite, blocks, sources);
+    return true;
   }
-  else if (inputDataSet && vtkPolyData::SafeDownCast(outputObject))
+  if (inputDataSet && vtkPolyData::SafeDownCast(outputObject))
   {
-    add(inputDataSet, vtkPolyData::SafeDownCast(outputObject));
+    valid = AddBlock(self, inputDataSet, vtkPolyData::SafeDownCast(outputObject), blocks);
     sources.push_back(inputDataSet);
+    return true;
   }
-  else
+  vtkErrorWithObjectMacro(self, << "Unsupported input " << inputObject->GetClassName()
+                                << " for output " << outputObject->GetClassName() << ".");
+  return false;
+}
+
+/**
+ * The blocks of the scene: the input itself, or every data set leaf of a
+ * composite input (they occlude each other: one scene, one channel), each
+ * with its output (`outputObject`, or the leaf put in its place in the output
+ * composite). Polydata are taken as they are; any other data set is replaced
+ * by its outer surface (OuterSurface), in the output too. False, with an
+ * error, for an input that the output cannot follow. Collective under MPI.
+ */
+bool CollectBlocks(vtkAlgorithm* self, vtkDataObject* inputObject, vtkDataObject* outputObject,
+  std::vector<Block>& blocks)
+{
+  bool valid = true;
+  std::vector<vtkDataSet*> sources; // the data set of each block
+  if (!CollectInputBlocks(self, inputObject, outputObject, blocks, sources, valid))
   {
-    vtkErrorWithObjectMacro(self, << "Unsupported input " << inputObject->GetClassName()
-                                  << " for output " << outputObject->GetClassName() << ".");
     return false;
   }
-
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  if (controller && controller->GetNumberOfProcesses() > 1 && !AllRanksValid(self, controller, valid))
+  const bool distributed = controller && controller->GetNumberOfProcesses() > 1;
+  if (distributed && !AllRanksValid(self, controller, valid))
   {
     valid = false;
   }
@@ -649,7 +739,7 @@ bool CollectBlocks(vtkAlgorithm* self, vtkDataObject* inputObject, vtkDataObject
     blocks.clear();
     return false;
   }
-  if (controller && controller->GetNumberOfProcesses() > 1)
+  if (distributed)
   {
     if (vtkIdType removed = RemovePartitionInterfaces(controller, blocks))
     {
@@ -666,6 +756,9 @@ bool CollectBlocks(vtkAlgorithm* self, vtkDataObject* inputObject, vtkDataObject
   }
   return true;
 }
+
+//------------------------------------------------------------------------------
+// Arrays.
 
 template <class T>
 std::vector<T> Slice(const std::vector<T>& v, vtkIdType offset, vtkIdType n)
@@ -695,78 +788,42 @@ void AddScalarField(vtkFieldData* fd, const char* name, double value)
   fd->AddArray(a);
 }
 
-/// Point values: area-weighted average of the cells with a finite value
-/// adjacent to the point or to a point at the same position (the welded
-/// points of `surface`: seams do not split the average). Only polygons and
-/// strips have an area: verts and lines add nothing.
+/// Point values of one block (itao::CellToPointValues over its polygons and
+/// strips, across its welded points). Verts and lines have no area: they add
+/// nothing.
 std::vector<double> CellToPoint(
   vtkPolyData* pd, const std::vector<double>& cellValues, const SurfaceBuilder& surface)
 {
-  const vtkIdType np = pd->GetNumberOfPoints();
-  const std::vector<uint32_t>& weld = surface.PointWeld;
-  std::vector<double> sum(np, 0.0), wsum(np, 0.0);
-  ForEachSurfaceCell(pd, [&](vtkIdType cell, int, vtkIdType n, const vtkIdType* ids) {
-    const double v = cellValues[cell];
-    const double w = surface.CellArea[cell];
-    if (!std::isfinite(v) || !(w > 0.0))
-    {
-      return;
-    }
-    for (vtkIdType k = 0; k < n; ++k)
-    {
-      sum[weld[ids[k]]] += w * v;
-      wsum[weld[ids[k]]] += w;
-    }
-  });
-  std::vector<double> out(np, std::numeric_limits<double>::quiet_NaN());
-  for (vtkIdType p = 0; p < np; ++p)
-  {
-    if (wsum[weld[p]] > 0.0)
-    {
-      out[p] = sum[weld[p]] / wsum[weld[p]];
-    }
-  }
-  return out;
+  auto forEachCell = [pd](auto&& f) {
+    ForEachSurfaceCell(pd, [&f](vtkIdType cell, int, vtkIdType n, const vtkIdType* ids) {
+      f(static_cast<std::size_t>(cell), static_cast<std::size_t>(n), ids);
+    });
+  };
+  return itao::CellToPointValues(static_cast<std::size_t>(pd->GetNumberOfPoints()),
+    surface.PointWeld, surface.CellArea, cellValues, forEachCell);
 }
 
-/**
- * The directions of the viewpoint input's points: from the bounding-sphere
- * centre when `absolute`, else the positions themselves (3 per point).
- * Returns false with `error` set when a point has none.
- */
-bool PointDirections(vtkPointSet* ps, const double centre[3], bool absolute,
-  std::vector<double>& directions, std::string& error)
+//------------------------------------------------------------------------------
+// The viewpoint input (port 1).
+
+/// The points of `ps`, 3 doubles each.
+std::vector<double> PointPositions(vtkPointSet* ps)
 {
   const vtkIdType n = ps->GetNumberOfPoints();
-  directions.assign(3 * static_cast<std::size_t>(n), 0.0);
+  std::vector<double> x(3 * static_cast<std::size_t>(n));
   for (vtkIdType i = 0; i < n; ++i)
   {
-    double* x = &directions[3 * static_cast<std::size_t>(i)];
-    ps->GetPoint(i, x);
-    if (absolute)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        x[k] -= centre[k];
-      }
-    }
-    const double len = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
-    if (!(len > 0.0) || !std::isfinite(len))
-    {
-      error = "point " + std::to_string(i) +
-        " of the viewpoint input has no direction (at the centre, or not finite)";
-      return false;
-    }
+    ps->GetPoint(i, &x[3 * static_cast<std::size_t>(i)]);
   }
-  return true;
+  return x;
 }
 
 /**
- * Custom importance from points with a point array `Importance`: each point's
- * direction (PointDirections) goes to its nearest viewpoint, whose weight
- * sums the importances.
+ * Custom importance from points with a point array `Importance`
+ * (itao::CustomWeightsFromPoints): positions about `centre` when `absolute`,
+ * else directions.
  */
-bool CustomWeightsFromPoints(vtkPointSet* ps, const double centre[3], bool absolute, int level,
+bool CustomWeightsFromInput(vtkPointSet* ps, const double centre[3], bool absolute, int level,
   std::vector<double>& weights, std::string& error)
 {
   vtkDataArray* imp = ps->GetPointData()->GetArray("Importance");
@@ -793,26 +850,17 @@ bool CustomWeightsFromPoints(vtkPointSet* ps, const double centre[3], bool absol
     error += " (viewpoint input, port 1)";
     return false;
   }
-  std::vector<double> directions;
-  if (!PointDirections(ps, centre, absolute, directions, error))
+  if (!itao::CustomWeightsFromPoints(
+        PointPositions(ps), values, absolute ? centre : nullptr, level, weights, error))
   {
     error = "Custom importance: " + error;
     return false;
-  }
-  std::vector<double> dirs;
-  std::vector<uint32_t> tris;
-  itao::MakeIcosphere(level, dirs, tris);
-  weights.assign(dirs.size() / 3, 0.0);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    weights[itao::NearestDirection(dirs, &directions[3 * static_cast<std::size_t>(i)])] +=
-      values[i];
   }
   return true;
 }
 
 /**
- * c(v) from the viewpoint input's point array `Color` (itao::ViewColorsFromPoints):
+ * c(v) from the viewpoint input's point array `Color` (itao::ViewColorsFromPositions):
  * 3 or 4 components (alpha ignored), unsigned char 0..255, unsigned short
  * 0..65535, or float/double in [0, 1]. Returns false with `error` set.
  */
@@ -857,15 +905,12 @@ bool ViewColorsFromInput(vtkPointSet* ps, vtkDataArray* color, const double cent
       rgb[3 * static_cast<std::size_t>(i) + k] = color->GetComponent(i, k) * scale;
     }
   }
-  std::vector<double> directions, dirs;
-  std::vector<uint32_t> tris;
-  if (!PointDirections(ps, centre, absolute, directions, error))
-  {
-    return false;
-  }
-  itao::MakeIcosphere(level, dirs, tris);
-  return itao::ViewColorsFromPoints(dirs, directions, rgb, viewColors, error);
+  return itao::ViewColorsFromPositions(
+    PointPositions(ps), rgb, absolute ? centre : nullptr, level, viewColors, error);
 }
+
+//------------------------------------------------------------------------------
+// Shading by the AO.
 
 /**
  * Shading by the AO (ShadeArray / ModelTextureFileName): the point arrays
@@ -1023,7 +1068,7 @@ void ShadingWriter::AddShadedScalar(vtkInformation* info)
     range[0] = r[0];
     range[1] = r[1];
   }
-  const auto map = static_cast<itao::ColorMap>(this->Self->GetShadeColorMap());
+  const itao::ColorMap map = ToColorMap(this->Self->GetShadeColorMap());
   for (std::size_t i = 0; i < this->Blocks.size(); ++i)
   {
     vtkPolyData* output = this->Blocks[i].Output;
@@ -1073,61 +1118,552 @@ void ShadingWriter::AddShadedTexture(const std::string& fileName)
   }
 }
 
-} // namespace
 
 //------------------------------------------------------------------------------
-namespace
-{
+// The steps of RequestData.
 
-/// Preview: at most 162 viewpoints (not with Custom weights, which are per viewpoint), R <= 128.
-void ApplyPreview(itao::Options& opt)
+/// Scene-wide counts of the blocks' triangulation.
+struct SceneCounts
 {
-  if (opt.Importance != itao::ImportanceMode::Custom)
+  vtkIdType Cells = 0;
+  vtkIdType Points = 0;
+  vtkIdType Skipped = 0; ///< cells with a non-finite coordinate
+  vtkIdType Invalid = 0; ///< cells with a point id out of range
+  vtkIdType Surface = 0; ///< polygonal cells
+};
+
+/// More cells or points than the core's 32-bit indices hold.
+bool TooLarge(vtkAlgorithm* self, vtkIdType cells, std::size_t points)
+{
+  if (static_cast<unsigned long long>(cells) > 0xFFFFFFFEull ||
+    static_cast<unsigned long long>(points) > 0xFFFFFFFFull)
   {
-    opt.ViewpointSubdivision = std::min(opt.ViewpointSubdivision, 2);
+    vtkErrorWithObjectMacro(self, "More than 2^32 - 2 cells or 2^32 points are not supported.");
+    return true;
   }
-  opt.Resolution = std::min(opt.Resolution, 128);
+  return false;
 }
 
 /**
- * The backends of `backend` (the filter's enum) into `gl` (OSMesa, EGL) and
- * `rt` (Embree); false (with the error reported on `self`) when one is
- * unavailable.
+ * Triangulates every block and numbers the scene's cells and points block
+ * after block; warns about the cells left out.
  */
-bool CreateBackends(vtkInformationAmbientOcclusion* self, int backend, int threads,
-  std::unique_ptr<itao::VisibilityBackend>& gl, std::unique_ptr<itao::VisibilityBackend>& rt)
+SceneCounts TriangulateBlocks(vtkAlgorithm* self, std::vector<Block>& blocks)
 {
-  using Self = vtkInformationAmbientOcclusion;
-  std::string error;
-  if (backend == Self::OSMESA || backend == Self::CROSS_CHECK)
+  SceneCounts n;
+  for (Block& b : blocks)
   {
-    gl = itao::CreateOSMesaBackend(error);
-    if (!gl)
+    b.CellOffset = n.Cells;
+    b.PointOffset = n.Points;
+    n.Cells += b.Input->GetNumberOfCells();
+    n.Points += b.Input->GetNumberOfPoints();
+    Triangulate(b.Input, b.Surface);
+    n.Skipped += b.Surface.SkippedCells;
+    n.Invalid += b.Surface.InvalidCells;
+    n.Surface += b.Surface.SurfaceCells;
+  }
+  if (n.Skipped > 0)
+  {
+    vtkWarningWithObjectMacro(self, << n.Skipped
+                    << " cell(s) with a non-finite coordinate were skipped (they get NaN PMI).");
+  }
+  if (n.Invalid > 0)
+  {
+    vtkWarningWithObjectMacro(self, << n.Invalid
+                    << " cell(s) with a point id out of range were skipped (they get NaN PMI).");
+  }
+  if ((n.Cells > 0 || n.Points > 0) && n.Surface == 0)
+  {
+    vtkWarningWithObjectMacro(self, "The input has no polygons: nothing to occlude.");
+  }
+  return n;
+}
+
+/// This rank's blocks as one flat scene, block after block (the blocks'
+/// points and triangles are released).
+FlatScene FlattenBlocks(std::vector<Block>& blocks, vtkIdType numberOfCells)
+{
+  FlatScene scene;
+  scene.NumberOfCells = numberOfCells;
+  if (blocks.size() == 1 && blocks[0].PointOffset == 0 && blocks[0].CellOffset == 0)
+  {
+    scene.Points = std::move(blocks[0].Surface.Points);
+    scene.Tris = std::move(blocks[0].Surface.Tris);
+    scene.TriCell.assign(blocks[0].Surface.TriCell.begin(), blocks[0].Surface.TriCell.end());
+    return scene;
+  }
+  std::size_t points = 0, triangles = 0;
+  for (const Block& b : blocks)
+  {
+    points += b.Surface.Points.size();
+    triangles += b.Surface.TriCell.size();
+  }
+  scene.Points.reserve(points);
+  scene.Tris.reserve(3 * triangles);
+  scene.TriCell.reserve(triangles);
+  for (Block& b : blocks)
+  {
+    scene.Points.insert(scene.Points.end(), b.Surface.Points.begin(), b.Surface.Points.end());
+    for (vtkIdType id : b.Surface.Tris)
     {
-      vtkErrorWithObjectMacro(self, << "OSMesa backend unavailable: " << error
-                      << " (the Embree backend works without it: Backend = Embree).");
+      scene.Tris.push_back(id + b.PointOffset);
+    }
+    for (uint32_t cell : b.Surface.TriCell)
+    {
+      scene.TriCell.push_back(cell + b.CellOffset);
+    }
+    std::vector<double>().swap(b.Surface.Points);
+    std::vector<vtkIdType>().swap(b.Surface.Tris);
+  }
+  return scene;
+}
+
+/**
+ * Parallel ParaView (pvbatch or pvserver under MPI): visibility needs the
+ * whole surface on every rank. Every rank's triangles, rank after rank (the
+ * same scene and cell numbering everywhere); the viewpoints are split across
+ * the ranks by the engine, and each rank outputs its own cells. Collective.
+ */
+FlatScene GatherScene(vtkMultiProcessController* controller, const FlatScene& scene)
+{
+  const int ranks = controller->GetNumberOfProcesses();
+  const int rank = controller->GetLocalProcessId();
+  FlatScene all;
+  std::vector<vtkIdType> pointCounts, triCounts, cellCounts(ranks);
+  GatherV(controller, scene.Points, all.Points, &pointCounts);
+  GatherV(controller, scene.Tris, all.Tris, &triCounts);
+  GatherV(controller, scene.TriCell, all.TriCell);
+  controller->AllGather(&scene.NumberOfCells, cellCounts.data(), 1);
+  vtkIdType pointOffset = 0, cellOffset = 0, tri = 0;
+  for (int r = 0; r < ranks; ++r)
+  {
+    const vtkIdType nt = triCounts[r] / 3;
+    for (vtkIdType k = 3 * tri; k < 3 * (tri + nt); ++k)
+    {
+      all.Tris[k] += pointOffset;
+    }
+    for (vtkIdType k = tri; k < tri + nt; ++k)
+    {
+      all.TriCell[k] += cellOffset;
+    }
+    if (r == rank)
+    {
+      all.LocalCellOffset = cellOffset;
+    }
+    pointOffset += pointCounts[r] / 3;
+    cellOffset += cellCounts[r];
+    tri += nt;
+  }
+  all.NumberOfCells = cellOffset;
+  return all;
+}
+
+/// The scene as the core's surface (its points moved there, its triangles released).
+itao::Surface ToSurface(FlatScene& scene)
+{
+  itao::Surface s;
+  s.Points = std::move(scene.Points);
+  s.Triangles.assign(scene.Tris.begin(), scene.Tris.end());
+  s.TriangleCell.assign(scene.TriCell.begin(), scene.TriCell.end());
+  s.NumberOfCells = static_cast<std::size_t>(scene.NumberOfCells);
+  std::vector<vtkIdType>().swap(scene.Tris);
+  std::vector<vtkIdType>().swap(scene.TriCell);
+  return s;
+}
+
+/// The filter's properties as the core's options (the enums by switch).
+itao::ComputeOptions MakeOptions(vtkInformationAmbientOcclusion* self, bool& backendKnown)
+{
+  itao::ComputeOptions o;
+  itao::Options& e = o.Engine;
+  e.ViewpointSubdivision = self->GetViewpointSubdivision();
+  e.DistanceFactor = self->GetDistanceFactor();
+  e.Proj = ToProjection(self->GetProjection());
+  e.Resolution = self->GetResolution();
+  e.SolidAngleWeighting = self->GetPixelWeighting() == vtkInformationAmbientOcclusion::SOLID_ANGLE;
+  e.Estimator = ToAreaEstimator(self->GetAreaEstimator());
+  e.CullBackFaces = self->GetCullBackFaces();
+  e.Importance = ToImportanceMode(self->GetImportanceMode());
+  e.NumberOfBestViews = self->GetNumberOfBestViews();
+  e.ImportanceFloor = self->GetImportanceFloor();
+  e.ViewSelectionThreshold = self->GetViewSelectionThreshold();
+  e.ComputeSaliency = self->GetComputeSaliency();
+  e.NormalizationClip = self->GetNormalizationClip();
+  e.EntropicIndex = self->GetEntropicIndex();
+  e.CacheLimitBytes = static_cast<std::size_t>(self->GetVisibilityCacheSize()) << 20;
+  backendKnown = itao::BackendKindFromInt(self->GetBackend(), o.Backend);
+  o.NumberOfThreads = self->GetNumberOfThreads();
+  o.Preview = self->GetPreview();
+  o.ReuseVisibility = self->GetVisibilityReuseMemory() > 0;
+  o.ClassicAO.Enabled = self->GetComputeClassicAO();
+  o.ClassicAO.Samples = self->GetClassicAOSamples();
+  o.ClassicAO.MaxDistance = self->GetClassicAOMaxDistance();
+  o.ColorTexture.FileName = self->GetColorTextureFileName();
+  o.ColorTexture.Mapping = ToTextureMapping(self->GetTextureMapping());
+  o.ColorTexture.UpAxis = self->GetTextureUpAxis();
+  self->GetViewUp(o.ViewUp);
+  return o;
+}
+
+/// Under MPI: this process's share of the views and the all-reduce of the sums.
+void DistributeViews(vtkMultiProcessController* controller, itao::Options& opt)
+{
+  opt.ProcessIndex = controller->GetLocalProcessId();
+  opt.NumberOfProcesses = controller->GetNumberOfProcesses();
+  opt.SumAcrossProcesses = [controller](double* data, std::size_t n) {
+    std::vector<double> mine(data, data + n);
+    controller->AllReduce(mine.data(), data, static_cast<vtkIdType>(n), vtkCommunicator::SUM_OP);
+  };
+}
+
+/**
+ * Custom weights (from the viewpoint input's `Importance`, or the
+ * ViewpointWeights) and viewpoint colours (from its `Color`, in place of the
+ * colour texture), which need the scene's centre. False, with an error, when
+ * the run cannot go on.
+ */
+bool AddViewpointInput(vtkInformationAmbientOcclusion* self, vtkPointSet* viewpoints,
+  const std::vector<double>& viewpointWeights, const double centre[3], itao::ComputeOptions& o)
+{
+  const int level = itao::EngineOptions(o).ViewpointSubdivision;
+  const bool absolute = self->GetCustomViewpointPositionsAbsolute();
+  std::string why;
+  if (o.Engine.Importance == itao::ImportanceMode::Custom)
+  {
+    if (viewpoints)
+    {
+      if (!CustomWeightsFromInput(viewpoints, centre, absolute, level, o.Engine.CustomWeights, why))
+      {
+        vtkErrorWithObjectMacro(self, << why);
+        return false;
+      }
+    }
+    else if (viewpointWeights.empty())
+    {
+      vtkErrorWithObjectMacro(self, "ImportanceMode is Custom but there are no weights: connect "
+                                    "points with an 'Importance' array to input port 1, or set "
+                                    "ViewpointWeights.");
+      return false;
+    }
+    else
+    {
+      o.Engine.CustomWeights = viewpointWeights;
     }
   }
-  if (backend == Self::EGL)
+  vtkDataArray* color = viewpoints ? viewpoints->GetPointData()->GetArray("Color") : nullptr;
+  if (!color)
   {
-    gl = itao::CreateEGLBackend(error);
-    if (!gl)
+    return true;
+  }
+  if (!o.ColorTexture.FileName.empty())
+  {
+    vtkWarningWithObjectMacro(self, << "ColorTextureFileName " << o.ColorTexture.FileName
+                    << " is not used: the viewpoint input's point array 'Color' gives the "
+                       "viewpoint colours.");
+    o.ColorTexture.FileName.clear();
+  }
+  if (!ViewColorsFromInput(viewpoints, color, centre, absolute, level, o.Engine.ViewColors, why))
+  {
+    vtkErrorWithObjectMacro(self, << "The viewpoint input's point array 'Color' (port 1): " << why
+                                  << " (no colour AO; the other arrays are computed).");
+    o.Engine.ViewColors.clear();
+  }
+  return true;
+}
+
+/// The core's callbacks: the filter's progress and abort, its warnings and errors.
+itao::Services MakeServices(
+  vtkInformationAmbientOcclusion* self, bool distributed, itao::VisibilityCache* cache)
+{
+  itao::Services s;
+  s.Progress = [self, distributed](double p) {
+    self->UpdateProgress(p);
+    // Under MPI every rank must reach every all-reduce: no abort mid-run.
+    return distributed || !self->CheckAbort();
+  };
+  s.ShouldAbort = [self] { return self->CheckAbort(); };
+  s.Cache = cache;
+  s.Warning = [self](const std::string& text) { vtkWarningWithObjectMacro(self, << text); };
+  s.Error = [self](const std::string& text) { vtkErrorWithObjectMacro(self, << text); };
+  return s;
+}
+
+/// Per-cell results of a scene with nothing to occlude: PMI NaN, AO 0.
+void SetNotComputed(itao::ComputeResult& r, vtkIdType nc)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  r.Channel.PMI.assign(nc, nan);
+  r.Channel.GeneralizedPMI.assign(nc, nan);
+  r.Channel.VisibleArea.assign(nc, 0.0);
+  r.Channel.AmbientOcclusion.assign(nc, 0.0f);
+}
+
+/// Under MPI: this rank's `n` cells, from `offset`, of the scene-wide per-cell results.
+void SliceToRank(itao::ComputeResult& result, vtkIdType offset, vtkIdType n)
+{
+  itao::Result& r = result.Channel;
+  r.PMI = Slice(r.PMI, offset, n);
+  r.GeneralizedPMI = Slice(r.GeneralizedPMI, offset, n);
+  r.VisibleArea = Slice(r.VisibleArea, offset, n);
+  r.AmbientOcclusion = Slice(r.AmbientOcclusion, offset, n);
+  if (!result.ClassicAO.empty())
+  {
+    result.ClassicAO = Slice(result.ClassicAO, offset, n);
+  }
+  if (!r.Saliency.empty())
+  {
+    r.Saliency = Slice(r.Saliency, offset, n);
+  }
+  if (!r.ColorAmbientOcclusion.empty())
+  {
+    r.ColorAmbientOcclusion = Slice(r.ColorAmbientOcclusion, 3 * offset, 3 * n);
+    r.ColorInformation = Slice(r.ColorInformation, 3 * offset, 3 * n);
+  }
+}
+
+/// ColorAO (unsigned char) and ColorAOFloat, clamped to [0, 1], 3 per tuple.
+void AddColorArrays(vtkDataSetAttributes* attributes, const std::vector<float>& rgb)
+{
+  vtkNew<vtkFloatArray> f;
+  f->SetName("ColorAOFloat");
+  f->SetNumberOfComponents(3);
+  f->SetNumberOfTuples(static_cast<vtkIdType>(rgb.size() / 3));
+  vtkNew<vtkUnsignedCharArray> u;
+  u->SetName("ColorAO");
+  u->SetNumberOfComponents(3);
+  u->SetNumberOfTuples(static_cast<vtkIdType>(rgb.size() / 3));
+  for (std::size_t i = 0; i < rgb.size(); ++i)
+  {
+    const float c = std::min(std::max(rgb[i], 0.0f), 1.0f);
+    f->SetValue(static_cast<vtkIdType>(i), c);
+    u->SetValue(static_cast<vtkIdType>(i), static_cast<unsigned char>(std::lround(c * 255.0f)));
+  }
+  attributes->AddArray(u);
+  attributes->AddArray(f);
+}
+
+/**
+ * The arrays of one block from the scene's results (this rank's cells):
+ * cell arrays, then their area-weighted point averages.
+ */
+class BlockArrayWriter
+{
+public:
+  BlockArrayWriter(const Block& block, const itao::ComputeResult& result, vtkIdType rankCells,
+    bool generalized)
+    : B(block)
+    , R(result)
+    , RankCells(static_cast<std::size_t>(rankCells))
+    , Cells(block.Input->GetNumberOfCells())
+    , Generalized(generalized)
+  {
+  }
+  void Write() const;
+
+private:
+  template <class T>
+  std::vector<T> Cut(const std::vector<T>& v) const
+  {
+    return Slice(v, this->B.CellOffset, this->Cells);
+  }
+  std::vector<double> ToPoints(const std::vector<double>& cellValues) const
+  {
+    return CellToPoint(this->B.Input, cellValues, this->B.Surface);
+  }
+  void WriteAO() const;
+  void WriteSaliencyAndClassic() const;
+  void WriteColor() const;
+
+  const Block& B;
+  const itao::ComputeResult& R;
+  std::size_t RankCells;
+  vtkIdType Cells;
+  bool Generalized;
+};
+
+void BlockArrayWriter::WriteAO() const
+{
+  vtkCellData* cd = this->B.Output->GetCellData();
+  const std::vector<double> pmi = this->Cut(this->R.Channel.PMI);
+  const std::vector<float> ao = this->Cut(this->R.Channel.AmbientOcclusion);
+  cd->AddArray(MakeArray<vtkDoubleArray>("PMI", pmi));
+  cd->AddArray(MakeArray<vtkFloatArray>("InformationAO", ao));
+  cd->AddArray(MakeArray<vtkDoubleArray>("VisibleArea", this->Cut(this->R.Channel.VisibleArea)));
+  if (this->Generalized)
+  {
+    cd->AddArray(MakeArray<vtkDoubleArray>("GeneralizedPMI", this->Cut(this->R.Channel.GeneralizedPMI)));
+  }
+  std::vector<double> aoCell(ao.begin(), ao.end());
+  for (std::size_t i = 0; i < aoCell.size(); ++i)
+  {
+    if (!std::isfinite(pmi[i]))
     {
-      vtkErrorWithObjectMacro(self, << "EGL backend unavailable: " << error
-                      << " (the other backends work without it).");
+      aoCell[i] = std::numeric_limits<double>::quiet_NaN(); // excluded from the point average
     }
   }
-  if (backend == Self::EMBREE || backend == Self::CROSS_CHECK)
+  vtkPointData* pd = this->B.Output->GetPointData();
+  pd->AddArray(MakeArray<vtkDoubleArray>("PMI", this->ToPoints(pmi)));
+  pd->AddArray(MakeArray<vtkFloatArray>("InformationAO", itao::FiniteOrZero(this->ToPoints(aoCell))));
+  pd->SetActiveScalars("InformationAO");
+}
+
+void BlockArrayWriter::WriteSaliencyAndClassic() const
+{
+  vtkCellData* cd = this->B.Output->GetCellData();
+  vtkPointData* pd = this->B.Output->GetPointData();
+  if (this->R.Computed && this->R.Channel.Saliency.size() == this->RankCells)
   {
-    rt = itao::CreateEmbreeBackend(threads, error);
-    if (!rt)
+    const std::vector<double> saliency = this->Cut(this->R.Channel.Saliency);
+    cd->AddArray(MakeArray<vtkDoubleArray>("Saliency", saliency));
+    pd->AddArray(MakeArray<vtkDoubleArray>("Saliency", this->ToPoints(saliency)));
+  }
+  if (this->R.ClassicAO.size() == this->RankCells)
+  {
+    const std::vector<double> cellClassic = this->Cut(this->R.ClassicAO);
+    const std::vector<double> pointClassic = this->ToPoints(cellClassic);
+    cd->AddArray(MakeArray<vtkFloatArray>(
+      "ClassicAO", std::vector<float>(cellClassic.begin(), cellClassic.end())));
+    pd->AddArray(MakeArray<vtkFloatArray>(
+      "ClassicAO", std::vector<float>(pointClassic.begin(), pointClassic.end())));
+  }
+}
+
+/// Colour AO: cell arrays, then the area-weighted point average per channel.
+void BlockArrayWriter::WriteColor() const
+{
+  const itao::Result& r = this->R.Channel;
+  const std::size_t n = static_cast<std::size_t>(this->Cells);
+  const std::size_t first = 3 * static_cast<std::size_t>(this->B.CellOffset);
+  const std::vector<float> cellColor(r.ColorAmbientOcclusion.begin() + first,
+    r.ColorAmbientOcclusion.begin() + first + 3 * n);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<std::vector<double>> channel(3, std::vector<double>(n, nan));
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
     {
-      vtkErrorWithObjectMacro(self, << "Embree backend unavailable: " << error);
+      if (std::isfinite(r.ColorInformation[first + 3 * i + k]))
+      {
+        channel[k][i] = cellColor[3 * i + k];
+      }
     }
   }
-  return backend == Self::OSMESA || backend == Self::EGL ? bool(gl)
-    : backend == Self::EMBREE                            ? bool(rt)
-                                                         : (gl && rt);
+  std::vector<float> pointColor(3 * static_cast<std::size_t>(this->B.Input->GetNumberOfPoints()), 0.0f);
+  for (int k = 0; k < 3; ++k)
+  {
+    const std::vector<double> pv = this->ToPoints(channel[k]);
+    for (std::size_t p = 0; p < pv.size(); ++p)
+    {
+      pointColor[3 * p + k] = std::isfinite(pv[p]) ? static_cast<float>(pv[p]) : 0.0f;
+    }
+  }
+  vtkCellData* cd = this->B.Output->GetCellData();
+  AddColorArrays(cd, cellColor);
+  AddColorArrays(this->B.Output->GetPointData(), pointColor);
+  vtkNew<vtkDoubleArray> colorPMI;
+  colorPMI->SetName("ColorPMI");
+  colorPMI->SetNumberOfComponents(3);
+  colorPMI->SetNumberOfTuples(this->Cells);
+  for (std::size_t i = 0; i < 3 * n; ++i)
+  {
+    colorPMI->SetValue(static_cast<vtkIdType>(i), r.ColorInformation[first + i]);
+  }
+  cd->AddArray(colorPMI);
+}
+
+void BlockArrayWriter::Write() const
+{
+  this->WriteAO();
+  this->WriteSaliencyAndClassic();
+  if (this->R.Computed && !this->R.Channel.ColorAmbientOcclusion.empty())
+  {
+    this->WriteColor();
+  }
+}
+
+/// The scene's field data, on every block (and on a composite output itself).
+void AddFields(vtkInformationAmbientOcclusion* self, const itao::ComputeResult& r,
+  std::chrono::steady_clock::time_point executeStart, vtkFieldData* fd)
+{
+  if (r.CrossChecked)
+  {
+    AddScalarField<vtkDoubleArray>(fd, "CrossCheckPixelAgreement", r.CrossCheck.PixelAgreement);
+    AddScalarField<vtkDoubleArray>(fd, "CrossCheckMaxPMIDifference", r.CrossCheck.MaxPMIDifference);
+    AddScalarField<vtkDoubleArray>(fd, "CrossCheckPMICorrelation", r.CrossCheck.PMICorrelation);
+  }
+  AddScalarField<vtkDoubleArray>(fd, "MutualInformation", r.Computed ? r.Channel.MutualInformation : 0.0);
+  AddScalarField<vtkIntArray>(fd, "BestViewpoint", r.Computed ? r.Channel.BestViewpoint : -1);
+  AddScalarField<vtkIntArray>(fd, "PictureViewpoint", r.Computed ? r.PictureViewpoint : -1);
+  vtkNew<vtkDoubleArray> up;
+  up->SetName("ViewUp");
+  up->SetNumberOfComponents(3);
+  up->InsertNextTuple(self->GetViewUp());
+  fd->AddArray(up);
+  if (self->GetEntropicIndex() != 1.0)
+  {
+    AddScalarField<vtkDoubleArray>(fd, "GeneralizedMutualInformation",
+      r.Computed ? r.Channel.GeneralizedMutualInformation : 0.0);
+  }
+  // What the execution cost (its time up to these arrays) and what it keeps.
+  AddScalarField<vtkDoubleArray>(fd, "ExecutionSeconds",
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - executeStart).count());
+  AddScalarField<vtkIntArray>(fd, "VisibilityReused", self->GetVisibilityReused() ? 1 : 0);
+  AddScalarField<vtkDoubleArray>(fd, "VisibilityCacheBytes", self->GetVisibilityReuseBytes());
+  AddScalarField<vtkIntArray>(fd, "Preview", self->GetPreview() ? 1 : 0);
+  vtkNew<vtkStringArray> backendName;
+  backendName->SetName("Backend");
+  backendName->InsertNextValue(vtkInformationAmbientOcclusion::GetBackendName(self->GetBackend()));
+  fd->AddArray(backendName);
+}
+
+/// Port 1: the viewpoint sphere at the camera positions, with the per-view arrays.
+void WriteViewpointSphere(
+  const itao::ComputeResult& result, double distanceFactor, bool generalized, vtkPolyData* sphere)
+{
+  const itao::Result& r = result.Channel;
+  const std::size_t nv = r.ViewDirections.size() / 3;
+  vtkNew<vtkPoints> vp;
+  vp->SetDataTypeToDouble();
+  vp->SetNumberOfPoints(static_cast<vtkIdType>(nv));
+  const double d = distanceFactor * result.Radius;
+  const double* c = result.Centre;
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    vp->SetPoint(static_cast<vtkIdType>(v), c[0] + d * r.ViewDirections[3 * v],
+      c[1] + d * r.ViewDirections[3 * v + 1], c[2] + d * r.ViewDirections[3 * v + 2]);
+  }
+  vtkNew<vtkCellArray> tris;
+  for (std::size_t t = 0; t + 2 < r.ViewTriangles.size(); t += 3)
+  {
+    const vtkIdType ids[3] = { r.ViewTriangles[t], r.ViewTriangles[t + 1], r.ViewTriangles[t + 2] };
+    tris->InsertNextCell(3, ids);
+  }
+  sphere->SetPoints(vp);
+  sphere->SetPolys(tris);
+  vtkPointData* spd = sphere->GetPointData();
+  spd->AddArray(MakeArray<vtkDoubleArray>("VMI", r.VMI));
+  spd->AddArray(MakeArray<vtkDoubleArray>("ViewpointProbability", r.ViewProbability));
+  spd->AddArray(MakeArray<vtkDoubleArray>("ViewpointEntropy", r.ViewEntropy));
+  spd->AddArray(MakeArray<vtkDoubleArray>("ProjectedArea", r.ProjectedArea));
+  spd->AddArray(MakeArray<vtkDoubleArray>("Importance", r.ViewProbability));
+  spd->AddArray(MakeArray<vtkIntArray>("BestViewRank", r.BestViewRank));
+  if (generalized)
+  {
+    spd->AddArray(MakeArray<vtkDoubleArray>("GeneralizedVMI", r.GeneralizedVMI));
+  }
+  if (!r.ViewColors.empty())
+  {
+    vtkNew<vtkDoubleArray> color;
+    color->SetName("Color");
+    color->SetNumberOfComponents(3);
+    color->SetNumberOfTuples(static_cast<vtkIdType>(nv));
+    for (std::size_t i = 0; i < r.ViewColors.size(); ++i)
+    {
+      color->SetValue(static_cast<vtkIdType>(i), r.ViewColors[i]);
+    }
+    spd->AddArray(color);
+  }
+  spd->SetActiveScalars("VMI");
 }
 
 } // namespace
@@ -1316,6 +1852,86 @@ int vtkInformationAmbientOcclusion::RequestDataObject(
   return 1;
 }
 
+
+//------------------------------------------------------------------------------
+namespace
+{
+
+/// How the core's run ended for the filter.
+enum class RunStatus
+{
+  Done,    ///< results to write (or nothing to occlude)
+  Stopped, ///< an error was reported: the geometry passes through without AO arrays
+  Aborted  ///< the user aborted: the output is emptied
+};
+
+/**
+ * The core's run on the scene (itao::PrepareSurface, then itao::Compute),
+ * with the filter's options and the viewpoint input (port 1, may be null).
+ */
+RunStatus RunCore(vtkInformationAmbientOcclusion* self, const itao::Surface& surface,
+  vtkPointSet* viewpoints, const std::vector<double>& viewpointWeights,
+  itao::VisibilityCache* cache, vtkMultiProcessController* distributed, itao::ComputeResult& result)
+{
+  const itao::Services services = MakeServices(self, distributed != nullptr, cache);
+  itao::PreparedSurface prepared;
+  std::string error;
+  if (!itao::PrepareSurface(surface, services, prepared, error))
+  {
+    vtkErrorWithObjectMacro(self, << error);
+    return RunStatus::Stopped;
+  }
+  if (!prepared.HasSurface)
+  {
+    return RunStatus::Done;
+  }
+  bool backendKnown = false;
+  itao::ComputeOptions options = MakeOptions(self, backendKnown);
+  if (!backendKnown)
+  {
+    vtkErrorWithObjectMacro(self, << "Unknown Backend " << self->GetBackend() << ".");
+    return RunStatus::Stopped;
+  }
+  if (distributed)
+  {
+    DistributeViews(distributed, options.Engine);
+  }
+  if (!AddViewpointInput(self, viewpoints, viewpointWeights, prepared.Centre, options))
+  {
+    return RunStatus::Stopped;
+  }
+  if (itao::Compute(prepared, options, services, result, error))
+  {
+    return RunStatus::Done;
+  }
+  if (result.Aborted)
+  {
+    return RunStatus::Aborted;
+  }
+  vtkErrorWithObjectMacro(self, << error);
+  return RunStatus::Stopped;
+}
+
+/// Port 0: every block's cell and point arrays and field data (and the
+/// composite output's field data), each block's sized to its input.
+void WriteBlocks(vtkInformationAmbientOcclusion* self, const std::vector<Block>& blocks,
+  const itao::ComputeResult& result, vtkIdType rankCells,
+  std::chrono::steady_clock::time_point executeStart, vtkCompositeDataSet* outputComposite)
+{
+  if (outputComposite)
+  {
+    AddFields(self, result, executeStart, outputComposite->GetFieldData());
+  }
+  const bool generalized = self->GetEntropicIndex() != 1.0;
+  for (const Block& b : blocks)
+  {
+    BlockArrayWriter(b, result, rankCells, generalized).Write();
+    AddFields(self, result, executeStart, b.Output->GetFieldData());
+  }
+}
+
+} // namespace
+
 //------------------------------------------------------------------------------
 int vtkInformationAmbientOcclusion::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -1343,594 +1959,74 @@ int vtkInformationAmbientOcclusion::RequestData(
   }
   sphere->Initialize();
 
-  // The blocks of the scene (the input, or the leaves of a composite), data
-  // sets other than polydata replaced by their outer surface.
   std::vector<Block> blocks;
   if (!CollectBlocks(this, inputObject, outputObject, blocks))
   {
     return 0;
   }
-  vtkCompositeDataSet* outputComposite = vtkCompositeDataSet::SafeDownCast(outputObject);
-
-  // Scene-wide cell and point numbering: block after block.
-  vtkIdType nc = 0, np = 0, skippedCells = 0, invalidCells = 0, surfaceCells = 0;
-  for (Block& b : blocks)
+  const SceneCounts counts = TriangulateBlocks(this, blocks);
+  if (TooLarge(this, counts.Cells, static_cast<std::size_t>(counts.Points)))
   {
-    b.CellOffset = nc;
-    b.PointOffset = np;
-    nc += b.Input->GetNumberOfCells();
-    np += b.Input->GetNumberOfPoints();
-    Triangulate(b.Input, b.Surface);
-    skippedCells += b.Surface.SkippedCells;
-    invalidCells += b.Surface.InvalidCells;
-    surfaceCells += b.Surface.SurfaceCells;
-  }
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-
-  // Arrays sized to the input, filled as "never seen"; overwritten below.
-  std::vector<double> pmi(nc, nan), gpmi(nc, nan), visibleArea(nc, 0.0);
-  std::vector<float> ao(nc, 0.0f);
-  std::vector<double> classicAO; // ComputeClassicAO: one per cell when computed
-  itao::Result result;
-  bool computed = false;
-  std::vector<std::pair<const char*, double>> crossCheckFields;
-
-  if (skippedCells > 0)
-  {
-    vtkWarningMacro(<< skippedCells
-                    << " cell(s) with a non-finite coordinate were skipped (they get NaN PMI).");
-  }
-  if (invalidCells > 0)
-  {
-    vtkWarningMacro(<< invalidCells
-                    << " cell(s) with a point id out of range were skipped (they get NaN PMI).");
-  }
-  if ((nc > 0 || np > 0) && surfaceCells == 0)
-  {
-    vtkWarningMacro("The input has no polygons: nothing to occlude.");
-  }
-  if (static_cast<unsigned long long>(nc) > 0xFFFFFFFEull ||
-    static_cast<unsigned long long>(np) > 0xFFFFFFFFull)
-  {
-    vtkErrorMacro("More than 2^32 - 2 cells or 2^32 points are not supported.");
     return 1;
   }
-
-  // The scene as flat arrays: this rank's blocks, block after block.
-  // (The blocks' points and triangles are not needed after this.)
-  FlatScene scene;
-  scene.NumberOfCells = nc;
-  if (blocks.size() == 1 && blocks[0].PointOffset == 0 && blocks[0].CellOffset == 0)
-  {
-    scene.Points = std::move(blocks[0].Surface.Points);
-    scene.Tris = std::move(blocks[0].Surface.Tris);
-    scene.TriCell.assign(blocks[0].Surface.TriCell.begin(), blocks[0].Surface.TriCell.end());
-  }
-  else
-  {
-    std::size_t points = 0, triangles = 0;
-    for (const Block& b : blocks)
-    {
-      points += b.Surface.Points.size();
-      triangles += b.Surface.TriCell.size();
-    }
-    scene.Points.reserve(points);
-    scene.Tris.reserve(3 * triangles);
-    scene.TriCell.reserve(triangles);
-    for (Block& b : blocks)
-    {
-      scene.Points.insert(scene.Points.end(), b.Surface.Points.begin(), b.Surface.Points.end());
-      for (vtkIdType id : b.Surface.Tris)
-      {
-        scene.Tris.push_back(id + b.PointOffset);
-      }
-      for (uint32_t cell : b.Surface.TriCell)
-      {
-        scene.TriCell.push_back(cell + b.CellOffset);
-      }
-      std::vector<double>().swap(b.Surface.Points);
-      std::vector<vtkIdType>().swap(b.Surface.Tris);
-    }
-  }
-
-  // Parallel ParaView (pvbatch or pvserver under MPI): visibility needs the
-  // whole surface on every rank. Gather every rank's triangles (rank after
-  // rank: the same scene and cell numbering everywhere), split the viewpoints
-  // across the ranks and combine the sums with all-reduces; each rank outputs
-  // its own cells.
+  FlatScene scene = FlattenBlocks(blocks, counts.Cells);
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
-  const int rank = controller ? controller->GetLocalProcessId() : 0;
-  if (ranks > 1)
+  if (!controller || controller->GetNumberOfProcesses() < 2)
   {
-    FlatScene all;
-    std::vector<vtkIdType> pointCounts, triCounts, cellCounts(ranks);
-    GatherV(controller, scene.Points, all.Points, &pointCounts);
-    GatherV(controller, scene.Tris, all.Tris, &triCounts);
-    GatherV(controller, scene.TriCell, all.TriCell);
-    controller->AllGather(&nc, cellCounts.data(), 1);
-    vtkIdType pointOffset = 0, cellOffset = 0, tri = 0;
-    for (int r = 0; r < ranks; ++r)
+    controller = nullptr;
+  }
+  if (controller)
+  {
+    scene = GatherScene(controller, scene);
+    if (TooLarge(this, scene.NumberOfCells, scene.Points.size() / 3))
     {
-      const vtkIdType nt = triCounts[r] / 3;
-      for (vtkIdType k = 3 * tri; k < 3 * (tri + nt); ++k)
-      {
-        all.Tris[k] += pointOffset;
-      }
-      for (vtkIdType k = tri; k < tri + nt; ++k)
-      {
-        all.TriCell[k] += cellOffset;
-      }
-      if (r == rank)
-      {
-        all.LocalCellOffset = cellOffset;
-      }
-      pointOffset += pointCounts[r] / 3;
-      cellOffset += cellCounts[r];
-      tri += nt;
-    }
-    all.NumberOfCells = cellOffset;
-    scene = std::move(all);
-    if (static_cast<unsigned long long>(scene.NumberOfCells) > 0xFFFFFFFEull ||
-      scene.Points.size() / 3 > 0xFFFFFFFFull)
-    {
-      vtkErrorMacro("More than 2^32 - 2 cells or 2^32 points are not supported.");
       return 1;
     }
   }
-
-  std::size_t numberOfTriangles = scene.TriCell.size();
-  if (surfaceCells > 0 && numberOfTriangles == 0)
+  if (counts.Surface > 0 && scene.TriCell.empty())
   {
     vtkWarningMacro("Every polygon has zero area (collinear or coincident points, or coordinates "
                     "too large for an area): nothing to occlude.");
   }
-  double centre[3] = { 0, 0, 0 }, radius = 1.0;
-  if (numberOfTriangles > 0 && !BoundingSphere(scene.Points, scene.Tris, centre, radius))
+
+  itao::ComputeResult result;
+  vtkPointSet* viewpoints = inputVector[1]->GetNumberOfInformationObjects() > 0
+    ? vtkPointSet::GetData(inputVector[1], 0)
+    : nullptr;
+  const RunStatus status = RunCore(this, ToSurface(scene), viewpoints, this->ViewpointWeights,
+    this->KeptVisibility.get(), controller, result);
+  if (result.Computed)
   {
-    vtkWarningMacro("The polygons have no extent (all points coincide): nothing to occlude.");
-    numberOfTriangles = 0;
+    this->SetupTime = result.Channel.SetupSeconds;
+    this->VisibilityTime = result.Channel.VisibilitySeconds;
+    this->ChannelTime = result.Channel.ChannelSeconds;
   }
-
-  if (numberOfTriangles > 0)
+  this->VisibilityReused = result.Computed && result.Channel.VisibilityReused;
+  if (status == RunStatus::Aborted)
   {
-    itao::SurfaceInput in;
-    in.NumberOfCells = static_cast<std::size_t>(scene.NumberOfCells);
-    // Normalise in double (bounding sphere -> unit sphere), then store floats,
-    // so that huge offsets and scales keep full float precision.
-    in.Triangles.Points.resize(scene.Points.size());
-    const double* xyz = scene.Points.data();
-    float* normalised = in.Triangles.Points.data();
-    for (std::size_t p = 0; p + 2 < scene.Points.size(); p += 3)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        const double t = (xyz[p + k] - centre[k]) / radius;
-        normalised[p + k] = std::isfinite(t) ? static_cast<float>(t) : 0.0f;
-      }
-    }
-    in.Triangles.Triangles.assign(scene.Tris.begin(), scene.Tris.end());
-    in.TriangleCell.assign(scene.TriCell.begin(), scene.TriCell.end());
-
-    itao::Options opt;
-    opt.ViewpointSubdivision = this->ViewpointSubdivision;
-    opt.DistanceFactor = this->DistanceFactor;
-    opt.Proj = this->Projection == ORTHOGRAPHIC ? itao::Projection::Orthographic
-                                                : itao::Projection::Perspective;
-    opt.Resolution = this->Resolution;
-    opt.SolidAngleWeighting = this->PixelWeighting == SOLID_ANGLE;
-    opt.Estimator =
-      this->AreaEstimator == PIXELS ? itao::AreaEstimator::Pixels : itao::AreaEstimator::Analytic;
-    opt.CullBackFaces = this->CullBackFaces;
-    opt.Importance = static_cast<itao::ImportanceMode>(this->ImportanceMode);
-    if (this->Preview)
-    {
-      ApplyPreview(opt);
-    }
-    opt.NumberOfBestViews = this->NumberOfBestViews;
-    opt.ImportanceFloor = this->ImportanceFloor;
-    opt.ViewSelectionThreshold = this->ViewSelectionThreshold;
-    opt.ComputeSaliency = this->ComputeSaliency;
-    if (this->ImportanceMode == CUSTOM)
-    {
-      vtkPointSet* custom = inputVector[1]->GetNumberOfInformationObjects() > 0
-        ? vtkPointSet::GetData(inputVector[1], 0)
-        : nullptr;
-      std::string why;
-      if (custom)
-      {
-        if (!CustomWeightsFromPoints(custom, centre, this->CustomViewpointPositionsAbsolute,
-              opt.ViewpointSubdivision, opt.CustomWeights, why))
-        {
-          vtkErrorMacro(<< why);
-          return 1;
-        }
-      }
-      else if (this->ViewpointWeights.empty())
-      {
-        vtkErrorMacro("ImportanceMode is Custom but there are no weights: connect points with an "
-                      "'Importance' array to input port 1, or set ViewpointWeights.");
-        return 1;
-      }
-      else
-      {
-        opt.CustomWeights = this->ViewpointWeights;
-      }
-    }
-    opt.NormalizationClip = this->NormalizationClip;
-    opt.EntropicIndex = this->EntropicIndex;
-    opt.CacheLimitBytes = static_cast<std::size_t>(this->VisibilityCacheSize) << 20;
-    if (ranks > 1)
-    {
-      opt.ProcessIndex = rank;
-      opt.NumberOfProcesses = ranks;
-      opt.SumAcrossProcesses = [controller](double* data, std::size_t n) {
-        std::vector<double> mine(data, data + n);
-        controller->AllReduce(mine.data(), data, static_cast<vtkIdType>(n), vtkCommunicator::SUM_OP);
-      };
-    }
-    vtkPointSet* viewpointInput = inputVector[1]->GetNumberOfInformationObjects() > 0
-      ? vtkPointSet::GetData(inputVector[1], 0)
-      : nullptr;
-    vtkDataArray* viewpointColor =
-      viewpointInput ? viewpointInput->GetPointData()->GetArray("Color") : nullptr;
-    if (viewpointColor)
-    {
-      // Colour AO: c(v) from the colours of the viewpoint input's points.
-      if (!this->ColorTextureFileName.empty())
-      {
-        vtkWarningMacro(<< "ColorTextureFileName " << this->ColorTextureFileName
-                        << " is not used: the viewpoint input's point array 'Color' gives the "
-                           "viewpoint colours.");
-      }
-      std::string why;
-      if (!ViewColorsFromInput(viewpointInput, viewpointColor, centre,
-            this->CustomViewpointPositionsAbsolute, opt.ViewpointSubdivision, opt.ViewColors,
-            why))
-      {
-        vtkErrorMacro(<< "The viewpoint input's point array 'Color' (port 1): " << why
-                      << " (no colour AO; the other arrays are computed).");
-        opt.ViewColors.clear();
-      }
-    }
-    else if (!this->ColorTextureFileName.empty())
-    {
-      // Colour AO: c(v) from the texture at every viewpoint direction.
-      itao::EnvironmentTexture texture;
-      std::string textureError;
-      if (WithoutBadAlloc("loading the texture", textureError, [&] {
-            return texture.Load(this->ColorTextureFileName,
-              static_cast<itao::TextureMapping>(this->TextureMapping), this->TextureUpAxis,
-              textureError);
-          }))
-      {
-        std::vector<double> dirs;
-        std::vector<uint32_t> sphereTris;
-        itao::MakeIcosphere(opt.ViewpointSubdivision, dirs, sphereTris);
-        opt.ViewColors = texture.SampleDirections(dirs);
-      }
-      else
-      {
-        vtkErrorMacro(<< "ColorTextureFileName: " << textureError
-                      << " (no colour AO; the other arrays are computed).");
-      }
-    }
-
-    std::string error;
-    std::unique_ptr<itao::VisibilityBackend> gl, rt;
-    // The visibility of the last execution, when it is this one's, needs no backend.
-    const bool keeps = this->Backend != CROSS_CHECK && this->VisibilityReuseMemory > 0;
-    const std::string backendName = GetBackendName(this->Backend);
-    if (!keeps)
-    {
-      this->KeptVisibility->Release();
-    }
-    if (!(keeps && this->KeptVisibility->Holds(in, opt, backendName)) &&
-      !CreateBackends(this, this->Backend, this->NumberOfThreads, gl, rt))
-    {
-      // The geometry passes through without AO arrays: nothing silently wrong.
-      return 1;
-    }
-    itao::VisibilityBackend* primary = gl ? gl.get() : rt.get();
-    itao::VisibilityBackend* secondary = (gl && rt) ? rt.get() : nullptr;
-    itao::Result second;
-    itao::CrossCheckStats stats;
-    bool aborted = false;
-    auto progress = [this, ranks](double p) {
-      this->UpdateProgress(p);
-      // Under MPI every rank must reach every all-reduce: no abort mid-run.
-      return ranks > 1 || !this->CheckAbort();
-    };
-    const bool ran = WithoutBadAlloc("The visibility and information computation", error, [&] {
-      return keeps
-        ? itao::RunAmbientOcclusion(
-            in, opt, backendName, primary, *this->KeptVisibility, progress, result, aborted, error)
-        : itao::RunAmbientOcclusion(in, opt, primary, secondary, progress, result,
-            secondary ? &second : nullptr, secondary ? &stats : nullptr, aborted, error);
-    });
-    this->VisibilityReused = ran && result.VisibilityReused;
-    if (!ran)
-    {
-      if (aborted)
-      {
-        outputObject->Initialize();
-        return 1;
-      }
-      vtkErrorMacro(<< error);
-      return 1;
-    }
-    computed = true;
-    if (std::none_of(result.VisibleArea.begin(), result.VisibleArea.end(),
-          [](double a) { return a > 0.0; }))
-    {
-      vtkWarningMacro("No viewpoint sees any cell of the mesh: PMI is NaN everywhere.");
-    }
-    this->SetupTime = result.SetupSeconds;
-    this->VisibilityTime = result.VisibilitySeconds;
-    this->ChannelTime = result.ChannelSeconds;
-    pmi = result.PMI;
-    gpmi = result.GeneralizedPMI;
-    visibleArea = result.VisibleArea;
-    ao = result.AmbientOcclusion;
-    if (this->ComputeClassicAO)
-    {
-      // Classic AO baseline on the normalised scene (bounding radius 1).
-      itao::ClassicAOOptions classic;
-      classic.Samples = this->ClassicAOSamples;
-      classic.MaxDistance = this->ClassicAOMaxDistance / radius;
-      classic.NumberOfThreads = this->NumberOfThreads;
-      std::string classicError;
-      if (!WithoutBadAlloc("ClassicAO", classicError, [&] {
-            return itao::ComputeClassicAO(in.Triangles, in.TriangleCell, in.NumberOfCells,
-              classic, classicAO, classicError, [this](double) { return !this->CheckAbort(); });
-          }))
-      {
-        classicAO.clear();
-        if (this->CheckAbort())
-        {
-          outputObject->Initialize();
-          return 1;
-        }
-        vtkErrorMacro(<< classicError << " (no ClassicAO; the other arrays are computed).");
-      }
-    }
-
-    if (ranks > 1)
-    {
-      // This rank's cells of the scene-wide arrays.
-      const vtkIdType off = scene.LocalCellOffset;
-      pmi = Slice(pmi, off, nc);
-      gpmi = Slice(gpmi, off, nc);
-      visibleArea = Slice(visibleArea, off, nc);
-      ao = Slice(ao, off, nc);
-      if (!classicAO.empty())
-      {
-        classicAO = Slice(classicAO, off, nc);
-      }
-      if (!result.Saliency.empty())
-      {
-        result.Saliency = Slice(result.Saliency, off, nc);
-      }
-      if (!result.ColorAmbientOcclusion.empty())
-      {
-        result.ColorAmbientOcclusion = Slice(result.ColorAmbientOcclusion, 3 * off, 3 * nc);
-        result.ColorInformation = Slice(result.ColorInformation, 3 * off, 3 * nc);
-      }
-    }
-
-    if (secondary)
-    {
-      crossCheckFields = { { "CrossCheckPixelAgreement", stats.PixelAgreement },
-        { "CrossCheckMaxPMIDifference", stats.MaxPMIDifference },
-        { "CrossCheckPMICorrelation", stats.PMICorrelation } };
-      if (stats.PixelAgreement < 0.99)
-      {
-        vtkWarningMacro(<< "OSMesa and Embree agree on only " << 100.0 * stats.PixelAgreement
-                        << "% of the covered pixels (expected >= 99%).");
-      }
-    }
+    outputObject->Initialize();
   }
-
-  // The scene's field data, on every block (and on a composite output itself).
-  auto addFields = [&](vtkFieldData* fd) {
-    for (const auto& f : crossCheckFields)
-    {
-      AddScalarField<vtkDoubleArray>(fd, f.first, f.second);
-    }
-    AddScalarField<vtkDoubleArray>(fd, "MutualInformation", computed ? result.MutualInformation : 0.0);
-    AddScalarField<vtkIntArray>(fd, "BestViewpoint", computed ? result.BestViewpoint : -1);
-    AddScalarField<vtkIntArray>(fd, "PictureViewpoint",
-      computed ? itao::PictureViewpoint(result.ViewDirections, result.VMI, this->ViewUp) : -1);
-    vtkNew<vtkDoubleArray> up;
-    up->SetName("ViewUp");
-    up->SetNumberOfComponents(3);
-    up->InsertNextTuple(this->ViewUp);
-    fd->AddArray(up);
-    if (this->EntropicIndex != 1.0)
-    {
-      AddScalarField<vtkDoubleArray>(
-        fd, "GeneralizedMutualInformation", computed ? result.GeneralizedMutualInformation : 0.0);
-    }
-    // What the execution cost (its time up to these arrays) and what it keeps.
-    AddScalarField<vtkDoubleArray>(fd, "ExecutionSeconds",
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - executeStart).count());
-    AddScalarField<vtkIntArray>(fd, "VisibilityReused", this->VisibilityReused ? 1 : 0);
-    AddScalarField<vtkDoubleArray>(fd, "VisibilityCacheBytes", this->GetVisibilityReuseBytes());
-    AddScalarField<vtkIntArray>(fd, "Preview", this->Preview ? 1 : 0);
-    vtkNew<vtkStringArray> backendName;
-    backendName->SetName("Backend");
-    backendName->InsertNextValue(GetBackendName(this->Backend));
-    fd->AddArray(backendName);
-  };
-  if (outputComposite)
+  if (status != RunStatus::Done)
   {
-    addFields(outputComposite->GetFieldData());
+    return 1;
   }
-  // Port 0: cell and point arrays, always sized to each block's input.
-  for (const Block& b : blocks)
+  if (!result.Computed)
   {
-    vtkPolyData* output = b.Output;
-    const vtkIdType bnc = b.Input->GetNumberOfCells();
-    const std::vector<double> bpmi = Slice(pmi, b.CellOffset, bnc);
-    const std::vector<float> bao = Slice(ao, b.CellOffset, bnc);
-    vtkCellData* cd = output->GetCellData();
-    cd->AddArray(MakeArray<vtkDoubleArray>("PMI", bpmi));
-    cd->AddArray(MakeArray<vtkFloatArray>("InformationAO", bao));
-    cd->AddArray(MakeArray<vtkDoubleArray>("VisibleArea", Slice(visibleArea, b.CellOffset, bnc)));
-    if (this->EntropicIndex != 1.0)
-    {
-      cd->AddArray(MakeArray<vtkDoubleArray>("GeneralizedPMI", Slice(gpmi, b.CellOffset, bnc)));
-    }
-    std::vector<double> aoCell(bao.begin(), bao.end());
-    for (std::size_t i = 0; i < aoCell.size(); ++i)
-    {
-      if (!std::isfinite(bpmi[i]))
-      {
-        aoCell[i] = nan; // excluded from the point average
-      }
-    }
-    const std::vector<double> pointPMI = CellToPoint(b.Input, bpmi, b.Surface);
-    std::vector<double> pointAO = CellToPoint(b.Input, aoCell, b.Surface);
-    std::vector<float> pointAOf(pointAO.size());
-    for (std::size_t i = 0; i < pointAO.size(); ++i)
-    {
-      pointAOf[i] = std::isfinite(pointAO[i]) ? static_cast<float>(pointAO[i]) : 0.0f;
-    }
-    vtkPointData* pdOut = output->GetPointData();
-    pdOut->AddArray(MakeArray<vtkDoubleArray>("PMI", pointPMI));
-    pdOut->AddArray(MakeArray<vtkFloatArray>("InformationAO", pointAOf));
-    pdOut->SetActiveScalars("InformationAO");
-    if (computed && result.Saliency.size() == static_cast<std::size_t>(nc))
-    {
-      const std::vector<double> saliency = Slice(result.Saliency, b.CellOffset, bnc);
-      cd->AddArray(MakeArray<vtkDoubleArray>("Saliency", saliency));
-      pdOut->AddArray(MakeArray<vtkDoubleArray>(
-        "Saliency", CellToPoint(b.Input, saliency, b.Surface)));
-    }
-    if (classicAO.size() == static_cast<std::size_t>(nc))
-    {
-      const std::vector<double> cellClassic = Slice(classicAO, b.CellOffset, bnc);
-      const std::vector<double> pointClassic = CellToPoint(b.Input, cellClassic, b.Surface);
-      cd->AddArray(MakeArray<vtkFloatArray>(
-        "ClassicAO", std::vector<float>(cellClassic.begin(), cellClassic.end())));
-      pdOut->AddArray(MakeArray<vtkFloatArray>(
-        "ClassicAO", std::vector<float>(pointClassic.begin(), pointClassic.end())));
-    }
-    if (computed && !result.ColorAmbientOcclusion.empty())
-    {
-      // Colour AO: cell arrays, then the area-weighted point average per channel.
-      const std::size_t n = static_cast<std::size_t>(bnc);
-      const std::size_t first = 3 * static_cast<std::size_t>(b.CellOffset);
-      const std::vector<float> cellColor(result.ColorAmbientOcclusion.begin() + first,
-        result.ColorAmbientOcclusion.begin() + first + 3 * n);
-      std::vector<std::vector<double>> channel(3, std::vector<double>(n, nan));
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          if (std::isfinite(result.ColorInformation[first + 3 * i + k]))
-          {
-            channel[k][i] = cellColor[3 * i + k];
-          }
-        }
-      }
-      std::vector<float> pointColor(3 * static_cast<std::size_t>(b.Input->GetNumberOfPoints()), 0.0f);
-      for (int k = 0; k < 3; ++k)
-      {
-        const std::vector<double> pv = CellToPoint(b.Input, channel[k], b.Surface);
-        for (std::size_t p = 0; p < pv.size(); ++p)
-        {
-          pointColor[3 * p + k] = std::isfinite(pv[p]) ? static_cast<float>(pv[p]) : 0.0f;
-        }
-      }
-      auto addColor = [](vtkDataSetAttributes* attributes, const std::vector<float>& rgb) {
-        vtkNew<vtkFloatArray> f;
-        f->SetName("ColorAOFloat");
-        f->SetNumberOfComponents(3);
-        f->SetNumberOfTuples(static_cast<vtkIdType>(rgb.size() / 3));
-        vtkNew<vtkUnsignedCharArray> u;
-        u->SetName("ColorAO");
-        u->SetNumberOfComponents(3);
-        u->SetNumberOfTuples(static_cast<vtkIdType>(rgb.size() / 3));
-        for (std::size_t i = 0; i < rgb.size(); ++i)
-        {
-          const float c = std::min(std::max(rgb[i], 0.0f), 1.0f);
-          f->SetValue(static_cast<vtkIdType>(i), c);
-          u->SetValue(static_cast<vtkIdType>(i), static_cast<unsigned char>(std::lround(c * 255.0f)));
-        }
-        attributes->AddArray(u);
-        attributes->AddArray(f);
-      };
-      addColor(cd, cellColor);
-      addColor(pdOut, pointColor);
-      vtkNew<vtkDoubleArray> colorPMI;
-      colorPMI->SetName("ColorPMI");
-      colorPMI->SetNumberOfComponents(3);
-      colorPMI->SetNumberOfTuples(bnc);
-      for (std::size_t i = 0; i < 3 * n; ++i)
-      {
-        colorPMI->SetValue(static_cast<vtkIdType>(i), result.ColorInformation[first + i]);
-      }
-      cd->AddArray(colorPMI);
-    }
-    addFields(output->GetFieldData());
+    SetNotComputed(result, counts.Cells);
   }
-
-  if (computed)
+  else if (controller)
+  {
+    SliceToRank(result, scene.LocalCellOffset, counts.Cells);
+  }
+  WriteBlocks(this, blocks, result, counts.Cells, executeStart,
+    vtkCompositeDataSet::SafeDownCast(outputObject));
+  if (result.Computed)
   {
     // Shading by the AO: ShadedScalar, ShadedTexture (after the point InformationAO).
     ShadingWriter shading(this, blocks);
     shading.AddShadedScalar(this->GetInputArrayInformation(0));
     shading.AddShadedTexture(this->ModelTextureFileName);
-  }
-
-  // Port 1: the viewpoint sphere at the camera positions.
-  if (computed)
-  {
-    const std::size_t nv = result.ViewDirections.size() / 3;
-    vtkNew<vtkPoints> vp;
-    vp->SetDataTypeToDouble();
-    vp->SetNumberOfPoints(static_cast<vtkIdType>(nv));
-    const double d = this->DistanceFactor * radius;
-    for (std::size_t v = 0; v < nv; ++v)
-    {
-      vp->SetPoint(static_cast<vtkIdType>(v), centre[0] + d * result.ViewDirections[3 * v],
-        centre[1] + d * result.ViewDirections[3 * v + 1],
-        centre[2] + d * result.ViewDirections[3 * v + 2]);
-    }
-    vtkNew<vtkCellArray> tris;
-    for (std::size_t t = 0; t + 2 < result.ViewTriangles.size(); t += 3)
-    {
-      const vtkIdType ids[3] = { result.ViewTriangles[t], result.ViewTriangles[t + 1],
-        result.ViewTriangles[t + 2] };
-      tris->InsertNextCell(3, ids);
-    }
-    sphere->SetPoints(vp);
-    sphere->SetPolys(tris);
-    vtkPointData* spd = sphere->GetPointData();
-    spd->AddArray(MakeArray<vtkDoubleArray>("VMI", result.VMI));
-    spd->AddArray(MakeArray<vtkDoubleArray>("ViewpointProbability", result.ViewProbability));
-    spd->AddArray(MakeArray<vtkDoubleArray>("ViewpointEntropy", result.ViewEntropy));
-    spd->AddArray(MakeArray<vtkDoubleArray>("ProjectedArea", result.ProjectedArea));
-    spd->AddArray(MakeArray<vtkDoubleArray>("Importance", result.ViewProbability));
-    spd->AddArray(MakeArray<vtkIntArray>("BestViewRank", result.BestViewRank));
-    if (this->EntropicIndex != 1.0)
-    {
-      spd->AddArray(MakeArray<vtkDoubleArray>("GeneralizedVMI", result.GeneralizedVMI));
-    }
-    if (!result.ViewColors.empty())
-    {
-      vtkNew<vtkDoubleArray> color;
-      color->SetName("Color");
-      color->SetNumberOfComponents(3);
-      color->SetNumberOfTuples(static_cast<vtkIdType>(nv));
-      for (std::size_t i = 0; i < result.ViewColors.size(); ++i)
-      {
-        color->SetValue(static_cast<vtkIdType>(i), result.ViewColors[i]);
-      }
-      spd->AddArray(color);
-    }
-    spd->SetActiveScalars("VMI");
+    WriteViewpointSphere(result, this->DistanceFactor, this->EntropicIndex != 1.0, sphere);
   }
   return 1;
 }

@@ -25,14 +25,14 @@ namespace itao
 /// Backend property and the XML.
 enum class BackendKind
 {
-  OSMesa = 0,     ///< software OpenGL 3.3 (libOSMesa, loaded at run time)
-  Embree = 1,     ///< Embree 3 ray casting (the default)
+  OSMesa = 0,     ///< software OpenGL 3.3 (libOSMesa, loaded at run time; the default)
+  Embree = 1,     ///< Embree 3 ray casting
   CrossCheck = 2, ///< OSMesa and Embree, compared (CrossCheckStats)
   EGL = 3         ///< OpenGL 3.3 without a window (libEGL, loaded at run time)
 };
 
 /// The default backend kind.
-constexpr BackendKind DefaultBackendKind = BackendKind::Embree;
+constexpr BackendKind DefaultBackendKind = BackendKind::OSMesa;
 
 /**
  * `value` (0..3, the values of BackendKind) as a BackendKind. Returns false,

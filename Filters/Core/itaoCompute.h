@@ -99,7 +99,7 @@ struct ComputeOptions
   /// The engine's options (itaoEngine.h: ranges and defaults there). Its
   /// CustomWeights and ViewColors may be filled by the front-end.
   Options Engine;
-  BackendKind Backend = DefaultBackendKind;
+  BackendKind Backend = DefaultBackendKind; ///< default OSMesa
   int NumberOfThreads = 0; ///< Embree and classic AO; 0 = every hardware thread
   /// At most 162 viewpoints (subdivision <= 2; not with Custom weights, which
   /// are per viewpoint) and resolution <= 128 (ApplyPreview).
@@ -110,8 +110,8 @@ struct ComputeOptions
   ClassicAOSettings ClassicAO;
   /// Used only when Engine.ViewColors is empty.
   ColorTextureSettings ColorTexture;
-  /// The up direction of the picture viewpoint (need not be unit).
-  double ViewUp[3] = { 0.0, 0.0, 1.0 };
+  /// The up direction of the picture viewpoint (need not be unit; default +Y).
+  double ViewUp[3] = { 0.0, 1.0, 0.0 };
 };
 
 /// What Compute may call back; every member is optional.

@@ -109,7 +109,7 @@ TEST(Compute, EqualsTheEngineOnTheSurfaceNormalisedByHand)
   ExpectSameBits(r.Channel.VMI, expected.VMI, "VMI");
   EXPECT_EQ(r.Channel.MutualInformation, expected.MutualInformation);
   EXPECT_GT(r.Channel.MutualInformation, 0.0);
-  const double up[3] = { 0.0, 0.0, 1.0 };
+  const double up[3] = { 0.0, 1.0, 0.0 }; // ComputeOptions::ViewUp by default
   EXPECT_EQ(r.PictureViewpoint, itao::PictureViewpoint(expected.ViewDirections, expected.VMI, up));
   EXPECT_GE(r.PictureViewpoint, 0);
 }
