@@ -29,6 +29,7 @@
 #include "vtkInformationAmbientOcclusion.h"
 
 #include "itaoAreaEstimator.h"
+#include "itaoBackendFactory.h"
 #include "itaoChannel.h"
 #include "itaoEngine.h"
 #include "itaoTypes.h"
@@ -309,6 +310,23 @@ int Reuse(vtkSmartPointer<vtkInformationAmbientOcclusion> f, const std::string& 
   return 0;
 }
 
+/// The filter's Backend value of a single backend kind.
+int FilterBackend(itao::BackendKind kind)
+{
+  switch (kind)
+  {
+    case itao::BackendKind::OSMesa:
+      return vtkInformationAmbientOcclusion::OSMESA;
+    case itao::BackendKind::EGL:
+      return vtkInformationAmbientOcclusion::EGL;
+    case itao::BackendKind::CrossCheck:
+      return vtkInformationAmbientOcclusion::CROSS_CHECK;
+    case itao::BackendKind::Embree:
+      break;
+  }
+  return vtkInformationAmbientOcclusion::EMBREE;
+}
+
 int main(int argc, char* argv[])
 {
   if (argc < 2)
@@ -351,6 +369,14 @@ int main(int argc, char* argv[])
     else if (a == "--cache-mib")
       cacheMiB = std::atoi(v.c_str());
   }
+  itao::BackendKind backendKind = itao::BackendKind::Embree;
+  if (!itao::BackendKindFromName(backend, backendKind) ||
+    backendKind == itao::BackendKind::CrossCheck)
+  {
+    std::fprintf(stderr, "itao_benchmark: unknown backend %s (osmesa, embree or egl)\n",
+      backend.c_str());
+    return 2;
+  }
 
   vtkSmartPointer<vtkPolyData> pd = Load(mesh);
   if (decimate > 0 && decimate < pd->GetNumberOfCells())
@@ -386,9 +412,7 @@ int main(int argc, char* argv[])
     {
       f->SetVisibilityCacheSize(cacheMiB);
     }
-    f->SetBackend(backend == "osmesa" ? vtkInformationAmbientOcclusion::OSMESA
-        : backend == "egl"            ? vtkInformationAmbientOcclusion::EGL
-                                      : vtkInformationAmbientOcclusion::EMBREE);
+    f->SetBackend(FilterBackend(backendKind));
     return f;
   };
 
@@ -441,10 +465,7 @@ int main(int argc, char* argv[])
       }
     }
     std::string error;
-    std::unique_ptr<itao::VisibilityBackend> be = backend == "osmesa"
-      ? itao::CreateOSMesaBackend(error)
-      : backend == "egl" ? itao::CreateEGLBackend(error)
-                         : itao::CreateEmbreeBackend(threads, error);
+    std::unique_ptr<itao::VisibilityBackend> be = itao::CreateBackend(backendKind, threads, error);
     if (!be || !be->SetScene(scene, false, error))
     {
       std::fprintf(stderr, "itao_benchmark: %s\n", error.c_str());
