@@ -1258,6 +1258,43 @@ FlatScene GatherScene(vtkMultiProcessController* controller, const FlatScene& sc
   return all;
 }
 
+/// The global controller when it runs more than one process, else null.
+vtkMultiProcessController* DistributedController()
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  return controller && controller->GetNumberOfProcesses() > 1 ? controller : nullptr;
+}
+
+/**
+ * The scene of the blocks: triangulated (TriangulateBlocks), flat
+ * (FlattenBlocks) and, under MPI (`controller` not null), gathered from
+ * every rank (GatherScene). False, with an error, when it is too large.
+ */
+bool MakeScene(vtkAlgorithm* self, std::vector<Block>& blocks,
+  vtkMultiProcessController* controller, SceneCounts& counts, FlatScene& scene)
+{
+  counts = TriangulateBlocks(self, blocks);
+  if (TooLarge(self, counts.Cells, static_cast<std::size_t>(counts.Points)))
+  {
+    return false;
+  }
+  scene = FlattenBlocks(blocks, counts.Cells);
+  if (controller)
+  {
+    scene = GatherScene(controller, scene);
+    if (TooLarge(self, scene.NumberOfCells, scene.Points.size() / 3))
+    {
+      return false;
+    }
+  }
+  if (counts.Surface > 0 && scene.TriCell.empty())
+  {
+    vtkWarningWithObjectMacro(self, "Every polygon has zero area (collinear or coincident points, "
+                                    "or coordinates too large for an area): nothing to occlude.");
+  }
+  return true;
+}
+
 /// The scene as the core's surface (its points moved there, its triangles released).
 itao::Surface ToSurface(FlatScene& scene)
 {
@@ -1964,29 +2001,12 @@ int vtkInformationAmbientOcclusion::RequestData(
   {
     return 0;
   }
-  const SceneCounts counts = TriangulateBlocks(this, blocks);
-  if (TooLarge(this, counts.Cells, static_cast<std::size_t>(counts.Points)))
+  vtkMultiProcessController* controller = DistributedController();
+  SceneCounts counts;
+  FlatScene scene;
+  if (!MakeScene(this, blocks, controller, counts, scene))
   {
     return 1;
-  }
-  FlatScene scene = FlattenBlocks(blocks, counts.Cells);
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  if (!controller || controller->GetNumberOfProcesses() < 2)
-  {
-    controller = nullptr;
-  }
-  if (controller)
-  {
-    scene = GatherScene(controller, scene);
-    if (TooLarge(this, scene.NumberOfCells, scene.Points.size() / 3))
-    {
-      return 1;
-    }
-  }
-  if (counts.Surface > 0 && scene.TriCell.empty())
-  {
-    vtkWarningMacro("Every polygon has zero area (collinear or coincident points, or coordinates "
-                    "too large for an area): nothing to occlude.");
   }
 
   itao::ComputeResult result;
