@@ -165,7 +165,7 @@ void SampleTextureColors(const ComputeOptions& options, const Services& services
  * The engine on the backends of `options` (or on the visibility that the
  * cache holds). Returns false with `error` set, or result.Aborted.
  */
-bool RunEngine(const PreparedSurface& surface, const ComputeOptions& options, const Options& opt,
+bool RunChannel(const PreparedSurface& surface, const ComputeOptions& options, const Options& opt,
   const Services& services, ComputeResult& result, std::string& error)
 {
   VisibilityCache* cache = services.Cache;
@@ -191,13 +191,18 @@ bool RunEngine(const PreparedSurface& surface, const ComputeOptions& options, co
   VisibilityBackend* secondary = backends.Secondary.get();
   Result second;
   bool aborted = false;
-  const bool ran = WithoutBadAlloc("The visibility and information computation", error, [&] {
-    return keeps ? RunAmbientOcclusion(surface.Normalized, opt, backendName, primary, *cache,
-                     services.Progress, result.Channel, aborted, error)
-                 : RunAmbientOcclusion(surface.Normalized, opt, primary, secondary,
-                     services.Progress, result.Channel, secondary ? &second : nullptr,
-                     secondary ? &result.CrossCheck : nullptr, aborted, error);
-  });
+  EngineServices engine;
+  engine.Primary = primary;
+  engine.Secondary = secondary;
+  engine.SecondaryResult = secondary ? &second : nullptr;
+  engine.Stats = secondary ? &result.CrossCheck : nullptr;
+  engine.Cache = keeps ? cache : nullptr;
+  engine.BackendName = backendName;
+  engine.Progress = services.Progress;
+  engine.NumberOfThreads = options.NumberOfThreads;
+  engine.Aborted = &aborted;
+  const bool ran = WithoutBadAlloc("The visibility and information computation", error,
+    [&] { return itao::RunEngine(surface.Normalized, opt, engine, result.Channel, error); });
   result.Aborted = !ran && aborted;
   result.CrossChecked = ran && secondary;
   return ran;
@@ -352,7 +357,7 @@ bool Compute(const PreparedSurface& surface, const ComputeOptions& options,
     return false;
   }
   SampleTextureColors(options, services, opt);
-  if (!RunEngine(surface, options, opt, services, result, error))
+  if (!RunChannel(surface, options, opt, services, result, error))
   {
     return false;
   }

@@ -100,7 +100,7 @@ struct ComputeOptions
   /// CustomWeights and ViewColors may be filled by the front-end.
   Options Engine;
   BackendKind Backend = DefaultBackendKind; ///< default OSMesa
-  int NumberOfThreads = 0; ///< Embree and classic AO; 0 = every hardware thread
+  int NumberOfThreads = 0; ///< every pass; 0 = every hardware thread
   /// At most 162 viewpoints (subdivision <= 2; not with Custom weights, which
   /// are per viewpoint) and resolution <= 128 (ApplyPreview).
   bool Preview = false;

@@ -100,10 +100,9 @@ TEST(Compute, EqualsTheEngineOnTheSurfaceNormalisedByHand)
   auto backend = itao::CreateBackend(itao::BackendKind::Embree, 1, error);
   ASSERT_TRUE(backend) << error;
   itao::Result expected;
-  bool aborted = false;
-  ASSERT_TRUE(itao::RunAmbientOcclusion(in, EmbreeOptions().Engine, backend.get(), nullptr,
-    nullptr, expected, nullptr, nullptr, aborted, error))
-    << error;
+  itao::EngineServices services;
+  services.Primary = backend.get();
+  ASSERT_TRUE(itao::RunEngine(in, EmbreeOptions().Engine, services, expected, error)) << error;
   ExpectSameBits(r.Channel.PMI, expected.PMI, "PMI");
   ExpectSameBits(r.Channel.AmbientOcclusion, expected.AmbientOcclusion, "AO");
   ExpectSameBits(r.Channel.VMI, expected.VMI, "VMI");
