@@ -1133,6 +1133,97 @@ bool CreateBackends(vtkInformationAmbientOcclusion* self, int backend, int threa
 } // namespace
 
 //------------------------------------------------------------------------------
+// The setters of the clamped options (vtkITAOSetClampMacro): the ranges are
+// the option table's.
+#define vtkITAODefineClampMacro(name, type, spec)                                                  \
+  void vtkInformationAmbientOcclusion::Set##name(type _arg)                                        \
+  {                                                                                                \
+    const type lo = (spec).MinAs<type>(), hi = (spec).MaxAs<type>();                               \
+    if (std::isnan(static_cast<double>(_arg)))                                                     \
+    {                                                                                              \
+      vtkErrorMacro(<< #name " must be a number in " << lo << ".." << hi                           \
+                    << ", got NaN; it stays " << this->name << ".");                               \
+      return;                                                                                      \
+    }                                                                                              \
+    const type _value = _arg < lo ? lo : (_arg > hi ? hi : _arg);                                  \
+    if (_value != _arg)                                                                            \
+    {                                                                                              \
+      vtkWarningMacro(<< #name " " << _arg << " is outside " << lo << ".." << hi                   \
+                      << ": clamped to " << _value << ".");                                        \
+    }                                                                                              \
+    if (this->name != _value)                                                                      \
+    {                                                                                              \
+      this->name = _value;                                                                         \
+      this->Modified();                                                                            \
+    }                                                                                              \
+  }                                                                                                \
+  type vtkInformationAmbientOcclusion::Get##name##MinValue()                                       \
+  {                                                                                                \
+    return (spec).MinAs<type>();                                                                   \
+  }                                                                                                \
+  type vtkInformationAmbientOcclusion::Get##name##MaxValue()                                       \
+  {                                                                                                \
+    return (spec).MaxAs<type>();                                                                   \
+  }
+
+namespace
+{
+namespace opt = itao::options;
+/// Whether the filter's enum ends at `last` where the table's choices of `spec` end.
+constexpr bool EndsAt(const itao::OptionSpec& spec, int last)
+{
+  return spec.Type == itao::OptionType::Choice && spec.NumberOfChoices == std::size_t(last) + 1;
+}
+}
+
+// The filter's enums number the table's choices.
+static_assert(EndsAt(opt::Projection, vtkInformationAmbientOcclusion::ORTHOGRAPHIC), "Projection");
+static_assert(EndsAt(opt::PixelWeighting, vtkInformationAmbientOcclusion::PIXEL_COUNT), "PixelWeighting");
+static_assert(EndsAt(opt::AreaEstimator, vtkInformationAmbientOcclusion::ANALYTIC), "AreaEstimator");
+static_assert(EndsAt(opt::ImportanceMode, vtkInformationAmbientOcclusion::CUSTOM), "ImportanceMode");
+static_assert(EndsAt(opt::Backend, vtkInformationAmbientOcclusion::EGL), "Backend");
+static_assert(EndsAt(opt::TextureMapping, vtkInformationAmbientOcclusion::CUBE_MAP), "TextureMapping");
+static_assert(EndsAt(opt::TextureUpAxis, vtkInformationAmbientOcclusion::MINUS_Z), "TextureUpAxis");
+static_assert(EndsAt(opt::ShadeColorMap, vtkInformationAmbientOcclusion::GRAYSCALE), "ShadeColorMap");
+static_assert(int(itao::ImportanceMode::Custom) == vtkInformationAmbientOcclusion::CUSTOM &&
+    int(itao::ImportanceMode::SalientViews) == vtkInformationAmbientOcclusion::SALIENT_VIEWS &&
+    int(itao::ImportanceMode::BestViews) == vtkInformationAmbientOcclusion::BEST_VIEWS &&
+    int(itao::ImportanceMode::Uniform) == vtkInformationAmbientOcclusion::UNIFORM,
+  "the filter's and the engine's importance modes");
+static_assert(int(itao::AreaEstimator::Pixels) == vtkInformationAmbientOcclusion::PIXELS &&
+    int(itao::AreaEstimator::Analytic) == vtkInformationAmbientOcclusion::ANALYTIC,
+  "the filter's and the engine's area estimators");
+static_assert(int(itao::Projection::Orthographic) == vtkInformationAmbientOcclusion::ORTHOGRAPHIC,
+  "the filter's and the engine's projections");
+static_assert(int(itao::TextureMapping::CubeMap) == vtkInformationAmbientOcclusion::CUBE_MAP,
+  "the filter's and the engine's texture mappings");
+static_assert(int(itao::ColorMap::Grayscale) == vtkInformationAmbientOcclusion::GRAYSCALE &&
+    int(itao::ColorMap::Viridis) == vtkInformationAmbientOcclusion::VIRIDIS &&
+    int(itao::ColorMap::Inferno) == vtkInformationAmbientOcclusion::INFERNO,
+  "the filter's and the engine's colour maps");
+
+vtkITAODefineClampMacro(ViewpointSubdivision, int, opt::ViewpointSubdivision)
+vtkITAODefineClampMacro(DistanceFactor, double, opt::DistanceFactor)
+vtkITAODefineClampMacro(Projection, int, opt::Projection)
+vtkITAODefineClampMacro(Resolution, int, opt::Resolution)
+vtkITAODefineClampMacro(PixelWeighting, int, opt::PixelWeighting)
+vtkITAODefineClampMacro(AreaEstimator, int, opt::AreaEstimator)
+vtkITAODefineClampMacro(ImportanceMode, int, opt::ImportanceMode)
+vtkITAODefineClampMacro(NumberOfBestViews, int, opt::NumberOfBestViews)
+vtkITAODefineClampMacro(ImportanceFloor, double, opt::ImportanceFloor)
+vtkITAODefineClampMacro(ViewSelectionThreshold, double, opt::ViewSelectionThreshold)
+vtkITAODefineClampMacro(NormalizationClip, double, opt::NormalizationClip)
+vtkITAODefineClampMacro(EntropicIndex, double, opt::EntropicIndex)
+vtkITAODefineClampMacro(Backend, int, opt::Backend)
+vtkITAODefineClampMacro(NumberOfThreads, int, opt::NumberOfThreads)
+vtkITAODefineClampMacro(VisibilityCacheSize, int, opt::VisibilityCacheSize)
+vtkITAODefineClampMacro(TextureMapping, int, opt::TextureMapping)
+vtkITAODefineClampMacro(TextureUpAxis, int, opt::TextureUpAxis)
+vtkITAODefineClampMacro(ClassicAOSamples, int, opt::ClassicAOSamples)
+vtkITAODefineClampMacro(ClassicAOMaxDistance, double, opt::ClassicAOMaxDistance)
+vtkITAODefineClampMacro(ShadeColorMap, int, opt::ShadeColorMap)
+
+//------------------------------------------------------------------------------
 void vtkInformationAmbientOcclusion::SetNumberOfViewpointWeights(int n)
 {
   n = std::max(0, n);
@@ -1195,7 +1286,34 @@ void vtkInformationAmbientOcclusion::SetViewUp(double x, double y, double z)
 
 //------------------------------------------------------------------------------
 vtkInformationAmbientOcclusion::vtkInformationAmbientOcclusion()
-  : KeptVisibility(std::make_unique<itao::VisibilityCache>())
+  : ViewpointSubdivision(opt::ViewpointSubdivision.DefaultAs<int>())
+  , DistanceFactor(opt::DistanceFactor.Default)
+  , Projection(opt::Projection.DefaultAs<int>())
+  , Resolution(opt::Resolution.DefaultAs<int>())
+  , PixelWeighting(opt::PixelWeighting.DefaultAs<int>())
+  , AreaEstimator(opt::AreaEstimator.DefaultAs<int>())
+  , CullBackFaces(opt::CullBackFaces.DefaultAs<bool>())
+  , ImportanceMode(opt::ImportanceMode.DefaultAs<int>())
+  , NumberOfBestViews(opt::NumberOfBestViews.DefaultAs<int>())
+  , ImportanceFloor(opt::ImportanceFloor.Default)
+  , ViewSelectionThreshold(opt::ViewSelectionThreshold.Default)
+  , NormalizationClip(opt::NormalizationClip.Default)
+  , EntropicIndex(opt::EntropicIndex.Default)
+  , Backend(opt::Backend.DefaultAs<int>())
+  , NumberOfThreads(opt::NumberOfThreads.DefaultAs<int>())
+  , VisibilityCacheSize(opt::VisibilityCacheSize.DefaultAs<int>())
+  , TextureMapping(opt::TextureMapping.DefaultAs<int>())
+  , TextureUpAxis(opt::TextureUpAxis.DefaultAs<int>())
+  , ComputeSaliency(opt::ComputeSaliency.DefaultAs<bool>())
+  , CustomViewpointPositionsAbsolute(opt::CustomViewpointPositionsAbsolute.DefaultAs<bool>())
+  , ComputeClassicAO(opt::ComputeClassicAO.DefaultAs<bool>())
+  , ClassicAOSamples(opt::ClassicAOSamples.DefaultAs<int>())
+  , ClassicAOMaxDistance(opt::ClassicAOMaxDistance.Default)
+  , ShadeColorMap(opt::ShadeColorMap.DefaultAs<int>())
+  , UseShadeRange(opt::UseShadeRange.DefaultAs<bool>())
+  , VisibilityReuseMemory(opt::VisibilityReuseMemory.DefaultAs<int>())
+  , Preview(opt::Preview.DefaultAs<bool>())
+  , KeptVisibility(std::make_unique<itao::VisibilityCache>())
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
@@ -1205,13 +1323,24 @@ vtkInformationAmbientOcclusion::vtkInformationAmbientOcclusion()
 //------------------------------------------------------------------------------
 void vtkInformationAmbientOcclusion::SetVisibilityReuseMemory(int mib)
 {
-  mib = std::max(0, std::min(mib, 65536));
+  mib = std::max(this->GetVisibilityReuseMemoryMinValue(),
+    std::min(mib, this->GetVisibilityReuseMemoryMaxValue()));
   if (mib != this->VisibilityReuseMemory)
   {
     this->VisibilityReuseMemory = mib;
     this->KeptVisibility->SetMemoryLimit(static_cast<std::size_t>(mib) << 20);
     this->Modified();
   }
+}
+
+int vtkInformationAmbientOcclusion::GetVisibilityReuseMemoryMinValue()
+{
+  return opt::VisibilityReuseMemory.MinAs<int>();
+}
+
+int vtkInformationAmbientOcclusion::GetVisibilityReuseMemoryMaxValue()
+{
+  return opt::VisibilityReuseMemory.MaxAs<int>();
 }
 
 //------------------------------------------------------------------------------
@@ -1232,19 +1361,8 @@ vtkInformationAmbientOcclusion::~vtkInformationAmbientOcclusion() = default;
 //------------------------------------------------------------------------------
 const char* vtkInformationAmbientOcclusion::GetBackendName(int backend)
 {
-  switch (backend)
-  {
-    case OSMESA:
-      return "OSMesa";
-    case EMBREE:
-      return "Embree";
-    case CROSS_CHECK:
-      return "CrossCheck";
-    case EGL:
-      return "EGL";
-    default:
-      return "Unknown";
-  }
+  const char* name = opt::Backend.ChoiceName(backend);
+  return name ? name : "Unknown";
 }
 
 //------------------------------------------------------------------------------
@@ -1941,13 +2059,11 @@ void vtkInformationAmbientOcclusion::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ViewpointSubdivision: " << this->ViewpointSubdivision << "\n";
   os << indent << "DistanceFactor: " << this->DistanceFactor << "\n";
-  os << indent << "Projection: " << (this->Projection == ORTHOGRAPHIC ? "Orthographic" : "Perspective")
-     << "\n";
+  os << indent << "Projection: " << opt::Projection.ChoiceName(this->Projection) << "\n";
   os << indent << "Resolution: " << this->Resolution << "\n";
-  os << indent << "PixelWeighting: "
-     << (this->PixelWeighting == PIXEL_COUNT ? "PixelCount" : "SolidAngle") << "\n";
-  os << indent << "AreaEstimator: " << (this->AreaEstimator == PIXELS ? "Pixels" : "Analytic")
+  os << indent << "PixelWeighting: " << opt::PixelWeighting.ChoiceName(this->PixelWeighting)
      << "\n";
+  os << indent << "AreaEstimator: " << opt::AreaEstimator.ChoiceName(this->AreaEstimator) << "\n";
   os << indent << "CullBackFaces: " << (this->CullBackFaces ? "On" : "Off") << "\n";
   os << indent << "ImportanceMode: " << this->ImportanceMode << "\n";
   os << indent << "NumberOfBestViews: " << this->NumberOfBestViews << "\n";
@@ -1966,10 +2082,9 @@ void vtkInformationAmbientOcclusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ExecuteTime: " << this->ExecuteTime << " s\n";
   os << indent << "ColorTextureFileName: "
      << (this->ColorTextureFileName.empty() ? "(none)" : this->ColorTextureFileName) << "\n";
-  os << indent << "TextureMapping: "
-     << (this->TextureMapping == CUBE_MAP ? "CubeMap" : "Equirectangular") << "\n";
-  static const char* const axes[6] = { "+X", "-X", "+Y", "-Y", "+Z", "-Z" };
-  os << indent << "TextureUpAxis: " << axes[this->TextureUpAxis] << "\n";
+  os << indent << "TextureMapping: " << opt::TextureMapping.ChoiceName(this->TextureMapping)
+     << "\n";
+  os << indent << "TextureUpAxis: " << opt::TextureUpAxis.ChoiceName(this->TextureUpAxis) << "\n";
   os << indent << "ComputeSaliency: " << (this->ComputeSaliency ? "On" : "Off") << "\n";
   os << indent << "CustomViewpointPositionsAbsolute: "
      << (this->CustomViewpointPositionsAbsolute ? "On" : "Off") << "\n";
@@ -1979,14 +2094,13 @@ void vtkInformationAmbientOcclusion::PrintSelf(ostream& os, vtkIndent indent)
      << (this->ClassicAOMaxDistance > 0.0 ? "\n" : " (infinite)\n");
   os << indent << "ViewUp: (" << this->ViewUp[0] << ", " << this->ViewUp[1] << ", "
      << this->ViewUp[2] << ")\n";
-  static const char* const maps[4] = { "CoolToWarm", "Viridis", "Inferno", "Grayscale" };
   vtkInformation* shade = this->GetInputArrayInformation(0);
   const std::string shadeArray = shade && shade->Has(vtkDataObject::FIELD_NAME())
     ? shade->Get(vtkDataObject::FIELD_NAME())
     : "";
   os << indent << "ShadeArray: "
      << (shadeArray.empty() || shadeArray == "None" ? "(none)" : shadeArray) << "\n";
-  os << indent << "ShadeColorMap: " << maps[this->ShadeColorMap] << "\n";
+  os << indent << "ShadeColorMap: " << opt::ShadeColorMap.ChoiceName(this->ShadeColorMap) << "\n";
   os << indent << "UseShadeRange: " << (this->UseShadeRange ? "On" : "Off") << "\n";
   os << indent << "ShadeRange: (" << this->ShadeRange[0] << ", " << this->ShadeRange[1] << ")\n";
   os << indent << "ModelTextureFileName: "

@@ -113,41 +113,21 @@
 #include "ITAOFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
-#include <cmath>  // for std::isnan in vtkITAOSetClampMacro
 #include <memory> // for the kept visibility
 #include <string> // for ColorTextureFileName, ModelTextureFileName
 #include <vector> // for the custom viewpoint weights
 
 /**
- * vtkSetClampMacro that never clamps in silence: a NaN is refused (an error,
- * the value is kept: NaN compares false with both bounds and would pass
- * vtkSetClampMacro's clamp), a value outside [min, max] is clamped with a
- * warning that says so. Defines Get<name>MinValue/MaxValue like
- * vtkSetClampMacro, so that each range is written once.
+ * Declares a setter that clamps like vtkSetClampMacro but never in silence
+ * (a NaN is refused with an error and the value kept, a value outside the
+ * range is clamped with a warning) and Get<name>MinValue/MaxValue. The
+ * range is the option table's (itaoOptionTable.h): the .cxx defines them
+ * with vtkITAODefineClampMacro.
  */
-#define vtkITAOSetClampMacro(name, type, min, max)                                                 \
-  virtual void Set##name(type _arg)                                                                \
-  {                                                                                                \
-    if (std::isnan(static_cast<double>(_arg)))                                                     \
-    {                                                                                              \
-      vtkErrorMacro(<< #name " must be a number in " << (min) << ".." << (max)                     \
-                    << ", got NaN; it stays " << this->name << ".");                               \
-      return;                                                                                      \
-    }                                                                                              \
-    const type _value = _arg < (min) ? (min) : (_arg > (max) ? (max) : _arg);                      \
-    if (_value != _arg)                                                                            \
-    {                                                                                              \
-      vtkWarningMacro(<< #name " " << _arg << " is outside " << (min) << ".." << (max)             \
-                      << ": clamped to " << _value << ".");                                        \
-    }                                                                                              \
-    if (this->name != _value)                                                                      \
-    {                                                                                              \
-      this->name = _value;                                                                         \
-      this->Modified();                                                                            \
-    }                                                                                              \
-  }                                                                                                \
-  virtual type Get##name##MinValue() { return (min); }                                             \
-  virtual type Get##name##MaxValue() { return (max); }
+#define vtkITAOSetClampMacro(name, type)                                                           \
+  virtual void Set##name(type _arg);                                                               \
+  virtual type Get##name##MinValue();                                                              \
+  virtual type Get##name##MaxValue()
 
 namespace itao
 {
@@ -197,7 +177,7 @@ public:
    * Icosphere subdivision level of the viewpoint sphere: 0..5 gives 12, 42,
    * 162, 642, 2562, 10242 viewpoints. Default 3 (642, as in the paper).
    */
-  vtkITAOSetClampMacro(ViewpointSubdivision, int, 0, 5);
+  vtkITAOSetClampMacro(ViewpointSubdivision, int);
   vtkGetMacro(ViewpointSubdivision, int);
   ///@}
 
@@ -207,13 +187,13 @@ public:
    * Range 1.001..1000, default 3. Every camera looks at the centre with a
    * frustum that just contains the bounding sphere.
    */
-  vtkITAOSetClampMacro(DistanceFactor, double, 1.001, 1000.0);
+  vtkITAOSetClampMacro(DistanceFactor, double);
   vtkGetMacro(DistanceFactor, double);
   ///@}
 
   ///@{
   /** Perspective (default) or Orthographic cameras. */
-  vtkITAOSetClampMacro(Projection, int, PERSPECTIVE, ORTHOGRAPHIC);
+  vtkITAOSetClampMacro(Projection, int);
   vtkGetMacro(Projection, int);
   void SetProjectionToPerspective() { this->SetProjection(PERSPECTIVE); }
   void SetProjectionToOrthographic() { this->SetProjection(ORTHOGRAPHIC); }
@@ -227,7 +207,7 @@ public:
    * (512 and more) for meshes whose cells are smaller than a pixel. Above the
    * GL renderbuffer limit the OSMesa backend renders in tiles.
    */
-  vtkITAOSetClampMacro(Resolution, int, 16, 4096);
+  vtkITAOSetClampMacro(Resolution, int);
   vtkGetMacro(Resolution, int);
   ///@}
 
@@ -238,7 +218,7 @@ public:
    * of directions; orthographic pixels all weigh the same) or PixelCount
    * (every pixel 1, as the paper's implementation counted).
    */
-  vtkITAOSetClampMacro(PixelWeighting, int, SOLID_ANGLE, PIXEL_COUNT);
+  vtkITAOSetClampMacro(PixelWeighting, int);
   vtkGetMacro(PixelWeighting, int);
   ///@}
 
@@ -255,7 +235,7 @@ public:
    *   method). Cells smaller than a pixel are hit in a random subset of the
    *   views, which biases their PMI upwards unless Resolution is high.
    */
-  vtkITAOSetClampMacro(AreaEstimator, int, PIXELS, ANALYTIC);
+  vtkITAOSetClampMacro(AreaEstimator, int);
   vtkGetMacro(AreaEstimator, int);
   void SetAreaEstimatorToPixels() { this->SetAreaEstimator(PIXELS); }
   void SetAreaEstimatorToAnalytic() { this->SetAreaEstimator(ANALYTIC); }
@@ -274,13 +254,13 @@ public:
    * the projected area of the whole object), Uniform, BestViews,
    * SalientViews, Custom.
    */
-  vtkITAOSetClampMacro(ImportanceMode, int, PROJECTED_AREA, CUSTOM);
+  vtkITAOSetClampMacro(ImportanceMode, int);
   vtkGetMacro(ImportanceMode, int);
   ///@}
 
   ///@{
   /** Views selected by BestViews/SalientViews, 1..64, default 4. */
-  vtkITAOSetClampMacro(NumberOfBestViews, int, 1, 64);
+  vtkITAOSetClampMacro(NumberOfBestViews, int);
   vtkGetMacro(NumberOfBestViews, int);
   ///@}
 
@@ -291,7 +271,7 @@ public:
    * selected views share the rest equally. "Almost all importance on the
    * best view" then holds at any number of viewpoints.
    */
-  vtkITAOSetClampMacro(ImportanceFloor, double, 0.0, 1.0);
+  vtkITAOSetClampMacro(ImportanceFloor, double);
   vtkGetMacro(ImportanceFloor, double);
   ///@}
 
@@ -302,7 +282,7 @@ public:
    * I(v_hat, O) <= ViewSelectionThreshold x I(V, O) (the paper's reference
    * method), 0..1, default 0 (off: always NumberOfBestViews views).
    */
-  vtkITAOSetClampMacro(ViewSelectionThreshold, double, 0.0, 1.0);
+  vtkITAOSetClampMacro(ViewSelectionThreshold, double);
   vtkGetMacro(ViewSelectionThreshold, double);
   ///@}
 
@@ -312,7 +292,7 @@ public:
    * before the PMI is normalised to InformationAO (and ColorAO), 0..49,
    * default 1. 0 is the paper's plain min-max normalisation.
    */
-  vtkITAOSetClampMacro(NormalizationClip, double, 0.0, 49.0);
+  vtkITAOSetClampMacro(NormalizationClip, double);
   vtkGetMacro(NormalizationClip, double);
   ///@}
 
@@ -323,7 +303,7 @@ public:
    * `GeneralizedVMI` and the field `GeneralizedMutualInformation` are added,
    * and `InformationAO` is computed from the generalised measure.
    */
-  vtkITAOSetClampMacro(EntropicIndex, double, 0.1, 3.0);
+  vtkITAOSetClampMacro(EntropicIndex, double);
   vtkGetMacro(EntropicIndex, double);
   ///@}
 
@@ -333,7 +313,7 @@ public:
    * EGL (3: GPU through EGL, same ids as OSMesa under Mesa's software EGL).
    * Range 0..3.
    */
-  vtkITAOSetClampMacro(Backend, int, OSMESA, EGL);
+  vtkITAOSetClampMacro(Backend, int);
   vtkGetMacro(Backend, int);
   void SetBackendToOSMesa() { this->SetBackend(OSMESA); }
   void SetBackendToEmbree() { this->SetBackend(EMBREE); }
@@ -343,7 +323,7 @@ public:
 
   ///@{
   /** Threads for the Embree backend and ClassicAO, 0 = all hardware threads (default). */
-  vtkITAOSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkITAOSetClampMacro(NumberOfThreads, int);
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
@@ -357,7 +337,7 @@ public:
    * samples: 1 bit per sample); past both the views are rendered again.
    * 0..65536, default 512.
    */
-  vtkITAOSetClampMacro(VisibilityCacheSize, int, 0, 65536);
+  vtkITAOSetClampMacro(VisibilityCacheSize, int);
   vtkGetMacro(VisibilityCacheSize, int);
   ///@}
 
@@ -414,7 +394,7 @@ public:
    * the height, up at the top) or CubeMap (a horizontal cross of 4 x 3
    * faces; see itaoTexture.h for the face layout and orientation).
    */
-  vtkITAOSetClampMacro(TextureMapping, int, EQUIRECTANGULAR, CUBE_MAP);
+  vtkITAOSetClampMacro(TextureMapping, int);
   vtkGetMacro(TextureMapping, int);
   void SetTextureMappingToEquirectangular() { this->SetTextureMapping(EQUIRECTANGULAR); }
   void SetTextureMappingToCubeMap() { this->SetTextureMapping(CUBE_MAP); }
@@ -426,7 +406,7 @@ public:
    * equirectangular map, the top face of the cross): 0..5 = +X, -X, +Y, -Y,
    * +Z, -Z; default +Z (4).
    */
-  vtkITAOSetClampMacro(TextureUpAxis, int, PLUS_X, MINUS_Z);
+  vtkITAOSetClampMacro(TextureUpAxis, int);
   vtkGetMacro(TextureUpAxis, int);
   ///@}
   ///@{
@@ -495,7 +475,7 @@ public:
 
   ///@{
   /** Rays per cell (per hemisphere) for ClassicAO, 1..65536, default 256. */
-  vtkITAOSetClampMacro(ClassicAOSamples, int, 1, 65536);
+  vtkITAOSetClampMacro(ClassicAOSamples, int);
   vtkGetMacro(ClassicAOSamples, int);
   ///@}
 
@@ -505,7 +485,7 @@ public:
    * nothing closer counts as unoccluded (obscurances). 0 (default) = infinite;
    * range 0..1e30.
    */
-  vtkITAOSetClampMacro(ClassicAOMaxDistance, double, 0.0, 1e30);
+  vtkITAOSetClampMacro(ClassicAOMaxDistance, double);
   vtkGetMacro(ClassicAOMaxDistance, double);
   ///@}
 
@@ -565,7 +545,7 @@ public:
    * ShadeColorMap: CoolToWarm (0, default, ParaView's default map), Viridis
    * (1), Inferno (2), Grayscale (3); ParaView's presets of those names.
    */
-  vtkITAOSetClampMacro(ShadeColorMap, int, COOL_TO_WARM, GRAYSCALE);
+  vtkITAOSetClampMacro(ShadeColorMap, int);
   vtkGetMacro(ShadeColorMap, int);
   ///@}
 
@@ -636,6 +616,8 @@ public:
    * 0..65536, default 256.
    */
   void SetVisibilityReuseMemory(int mib);
+  virtual int GetVisibilityReuseMemoryMinValue();
+  virtual int GetVisibilityReuseMemoryMaxValue();
   vtkGetMacro(VisibilityReuseMemory, int);
   ///@}
 
@@ -672,43 +654,44 @@ protected:
   int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int ViewpointSubdivision = 3;
-  double DistanceFactor = 3.0;
-  int Projection = PERSPECTIVE;
-  int Resolution = 256;
-  int PixelWeighting = SOLID_ANGLE;
-  int AreaEstimator = ANALYTIC;
-  bool CullBackFaces = false;
-  int ImportanceMode = PROJECTED_AREA;
-  int NumberOfBestViews = 4;
-  double ImportanceFloor = 0.01;
-  double ViewSelectionThreshold = 0.0;
-  double NormalizationClip = 1.0;
-  double EntropicIndex = 1.0;
-  int Backend = OSMESA;
-  int NumberOfThreads = 0;
-  int VisibilityCacheSize = 512;
+  // The options start at the option table's defaults (the constructor).
+  int ViewpointSubdivision;
+  double DistanceFactor;
+  int Projection;
+  int Resolution;
+  int PixelWeighting;
+  int AreaEstimator;
+  bool CullBackFaces;
+  int ImportanceMode;
+  int NumberOfBestViews;
+  double ImportanceFloor;
+  double ViewSelectionThreshold;
+  double NormalizationClip;
+  double EntropicIndex;
+  int Backend;
+  int NumberOfThreads;
+  int VisibilityCacheSize;
   double SetupTime = 0.0;
   double VisibilityTime = 0.0;
   double ChannelTime = 0.0;
   double ExecuteTime = 0.0;
   std::string ColorTextureFileName;
-  int TextureMapping = EQUIRECTANGULAR;
-  int TextureUpAxis = PLUS_Z;
-  bool ComputeSaliency = false;
-  bool CustomViewpointPositionsAbsolute = false;
-  bool ComputeClassicAO = false;
-  int ClassicAOSamples = 256;
-  double ClassicAOMaxDistance = 0.0;
+  int TextureMapping;
+  int TextureUpAxis;
+  bool ComputeSaliency;
+  bool CustomViewpointPositionsAbsolute;
+  bool ComputeClassicAO;
+  int ClassicAOSamples;
+  double ClassicAOMaxDistance;
   double ViewUp[3] = { 0.0, 1.0, 0.0 };
-  int ShadeColorMap = COOL_TO_WARM;
-  bool UseShadeRange = false;
+  int ShadeColorMap;
+  bool UseShadeRange;
   double ShadeRange[2] = { 0.0, 1.0 };
   std::string ModelTextureFileName;
 
   // ---- Interactive tuning ----
-  int VisibilityReuseMemory = 256;
-  bool Preview = false;
+  int VisibilityReuseMemory;
+  bool Preview;
   bool VisibilityReused = false;
 
 private:

@@ -427,8 +427,10 @@ bool Run(const SurfaceInput& given, const Options& opt, VisibilityBackend* prima
     error = "no visibility backend";
     return false;
   }
-  const int level = std::max(0, std::min(opt.ViewpointSubdivision, 5));
-  const int R = std::max(16, std::min(opt.Resolution, 4096));
+  const int level = std::max(options::ViewpointSubdivision.MinAs<int>(),
+    std::min(opt.ViewpointSubdivision, options::ViewpointSubdivision.MaxAs<int>()));
+  const int R = std::max(options::Resolution.MinAs<int>(),
+    std::min(opt.Resolution, options::Resolution.MaxAs<int>()));
   const std::size_t pixels = static_cast<std::size_t>(R) * R;
 
   std::vector<double> dirs;

@@ -15,6 +15,7 @@
 
 #include "itaoAreaEstimator.h"
 #include "itaoChannel.h"
+#include "itaoOptions.h"
 #include "itaoTypes.h"
 #include "itaoVisibility.h"
 
@@ -26,54 +27,6 @@
 
 namespace itao
 {
-
-enum class ImportanceMode
-{
-  ProjectedArea = 0, ///< p(v) = a(v) / sum a
-  Uniform = 1,       ///< equal p(v) for every view that sees something
-  BestViews = 2,
-  SalientViews = 3,
-  Custom = 4 ///< user weights, one per viewpoint
-};
-
-struct Options
-{
-  int ViewpointSubdivision = 3;   ///< 0..5
-  double DistanceFactor = 3.0;    ///< > 1, camera distance in bounding-sphere radii
-  Projection Proj = Projection::Perspective;
-  int Resolution = 256;           ///< 16..4096
-  bool SolidAngleWeighting = true; ///< false: every pixel counts 1
-  /// How an id image becomes a(o,v) (itaoAreaEstimator.h).
-  AreaEstimator Estimator = AreaEstimator::Analytic;
-  bool CullBackFaces = false;
-  ImportanceMode Importance = ImportanceMode::ProjectedArea;
-  std::vector<double> CustomWeights; ///< Custom: one per viewpoint
-  int NumberOfBestViews = 4;
-  /// BestViews/SalientViews: the share of p(V) of the views not selected, 0..1.
-  double ImportanceFloor = 0.01;
-  /// BestViews/SalientViews: stop the selection once I(v_hat,O) <= this x
-  /// I(V,O), 0..1 (0: always NumberOfBestViews views).
-  double ViewSelectionThreshold = 0.0;
-  bool ComputeSaliency = false; ///< polygonal saliency (always on for SalientViews)
-  double NormalizationClip = DefaultNormalizationClip; ///< percent of the area, 0..49
-  double EntropicIndex = 1.0;
-  std::size_t CacheLimitBytes = std::size_t(512) << 20; ///< pass-2 histogram cache budget
-  /// Colour AO: c(v) in [0,1], 3 per viewpoint (icosphere order), or empty (off).
-  std::vector<double> ViewColors;
-  /**
-   * Distributed runs (every process holds the whole surface): with
-   * NumberOfProcesses > 1 and SumAcrossProcesses set, this process renders
-   * only the views v with v % NumberOfProcesses == ProcessIndex, and the
-   * per-cell and per-view sums are combined with SumAcrossProcesses, which
-   * must replace an array by its element-wise sum over all processes (an
-   * all-reduce). Every process then holds the same result. BestViews,
-   * SalientViews and saliency need every view's histogram: with them every
-   * process renders every view (the same result, no speed-up).
-   */
-  int ProcessIndex = 0;
-  int NumberOfProcesses = 1;
-  std::function<void(double*, std::size_t)> SumAcrossProcesses;
-};
 
 /// Everything the filter outputs, per cell and per viewpoint.
 struct Result

@@ -34,7 +34,8 @@
 #ifndef itaoImportance_h
 #define itaoImportance_h
 
-#include "itaoEngine.h"
+#include "itaoChannel.h"
+#include "itaoOptions.h"
 
 #include <functional>
 #include <string>
