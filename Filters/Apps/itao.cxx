@@ -3,6 +3,7 @@
 #include "vtkInformationAmbientOcclusion.h"
 
 #include "itaoAtomicFile.h"
+#include "itaoCommandLine.h"
 #include "itaoInput.h"
 #include "itaoPicture.h"
 #include "itaoShading.h"
@@ -16,30 +17,19 @@
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
-#include "vtkDataSetReader.h"
-#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
-#include "vtkIntArray.h"
+#include "vtkIdList.h"
+#include "vtkLogger.h"
 #include "vtkNew.h"
-#include "vtkOBJReader.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
-#include "vtkLogger.h"
-#include "vtkPLYReader.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataWriter.h"
-#include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
-#include "vtkStringArray.h"
 #include "vtkTriangleFilter.h"
-#include "vtkXMLImageDataReader.h"
-#include "vtkXMLPolyDataReader.h"
-#include "vtkXMLRectilinearGridReader.h"
-#include "vtkXMLStructuredGridReader.h"
-#include "vtkXMLUnstructuredGridReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
 #include <algorithm>
@@ -48,82 +38,20 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <iostream>
 #include <new>
 #include <sstream>
-#include <initializer_list>
 #include <string>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <utility>
 #include <vector>
 
 namespace
 {
 
-const char* Usage =
-  "usage: itao INPUT -o OUTPUT [options]\n"
-  "Information-theoretic ambient occlusion of a polygonal mesh, or of the outer surface of\n"
-  "any data set (the output is then that surface).\n"
-  "  INPUT                 .obj .ply .stl .vtp (polygonal data), .vtu .vts .vtr .vti (VTK XML\n"
-  "                        unstructured, structured, rectilinear grid, image), .vtk (legacy,\n"
-  "                        any data set type)\n"
-  "  -o, --output FILE     .vtp or .vtk (all arrays), or .ply (AO as vertex colour and quality)\n"
-  "  --png FILE            picture of the mesh shaded by the point InformationAO, seen from\n"
-  "                        above, upright (see --png-view, --up); .png or .jpg\n"
-  "  --png-size N          picture side in pixels (default 800)\n"
-  "  --viewpoints FILE     also write the viewpoint sphere (VMI, p(v), ...) as .vtp\n"
-  "  --subdivision S       viewpoint icosphere level 0..5 (default 3: 642 viewpoints)\n"
-  "  --resolution R        image side per viewpoint, 16..4096 (default 256)\n"
-  "  --backend B           osmesa (default), embree, crosscheck or egl (GPU via EGL)\n"
-  "  --distance D          camera distance in bounding-sphere radii (default 3)\n"
-  "  --orthographic        orthographic cameras (default perspective)\n"
-  "  --pixel-count         count pixels as 1 instead of their solid angle\n"
-  "  --area-estimator E    analytic (default: projected area of each triangle x the\n"
-  "                        visibility of its sample points) or pixels (count the pixels)\n"
-  "  --cull-back-faces     back faces are invisible\n"
-  "  --importance M        projected-area (default), uniform, best-views, salient-views, custom\n"
-  "  --best-views N        views selected by best-views/salient-views (default 4)\n"
-  "  --importance-floor F  share of p(V) held by the views not selected (0..1, default 0.01)\n"
-  "  --selection-threshold R  stop the best-view selection once I(merged view, O) <= R I(V,O)\n"
-  "                        (0..1, default 0: always --best-views views)\n"
-  "  --weights FILE        custom importance (implies --importance custom): one weight per\n"
-  "                        line (one per viewpoint, in the order of the viewpoint output),\n"
-  "                        or 'x y z w' per line (a view direction and its importance, added\n"
-  "                        to the nearest viewpoint), or 'x y z w r g b' (also a colour in\n"
-  "                        [0, 1]: colour AO from these colours, in place of --texture; with\n"
-  "                        another --importance only the colours are used)\n"
-  "  --saliency            also output the polygonal saliency (cell and point 'Saliency')\n"
-  "  --png-view V          picture from: picture (default: the lowest-VMI view 10 to 50 degrees\n"
-  "                        above the horizon), best (the lowest VMI) or a viewpoint index\n"
-  "  --up X,Y,Z            the scene's up direction for pictures (default 0,1,0; 0,0,1 for Z-up)\n"
-  "  --clip P              percent of the surface area clipped at each end of the PMI before\n"
-  "                        normalising (0..49, default 1; 0: the paper's min-max)\n"
-  "  --entropic-index Q    Tsallis index 0.1..3 (default 1: Shannon)\n"
-  "  --threads N           threads for the Embree backend (default 0: all)\n"
-  "  --texture FILE        colour AO from a PNG/JPEG/TIFF/BMP environment texture on the\n"
-  "                        viewpoint sphere; --png then shows the colour AO\n"
-  "  --texture-mapping M   equirectangular (default) or cubemap (horizontal 4x3 cross)\n"
-  "  --texture-up A        the texture's up axis: +x -x +y -y +z -z (default +z)\n"
-  "  --toon N              --png with N-band cel shading (headlight) times the (colour) AO\n"
-  "  --classic-ao          also compute classic (ray-traced, Embree) AO: arrays 'ClassicAO'\n"
-  "  --classic-ao-samples N  rays per cell for --classic-ao (default 256)\n"
-  "  --classic-ao-max-distance D  rays longer than D (input units) are unoccluded (0: infinite)\n"
-  "  --png-array NAME      --png shaded by this point array (grey, [0,1]), e.g. ClassicAO\n"
-  "  --png-cells           --png shaded by the cell array (flat per cell) instead of the points\n"
-  "  --png-wireframe       --png shows the triangles' edges (black on white) instead\n"
-  "  --png-direction X,Y,Z --png from the viewpoint nearest this direction from the centre\n"
-  "  --shade ARRAY         colour a point (else cell) array through --colormap and multiply\n"
-  "                        by the point InformationAO: point array 'ShadedScalar' (RGB)\n"
-  "  --colormap NAME       cool-to-warm (default), viridis, inferno or grayscale\n"
-  "  --shade-range LO,HI   the values at the colour map's ends (default: the array's range)\n"
-  "  --model-texture FILE  the model's texture (PNG/JPEG) at the points' texture coordinates\n"
-  "                        times the point InformationAO: point array 'ShadedTexture' (RGB);\n"
-  "                        --png then shows ShadedScalar, else ShadedTexture\n"
-  "  -q, --quiet           no progress bar, no summary and no warnings\n"
-  "  -h, --help            this text\n"
-  "Outputs are written completely or not at all (see Documentation/Reliability.md).\n"
-  "Exit status: 0 success, 1 failure (nothing written), 2 wrong command line.\n";
+using itao::cli::Settings;
+using itao::cli::ShadingOptions;
 
 std::string Lower(std::string s)
 {
@@ -197,18 +125,15 @@ int Fail(const std::string& message)
 }
 
 /**
- * The .ply output in memory (binary little-endian): points with the point
- * InformationAO as grey colour and quality; polygons as they are, strips as
+ * The faces of the .ply output, all their point ids one after another in
+ * `ids` and their sizes in `sizes`: polygons as they are, strips as
  * triangles, vertices and lines dropped. A polygon of more than 255 vertices
- * is written as its triangles (vtkPolygon::Triangulate): the face list's
- * count is a uchar, as VTK's (and ParaView's) PLY reader keeps it in one
- * whatever the header says (an int count of 300 reads back as 44).
+ * becomes its triangles (vtkPolygon::Triangulate): the face list's count is
+ * a uchar, as VTK's (and ParaView's) PLY reader keeps it in one whatever the
+ * header says (an int count of 300 reads back as 44).
  */
-std::string EncodePLY(vtkPolyData* pd)
+void CollectPLYFaces(vtkPolyData* pd, std::vector<vtkIdType>& faceIds, std::vector<vtkIdType>& faceSizes)
 {
-  vtkDataArray* ao = pd->GetPointData()->GetArray("InformationAO");
-  std::vector<vtkIdType> faceIds; // all faces' ids, one after another
-  std::vector<vtkIdType> faceSizes;
   vtkNew<vtkIdList> ids;
   vtkNew<vtkIdList> triangles;
   vtkNew<vtkPoints> scratch;
@@ -219,6 +144,7 @@ std::string EncodePLY(vtkPolyData* pd)
     const vtkIdType n = ids->GetNumberOfIds();
     if (type == VTK_TRIANGLE_STRIP)
     {
+      // Triangle k of a strip: (k, k+1, k+2), its first two swapped for odd k.
       for (vtkIdType k = 0; k + 2 < n; ++k)
       {
         const bool even = k % 2 == 0;
@@ -243,6 +169,18 @@ std::string EncodePLY(vtkPolyData* pd)
       faceSizes.push_back(n);
     }
   }
+}
+
+/**
+ * The .ply output in memory (binary little-endian): points with the point
+ * InformationAO as grey colour and quality, and the faces of CollectPLYFaces.
+ */
+std::string EncodePLY(vtkPolyData* pd)
+{
+  vtkDataArray* ao = pd->GetPointData()->GetArray("InformationAO");
+  std::vector<vtkIdType> faceIds; // all faces' ids, one after another
+  std::vector<vtkIdType> faceSizes;
+  CollectPLYFaces(pd, faceIds, faceSizes);
   const vtkIdType np = pd->GetNumberOfPoints();
   std::ostringstream head;
   head << "ply\nformat binary_little_endian 1.0\ncomment InformationAO by itao: colour = grey AO, "
@@ -353,19 +291,6 @@ void BarycentricToWireframe(std::vector<uint8_t>& rgb)
   }
 }
 
-/// Parses "X,Y,Z" for `option` into `v`; false (with a message) otherwise.
-bool ParseVector(const std::string& option, const std::string& text, double v[3])
-{
-  char end = 0;
-  if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", v, v + 1, v + 2, &end) != 3 ||
-    !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
-  {
-    std::cerr << "itao: " << option << " needs X,Y,Z, got '" << text << "'\n";
-    return false;
-  }
-  return true;
-}
-
 /// The value of an integer field of `data` (-1 when it has none).
 int FieldInt(vtkDataObject* data, const char* name)
 {
@@ -374,15 +299,39 @@ int FieldInt(vtkDataObject* data, const char* name)
 }
 
 /**
+ * The viewpoints' centre (their mean: an icosphere's directions average to
+ * zero) and each viewpoint's offset from it, 3 per viewpoint: the
+ * viewpoints sit at centre + distance x radius x direction.
+ */
+void ViewpointOffsets(vtkPolyData* views, double centre[3], std::vector<double>& offsets)
+{
+  const vtkIdType nv = views->GetNumberOfPoints();
+  offsets.resize(3 * static_cast<std::size_t>(nv));
+  centre[0] = centre[1] = centre[2] = 0.0;
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    views->GetPoint(v, &offsets[3 * v]);
+    for (int k = 0; k < 3; ++k)
+    {
+      centre[k] += offsets[3 * v + k] / nv;
+    }
+  }
+  for (std::size_t i = 0; i < offsets.size(); ++i)
+  {
+    offsets[i] -= centre[i % 3];
+  }
+}
+
+/**
  * The viewpoint of --png: `name` "picture" (the field PictureViewpoint: the
  * lowest-VMI view above the horizon of ViewUp), "best" (BestViewpoint, the
  * lowest VMI), or a 0-based index; a non-zero `direction` overrides it with
- * the viewpoint nearest to it.
+ * the viewpoint whose offset (ViewpointOffsets) is nearest to it.
  */
-bool PictureView(vtkDataObject* result, vtkPolyData* views, const std::string& name,
+bool PictureView(vtkDataObject* result, const std::vector<double>& offsets, const std::string& name,
   const double direction[3], int& view, std::string& error)
 {
-  const vtkIdType nv = views->GetNumberOfPoints();
+  const auto nv = static_cast<long>(offsets.size() / 3);
   char* end = nullptr;
   const long index = std::strtol(name.c_str(), &end, 10);
   if (name == "picture" || name == "best")
@@ -401,81 +350,47 @@ bool PictureView(vtkDataObject* result, vtkPolyData* views, const std::string& n
   }
   if (direction[0] != 0 || direction[1] != 0 || direction[2] != 0)
   {
-    // The viewpoints sit at centre + d * direction on an icosphere, whose
-    // directions average to zero: their offsets from the mean are directions.
-    std::vector<double> offsets(3 * static_cast<std::size_t>(nv));
-    double c[3] = { 0, 0, 0 }, x[3];
-    for (vtkIdType v = 0; v < nv; ++v)
+    std::vector<double> directions(offsets);
+    for (std::size_t v = 0; v < directions.size(); v += 3)
     {
-      views->GetPoint(v, &offsets[3 * v]);
-      for (int k = 0; k < 3; ++k)
-        c[k] += offsets[3 * v + k] / nv;
-    }
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      for (int k = 0; k < 3; ++k)
-        x[k] = offsets[3 * v + k] -= c[k];
+      const double* x = &offsets[v];
       const double len = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
       for (int k = 0; k < 3; ++k)
-        offsets[3 * v + k] /= len;
+        directions[v + k] /= len;
     }
-    view = static_cast<int>(itao::NearestDirection(offsets, direction));
+    view = static_cast<int>(itao::NearestDirection(directions, direction));
   }
   return true;
 }
 
-/// Renders the output mesh shaded by its point InformationAO from viewpoint
-/// `bestView`, `up` up in the image (or by another point array, grey or RGB; `toonBands` > 0: cel shaded; `wireframe`:
-/// the mesh from ExplodeTriangles drawn as its edges), encoded in `bytes` in
-/// the format of the extension of `fileName`.
-bool RenderAOPicture(vtkPolyData* mesh, vtkPolyData* viewpoints, int bestView, double distance,
-  const double up[3], int size, const std::string& fileName, std::vector<uint8_t>& bytes,
-  std::string& error,
-  const char* arrayName = "InformationAO", int toonBands = 0, bool wireframe = false)
+/**
+ * The triangles of `mesh` over its points moved to `centre` and scaled by
+ * 1 / `radius`, with the colours of its point array `arrayName` (RGB, or
+ * grey; 8-bit colours scaled to [0, 1]), 3 per point.
+ */
+void PictureScene(vtkPolyData* mesh, const char* arrayName, const double centre[3], double radius,
+  itao::Scene& scene, std::vector<float>& rgb)
 {
-  vtkDataArray* ao = mesh->GetPointData()->GetArray(arrayName);
-  if (!ao || !viewpoints || bestView < 0 || bestView >= viewpoints->GetNumberOfPoints())
-  {
-    error = "no result to picture";
-    return false;
-  }
-  // The viewpoints sit at centre + distance * radius * direction on an
-  // icosphere, whose directions average to zero.
-  const vtkIdType nv = viewpoints->GetNumberOfPoints();
-  double c[3] = { 0, 0, 0 }, x[3];
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    viewpoints->GetPoint(v, x);
-    for (int k = 0; k < 3; ++k)
-    {
-      c[k] += x[k] / nv;
-    }
-  }
-  viewpoints->GetPoint(bestView, x);
-  const double dir[3] = { x[0] - c[0], x[1] - c[1], x[2] - c[2] };
-  const double radius =
-    std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]) / distance;
-
   vtkNew<vtkTriangleFilter> tri;
   tri->SetInputData(mesh);
   tri->PassVertsOff();
   tri->PassLinesOff();
   tri->Update();
   vtkPolyData* t = tri->GetOutput();
-  itao::Scene scene;
   const vtkIdType np = t->GetNumberOfPoints();
   scene.Points.resize(3 * np);
-  std::vector<float> rgb(3 * np);
+  rgb.assign(3 * np, 0.0f);
   vtkDataArray* tao = t->GetPointData()->GetArray(arrayName);
   const int comp = tao && tao->GetNumberOfComponents() >= 3 ? 1 : 0; // RGB or grey
   // 8-bit colours (ShadedScalar, ShadedTexture, ColorAO) are 0..255.
   const double scale = tao && tao->GetDataType() == VTK_UNSIGNED_CHAR ? 1.0 / 255.0 : 1.0;
+  double x[3];
   for (vtkIdType p = 0; p < np; ++p)
   {
     t->GetPoint(p, x);
     for (int k = 0; k < 3; ++k)
     {
-      const double v = (x[k] - c[k]) / radius;
+      const double v = (x[k] - centre[k]) / radius;
       scene.Points[3 * p + k] = std::isfinite(v) ? static_cast<float>(v) : 0.0f;
       rgb[3 * p + k] = tao ? static_cast<float>(scale * tao->GetComponent(p, comp * k)) : 0.0f;
     }
@@ -492,196 +407,44 @@ bool RenderAOPicture(vtkPolyData* mesh, vtkPolyData* viewpoints, int bestView, d
       }
     }
   }
-  const itao::Camera cam =
-    itao::MakeCamera(dir, distance, itao::Projection::Perspective, size, up);
-  std::vector<uint8_t> pixels;
-  const bool rendered = toonBands > 0
-    ? itao::RenderToonPicture(scene, rgb, cam, toonBands, pixels, error)
-    : itao::RenderColoredPicture(scene, rgb, cam, pixels, error);
-  if (rendered && wireframe)
-  {
-    BarycentricToWireframe(pixels);
-  }
-  return rendered && itao::EncodePicture(Extension(fileName), pixels, size, size, bytes, error);
 }
 
-/**
- * Reads --weights: one number per line (per-viewpoint weights), or four
- * (direction x y z and importance, given to the filter's input port 1), or
- * seven (also the colour r g b in [0, 1] there, as the point array Color).
- * Blank lines and lines starting with '#' are skipped.
- */
-bool ReadWeights(const std::string& file, vtkInformationAmbientOcclusion* filter,
-  vtkSmartPointer<vtkPolyData>& points)
+/// How --png looks: the point array shown, cel shading, edges, size and up.
+struct PictureStyle
 {
-  std::ifstream in(file);
-  if (!in)
-  {
-    std::cerr << "itao: cannot read the weights file " << file << "\n";
-    return false;
-  }
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  int lineNo = 0;
-  while (std::getline(in, line))
-  {
-    ++lineNo;
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#')
-    {
-      continue;
-    }
-    std::vector<double> row;
-    const char* c = line.c_str();
-    char* end = nullptr;
-    for (;;)
-    {
-      while (*c == ' ' || *c == '\t' || *c == ',' || *c == '\r')
-      {
-        ++c;
-      }
-      if (!*c)
-      {
-        break;
-      }
-      const double v = std::strtod(c, &end);
-      if (end == c)
-      {
-        std::cerr << "itao: " << file << ":" << lineNo << ": not a number: " << c << "\n";
-        return false;
-      }
-      row.push_back(v); // NaN and negative values are reported by the filter
-      c = end;
-    }
-    if (row.size() != 1 && row.size() != 4 && row.size() != 7)
-    {
-      std::cerr << "itao: " << file << ":" << lineNo << ": expected 1 number (a weight), 4 "
-                << "(x y z importance) or 7 (x y z importance r g b), got " << row.size() << "\n";
-      return false;
-    }
-    if (!rows.empty() && row.size() != rows[0].size())
-    {
-      std::cerr << "itao: " << file << ":" << lineNo
-                << ": mixes lines of different kinds (weights, directions, colours)\n";
-      return false;
-    }
-    for (std::size_t k = 4; k < row.size(); ++k)
-    {
-      if (!(row[k] >= 0.0 && row[k] <= 1.0))
-      {
-        std::cerr << "itao: " << file << ":" << lineNo << ": colour " << row[k]
-                  << " is not in [0, 1]\n";
-        return false;
-      }
-    }
-    rows.push_back(row);
-  }
-  if (rows.empty())
-  {
-    std::cerr << "itao: the weights file " << file << " holds no weights\n";
-    return false;
-  }
-  if (rows[0].size() == 1)
-  {
-    filter->SetNumberOfViewpointWeights(static_cast<int>(rows.size()));
-    for (std::size_t v = 0; v < rows.size(); ++v)
-    {
-      filter->SetViewpointWeight(static_cast<int>(v), rows[v][0]);
-    }
-    return true;
-  }
-  vtkNew<vtkPoints> pts;
-  vtkNew<vtkDoubleArray> imp;
-  imp->SetName("Importance");
-  vtkNew<vtkDoubleArray> color;
-  color->SetName("Color");
-  color->SetNumberOfComponents(3);
-  for (const auto& r : rows)
-  {
-    pts->InsertNextPoint(r[0], r[1], r[2]);
-    imp->InsertNextValue(r[3]);
-    if (r.size() == 7)
-    {
-      color->InsertNextTuple(&r[4]);
-    }
-  }
-  points = vtkSmartPointer<vtkPolyData>::New();
-  points->SetPoints(pts);
-  points->GetPointData()->AddArray(imp);
-  if (rows[0].size() == 7)
-  {
-    points->GetPointData()->AddArray(color);
-  }
-  return true;
-}
-
-
-/// --shade, --colormap, --shade-range and --model-texture: shading by the AO.
-struct ShadingOptions
-{
-  std::string Array;        ///< --shade: a point (else cell) array of the input
-  int ColorMap = -1;        ///< --colormap; -1: the filter's default (Cool to Warm)
-  bool HaveRange = false;   ///< --shade-range given
-  double Range[2] = { 0, 1 };
-  std::string ModelTexture; ///< --model-texture
+  const char* ArrayName = "InformationAO";
+  int ToonBands = 0; ///< > 0: cel shaded
+  bool Wireframe = false; ///< the mesh of ExplodeTriangles drawn as its edges
+  int Size = 800;
+  const double* Up = nullptr;
 };
 
 /**
- * If argv[i] is a shading option, reads it and its value into `o` (i moves
- * on to the value) and returns 1; returns 0 if it is not one, -1 after
- * printing why a value is bad.
+ * Renders `mesh` shaded by a point array from the viewpoint at `offset` from
+ * the viewpoints' `centre` (ViewpointOffsets), encoded in `bytes` in the
+ * format of the extension of `fileName`.
  */
-int ParseShadingOption(int& i, int argc, char* argv[], ShadingOptions& o)
+bool RenderPicture(vtkPolyData* mesh, const double centre[3], const double offset[3],
+  double distance, const PictureStyle& style, const std::string& fileName,
+  std::vector<uint8_t>& bytes, std::string& error)
 {
-  const std::string a = argv[i];
-  if (a != "--shade" && a != "--colormap" && a != "--shade-range" && a != "--model-texture")
+  const double radius =
+    std::sqrt(offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2]) / distance;
+  itao::Scene scene;
+  std::vector<float> rgb;
+  PictureScene(mesh, style.ArrayName, centre, radius, scene, rgb);
+  const itao::Camera cam =
+    itao::MakeCamera(offset, distance, itao::Projection::Perspective, style.Size, style.Up);
+  std::vector<uint8_t> pixels;
+  const bool rendered = style.ToonBands > 0
+    ? itao::RenderToonPicture(scene, rgb, cam, style.ToonBands, pixels, error)
+    : itao::RenderColoredPicture(scene, rgb, cam, pixels, error);
+  if (rendered && style.Wireframe)
   {
-    return 0;
+    BarycentricToWireframe(pixels);
   }
-  if (i + 1 >= argc)
-  {
-    std::cerr << "itao: " << a << " needs a value\n";
-    return -1;
-  }
-  const std::string v = argv[++i];
-  if (a == "--shade")
-  {
-    o.Array = v;
-  }
-  else if (a == "--model-texture")
-  {
-    o.ModelTexture = v;
-  }
-  else if (a == "--colormap")
-  {
-    itao::ColorMap map;
-    if (!itao::ColorMapFromName(v, map))
-    {
-      std::cerr << "itao: unknown colour map '" << v
-                << "' (cool-to-warm, viridis, inferno, grayscale)\n";
-      return -1;
-    }
-    o.ColorMap = static_cast<int>(map);
-  }
-  else
-  {
-    char* end = nullptr;
-    const char* s = v.c_str();
-    o.Range[0] = std::strtod(s, &end);
-    const bool comma = end && *end == ',';
-    if (comma)
-    {
-      o.Range[1] = std::strtod(end + 1, &end);
-    }
-    if (!comma || !end || *end || !std::isfinite(o.Range[0]) || !std::isfinite(o.Range[1]) ||
-      !(o.Range[0] < o.Range[1]))
-    {
-      std::cerr << "itao: --shade-range needs LO,HI with LO < HI, got '" << v << "'\n";
-      return -1;
-    }
-    o.HaveRange = true;
-  }
-  return 1;
+  return rendered &&
+    itao::EncodePicture(Extension(fileName), pixels, style.Size, style.Size, bytes, error);
 }
 
 /**
@@ -788,38 +551,6 @@ protected:
 };
 vtkStandardNewMacro(SilentOutputWindow);
 
-/**
- * A whole-token decimal number: no leading blank, nothing after it, finite
- * (no nan or inf), not hexadecimal; `integer`: digits only (an optional sign),
- * within long long.
- */
-bool ParseNumber(const char* text, bool integer, double& value)
-{
-  if (!text || !*text || std::isspace(static_cast<unsigned char>(*text)) ||
-    std::strpbrk(text, "xX") != nullptr)
-  {
-    return false;
-  }
-  char* end = nullptr;
-  errno = 0;
-  if (integer)
-  {
-    const long long v = std::strtoll(text, &end, 10);
-    value = static_cast<double>(v);
-    return *end == 0 && errno != ERANGE;
-  }
-  value = std::strtod(text, &end);
-  return *end == 0 && std::isfinite(value);
-}
-
-/// The range of an option as the usage states it: "16..4096".
-std::string RangeText(double lo, double hi)
-{
-  std::ostringstream s;
-  s << lo << ".." << hi;
-  return s.str();
-}
-
 /// One output of the run: the option that named it and its path.
 struct OutputFile
 {
@@ -867,13 +598,26 @@ int CheckOutputs(const std::vector<OutputFile>& outputs, const std::vector<Outpu
   return 0;
 }
 
-/// The .vtp (XML, all arrays) or .vtk (legacy binary) output in memory.
-bool EncodeVTK(vtkPolyData* pd, bool xml, std::string& bytes, std::string& error)
+/// The .vtp (XML, all arrays, compressed as `compression` says) or .vtk (legacy binary) output in memory.
+bool EncodeVTK(vtkPolyData* pd, bool xml, itao::cli::Compression compression, std::string& bytes,
+  std::string& error)
 {
   if (xml)
   {
     vtkNew<vtkXMLPolyDataWriter> w;
     w->SetInputData(pd);
+    switch (compression)
+    {
+      case itao::cli::Compression::None:
+        w->SetCompressorTypeToNone();
+        break;
+      case itao::cli::Compression::LZ4:
+        w->SetCompressorTypeToLZ4();
+        break;
+      case itao::cli::Compression::ZLib:
+        w->SetCompressorTypeToZLib();
+        break;
+    }
     w->WriteToOutputStringOn();
     if (!w->Write() || w->GetErrorCode() != 0)
     {
@@ -970,7 +714,340 @@ int ResolveWeightsImportance(vtkInformationAmbientOcclusion* filter, const std::
   return 2;
 }
 
-int Run(int argc, char* argv[]);
+/// VTK's messages reach the user only through the MessageTraps.
+void SilenceVTK()
+{
+  vtkNew<SilentOutputWindow> silent;
+  vtkOutputWindow::SetInstance(silent);
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+}
+
+/**
+ * Before any work: the outputs' formats, --weights against --importance,
+ * outputs that would overwrite an input or each other or cannot be written.
+ * Returns 0, or the exit status after the message.
+ */
+int CheckFiles(const Settings& s, vtkInformationAmbientOcclusion* filter)
+{
+  const std::string outExt = Extension(s.Output);
+  if (outExt != ".vtp" && outExt != ".vtk" && outExt != ".ply")
+  {
+    return Fail("output must be .vtp, .vtk or .ply: " + s.Output);
+  }
+  const std::string picExt = Extension(s.Picture);
+  if (!s.Picture.empty() && picExt != ".png" && picExt != ".jpg" && picExt != ".jpeg")
+  {
+    return Fail("picture must be .png or .jpg: " + s.Picture);
+  }
+  if (int status = ResolveWeightsImportance(filter, s.WeightsFile, s.ImportanceGiven, s.CustomPoints))
+  {
+    return status;
+  }
+  std::vector<OutputFile> outputs = { { "-o", s.Output } };
+  if (!s.ViewpointsFile.empty())
+    outputs.push_back({ "--viewpoints", s.ViewpointsFile });
+  if (!s.Picture.empty())
+    outputs.push_back({ "--png", s.Picture });
+  std::vector<OutputFile> inputs = { { "input", s.Input } };
+  if (!s.WeightsFile.empty())
+    inputs.push_back({ "--weights", s.WeightsFile });
+  if (!s.Texture.empty())
+    inputs.push_back({ "--texture", s.Texture });
+  if (!s.Shading.ModelTexture.empty())
+    inputs.push_back({ "--model-texture", s.Shading.ModelTexture });
+  return CheckOutputs(outputs, inputs);
+}
+
+/// --texture: the user asked for colour, so a bad texture is an error before any work.
+int ApplyTexture(const Settings& s, vtkInformationAmbientOcclusion* filter)
+{
+  if (s.Texture.empty())
+  {
+    return 0;
+  }
+  itao::EnvironmentTexture check;
+  std::string why = itao::InputFileProblem(s.Texture);
+  if (!why.empty())
+  {
+    return Fail("cannot read the texture " + s.Texture + ": " + why);
+  }
+  if (!check.Load(s.Texture, static_cast<itao::TextureMapping>(s.TextureMapping), s.TextureUp, why))
+  {
+    return Fail(why);
+  }
+  filter->SetColorTextureFileName(s.Texture.c_str());
+  filter->SetTextureMapping(s.TextureMapping);
+  filter->SetTextureUpAxis(s.TextureUp);
+  return 0;
+}
+
+/**
+ * Reads the input (itaoInput.h: ITAO's own readers, or VTK's in a child
+ * process) into `mesh` and checks that it has a surface and the arrays the
+ * shading options name. Returns 0, or 1 after the message.
+ */
+int ReadMesh(const Settings& s, vtkInformationAmbientOcclusion* filter,
+  vtkSmartPointer<vtkDataSet>& mesh)
+{
+  if (const std::string why = itao::InputFileProblem(s.Input); !why.empty())
+  {
+    return Fail("cannot read " + s.Input + ": " + why);
+  }
+  struct stat st;
+  if (stat(s.Input.c_str(), &st) != 0 || st.st_size == 0)
+  {
+    return Fail(s.Input + " is empty");
+  }
+  std::string error;
+  mesh = itao::ReadInputFile(s.Input, Extension(s.Input), error);
+  if (!mesh)
+  {
+    return Fail(error.rfind("unknown input format", 0) == 0 ? error
+                                                            : "cannot read " + s.Input + ": " + error);
+  }
+  if (std::string why = NoSurfaceReason(mesh); !why.empty())
+  {
+    return Fail(s.Input + why);
+  }
+  return ApplyShadingOptions(s.Shading, mesh, filter, error) ? 0 : Fail(error);
+}
+
+/// Runs the filter on `mesh` (a progress bar on a terminal); its wall time in `seconds`.
+void RunFilter(const Settings& s, vtkInformationAmbientOcclusion* filter, vtkDataSet* mesh,
+  MessageTrap& trap, double& seconds)
+{
+  trap.Watch(filter);
+  trap.WatchWarnings(filter);
+  vtkNew<vtkCallbackCommand> bar;
+  const bool tty = !s.Quiet && isatty(STDERR_FILENO);
+  bar->SetCallback([](vtkObject*, unsigned long, void*, void* data) {
+    const double p = *static_cast<double*>(data);
+    const int width = 40, filled = static_cast<int>(p * width + 0.5);
+    std::fprintf(stderr, "\r[%.*s%*s] %3d%%", filled, "########################################",
+      width - filled, "", static_cast<int>(p * 100 + 0.5));
+    std::fflush(stderr);
+  });
+  const unsigned long observer = tty ? filter->AddObserver(vtkCommand::ProgressEvent, bar) : 0;
+  filter->SetInputData(mesh);
+  if (s.CustomPoints)
+  {
+    filter->SetViewpointImportanceData(s.CustomPoints);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  filter->Update();
+  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (tty)
+  {
+    filter->RemoveObserver(observer);
+    std::fprintf(stderr, "\r%*s\r", 48, "");
+  }
+}
+
+/**
+ * Whether the filter computed something: no error, polygons on the outer
+ * surface of a data set, a viewpoint that sees the mesh. Returns 0 (and
+ * prints the warnings unless quiet), or 1 after the message.
+ */
+int CheckResult(const Settings& s, vtkInformationAmbientOcclusion* filter, vtkDataSet* mesh,
+  const MessageTrap& trap)
+{
+  vtkPolyData* result = filter->GetOutput(0);
+  if (trap.First.empty() && !vtkPolyData::SafeDownCast(mesh) &&
+    result->GetNumberOfPolys() + result->GetNumberOfStrips() == 0)
+  {
+    return Fail("the outer surface of " + s.Input + " holds no polygons (a " +
+      mesh->GetClassName() + " of " + std::to_string(mesh->GetNumberOfCells()) +
+      " cells without faces)");
+  }
+  if (!trap.First.empty() || !result->GetCellData()->GetArray("PMI") ||
+    !result->GetFieldData()->GetArray("MutualInformation"))
+  {
+    std::string why = trap.First.empty() ? "the filter produced no result" : trap.First;
+    if (why.find("OSMesa") != std::string::npos)
+    {
+      why += "\n  install it with: apt-get install libosmesa6   (or use --backend embree)";
+    }
+    if (why.find("EGL backend") != std::string::npos)
+    {
+      why += "\n  install it with: apt-get install libegl1 libegl-mesa0   (or use --backend osmesa)";
+    }
+    return Fail(why);
+  }
+  if (NothingComputed(result, filter->GetOutput(1)))
+  {
+    std::string why;
+    for (const std::string& w : trap.Warnings)
+    {
+      why += (why.empty() ? "" : " ") + w;
+    }
+    return Fail("nothing computed for " + s.Input + ": " +
+      (why.empty() ? std::string("no viewpoint sees the mesh") : why));
+  }
+  for (const std::string& w : trap.Warnings)
+  {
+    if (!s.Quiet)
+      std::cerr << "itao: warning: " << w << "\n";
+  }
+  return 0;
+}
+
+/// One output file: its path and its bytes.
+using Encoded = std::pair<std::string, std::string>;
+
+/**
+ * --png in memory: the mesh (its valid polygons; with --png-cells or
+ * --png-wireframe as separate triangles) shaded by --png-array, else the
+ * shaded array, the colour AO or the point InformationAO, from `view`.
+ */
+bool EncodePicture(const Settings& s, vtkInformationAmbientOcclusion* filter, int view,
+  const double centre[3], const std::vector<double>& offsets, Encoded& file, std::string& error)
+{
+  vtkPolyData* result = filter->GetOutput(0);
+  vtkPointData* arrays = result->GetPointData();
+  const std::string shade = !s.PictureArray.empty() ? s.PictureArray
+    : arrays->GetArray("ShadedScalar")              ? "ShadedScalar"
+    : arrays->GetArray("ShadedTexture")             ? "ShadedTexture"
+    : arrays->GetArray("ColorAOFloat")              ? "ColorAOFloat"
+                                                    : "InformationAO";
+  // The filter skips cells with point ids out of range but passes them on.
+  vtkSmartPointer<vtkPolyData> pictured = itao::WithValidPolygonsOnly(result);
+  if (s.PictureCells || s.PictureWireframe)
+  {
+    if (s.PictureCells && !result->GetCellData()->GetArray(shade.c_str()))
+    {
+      error = "--png-cells: no cell array '" + shade + "'";
+      return false;
+    }
+    pictured = ExplodeTriangles(pictured, shade.c_str(), s.PictureWireframe);
+  }
+  else if (!arrays->GetArray(shade.c_str()))
+  {
+    error = "--png-array: no point array '" + shade + "'";
+    return false;
+  }
+  PictureStyle style;
+  style.ArrayName = shade.c_str();
+  style.ToonBands = s.ToonBands;
+  style.Wireframe = s.PictureWireframe;
+  style.Size = s.PictureSize;
+  style.Up = filter->GetViewUp();
+  std::vector<uint8_t> bytes;
+  if (!pictured->GetPointData()->GetArray(style.ArrayName) || view < 0 ||
+    static_cast<std::size_t>(view) >= offsets.size() / 3)
+  {
+    error = "picture " + s.Picture + ": no result to picture";
+    return false;
+  }
+  if (!RenderPicture(pictured, centre, &offsets[3 * view], filter->GetDistanceFactor(), style,
+        s.Picture, bytes, error))
+  {
+    error = "picture " + s.Picture + ": " + error;
+    return false;
+  }
+  file = { s.Picture, std::string(bytes.begin(), bytes.end()) };
+  return true;
+}
+
+/**
+ * Every output in memory (written later, all or none, by WriteOutputs):
+ * the mesh, the viewpoint sphere, the picture. `pictureView` is the
+ * picture's viewpoint. Returns 0, or 1 after the message.
+ */
+int EncodeOutputs(const Settings& s, vtkInformationAmbientOcclusion* filter,
+  std::vector<Encoded>& files, int& pictureView)
+{
+  vtkPolyData* result = filter->GetOutput(0);
+  vtkPolyData* views = filter->GetOutput(1);
+  double centre[3];
+  std::vector<double> offsets;
+  ViewpointOffsets(views, centre, offsets);
+  std::string error;
+  if (!PictureView(result, offsets, s.PictureView, s.PictureDirection, pictureView, error))
+  {
+    return Fail(error);
+  }
+  const std::string outExt = Extension(s.Output);
+  files.emplace_back(s.Output, std::string());
+  if (outExt == ".ply")
+  {
+    files.back().second = EncodePLY(result);
+  }
+  else if (!EncodeVTK(result, outExt == ".vtp", s.VTPCompression, files.back().second, error))
+  {
+    return Fail("cannot write " + s.Output + ": " + error);
+  }
+  if (!s.ViewpointsFile.empty())
+  {
+    files.emplace_back(s.ViewpointsFile, std::string());
+    if (!EncodeVTK(views, true, s.VTPCompression, files.back().second, error))
+    {
+      return Fail("cannot write " + s.ViewpointsFile + ": " + error);
+    }
+  }
+  if (!s.Picture.empty())
+  {
+    files.emplace_back();
+    if (!EncodePicture(s, filter, pictureView, centre, offsets, files.back(), error))
+    {
+      return Fail(error);
+    }
+  }
+  return 0;
+}
+
+/// The summary line (and the picture's viewpoint) on stdout.
+void PrintSummary(const Settings& s, vtkInformationAmbientOcclusion* filter, double seconds,
+  int pictureView)
+{
+  vtkPolyData* result = filter->GetOutput(0);
+  const double mi = result->GetFieldData()->GetArray("MutualInformation")->GetComponent(0, 0);
+  std::printf("itao: %lld cells, %lld views, %s, %.2f s, I(V,O) = %.6f bits\n",
+    static_cast<long long>(result->GetNumberOfCells()),
+    static_cast<long long>(filter->GetOutput(1)->GetNumberOfPoints()),
+    vtkInformationAmbientOcclusion::GetBackendName(filter->GetBackend()), seconds, mi);
+  if (!s.Picture.empty())
+  {
+    std::printf("itao: picture from viewpoint %d; best viewpoint (lowest VMI) %d\n", pictureView,
+      FieldInt(result, "BestViewpoint"));
+  }
+}
+
+int Run(int argc, char* argv[])
+{
+  SilenceVTK();
+  vtkNew<vtkInformationAmbientOcclusion> filter;
+  Settings s;
+  if (int status = itao::cli::ParseCommandLine(argc, argv, filter, s); status != itao::cli::Continue)
+  {
+    return status;
+  }
+  vtkSmartPointer<vtkDataSet> mesh;
+  if (int status = CheckFiles(s, filter))
+    return status;
+  if (int status = ApplyTexture(s, filter))
+    return status;
+  if (int status = ReadMesh(s, filter, mesh))
+    return status;
+  MessageTrap trap;
+  double seconds = 0.0;
+  RunFilter(s, filter, mesh, trap, seconds);
+  if (int status = CheckResult(s, filter, mesh, trap))
+    return status;
+  std::vector<Encoded> files;
+  int pictureView = -1;
+  if (int status = EncodeOutputs(s, filter, files, pictureView))
+    return status;
+  std::string error;
+  if (!WriteOutputs(files, error))
+  {
+    return Fail(error);
+  }
+  if (!s.Quiet)
+  {
+    PrintSummary(s, filter, seconds, pictureView);
+  }
+  return 0;
+}
 
 } // namespace
 
@@ -993,473 +1070,3 @@ int main(int argc, char* argv[])
     return 1;
   }
 }
-
-namespace
-{
-int Run(int argc, char* argv[])
-{
-  vtkNew<SilentOutputWindow> silent;
-  vtkOutputWindow::SetInstance(silent);
-  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-  std::string input, output, png, viewpointsFile;
-  int pngSize = 800;
-  std::string texture;
-  int textureMapping = 0, textureUp = 4, toonBands = 0;
-  bool quiet = false;
-  std::string pngViewName = "picture";
-  std::string pngArray;
-  bool pngCells = false, pngWireframe = false;
-  double pngDirection[3] = { 0, 0, 0 };
-  vtkNew<vtkInformationAmbientOcclusion> filter;
-  vtkSmartPointer<vtkPolyData> customPoints;
-  ShadingOptions shading;
-
-  auto need = [&](int& i) -> const char* {
-    if (i + 1 >= argc)
-    {
-      std::cerr << "itao: " << argv[i] << " needs a value\n" << Usage;
-      std::exit(2);
-    }
-    return argv[++i];
-  };
-  // A keyword value among `choices`, case-insensitive: its index; else the
-  // message "unknown <what> '<value>' (<choices>)" and exit status 2.
-  auto keyword = [&](int& i, const char* what, std::initializer_list<const char*> choices) {
-    const std::string m = Lower(need(i));
-    std::size_t k = 0;
-    for (const char* c : choices)
-    {
-      if (m == c)
-      {
-        return k;
-      }
-      ++k;
-    }
-    std::string list;
-    for (const char* c : choices)
-    {
-      list += (list.empty() ? "" : ", ") + std::string(c);
-    }
-    std::cerr << "itao: unknown " << what << " '" << m << "' (" << list << ")\n";
-    std::exit(2);
-  };
-  // A number for option argv[i] within [lo, hi]: anything else is refused with
-  // the option and its range, exit status 2 (never clamped).
-  auto numberIn = [&](int& i, bool isInteger, double lo, double hi) {
-    const char* name = argv[i];
-    const char* s = need(i);
-    double v = 0.0;
-    const bool parsed = ParseNumber(s, isInteger, v);
-    if (!parsed || v < lo || v > hi)
-    {
-      std::cerr << "itao: " << name << " needs " << (isInteger ? "an integer" : "a number")
-                << " in " << RangeText(lo, hi) << ", got '" << s << "'\n";
-      std::exit(2);
-    }
-    return v;
-  };
-  auto real = [&](int& i, double lo, double hi) { return numberIn(i, false, lo, hi); };
-  auto integer = [&](int& i, int lo, int hi) { return static_cast<int>(numberIn(i, true, lo, hi)); };
-  bool importanceGiven = false;
-  std::string weightsFile;
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    if (a == "-h" || a == "--help")
-    {
-      std::cout << Usage;
-      return 0;
-    }
-    else if (a == "-o" || a == "--output")
-      output = need(i);
-    else if (a == "--png")
-      png = need(i);
-    else if (a == "--viewpoints")
-      viewpointsFile = need(i);
-    else if (a == "--png-size")
-      pngSize = integer(i, 16, 4096);
-    else if (a == "--subdivision")
-      filter->SetViewpointSubdivision(integer(i, filter->GetViewpointSubdivisionMinValue(),
-        filter->GetViewpointSubdivisionMaxValue()));
-    else if (a == "--resolution")
-      filter->SetResolution(
-        integer(i, filter->GetResolutionMinValue(), filter->GetResolutionMaxValue()));
-    else if (a == "--distance")
-      filter->SetDistanceFactor(
-        real(i, filter->GetDistanceFactorMinValue(), filter->GetDistanceFactorMaxValue()));
-    else if (a == "--orthographic")
-      filter->SetProjectionToOrthographic();
-    else if (a == "--pixel-count")
-      filter->SetPixelWeighting(vtkInformationAmbientOcclusion::PIXEL_COUNT);
-    else if (a == "--area-estimator")
-    {
-      const int estimators[] = { vtkInformationAmbientOcclusion::ANALYTIC,
-        vtkInformationAmbientOcclusion::PIXELS };
-      filter->SetAreaEstimator(estimators[keyword(i, "area estimator", { "analytic", "pixels" })]);
-    }
-    else if (a == "--cull-back-faces")
-      filter->CullBackFacesOn();
-    else if (a == "--best-views")
-      filter->SetNumberOfBestViews(integer(i, filter->GetNumberOfBestViewsMinValue(),
-        filter->GetNumberOfBestViewsMaxValue()));
-    else if (a == "--importance-floor")
-      filter->SetImportanceFloor(
-        real(i, filter->GetImportanceFloorMinValue(), filter->GetImportanceFloorMaxValue()));
-    else if (a == "--selection-threshold")
-      filter->SetViewSelectionThreshold(real(i, filter->GetViewSelectionThresholdMinValue(),
-        filter->GetViewSelectionThresholdMaxValue()));
-    else if (a == "--saliency")
-      filter->ComputeSaliencyOn();
-    else if (a == "--png-view")
-    {
-      pngViewName = need(i);
-    }
-    else if (a == "--weights")
-    {
-      weightsFile = need(i);
-      if (const std::string why = itao::InputFileProblem(weightsFile); !why.empty())
-      {
-        std::cerr << "itao: cannot read the weights file " << weightsFile << ": " << why << "\n";
-        return 2;
-      }
-      if (!ReadWeights(weightsFile, filter, customPoints))
-      {
-        return 2;
-      }
-    }
-    else if (a == "--clip")
-      filter->SetNormalizationClip(
-        real(i, filter->GetNormalizationClipMinValue(), filter->GetNormalizationClipMaxValue()));
-    else if (a == "--entropic-index")
-      filter->SetEntropicIndex(
-        real(i, filter->GetEntropicIndexMinValue(), filter->GetEntropicIndexMaxValue()));
-    else if (a == "--threads")
-      filter->SetNumberOfThreads(
-        integer(i, filter->GetNumberOfThreadsMinValue(), filter->GetNumberOfThreadsMaxValue()));
-    else if (a == "--classic-ao")
-      filter->ComputeClassicAOOn();
-    else if (a == "--classic-ao-samples")
-      filter->SetClassicAOSamples(integer(i, filter->GetClassicAOSamplesMinValue(),
-        filter->GetClassicAOSamplesMaxValue()));
-    else if (a == "--classic-ao-max-distance")
-      filter->SetClassicAOMaxDistance(real(i, filter->GetClassicAOMaxDistanceMinValue(),
-        filter->GetClassicAOMaxDistanceMaxValue()));
-    else if (a == "--png-array")
-      pngArray = need(i);
-    else if (a == "--png-cells")
-      pngCells = true;
-    else if (a == "--png-wireframe")
-      pngWireframe = true;
-    else if (a == "--png-direction")
-    {
-      if (!ParseVector(a, need(i), pngDirection))
-      {
-        return 2;
-      }
-    }
-    else if (a == "--up")
-    {
-      double up[3];
-      if (!ParseVector(a, need(i), up) || (up[0] == 0 && up[1] == 0 && up[2] == 0))
-      {
-        std::cerr << "itao: --up needs a non-zero direction\n";
-        return 2;
-      }
-      filter->SetViewUp(up);
-    }
-    else if (a == "-q" || a == "--quiet")
-      quiet = true;
-    else if (a == "--texture")
-      texture = need(i);
-    else if (a == "--toon")
-      toonBands = integer(i, 1, 64);
-    else if (a == "--texture-mapping")
-      textureMapping = static_cast<int>(keyword(i, "texture mapping", { "equirectangular", "cubemap" }));
-    else if (a == "--texture-up")
-    {
-      const std::string m = Lower(need(i));
-      const char* const axes[6] = { "+x", "-x", "+y", "-y", "+z", "-z" };
-      textureUp = -1;
-      for (int k = 0; k < 6; ++k)
-        if (m == axes[k] || (m.size() == 1 && m[0] == axes[k][1] && k % 2 == 0))
-          textureUp = k;
-      if (textureUp < 0)
-      {
-        std::cerr << "itao: unknown texture up axis '" << m << "' (+x -x +y -y +z -z)\n";
-        return 2;
-      }
-    }
-    else if (a == "--backend")
-    {
-      const int backends[] = { vtkInformationAmbientOcclusion::OSMESA,
-        vtkInformationAmbientOcclusion::EMBREE, vtkInformationAmbientOcclusion::CROSS_CHECK,
-        vtkInformationAmbientOcclusion::EGL };
-      filter->SetBackend(
-        backends[keyword(i, "backend", { "osmesa", "embree", "crosscheck", "egl" })]);
-    }
-    else if (a == "--importance")
-    {
-      const int modes[] = { vtkInformationAmbientOcclusion::PROJECTED_AREA,
-        vtkInformationAmbientOcclusion::UNIFORM, vtkInformationAmbientOcclusion::BEST_VIEWS,
-        vtkInformationAmbientOcclusion::SALIENT_VIEWS, vtkInformationAmbientOcclusion::CUSTOM };
-      filter->SetImportanceMode(modes[keyword(i, "importance",
-        { "projected-area", "uniform", "best-views", "salient-views", "custom" })]);
-      importanceGiven = true;
-    }
-    else if (const int shadingOption = ParseShadingOption(i, argc, argv, shading))
-    {
-      if (shadingOption < 0)
-      {
-        return 2;
-      }
-    }
-    else if (!a.empty() && a[0] == '-')
-    {
-      std::cerr << "itao: unknown option " << a << "\n" << Usage;
-      return 2;
-    }
-    else if (input.empty())
-      input = a;
-    else
-    {
-      std::cerr << "itao: more than one input (" << input << ", " << a << ")\n";
-      return 2;
-    }
-  }
-  if (input.empty() || output.empty())
-  {
-    std::cerr << Usage;
-    return 2;
-  }
-  const std::string outExt = Extension(output);
-  if (outExt != ".vtp" && outExt != ".vtk" && outExt != ".ply")
-  {
-    return Fail("output must be .vtp, .vtk or .ply: " + output);
-  }
-  if (!png.empty() && Extension(png) != ".png" && Extension(png) != ".jpg" &&
-    Extension(png) != ".jpeg")
-  {
-    return Fail("picture must be .png or .jpg: " + png);
-  }
-  if (int status = ResolveWeightsImportance(filter, weightsFile, importanceGiven, customPoints))
-  {
-    return status;
-  }
-  {
-    std::vector<OutputFile> outputs = { { "-o", output } };
-    if (!viewpointsFile.empty())
-      outputs.push_back({ "--viewpoints", viewpointsFile });
-    if (!png.empty())
-      outputs.push_back({ "--png", png });
-    std::vector<OutputFile> inputs = { { "input", input } };
-    if (!weightsFile.empty())
-      inputs.push_back({ "--weights", weightsFile });
-    if (!texture.empty())
-      inputs.push_back({ "--texture", texture });
-    if (!shading.ModelTexture.empty())
-      inputs.push_back({ "--model-texture", shading.ModelTexture });
-    if (int status = CheckOutputs(outputs, inputs))
-    {
-      return status;
-    }
-  }
-
-  if (!texture.empty())
-  {
-    // The user asked for colour: a bad texture is an error before any work.
-    itao::EnvironmentTexture check;
-    std::string why = itao::InputFileProblem(texture);
-    if (!why.empty())
-    {
-      return Fail("cannot read the texture " + texture + ": " + why);
-    }
-    if (!check.Load(texture, static_cast<itao::TextureMapping>(textureMapping), textureUp, why))
-    {
-      return Fail(why);
-    }
-    filter->SetColorTextureFileName(texture.c_str());
-    filter->SetTextureMapping(textureMapping);
-    filter->SetTextureUpAxis(textureUp);
-  }
-
-  if (const std::string why = itao::InputFileProblem(input); !why.empty())
-  {
-    return Fail("cannot read " + input + ": " + why);
-  }
-  struct stat st;
-  if (stat(input.c_str(), &st) != 0 || st.st_size == 0)
-  {
-    return Fail(input + " is empty");
-  }
-
-  // Read (see itaoInput.h: ITAO's own readers, or VTK's in a child process).
-  const std::string inExt = Extension(input);
-  std::string readError;
-  vtkSmartPointer<vtkDataSet> inputData = itao::ReadInputFile(input, inExt, readError);
-  vtkDataSet* mesh = inputData;
-  if (!mesh)
-  {
-    return Fail(readError.rfind("unknown input format", 0) == 0
-        ? readError
-        : "cannot read " + input + ": " + readError);
-  }
-  if (std::string why = NoSurfaceReason(mesh); !why.empty())
-  {
-    return Fail(input + why);
-  }
-
-  {
-    std::string why;
-    if (!ApplyShadingOptions(shading, mesh, filter, why))
-    {
-      return Fail(why);
-    }
-  }
-
-  // Compute.
-  MessageTrap filterErrors;
-  filterErrors.Watch(filter);
-  filterErrors.WatchWarnings(filter);
-  vtkNew<vtkCallbackCommand> bar;
-  const bool tty = !quiet && isatty(STDERR_FILENO);
-  bar->SetCallback([](vtkObject*, unsigned long, void*, void* data) {
-    const double p = *static_cast<double*>(data);
-    const int width = 40, filled = static_cast<int>(p * width + 0.5);
-    std::fprintf(stderr, "\r[%.*s%*s] %3d%%", filled, "########################################",
-      width - filled, "", static_cast<int>(p * 100 + 0.5));
-    std::fflush(stderr);
-  });
-  if (tty)
-  {
-    filter->AddObserver(vtkCommand::ProgressEvent, bar);
-  }
-  filter->SetInputData(mesh);
-  if (customPoints)
-  {
-    filter->SetViewpointImportanceData(customPoints);
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  filter->Update();
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (tty)
-  {
-    std::fprintf(stderr, "\r%*s\r", 48, "");
-  }
-  vtkPolyData* result = filter->GetOutput(0);
-  if (filterErrors.First.empty() && !vtkPolyData::SafeDownCast(mesh) &&
-    result->GetNumberOfPolys() + result->GetNumberOfStrips() == 0)
-  {
-    return Fail("the outer surface of " + input + " holds no polygons (a " +
-      mesh->GetClassName() + " of " + std::to_string(mesh->GetNumberOfCells()) +
-      " cells without faces)");
-  }
-  if (!filterErrors.First.empty() || !result->GetCellData()->GetArray("PMI") ||
-    !result->GetFieldData()->GetArray("MutualInformation"))
-  {
-    std::string why = filterErrors.First.empty() ? "the filter produced no result" : filterErrors.First;
-    if (why.find("OSMesa") != std::string::npos)
-    {
-      why += "\n  install it with: apt-get install libosmesa6   (or use --backend embree)";
-    }
-    if (why.find("EGL backend") != std::string::npos)
-    {
-      why += "\n  install it with: apt-get install libegl1 libegl-mesa0   (or use --backend osmesa)";
-    }
-    return Fail(why);
-  }
-
-  if (NothingComputed(result, filter->GetOutput(1)))
-  {
-    std::string why;
-    for (const std::string& w : filterErrors.Warnings)
-    {
-      why += (why.empty() ? "" : " ") + w;
-    }
-    return Fail("nothing computed for " + input + ": " +
-      (why.empty() ? std::string("no viewpoint sees the mesh") : why));
-  }
-  if (!quiet)
-  {
-    for (const std::string& w : filterErrors.Warnings)
-    {
-      std::cerr << "itao: warning: " << w << "\n";
-    }
-  }
-
-  // Every output in memory first, then all written or none (WriteOutputs).
-  std::string error;
-  int pictureView = -1;
-  if (!PictureView(result, filter->GetOutput(1), pngViewName, pngDirection, pictureView, error))
-  {
-    return Fail(error);
-  }
-  std::vector<std::pair<std::string, std::string>> files(1);
-  files[0].first = output;
-  if (outExt == ".ply")
-  {
-    files[0].second = EncodePLY(result);
-  }
-  else if (!EncodeVTK(result, outExt == ".vtp", files[0].second, error))
-  {
-    return Fail("cannot write " + output + ": " + error);
-  }
-  if (!viewpointsFile.empty())
-  {
-    files.emplace_back(viewpointsFile, std::string());
-    if (!EncodeVTK(filter->GetOutput(1), true, files.back().second, error))
-    {
-      return Fail("cannot write " + viewpointsFile + ": " + error);
-    }
-  }
-  if (!png.empty())
-  {
-    const bool colour = result->GetPointData()->GetArray("ColorAOFloat") != nullptr;
-    vtkPointData* arrays = result->GetPointData();
-    const std::string shade = !pngArray.empty() ? pngArray
-      : arrays->GetArray("ShadedScalar")        ? "ShadedScalar"
-      : arrays->GetArray("ShadedTexture")       ? "ShadedTexture"
-      : colour                                  ? "ColorAOFloat"
-                                                : "InformationAO";
-    // The filter skips cells with point ids out of range but passes them on.
-    vtkSmartPointer<vtkPolyData> pictured = itao::WithValidPolygonsOnly(result);
-    if (pngCells || pngWireframe)
-    {
-      if (pngCells && !result->GetCellData()->GetArray(shade.c_str()))
-      {
-        return Fail("--png-cells: no cell array '" + shade + "'");
-      }
-      pictured = ExplodeTriangles(pictured, shade.c_str(), pngWireframe);
-    }
-    else if (!result->GetPointData()->GetArray(shade.c_str()))
-    {
-      return Fail("--png-array: no point array '" + shade + "'");
-    }
-    std::vector<uint8_t> bytes;
-    if (!RenderAOPicture(pictured, filter->GetOutput(1), pictureView, filter->GetDistanceFactor(),
-          filter->GetViewUp(), pngSize, png, bytes, error, shade.c_str(), toonBands, pngWireframe))
-    {
-      return Fail("picture " + png + ": " + error);
-    }
-    files.emplace_back(png, std::string(bytes.begin(), bytes.end()));
-  }
-  if (!WriteOutputs(files, error))
-  {
-    return Fail(error);
-  }
-  if (!quiet)
-  {
-    const double mi = result->GetFieldData()->GetArray("MutualInformation")->GetComponent(0, 0);
-    std::printf("itao: %lld cells, %lld views, %s, %.2f s, I(V,O) = %.6f bits\n",
-      static_cast<long long>(result->GetNumberOfCells()),
-      static_cast<long long>(filter->GetOutput(1)->GetNumberOfPoints()),
-      vtkInformationAmbientOcclusion::GetBackendName(filter->GetBackend()), seconds, mi);
-    if (!png.empty())
-    {
-      std::printf("itao: picture from viewpoint %d; best viewpoint (lowest VMI) %d\n", pictureView,
-        FieldInt(result, "BestViewpoint"));
-    }
-  }
-  return 0;
-}
-} // namespace

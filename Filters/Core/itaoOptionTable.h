@@ -134,7 +134,7 @@ inline constexpr OptionChoice ShadeColorMapChoices[] = { { "CoolToWarm", "cool-t
 // ---- The viewpoints and the cameras ----
 inline constexpr OptionSpec ViewpointSubdivision = MakeNumber("ViewpointSubdivision",
   "--subdivision", "S", OptionType::Integer, 3, 0, 5,
-  "viewpoint icosphere level (3: 642 viewpoints)");
+  "viewpoint icosphere level; 3: 642 viewpoints");
 inline constexpr OptionSpec DistanceFactor = MakeNumber("DistanceFactor", "--distance", "D",
   OptionType::Real, 3.0, 1.001, 1000.0, "camera distance in bounding-sphere radii");
 inline constexpr OptionSpec Projection = MakeChoice("Projection", nullptr, nullptr, 0,
@@ -145,15 +145,15 @@ inline constexpr OptionSpec PixelWeighting = MakeChoice("PixelWeighting", nullpt
   PixelWeightingChoices, "what a pixel counts: its solid angle or 1");
 inline constexpr OptionSpec AreaEstimator = MakeChoice("AreaEstimator", "--area-estimator", "E", 1,
   AreaEstimatorChoices,
-  "analytic: projected area of each triangle x the visibility of its sample points; "
-  "pixels: count the pixels");
+  "how an id image becomes visible areas (analytic: projected area of each triangle x the "
+  "visibility of its sample points; pixels: count the pixels)");
 inline constexpr OptionSpec CullBackFaces =
   MakeBoolean("CullBackFaces", "--cull-back-faces", false, "back faces are invisible");
 // ---- Rendering ----
 inline constexpr OptionSpec Backend = MakeChoice("Backend", "--backend", "B", 0, BackendChoices,
   "visibility backend (egl: GPU via EGL)");
 inline constexpr OptionSpec NumberOfThreads = MakeNumber("NumberOfThreads", "--threads", "N",
-  OptionType::Integer, 0, 0, 1024, "threads for the Embree backend (0: all)");
+  OptionType::Integer, 0, 0, 1024, "threads for the Embree backend; 0: all");
 inline constexpr OptionSpec VisibilityCacheSize = MakeNumber("VisibilityCacheSize", nullptr,
   nullptr, OptionType::Integer, 512, 0, 65536, "pass-2 histogram cache budget in MiB");
 inline constexpr OptionSpec Preview = MakeBoolean(
@@ -170,8 +170,8 @@ inline constexpr OptionSpec ImportanceFloor = MakeNumber("ImportanceFloor", "--i
   "F", OptionType::Real, 0.01, 0.0, 1.0, "share of p(V) held by the views not selected");
 inline constexpr OptionSpec ViewSelectionThreshold = MakeNumber("ViewSelectionThreshold",
   "--selection-threshold", "R", OptionType::Real, 0.0, 0.0, 1.0,
-  "stop the best-view selection once I(merged view, O) <= R I(V,O) (0: always --best-views "
-  "views)");
+  "stop the best-view selection once I(merged view, O) <= R I(V,O); 0: always --best-views "
+  "views");
 inline constexpr OptionSpec ComputeSaliency = MakeBoolean("ComputeSaliency", "--saliency", false,
   "also output the polygonal saliency (cell and point 'Saliency')");
 inline constexpr OptionSpec CustomViewpointPositionsAbsolute =
@@ -180,10 +180,10 @@ inline constexpr OptionSpec CustomViewpointPositionsAbsolute =
 // ---- Normalisation ----
 inline constexpr OptionSpec NormalizationClip = MakeNumber("NormalizationClip", "--clip", "P",
   OptionType::Real, 1.0, 0.0, 49.0,
-  "percent of the surface area clipped at each end of the PMI before normalising (0: the "
-  "paper's min-max)");
+  "percent of the surface area clipped at each end of the PMI before normalising; 0: the "
+  "paper's min-max");
 inline constexpr OptionSpec EntropicIndex = MakeNumber("EntropicIndex", "--entropic-index", "Q",
-  OptionType::Real, 1.0, 0.1, 3.0, "Tsallis index (1: Shannon)");
+  OptionType::Real, 1.0, 0.1, 3.0, "Tsallis index; 1: Shannon");
 // ---- Colour AO ----
 inline constexpr OptionSpec TextureMapping = MakeChoice("TextureMapping", "--texture-mapping",
   "M", 0, TextureMappingChoices,
@@ -197,7 +197,7 @@ inline constexpr OptionSpec ClassicAOSamples = MakeNumber("ClassicAOSamples",
   "--classic-ao-samples", "N", OptionType::Integer, 256, 1, 65536, "rays per cell for --classic-ao");
 inline constexpr OptionSpec ClassicAOMaxDistance = MakeNumber("ClassicAOMaxDistance",
   "--classic-ao-max-distance", "D", OptionType::Real, 0.0, 0.0, 1e30,
-  "rays longer than D (input units) are unoccluded (0: infinite)");
+  "rays longer than D (input units) are unoccluded; 0: infinite");
 // ---- Shading ----
 inline constexpr OptionSpec ShadeColorMap = MakeChoice("ShadeColorMap", "--colormap", "NAME", 0,
   ShadeColorMapChoices, "the colour map of --shade");
