@@ -27,7 +27,8 @@ function(itao_paraview_test name interpreter script)
     ENVIRONMENT "${common_env}" LABELS "paraview;fast" TIMEOUT 300)
 endfunction()
 
-itao_paraview_test(TestPluginProxy ${ITAO_PVPYTHON} TestPluginProxy.py)
+itao_paraview_test(TestPluginProxy ${ITAO_PVPYTHON} TestPluginProxy.py
+  --itao "$<TARGET_FILE:itao>")
 itao_paraview_test(TestPluginNaN ${ITAO_PVPYTHON} TestPluginNaN.py)
 itao_paraview_test(TestPluginAnyDataSet ${ITAO_PVPYTHON} TestPluginAnyDataSet.py)
 # The documentation's pvpython property names are on the proxy; the files it cites exist.

@@ -7,15 +7,33 @@
   states the default; the expert ones are advanced; every property is in a
   property group;
 * both output ports are declared, and the representation hints ask for a
-  surface (port 0) and points (port 1), and no view for port 1 on Apply.
+  surface (port 0) and points (port 1), and no view for port 1 on Apply;
+* the option table (Filters/Core/itaoOptionTable.h), as `itao --list-options`
+  prints it, agrees with the XML (defaults, range domains, enumeration
+  entries), with the class (Get<Name>MinValue/MaxValue, defaults) and with
+  itao's parser (a value past a range is refused with that range, an unknown
+  choice with every keyword).
 """
+import os
 import re
+import subprocess
+import sys
 
 from paraview import servermanager as sm
 from paraview.simple import *  # noqa: F401,F403
 
 import itao_pvtest as t
 
+
+def take_itao_argument():
+    """--itao PATH (the itao program) out of sys.argv, before itao_pvtest reads it."""
+    i = sys.argv.index("--itao")
+    path = sys.argv[i + 1]
+    del sys.argv[i:i + 2]
+    return path
+
+
+itao = take_itao_argument()
 args = t.parse_args()
 t.load_plugin(args.plugin, globals())
 
@@ -214,4 +232,106 @@ for name in names:
     t.check(name in grouped, "%s is in no property group" % name)
     print("ok %-22s %-26s default %-8r class %-12s %s" % (
         name, cls, default, members[name], "advanced" if advanced else ""))
-print("TestPluginProxy: %d properties checked" % len(names))
+
+
+def option_table():
+    """{name: spec} from `itao --list-options` (one tab-separated line per option)."""
+    out = subprocess.run([itao, "--list-options"], check=True, stdout=subprocess.PIPE,
+                         universal_newlines=True).stdout
+    specs = {}
+    for line in out.splitlines():
+        f = line.split("\t")
+        t.check(len(f) == 9 and f[0] == "option", "--list-options line %r" % line)
+        choices = [] if f[7] == "-" else [c.split("=", 1) for c in f[7].split(",")]
+        specs[f[1]] = dict(flag=None if f[2] == "-" else f[2], type=f[3], default=float(f[4]),
+                           min=float(f[5]), max=float(f[6]), choices=choices,
+                           filter=f[8] == "filter")
+    return specs
+
+
+specs = option_table()
+# The class's defaults as its PrintSelf shows them (a proxy whose properties were never pushed).
+class_defaults = printed_members(pxm.NewProxy("filters", "InformationAmbientOcclusion"))
+clamp_probe = pxm.NewProxy("filters", "InformationAmbientOcclusion")
+# Every scalar property is in the table; the others are vectors, lists, files and the array.
+not_in_table = {"ViewUp", "ViewpointWeights", "ColorTextureFileName", "ModelTextureFileName",
+                "ShadeArray", "ShadeRange"}
+table_names = {n for n, spec in specs.items() if spec["filter"]}
+t.check(table_names == set(names) - not_in_table,
+        "option table %r, XML properties %r" % (sorted(table_names), sorted(set(names) - not_in_table)))
+
+
+def printed_number(text, spec):
+    """A value as PrintSelf prints it ("512 MiB", "On", "Orthographic", "0 (infinite)") as a number."""
+    word = (text.split() or [""])[0]
+    if spec["type"] == "boolean":
+        return {"On": 1.0, "Off": 0.0}.get(word)
+    names = [c[0] for c in spec["choices"]]
+    return float(names.index(word)) if word in names else float(word)
+
+
+def check_option_against_xml(name, spec):
+    prop = proxy.GetProperty(name)
+    t.check(float(prop.GetElement(0)) == spec["default"],
+            "%s: XML default %r, table %r" % (name, prop.GetElement(0), spec["default"]))
+    if spec["type"] == "boolean":
+        t.check(prop.FindDomain("vtkSMBooleanDomain") is not None, "%s: no boolean domain" % name)
+    elif spec["type"] == "choice":
+        domain = prop.FindDomain("vtkSMEnumerationDomain")
+        t.check(domain is not None, "%s: no enumeration domain" % name)
+        entries = [(domain.GetEntryValue(k), domain.GetEntryText(k)) for k in range(domain.GetNumberOfEntries())]
+        t.check(entries == [(k, c[0]) for k, c in enumerate(spec["choices"])],
+                "%s: XML entries %r, table %r" % (name, entries, spec["choices"]))
+    else:
+        domain = prop.FindDomain("vtkSMIntRangeDomain" if spec["type"] == "integer" else "vtkSMDoubleRangeDomain")
+        t.check(domain is not None, "%s: no %s range domain" % (name, spec["type"]))
+        t.check((domain.GetMinimum(0), domain.GetMaximum(0)) == (spec["min"], spec["max"]),
+                "%s: XML range %g..%g, table %g..%g" % (name, domain.GetMinimum(0), domain.GetMaximum(0),
+                                                      spec["min"], spec["max"]))
+
+
+def check_option_against_class(name, spec):
+    got = printed_number(class_defaults[name], spec)
+    t.check(got == spec["default"], "%s: class default %r, table %r" % (name, class_defaults[name], spec["default"]))
+    if spec["type"] == "boolean":
+        return
+    # The class clamps to the table's range: values past it, pushed, read back as its ends.
+    for beyond, bound in ((spec["min"] - 1, spec["min"]), (spec["max"] + 1, spec["max"])):
+        clamp_probe.GetProperty(name).SetElement(0, beyond if spec["type"] == "real" else int(beyond))
+        clamp_probe.UpdateVTKObjects()
+        kept = printed_number(printed_members(clamp_probe)[name], spec)
+        t.check(kept == bound, "%s: the class clamps %g to %r, the table says %g" % (name, beyond, kept, bound))
+
+
+def run_itao(option, value):
+    cup = os.path.join(args.data, "cup.obj")
+    out = os.path.join(args.output, "option-table.vtp")
+    p = subprocess.run([itao, cup, "-o", out, option, value], stdout=subprocess.PIPE,
+                       stderr=subprocess.PIPE, universal_newlines=True)
+    t.check(not os.path.exists(out), "%s %s wrote an output" % (option, value))
+    return p.returncode, p.stderr
+
+
+def check_option_against_cli(name, spec):
+    if spec["type"] in ("integer", "real"):
+        beyond = spec["max"] * 10 if spec["max"] > 1e6 else spec["max"] + 1
+        rc, err = run_itao(spec["flag"], "%.17g" % beyond)
+        expected = "%s needs %s in %g..%g" % (spec["flag"], "an integer" if spec["type"] == "integer"
+                                              else "a number", spec["min"], spec["max"])
+        t.check(rc == 2 and expected in err, "%s %g: exit %d, %r (expected %r)"
+                % (spec["flag"], beyond, rc, err, expected))
+    elif spec["type"] == "choice":
+        rc, err = run_itao(spec["flag"], "no-such-choice")
+        t.check(rc == 2 and all(c[1] in err for c in spec["choices"]),
+                "%s: exit %d, %r does not list %r" % (spec["flag"], rc, err, spec["choices"]))
+
+
+os.makedirs(args.output, exist_ok=True)
+for name, spec in sorted(specs.items()):
+    if spec["filter"]:
+        check_option_against_xml(name, spec)
+        check_option_against_class(name, spec)
+    if spec["flag"] and spec["type"] != "boolean":
+        check_option_against_cli(name, spec)
+    print("ok option %-32s %-8s default %-6g %s" % (name, spec["type"], spec["default"], spec["flag"] or ""))
+print("TestPluginProxy: %d properties checked, %d options of the table" % (len(names), len(specs)))
