@@ -374,6 +374,54 @@ TEST_F(CLIOutputs, EveryFormatReadsBack)
   EXPECT_EQ(ReadVTP(P("views.vtp"))->GetNumberOfPoints(), 42);
 }
 
+// --compression: the .vtp outputs (mesh and viewpoints) say in their header
+// which compressor wrote them (LZ4 by default), read back as the same arrays
+// bit for bit whatever the compressor, and an unknown name is exit 2 with the
+// names, nothing written.
+TEST_F(CLIOutputs, CompressionOfTheVTPOutputs)
+{
+  const std::vector<std::pair<std::string, std::string>> cases = { { "", "vtkLZ4DataCompressor" },
+    { " --compression lz4", "vtkLZ4DataCompressor" },
+    { " --compression ZLIB", "vtkZLibDataCompressor" }, { " --compression none", "" } };
+  std::vector<double> first, firstViews;
+  for (const auto& c : cases)
+  {
+    std::string err;
+    ASSERT_EQ(Itao(Cup + " -o " + P("out.vtp") + " --viewpoints " + P("views.vtp") + Fast + c.first,
+                err),
+      0)
+      << c.first << ": " << err;
+    for (const std::string& f : { P("out.vtp"), P("views.vtp") })
+    {
+      const std::string head = Slurp(f).substr(0, 300);
+      if (c.second.empty())
+        EXPECT_EQ(head.find("compressor="), std::string::npos) << c.first << ": " << head;
+      else
+        EXPECT_NE(head.find("compressor=\"" + c.second + "\""), std::string::npos)
+          << c.first << ": " << head;
+    }
+    const auto pmi = itaotest::CellArray(ReadVTP(P("out.vtp")), "PMI");
+    const auto vmi = itaotest::PointArray(ReadVTP(P("views.vtp")), "VMI");
+    ASSERT_EQ(pmi.size(), 6144u) << c.first;
+    ASSERT_EQ(vmi.size(), 42u) << c.first;
+    if (first.empty())
+    {
+      first = pmi;
+      firstViews = vmi;
+    }
+    EXPECT_EQ(std::memcmp(pmi.data(), first.data(), pmi.size() * sizeof(double)), 0) << c.first;
+    EXPECT_EQ(std::memcmp(vmi.data(), firstViews.data(), vmi.size() * sizeof(double)), 0)
+      << c.first;
+  }
+  std::remove(P("out.vtp").c_str());
+  std::remove(P("views.vtp").c_str());
+  std::string err;
+  EXPECT_EQ(Itao(Cup + " -o " + P("out.vtp") + Fast + " --compression lzma", err), 2);
+  EXPECT_NE(err.find("itao: unknown compression 'lzma' (lz4, none, zlib)"), std::string::npos)
+    << err;
+  EXPECT_TRUE(Entries(this->Dir).empty());
+}
+
 // A polygon of 300 vertices (a regular 300-gon) is no longer dropped from the
 // PLY output: it is written as its 298 triangles (VTK's PLY reader keeps a
 // face's count in a uchar), which cover its area exactly.
