@@ -122,8 +122,8 @@ bool EngineRun::SetUp()
     this->Error = "no visibility backend";
     return false;
   }
-  const int level = std::max(0, std::min(this->Opt.ViewpointSubdivision, 5));
-  this->Resolution = std::max(16, std::min(this->Opt.Resolution, 4096));
+  const int level = options::ViewpointSubdivision.Clamp(this->Opt.ViewpointSubdivision);
+  this->Resolution = options::Resolution.Clamp(this->Opt.Resolution);
   this->Pixels = static_cast<std::size_t>(this->Resolution) * this->Resolution;
   std::vector<double> dirs;
   MakeIcosphere(level, dirs, this->SphereTriangles);
