@@ -17,6 +17,7 @@ add_library(ITAOCore STATIC
   itaoOSMesaBackend.cxx
   itaoEGLBackend.cxx
   itaoEmbreeBackend.cxx
+  itaoEmbreeScene.cxx
   itaoTexture.cxx
   itaoColorAO.cxx
   itaoClassicAO.cxx

@@ -1,11 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "itaoClassicAO.h"
+#include "itaoEmbreeScene.h"
 #include "itaoEmbreeUtilities.h"
 
 #include <embree3/rtcore.h>
-
-#include <pmmintrin.h>
-#include <xmmintrin.h>
 
 #include <algorithm>
 #include <atomic>
@@ -54,18 +52,6 @@ void Basis(const double n[3], double t[3], double b[3])
   b[2] = -n[1];
 }
 
-/// Flush-to-zero and denormals-are-zero for the calling thread (Embree's advice).
-struct ScopedDenormalsOff
-{
-  unsigned int Saved = _mm_getcsr();
-  ScopedDenormalsOff()
-  {
-    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
-  }
-  ~ScopedDenormalsOff() { _mm_setcsr(this->Saved); }
-};
-
 struct CellFrame
 {
   double Centroid[3] = { 0, 0, 0 };
@@ -73,53 +59,19 @@ struct CellFrame
   bool Valid = false;
 };
 
-
-} // namespace
-
-void ClassicAODirections(int samples, double r1, double r2, std::vector<double>& dirs)
+/// Checks the scene and that `triangleCell` maps each triangle to a cell.
+bool ValidateInput(const Scene& scene, const std::vector<uint32_t>& triangleCell,
+  std::size_t numberOfCells, std::string& error)
 {
-  const int n = std::max(1, samples);
-  dirs.resize(3 * static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i)
-  {
-    double u1 = (i + 0.5) / n + r1;
-    double u2 = RadicalInverse2(static_cast<uint32_t>(i)) + r2;
-    u1 -= std::floor(u1);
-    u2 -= std::floor(u2);
-    // Malley: uniform on the unit disc, lifted to the hemisphere.
-    const double r = std::sqrt(u1);
-    const double phi = 2.0 * Pi * u2;
-    dirs[3 * i] = r * std::cos(phi);
-    dirs[3 * i + 1] = r * std::sin(phi);
-    dirs[3 * i + 2] = std::sqrt(std::max(0.0, 1.0 - u1));
-  }
-}
-
-bool ComputeClassicAO(const Scene& scene, const std::vector<uint32_t>& triangleCell,
-  std::size_t numberOfCells, const ClassicAOOptions& options, std::vector<double>& ao,
-  std::string& error, const std::function<bool(double)>& progress)
-{
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  ao.assign(numberOfCells, nan);
-  const std::size_t nt = scene.GetNumberOfTriangles();
-  const std::size_t np = scene.GetNumberOfPoints();
-  if (triangleCell.size() != nt || scene.Points.size() % 3 || scene.Triangles.size() % 3)
+  if (triangleCell.size() != scene.GetNumberOfTriangles() || scene.Points.size() % 3 ||
+    scene.Triangles.size() % 3)
   {
     error = "ClassicAO: the triangle-to-cell map does not match the scene";
     return false;
   }
-  if (nt >= std::numeric_limits<uint32_t>::max() || np >= std::numeric_limits<uint32_t>::max())
+  if (!ValidateScene(scene, "ClassicAO: ", error))
   {
-    error = "ClassicAO: the scene has too many triangles or points";
     return false;
-  }
-  for (uint32_t index : scene.Triangles)
-  {
-    if (index >= np)
-    {
-      error = "ClassicAO: triangle point index out of range";
-      return false;
-    }
   }
   for (uint32_t c : triangleCell)
   {
@@ -129,19 +81,17 @@ bool ComputeClassicAO(const Scene& scene, const std::vector<uint32_t>& triangleC
       return false;
     }
   }
-  if (nt == 0 || numberOfCells == 0)
-  {
-    return true;
-  }
+  return true;
+}
 
-  // Per cell: area-weighted centroid and normal of its triangles.
-  std::vector<CellFrame> frames(numberOfCells);
-  std::vector<double> area(numberOfCells, 0.0);
+/// Half the diagonal of the box of the triangles' corners. Only those: a
+/// point that no triangle uses may be non-finite or huge (the filter skips its
+/// cells), and an infinite radius would put every ray's origin at infinity
+/// (Embree asserts on it).
+double TriangleBoxRadius(const Scene& scene)
+{
   double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
-  // The box of the triangles' corners only: a point that no triangle uses may
-  // be non-finite or huge (the filter skips its cells), and an infinite
-  // radius would put every ray's origin at infinity (Embree asserts on it).
-  for (std::size_t i = 0; i < 3 * nt; ++i)
+  for (std::size_t i = 0; i < scene.Triangles.size(); ++i)
   {
     const std::size_t p = scene.Triangles[i];
     for (int k = 0; k < 3; ++k)
@@ -150,10 +100,19 @@ bool ComputeClassicAO(const Scene& scene, const std::vector<uint32_t>& triangleC
       hi[k] = std::max(hi[k], double(scene.Points[3 * p + k]));
     }
   }
-  const double radius = 0.5 *
+  return 0.5 *
     std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
       (hi[2] - lo[2]) * (hi[2] - lo[2]));
-  for (std::size_t t = 0; t < nt; ++t)
+}
+
+/// Per cell: the area-weighted centroid and the unit normal of its
+/// triangles; not Valid where the cell has no area or no normal.
+std::vector<CellFrame> CellFrames(
+  const Scene& scene, const std::vector<uint32_t>& triangleCell, std::size_t numberOfCells)
+{
+  std::vector<CellFrame> frames(numberOfCells);
+  std::vector<double> area(numberOfCells, 0.0);
+  for (std::size_t t = 0; t < scene.GetNumberOfTriangles(); ++t)
   {
     const float* a = &scene.Points[3 * scene.Triangles[3 * t]];
     const float* b = &scene.Points[3 * scene.Triangles[3 * t + 1]];
@@ -185,38 +144,52 @@ bool ComputeClassicAO(const Scene& scene, const std::vector<uint32_t>& triangleC
     }
     f.Valid = true;
   }
+  return frames;
+}
 
-  RTCDevice device = rtcNewDevice(nullptr);
-  if (!device)
+} // namespace
+
+void ClassicAODirections(int samples, double r1, double r2, std::vector<double>& dirs)
+{
+  const int n = std::max(1, samples);
+  dirs.resize(3 * static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
   {
-    error = "ClassicAO: Embree rtcNewDevice failed (" + EmbreeErrorName(rtcGetDeviceError(nullptr)) + ")";
+    double u1 = (i + 0.5) / n + r1;
+    double u2 = RadicalInverse2(static_cast<uint32_t>(i)) + r2;
+    u1 -= std::floor(u1);
+    u2 -= std::floor(u2);
+    // Malley: uniform on the unit disc, lifted to the hemisphere.
+    const double r = std::sqrt(u1);
+    const double phi = 2.0 * Pi * u2;
+    dirs[3 * i] = r * std::cos(phi);
+    dirs[3 * i + 1] = r * std::sin(phi);
+    dirs[3 * i + 2] = std::sqrt(std::max(0.0, 1.0 - u1));
+  }
+}
+
+bool ComputeClassicAO(const Scene& scene, const std::vector<uint32_t>& triangleCell,
+  std::size_t numberOfCells, const ClassicAOOptions& options, std::vector<double>& ao,
+  std::string& error, const std::function<bool(double)>& progress)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  ao.assign(numberOfCells, nan);
+  if (!ValidateInput(scene, triangleCell, numberOfCells, error))
+  {
     return false;
   }
-  RTCScene rtScene = rtcNewScene(device);
-  // Watertight: rays through shared edges do not leak out of closed meshes.
-  rtcSetSceneFlags(rtScene, RTC_SCENE_FLAG_ROBUST);
-  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-    geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), np));
-  auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
-    geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), nt));
-  if (vertices && indices)
+  if (scene.GetNumberOfTriangles() == 0 || numberOfCells == 0)
   {
-    std::memcpy(vertices, scene.Points.data(), scene.Points.size() * sizeof(float));
-    std::memcpy(indices, scene.Triangles.data(), scene.Triangles.size() * sizeof(uint32_t));
+    return true;
   }
-  rtcCommitGeometry(geometry);
-  rtcAttachGeometry(rtScene, geometry);
-  rtcReleaseGeometry(geometry);
-  rtcCommitScene(rtScene);
-  const RTCError buildError = rtcGetDeviceError(device);
-  if (!vertices || !indices || buildError != RTC_ERROR_NONE)
+  const std::vector<CellFrame> frames = CellFrames(scene, triangleCell, numberOfCells);
+  const double radius = TriangleBoxRadius(scene);
+  EmbreeScene embree("ClassicAO: Embree ");
+  if (!embree.CreateDevice(error) || !embree.Build(scene, nullptr, error))
   {
-    error = "ClassicAO: Embree could not build the scene (" + EmbreeErrorName(buildError) + ")";
-    rtcReleaseScene(rtScene);
-    rtcReleaseDevice(device);
     return false;
   }
+  const RTCScene rtScene = embree.GetScene();
 
   const int samples = std::max(1, options.Samples);
   const float tfar = options.MaxDistance > 0.0 ? static_cast<float>(options.MaxDistance)
@@ -329,8 +302,6 @@ bool ComputeClassicAO(const Scene& scene, const std::vector<uint32_t>& triangleC
   {
     th.join();
   }
-  rtcReleaseScene(rtScene);
-  rtcReleaseDevice(device);
   if (abort)
   {
     ao.assign(numberOfCells, nan);

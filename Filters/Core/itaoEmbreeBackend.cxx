@@ -5,6 +5,7 @@
  *        centre, traced in packets by a small persistent thread pool.
  */
 #include "itaoVisibility.h"
+#include "itaoEmbreeScene.h"
 #include "itaoEmbreeUtilities.h"
 
 #include <embree3/rtcore.h>
@@ -30,25 +31,6 @@ namespace itao
 {
 namespace
 {
-
-/// Sets flush-to-zero and denormals-are-zero for the calling thread (Embree's
-/// recommendation for tracing speed) and restores the old mode on destruction.
-class ScopedDenormalsOff
-{
-public:
-  ScopedDenormalsOff()
-    : Saved(_mm_getcsr())
-  {
-    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
-  }
-  ~ScopedDenormalsOff() { _mm_setcsr(this->Saved); }
-  ScopedDenormalsOff(const ScopedDenormalsOff&) = delete;
-  ScopedDenormalsOff& operator=(const ScopedDenormalsOff&) = delete;
-
-private:
-  unsigned int Saved;
-};
 
 /**
  * A fixed set of worker threads that run one job at a time together with the
@@ -184,6 +166,25 @@ void CullBackFaces(const RTCFilterFunctionNArguments* args)
   }
 }
 
+/// The squared radius, with a margin, of the origin-centred ball holding
+/// every finite point: rays whose line misses it cannot hit anything and are
+/// not traced.
+double CullRadius2Of(const Scene& scene)
+{
+  double radius2 = 0.0;
+  for (std::size_t p = 0; p < scene.GetNumberOfPoints(); ++p)
+  {
+    const double x = scene.Points[3 * p], y = scene.Points[3 * p + 1], z = scene.Points[3 * p + 2];
+    const double r2 = x * x + y * y + z * z;
+    if (std::isfinite(r2))
+    {
+      radius2 = std::max(radius2, r2);
+    }
+  }
+  // A relative margin far above Embree's float epsilons.
+  return radius2 * (1.0 + 1e-4) + 1e-12;
+}
+
 /// Square tiles of pixels handed out to the threads one at a time.
 constexpr int TileSize = 16;
 /// Packets of 16 rays (rtcIntersect16) cover 4x4 pixels.
@@ -198,132 +199,24 @@ class EmbreeBackend final : public VisibilityBackend
 public:
   EmbreeBackend(int numberOfThreads)
     : Pool(numberOfThreads)
+    , Embree("Embree: ")
   {
   }
 
-  ~EmbreeBackend() override
-  {
-    this->ReleaseScene();
-    if (this->Device)
-    {
-      rtcReleaseDevice(this->Device);
-    }
-  }
-
-  /**
-   * Creates the device; returns false and fills `error` on failure. The
-   * device gets no "threads=" setting: with TBB tasking Embree 3 turns it into
-   * a process-wide tbb::global_control that would cap every other TBB user
-   * (VTK's SMP tools in ParaView). Only the BVH build runs on Embree's (TBB)
-   * threads; the tracing runs on the pool.
-   */
-  bool Initialize(std::string& error)
-  {
-    this->Device = rtcNewDevice(nullptr);
-    if (!this->Device)
-    {
-      error = "Embree: rtcNewDevice failed (" + EmbreeErrorName(rtcGetDeviceError(nullptr)) + ")";
-      return false;
-    }
-    rtcSetDeviceErrorFunction(this->Device, &EmbreeBackend::OnDeviceError, this);
-    return true;
-  }
+  /// Creates the device (see EmbreeScene::CreateDevice: only the BVH build
+  /// runs on Embree's threads, the tracing runs on the pool); returns false
+  /// and fills `error` on failure.
+  bool Initialize(std::string& error) { return this->Embree.CreateDevice(error); }
 
   const char* GetName() const override { return "Embree"; }
 
   bool SetScene(const Scene& scene, bool cullBackFaces, std::string& error) override
   {
-    this->ReleaseScene();
-    const std::size_t numPoints = scene.GetNumberOfPoints();
-    const std::size_t numTriangles = scene.GetNumberOfTriangles();
-    if (scene.Points.size() % 3 != 0 || scene.Triangles.size() % 3 != 0)
+    if (!this->Embree.Build(scene, cullBackFaces ? &CullBackFaces : nullptr, error))
     {
-      error = "Embree: the scene's point or triangle array length is not a multiple of 3";
       return false;
     }
-    // Triangle t is written as t + 1, and Embree counts in unsigned int.
-    if (numTriangles >= std::numeric_limits<uint32_t>::max() ||
-      numPoints >= std::numeric_limits<uint32_t>::max())
-    {
-      error = "Embree: the scene has too many triangles or points";
-      return false;
-    }
-    for (const uint32_t index : scene.Triangles)
-    {
-      if (index >= numPoints)
-      {
-        error = "Embree: triangle point index " + std::to_string(index) + " out of range (" +
-          std::to_string(numPoints) + " points)";
-        return false;
-      }
-    }
-
-    // The radius of the origin-centred ball holding every point: rays whose
-    // line misses it cannot hit anything and are not traced.
-    double radius2 = 0.0;
-    for (std::size_t p = 0; p < numPoints; ++p)
-    {
-      const double x = scene.Points[3 * p], y = scene.Points[3 * p + 1],
-                   z = scene.Points[3 * p + 2];
-      const double r2 = x * x + y * y + z * z;
-      if (std::isfinite(r2))
-      {
-        radius2 = std::max(radius2, r2);
-      }
-    }
-    // A relative margin far above Embree's float epsilons.
-    this->CullRadius2 = radius2 * (1.0 + 1e-4) + 1e-12;
-
-    this->ClearDeviceError();
-    this->SceneHandle = rtcNewScene(this->Device);
-    if (!this->SceneHandle)
-    {
-      error = this->DeviceErrorMessage("rtcNewScene");
-      return false;
-    }
-    // Watertight edges: a ray through a shared edge hits one of its
-    // triangles. Without it closed meshes show about one pin hole per 512^2
-    // view at 100k triangles; it costs about 10% of the tracing time.
-    rtcSetSceneFlags(this->SceneHandle, RTC_SCENE_FLAG_ROBUST);
-    if (numTriangles > 0)
-    {
-      RTCGeometry geometry = rtcNewGeometry(this->Device, RTC_GEOMETRY_TYPE_TRIANGLE);
-      if (!geometry)
-      {
-        error = this->DeviceErrorMessage("rtcNewGeometry");
-        this->ReleaseScene();
-        return false;
-      }
-      // rtcSetNewGeometryBuffer pads the vertex buffer as Embree requires.
-      auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry,
-        RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), numPoints));
-      auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geometry,
-        RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), numTriangles));
-      if (!vertices || !indices)
-      {
-        rtcReleaseGeometry(geometry);
-        error = this->DeviceErrorMessage("rtcSetNewGeometryBuffer");
-        this->ReleaseScene();
-        return false;
-      }
-      std::memcpy(vertices, scene.Points.data(), scene.Points.size() * sizeof(float));
-      std::memcpy(indices, scene.Triangles.data(), scene.Triangles.size() * sizeof(uint32_t));
-      if (cullBackFaces)
-      {
-        rtcSetGeometryIntersectFilterFunction(geometry, &CullBackFaces);
-      }
-      rtcCommitGeometry(geometry);
-      // The scene holds its own reference to the geometry.
-      rtcAttachGeometry(this->SceneHandle, geometry);
-      rtcReleaseGeometry(geometry);
-    }
-    rtcCommitScene(this->SceneHandle);
-    if (rtcGetDeviceError(this->Device) != RTC_ERROR_NONE)
-    {
-      error = this->DeviceErrorMessage("building the scene");
-      this->ReleaseScene();
-      return false;
-    }
+    this->CullRadius2 = CullRadius2Of(scene);
     return true;
   }
 
@@ -365,7 +258,7 @@ private:
       error = std::move(message);
       return false;
     };
-    if (!this->SceneHandle)
+    if (!this->Embree.GetScene())
     {
       return fail("Embree: Render called without a scene");
     }
@@ -645,7 +538,7 @@ private:
               _mm_store_ps(packet.ray.tfar + 4 * q, far);
               _mm_store_si128(reinterpret_cast<__m128i*>(packet.hit.geomID + 4 * q), allOnes);
             }
-            rtcIntersect16(valid, this->SceneHandle, &context, &packet);
+            rtcIntersect16(valid, this->Embree.GetScene(), &context, &packet);
           }
           // Every pixel of the packet is written: primID + 1 where a valid
           // lane hit, else background.
@@ -708,53 +601,10 @@ private:
     }
   }
 
-  void ReleaseScene()
-  {
-    if (this->SceneHandle)
-    {
-      rtcReleaseScene(this->SceneHandle);
-      this->SceneHandle = nullptr;
-    }
-  }
-
-
-  /// Records Embree's messages (may be called from Embree's build threads).
-  static void OnDeviceError(void* userPtr, RTCError code, const char* message)
-  {
-    auto* self = static_cast<EmbreeBackend*>(userPtr);
-    std::lock_guard<std::mutex> lock(self->ErrorMutex);
-    if (!self->LastError.empty())
-    {
-      self->LastError += "; ";
-    }
-    self->LastError += EmbreeErrorName(code);
-    if (message && *message)
-    {
-      self->LastError += std::string(": ") + message;
-    }
-  }
-
-  void ClearDeviceError()
-  {
-    rtcGetDeviceError(this->Device); // resets the device's error code
-    std::lock_guard<std::mutex> lock(this->ErrorMutex);
-    this->LastError.clear();
-  }
-
-  std::string DeviceErrorMessage(const char* what)
-  {
-    std::lock_guard<std::mutex> lock(this->ErrorMutex);
-    return std::string("Embree: ") + what + " failed" +
-      (this->LastError.empty() ? std::string() : " (" + this->LastError + ")");
-  }
-
   ThreadPool Pool;
-  RTCDevice Device = nullptr;
-  RTCScene SceneHandle = nullptr;
+  EmbreeScene Embree;
   double CullRadius2 = 0.0;
   std::vector<int> SpanBegin, SpanEnd;
-  std::mutex ErrorMutex;
-  std::string LastError;
 };
 
 } // namespace

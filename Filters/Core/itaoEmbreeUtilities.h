@@ -8,6 +8,9 @@
 
 #include <embree3/rtcore.h>
 
+#include <pmmintrin.h>
+#include <xmmintrin.h>
+
 #include <string>
 
 namespace itao
@@ -34,6 +37,25 @@ inline std::string EmbreeErrorName(RTCError code)
       return "unknown error";
   }
 }
+
+/// Sets flush-to-zero and denormals-are-zero for the calling thread (Embree's
+/// recommendation for tracing speed) and restores the old mode on destruction.
+class ScopedDenormalsOff
+{
+public:
+  ScopedDenormalsOff()
+    : Saved(_mm_getcsr())
+  {
+    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+  }
+  ~ScopedDenormalsOff() { _mm_setcsr(this->Saved); }
+  ScopedDenormalsOff(const ScopedDenormalsOff&) = delete;
+  ScopedDenormalsOff& operator=(const ScopedDenormalsOff&) = delete;
+
+private:
+  unsigned int Saved;
+};
 
 } // namespace itao
 

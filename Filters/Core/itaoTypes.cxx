@@ -88,6 +88,32 @@ Camera MakeCamera(
   return cam;
 }
 
+bool ValidateScene(const Scene& scene, const std::string& prefix, std::string& error)
+{
+  if (scene.Points.size() % 3 != 0 || scene.Triangles.size() % 3 != 0)
+  {
+    error = prefix + "the scene's point or triangle array length is not a multiple of 3";
+    return false;
+  }
+  const std::size_t numPoints = scene.GetNumberOfPoints();
+  if (scene.GetNumberOfTriangles() >= std::numeric_limits<uint32_t>::max() ||
+    numPoints >= std::numeric_limits<uint32_t>::max())
+  {
+    error = prefix + "the scene has too many triangles or points";
+    return false;
+  }
+  for (const uint32_t index : scene.Triangles)
+  {
+    if (index >= numPoints)
+    {
+      error = prefix + "triangle point index " + std::to_string(index) + " out of range (" +
+        std::to_string(numPoints) + " points)";
+      return false;
+    }
+  }
+  return true;
+}
+
 std::vector<double> PixelWeights(const Camera& cam, bool solidAngle)
 {
   const int R = cam.Resolution;

@@ -62,6 +62,16 @@ struct Scene
   }
 };
 
+/**
+ * Checks that `scene` can be traced or rasterised: Points and Triangles hold
+ * whole triples, there are fewer than 2^32 - 1 points and triangles (triangle
+ * t is written as t + 1 in 32 bits), and every triangle's point indices name
+ * points. Points need not be finite (a point no triangle uses may be anything;
+ * a triangle with a non-finite corner is never hit). On failure returns false
+ * and sets `error` to `prefix` followed by the reason.
+ */
+bool ValidateScene(const Scene& scene, const std::string& prefix, std::string& error);
+
 enum class Projection
 {
   Perspective = 0,
