@@ -107,66 +107,80 @@ void InformationChannel::AddView(std::size_t v, double weight, const ViewHistogr
   }
   if (!generalized && this->Colors.empty())
   {
-    // The common case, fused: per block, p(o|v) and its log2 (vectorised),
-    // then the sums, while both are in L1.
-    alignas(64) double p[Block], lp[Block];
-    const uint32_t* cells = h.Cells.data();
-    const double* areas = h.Areas.data();
-    double* va = this->VisibleArea.data();
-    double* s0 = this->S0.data();
-    double* s1 = this->S1.data();
-    double plogp = 0.0;
-    for (std::size_t k0 = 0; k0 < n; k0 += Block)
+    this->AddShannonView(v, w, inv, areaWeighted, h);
+  }
+  else
+  {
+    this->AddGeneralView(v, w, inv, areaWeighted, h);
+  }
+}
+
+void InformationChannel::AddShannonView(
+  std::size_t v, double w, double inv, bool areaWeighted, const ViewHistogram& h)
+{
+  alignas(64) double p[Block], lp[Block];
+  const std::size_t n = h.Cells.size();
+  const uint32_t* cells = h.Cells.data();
+  const double* areas = h.Areas.data();
+  double* va = this->VisibleArea.data();
+  double* s0 = this->S0.data();
+  double* s1 = this->S1.data();
+  double plogp = 0.0;
+  for (std::size_t k0 = 0; k0 < n; k0 += Block)
+  {
+    const std::size_t m = std::min(Block, n - k0);
+    for (std::size_t k = 0; k < m; ++k)
     {
-      const std::size_t m = std::min(Block, n - k0);
+      p[k] = areas[k0 + k] * inv;
+    }
+    Log2(p, lp, m);
+    if (this->S0IsVisibleArea) // then areaWeighted
+    {
       for (std::size_t k = 0; k < m; ++k)
       {
-        p[k] = areas[k0 + k] * inv;
+        const uint32_t o = cells[k0 + k];
+        const double a = areas[k0 + k];
+        va[o] += a;
+        s1[o] += a * lp[k];
       }
-      Log2(p, lp, m);
-      if (this->S0IsVisibleArea) // then areaWeighted
-      {
-        for (std::size_t k = 0; k < m; ++k)
-        {
-          const uint32_t o = cells[k0 + k];
-          const double a = areas[k0 + k];
-          va[o] += a;
-          s1[o] += a * lp[k];
-        }
-      }
-      else
-      {
-        for (std::size_t k = 0; k < m; ++k)
-        {
-          const uint32_t o = cells[k0 + k];
-          va[o] += areas[k0 + k];
-          const double qov = areaWeighted ? areas[k0 + k] : w * p[k];
-          s0[o] += qov;
-          s1[o] += qov * lp[k];
-        }
-      }
-      // In four partial sums: one accumulator would make every addition
-      // wait for the one before.
-      double q[4] = { 0.0, 0.0, 0.0, 0.0 };
-      std::size_t k = 0;
-      for (; k + 4 <= m; k += 4)
-      {
-        q[0] += p[k] * lp[k];
-        q[1] += p[k + 1] * lp[k + 1];
-        q[2] += p[k + 2] * lp[k + 2];
-        q[3] += p[k + 3] * lp[k + 3];
-      }
-      for (; k < m; ++k)
-      {
-        q[0] += p[k] * lp[k];
-      }
-      plogp += (q[0] + q[1]) + (q[2] + q[3]);
     }
-    this->ViewPLogP[v] = plogp;
-    this->HasViewPLogP[v] = 1;
-    return;
+    else
+    {
+      for (std::size_t k = 0; k < m; ++k)
+      {
+        const uint32_t o = cells[k0 + k];
+        va[o] += areas[k0 + k];
+        const double qov = areaWeighted ? areas[k0 + k] : w * p[k];
+        s0[o] += qov;
+        s1[o] += qov * lp[k];
+      }
+    }
+    // In four partial sums: one accumulator would make every addition
+    // wait for the one before.
+    double q[4] = { 0.0, 0.0, 0.0, 0.0 };
+    std::size_t k = 0;
+    for (; k + 4 <= m; k += 4)
+    {
+      q[0] += p[k] * lp[k];
+      q[1] += p[k + 1] * lp[k + 1];
+      q[2] += p[k + 2] * lp[k + 2];
+      q[3] += p[k + 3] * lp[k + 3];
+    }
+    for (; k < m; ++k)
+    {
+      q[0] += p[k] * lp[k];
+    }
+    plogp += (q[0] + q[1]) + (q[2] + q[3]);
   }
-  // p(o|v) and its log2 for the whole view first (vectorised), then the sums.
+  this->ViewPLogP[v] = plogp;
+  this->HasViewPLogP[v] = 1;
+}
+
+void InformationChannel::AddGeneralView(
+  std::size_t v, double w, double inv, bool areaWeighted, const ViewHistogram& h)
+{
+  const bool generalized = !this->TQ.empty();
+  const std::size_t n = h.Cells.size();
   const double* pov = nullptr;
   const double* lpov = nullptr;
   ConditionalProbabilities(h, inv, pov, lpov);

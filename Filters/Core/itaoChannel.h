@@ -152,6 +152,15 @@ public:
 private:
   /// S0 from VisibleArea, which it equals while every view had w(v) = a(v).
   void SeparateS0();
+  /**
+   * AddView for Shannon measures without view colours, fused: per block of
+   * entries p(o|v) = a(o,v) * inv and its log2 (vectorised), then the sums
+   * while both are in L1; also records the view's sum of p log2 p.
+   */
+  void AddShannonView(std::size_t v, double w, double inv, bool areaWeighted, const ViewHistogram& h);
+  /// AddView for generalised measures or view colours: p(o|v) and its log2
+  /// for the whole view first (vectorised), then the sums.
+  void AddGeneralView(std::size_t v, double w, double inv, bool areaWeighted, const ViewHistogram& h);
 
   double Q = 1.0;
   std::vector<double> Weights, ViewArea, PV;
