@@ -31,24 +31,22 @@ constexpr double SampleFootprints = 1.0;
 constexpr float MinimumCosine = 0.5f;
 } // namespace
 
-void AnalyticAreaEstimator::Initialize(const Scene& scene,
-  const std::vector<uint32_t>& triangleCell, std::size_t numberOfCells, const Camera& reference,
-  bool solidAngle, bool cullBackFaces)
+namespace
 {
-  this->TriangleCell = triangleCell;
-  this->IdentityCells = true;
-  for (std::size_t t = 0; t < triangleCell.size() && this->IdentityCells; ++t)
-  {
-    this->IdentityCells = triangleCell[t] == t;
-  }
-  this->NumberOfCells = numberOfCells;
-  this->SolidAngle = solidAngle;
-  this->CullBackFaces = cullBackFaces;
+
+/**
+ * Per triangle: its plane (the area vector n, half the cross product, and
+ * n . centroid) and 1 / |n| in `planes` and `inverseNorm`; returns the areas
+ * |n|. Triangles with an invalid point index or no (finite) area keep zeros.
+ */
+std::vector<double> TrianglePlanes(
+  const Scene& scene, std::vector<float>& planes, std::vector<float>& inverseNorm)
+{
   const std::size_t nt = scene.GetNumberOfTriangles();
   const float* pts = scene.Points.data();
   const std::size_t np = scene.GetNumberOfPoints();
-  this->Planes.assign(4 * nt, 0.0f);
-  this->InverseNorm.assign(nt, 0.0f);
+  planes.assign(4 * nt, 0.0f);
+  inverseNorm.assign(nt, 0.0f);
   std::vector<double> area(nt, 0.0);
   for (std::size_t t = 0; t < nt; ++t)
   {
@@ -75,15 +73,23 @@ void AnalyticAreaEstimator::Initialize(const Scene& scene,
     for (int k = 0; k < 3; ++k)
     {
       d += n[k] * (double(a[k]) + b[k] + c[k]) / 3.0;
-      this->Planes[4 * t + k] = static_cast<float>(n[k]);
+      planes[4 * t + k] = static_cast<float>(n[k]);
     }
-    this->Planes[4 * t + 3] = static_cast<float>(d);
-    this->InverseNorm[t] = static_cast<float>(1.0 / len);
+    planes[4 * t + 3] = static_cast<float>(d);
+    inverseNorm[t] = static_cast<float>(1.0 / len);
     area[t] = len;
   }
+  return area;
+}
 
-  // One sample per pixel footprint (at the distance of the centre), within a
-  // budget of four times the pixels of a view beyond one sample per triangle.
+/**
+ * Per triangle the subdivision m (m x m samples; 0 without area): one sample
+ * per pixel footprint of `reference` (at the distance of the centre), within
+ * a budget of four times the pixels of a view beyond one sample per triangle.
+ */
+std::vector<int> Subdivisions(const std::vector<double>& area, const Camera& reference)
+{
+  const std::size_t nt = area.size();
   const double distance =
     std::sqrt(reference.Eye[0] * reference.Eye[0] + reference.Eye[1] * reference.Eye[1] +
       reference.Eye[2] * reference.Eye[2]);
@@ -111,11 +117,76 @@ void AnalyticAreaEstimator::Initialize(const Scene& scene,
     }
     footprint *= 2.0;
   }
+  return m;
+}
+
+/// Where PlaceSamples writes, from sample Next on.
+struct SampleWriter
+{
+  float* Position[3];
+  float* Normal[3];
+  float* SN;
+  uint32_t* SampleTriangle;
+  std::size_t Next = 0;
+};
+
+/**
+ * The k^2 samples of triangle t (a, b, c): the centroids of its k x k
+ * sub-triangles, k(k+1)/2 upright, k(k-1)/2 inverted, each with 1 / k^2 of
+ * the triangle's area vector (`plane`) and area.
+ */
+void PlaceSamples(std::size_t t, const float* a, const float* b, const float* c, int k,
+  const float* plane, double area, SampleWriter& w)
+{
+  const float fraction = 1.0f / (float(k) * float(k));
+  auto add = [&](double u, double v) {
+    // barycentric (1 - u - v, u, v) of (a, b, c)
+    for (int d = 0; d < 3; ++d)
+    {
+      w.Position[d][w.Next] =
+        static_cast<float>((1.0 - u - v) * a[d] + u * double(b[d]) + v * double(c[d]));
+      w.Normal[d][w.Next] = plane[d] * fraction;
+    }
+    w.SN[w.Next] = static_cast<float>(area) * fraction;
+    w.SampleTriangle[w.Next] = static_cast<uint32_t>(t);
+    ++w.Next;
+  };
+  for (int i = 0; i < k; ++i)
+  {
+    for (int j = 0; i + j < k; ++j)
+    {
+      add((i + 1.0 / 3.0) / k, (j + 1.0 / 3.0) / k);
+      if (i + j < k - 1)
+      {
+        add((i + 2.0 / 3.0) / k, (j + 2.0 / 3.0) / k);
+      }
+    }
+  }
+}
+
+} // namespace
+
+void AnalyticAreaEstimator::Initialize(const Scene& scene,
+  const std::vector<uint32_t>& triangleCell, std::size_t numberOfCells, const Camera& reference,
+  bool solidAngle, bool cullBackFaces)
+{
+  this->TriangleCell = triangleCell;
+  this->IdentityCells = true;
+  for (std::size_t t = 0; t < triangleCell.size() && this->IdentityCells; ++t)
+  {
+    this->IdentityCells = triangleCell[t] == t;
+  }
+  this->NumberOfCells = numberOfCells;
+  this->SolidAngle = solidAngle;
+  this->CullBackFaces = cullBackFaces;
+  const std::size_t nt = scene.GetNumberOfTriangles();
+  const float* pts = scene.Points.data();
+  const std::vector<double> area = TrianglePlanes(scene, this->Planes, this->InverseNorm);
+  const std::vector<int> m = Subdivisions(area, reference);
 
   // The triangles with one sample first (most of them on fine meshes: their
   // areas need no summing), then the others, each one's samples together.
-  // The arrays are sized first and filled in place (growing eight vectors
-  // sample by sample was most of this function's time).
+  // The arrays are sized first and filled in place.
   this->NumberOfSingles = 0;
   this->NumberOfMultiples = 0;
   std::size_t samples = 0;
@@ -131,11 +202,9 @@ void AnalyticAreaEstimator::Initialize(const Scene& scene,
     a->resize(samples);
   }
   this->SampleTriangle.resize(samples);
-  float* position[3] = { this->X.data(), this->Y.data(), this->Z.data() };
-  float* normal[3] = { this->NX.data(), this->NY.data(), this->NZ.data() };
-  float* sn = this->SN.data();
-  uint32_t* sampleTriangle = this->SampleTriangle.data();
-  std::size_t next = 0;
+  SampleWriter writer{ { this->X.data(), this->Y.data(), this->Z.data() },
+    { this->NX.data(), this->NY.data(), this->NZ.data() }, this->SN.data(),
+    this->SampleTriangle.data() };
   for (int pass = 0; pass < 2; ++pass)
   {
     for (std::size_t t = 0; t < nt; ++t)
@@ -145,35 +214,8 @@ void AnalyticAreaEstimator::Initialize(const Scene& scene,
         continue;
       }
       const uint32_t* tri = &scene.Triangles[3 * t];
-      const float* a = pts + 3 * tri[0];
-      const float* b = pts + 3 * tri[1];
-      const float* c = pts + 3 * tri[2];
-      const int k = m[t];
-      const float fraction = 1.0f / (float(k) * float(k));
-      auto add = [&](double u, double v) {
-        // barycentric (1 - u - v, u, v) of (a, b, c)
-        for (int d = 0; d < 3; ++d)
-        {
-          position[d][next] =
-            static_cast<float>((1.0 - u - v) * a[d] + u * double(b[d]) + v * double(c[d]));
-          normal[d][next] = this->Planes[4 * t + d] * fraction;
-        }
-        sn[next] = static_cast<float>(area[t]) * fraction;
-        sampleTriangle[next] = static_cast<uint32_t>(t);
-        ++next;
-      };
-      // The centroids of the k^2 sub-triangles: k(k+1)/2 upright, k(k-1)/2 inverted.
-      for (int i = 0; i < k; ++i)
-      {
-        for (int j = 0; i + j < k; ++j)
-        {
-          add((i + 1.0 / 3.0) / k, (j + 1.0 / 3.0) / k);
-          if (i + j < k - 1)
-          {
-            add((i + 2.0 / 3.0) / k, (j + 2.0 / 3.0) / k);
-          }
-        }
-      }
+      PlaceSamples(t, pts + 3 * tri[0], pts + 3 * tri[1], pts + 3 * tri[2], m[t],
+        &this->Planes[4 * t], area[t], writer);
     }
   }
 }
@@ -326,7 +368,9 @@ ITAO_ALWAYS_INLINE inline void EmitChunk(const float* chunkVisible, std::size_t 
  * front-facing surface (the far side of a closed surface), which must be in
  * front of it by the tolerance. Bitwise & and | throughout: short-circuits
  * would be branches. The arrays are passed as restrict parameters, which is
- * what lets the compiler drop its aliasing checks.
+ * what lets the compiler drop its aliasing checks. A hand-vectorised
+ * kernel, kept in one piece: its loops share the chunk's stack buffers and
+ * their order is what the compiler vectorises.
  */
 template <int Mode, bool Identity, bool FromBits, bool Given>
 ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns,
@@ -975,6 +1019,141 @@ void AnalyticAreaEstimator::DotSinglesBatch(std::size_t n, const Camera* cams,
   }
 }
 
+namespace
+{
+
+/// The depth of the visible surface at every covered pixel centre of `image`
+/// (R x R, c.R), from the plane of the triangle it shows; negative where that
+/// triangle faces away. Background pixels are not written.
+void PlaneDepths(const ViewConstants& c, const float* planes, const uint32_t* image,
+  bool perspective, float* pd)
+{
+  const int R = c.R;
+  const uint32_t nt = c.nt;
+  const float *E = c.E, *F = c.F, *X = c.X, *Y = c.Y;
+  const float halfExtent = c.halfExtent, toCentre = c.toCentre;
+  for (int j = 0; j < R; ++j)
+  {
+    const float cy = (j + 0.5f) * toCentre - halfExtent;
+    const uint32_t* row = image + static_cast<std::size_t>(j) * R;
+    float* out = pd + static_cast<std::size_t>(j) * R;
+    for (int i = 0; i < R; ++i)
+    {
+      const uint32_t q = row[i] - 1u;
+      if (q >= nt)
+      {
+        continue; // background: never read
+      }
+      const float cx = (i + 0.5f) * toCentre - halfExtent;
+      const float* Q = planes + 4 * q;
+      const float qX = Q[0] * X[0] + Q[1] * X[1] + Q[2] * X[2];
+      const float qY = Q[0] * Y[0] + Q[1] * Y[1] + Q[2] * Y[2];
+      const float qF = Q[0] * F[0] + Q[1] * F[1] + Q[2] * F[2];
+      const float qE = Q[3] - (Q[0] * E[0] + Q[1] * E[1] + Q[2] * E[2]);
+      float d, nd;
+      if (perspective)
+      {
+        nd = qF + cx * qX + cy * qY;
+        d = qE / nd;
+      }
+      else
+      {
+        nd = qF;
+        d = (qE - cx * qX - cy * qY) / nd;
+      }
+      out[i] = nd < 0.0f ? d : -d;
+    }
+  }
+}
+
+/**
+ * The histogram with one cell per triangle: after the singles (already in
+ * `h` from the sink), each triangle of several samples (its samples are
+ * consecutive from sink.Count on), appended where visible. `h` grows to
+ * what it may hold; `out` is its length and `total` its sum.
+ */
+void SumTriangles(const float* __restrict visibleWeights,
+  const uint32_t* __restrict sampleTriangle, std::size_t ns, const SingleSink& sink,
+  std::size_t numberOfMultiples, ViewHistogram& h, std::size_t& out, double& total)
+{
+  out = sink.Out;
+  const double* partial = sink.Partial;
+  total = (partial[0] + partial[1]) + (partial[2] + partial[3]);
+  if (h.Cells.size() < out + numberOfMultiples)
+  {
+    h.Cells.resize(out + numberOfMultiples);
+    h.Areas.resize(out + numberOfMultiples);
+  }
+  uint32_t* __restrict outCells = h.Cells.data();
+  double* __restrict outAreas = h.Areas.data();
+  double run = 0.0;
+  for (std::size_t s = sink.Count; s < ns; ++s)
+  {
+    run += visibleWeights[s];
+    const uint32_t t = sampleTriangle[s];
+    if (s + 1 == ns || sampleTriangle[s + 1] != t)
+    {
+      outCells[out] = t;
+      outAreas[out] = run;
+      out += (run > 0.0);
+      total += run;
+      run = 0.0;
+    }
+  }
+}
+
+/**
+ * The histogram with several triangles per cell: runs of samples in one cell
+ * (the triangles of a polygon are consecutive) are summed before they go to
+ * the cell's slot of `sums` (zero on entry and on return); `cells` (ns + 1)
+ * lists the cells in the order they first come. `out` is h's length and
+ * `total` its sum.
+ */
+void SumCells(const float* __restrict visibleWeights, const uint32_t* __restrict sampleTriangle,
+  const uint32_t* __restrict cellOf, std::size_t ns, uint32_t* __restrict cells,
+  double* __restrict sums, ViewHistogram& h, std::size_t& out, double& total)
+{
+  std::size_t n = 0;
+  auto flush = [&](uint32_t cell, double run) {
+    if (run > 0.0)
+    {
+      double& slot = sums[cell];
+      cells[n] = cell;
+      n += (slot == 0.0);
+      slot += run;
+    }
+  };
+  uint32_t runCell = ns ? cellOf[sampleTriangle[0]] : 0u;
+  double run = 0.0;
+  for (std::size_t s = 0; s < ns; ++s)
+  {
+    const uint32_t cell = cellOf[sampleTriangle[s]];
+    if (cell != runCell)
+    {
+      flush(runCell, run);
+      runCell = cell;
+      run = 0.0;
+    }
+    run += visibleWeights[s];
+  }
+  flush(runCell, run);
+  h.Cells.resize(n);
+  h.Areas.resize(n);
+  uint32_t* __restrict outCells = h.Cells.data();
+  double* __restrict outAreas = h.Areas.data();
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    double& slot = sums[cells[k]];
+    outCells[out] = cells[k];
+    outAreas[out] = slot;
+    total += slot;
+    ++out;
+    slot = 0.0;
+  }
+}
+
+} // namespace
+
 void AnalyticAreaEstimator::GatherSingles(
   const double* perCell, std::vector<double>& perSingle) const
 {
@@ -1002,47 +1181,11 @@ void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, 
   const ViewConstants c = MakeViewConstants(cam, nt, this->SolidAngle, this->CullBackFaces);
 
   // Unless the backend gave it: the depth of the visible surface at every
-  // covered pixel centre, from the plane of the triangle it shows; negative
-  // where that triangle faces away.
+  // covered pixel centre (PlaneDepths).
   if (!depth && !bitsIn)
   {
     buffers.PixelDepths.resize(np);
-    const float *E = c.E, *F = c.F, *X = c.X, *Y = c.Y;
-    const float halfExtent = c.halfExtent, toCentre = c.toCentre;
-    const float* planes = this->Planes.data();
-    float* pd = buffers.PixelDepths.data();
-    for (int j = 0; j < R; ++j)
-    {
-      const float cy = (j + 0.5f) * toCentre - halfExtent;
-      const uint32_t* row = image + static_cast<std::size_t>(j) * R;
-      float* out = pd + static_cast<std::size_t>(j) * R;
-      for (int i = 0; i < R; ++i)
-      {
-        const uint32_t q = row[i] - 1u;
-        if (q >= nt)
-        {
-          continue; // background: never read
-        }
-        const float cx = (i + 0.5f) * toCentre - halfExtent;
-        const float* Q = planes + 4 * q;
-        const float qX = Q[0] * X[0] + Q[1] * X[1] + Q[2] * X[2];
-        const float qY = Q[0] * Y[0] + Q[1] * Y[1] + Q[2] * Y[2];
-        const float qF = Q[0] * F[0] + Q[1] * F[1] + Q[2] * F[2];
-        const float qE = Q[3] - (Q[0] * E[0] + Q[1] * E[1] + Q[2] * E[2]);
-        float d, nd;
-        if (perspective)
-        {
-          nd = qF + cx * qX + cy * qY;
-          d = qE / nd;
-        }
-        else
-        {
-          nd = qF;
-          d = (qE - cx * qX - cy * qY) / nd;
-        }
-        out[i] = nd < 0.0f ? d : -d;
-      }
-    }
+    PlaneDepths(c, this->Planes.data(), image, perspective, buffers.PixelDepths.data());
   }
 
   // The samples: each one's visible share of its triangle's area. With one
@@ -1081,75 +1224,12 @@ void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, 
   double total = 0.0;
   if (identity)
   {
-    // after the singles, each triangle of several samples
-    out = sink.Out;
-    const double* partial = sink.Partial;
-    total = (partial[0] + partial[1]) + (partial[2] + partial[3]);
-    if (h.Cells.size() < out + this->NumberOfMultiples)
-    {
-      h.Cells.resize(out + this->NumberOfMultiples);
-      h.Areas.resize(out + this->NumberOfMultiples);
-    }
-    uint32_t* __restrict outCells = h.Cells.data();
-    double* __restrict outAreas = h.Areas.data();
-    double run = 0.0;
-    for (std::size_t s = sink.Count; s < ns; ++s)
-    {
-      run += visibleWeights[s];
-      const uint32_t t = sampleTriangle[s];
-      if (s + 1 == ns || sampleTriangle[s + 1] != t)
-      {
-        outCells[out] = t;
-        outAreas[out] = run;
-        out += (run > 0.0);
-        total += run;
-        run = 0.0;
-      }
-    }
+    SumTriangles(visibleWeights, sampleTriangle, ns, sink, this->NumberOfMultiples, h, out, total);
   }
   else
   {
-    uint32_t* __restrict cells = buffers.Cells.data();
-    double* __restrict sums = scratch.data();
-    std::size_t n = 0;
-    // Runs of samples in one cell (the triangles of a polygon are
-    // consecutive) are summed before they go to the cell's slot.
-    auto flush = [&](uint32_t cell, double run) {
-      if (run > 0.0)
-      {
-        double& slot = sums[cell];
-        cells[n] = cell;
-        n += (slot == 0.0);
-        slot += run;
-      }
-    };
-    uint32_t runCell = ns ? cellOf[sampleTriangle[0]] : 0u;
-    double run = 0.0;
-    for (std::size_t s = 0; s < ns; ++s)
-    {
-      const uint32_t cell = cellOf[sampleTriangle[s]];
-      if (cell != runCell)
-      {
-        flush(runCell, run);
-        runCell = cell;
-        run = 0.0;
-      }
-      run += visibleWeights[s];
-    }
-    flush(runCell, run);
-    h.Cells.resize(n);
-    h.Areas.resize(n);
-    uint32_t* __restrict outCells = h.Cells.data();
-    double* __restrict outAreas = h.Areas.data();
-    for (std::size_t k = 0; k < n; ++k)
-    {
-      double& slot = sums[cells[k]];
-      outCells[out] = cells[k];
-      outAreas[out] = slot;
-      total += slot;
-      ++out;
-      slot = 0.0;
-    }
+    SumCells(visibleWeights, sampleTriangle, cellOf, ns, buffers.Cells.data(), scratch.data(), h,
+      out, total);
   }
   h.Cells.resize(out);
   h.Areas.resize(out);
