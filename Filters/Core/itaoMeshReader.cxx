@@ -831,7 +831,6 @@ private:
         return false;
       }
       const std::vector<std::string> w = Words(line);
-      const std::string at = "header line " + std::to_string(lineNo) + ": ";
       if (w.empty() || w[0] == "comment" || w[0] == "obj_info")
       {
         continue;
@@ -840,79 +839,9 @@ private:
       {
         break;
       }
-      if (w[0] == "format")
+      if (!this->HeaderKeyword(w, format, why))
       {
-        if (w.size() < 2 || format)
-        {
-          why = at + "a bad format line";
-          return false;
-        }
-        format = true;
-        if (w[1] == "ascii")
-          this->Enc = PlyValues::Ascii;
-        else if (w[1] == "binary_little_endian")
-          this->Enc = PlyValues::LittleEndian;
-        else if (w[1] == "binary_big_endian")
-          this->Enc = PlyValues::BigEndian;
-        else
-        {
-          why = at + "unknown format '" + w[1] + "'";
-          return false;
-        }
-      }
-      else if (w[0] == "element")
-      {
-        uint64_t count = 0;
-        const char* stop = nullptr;
-        int64_t c = 0;
-        if (w.size() != 3 || !ParseInt(w[2].data(), w[2].data() + w[2].size(), c, &stop) ||
-          stop != w[2].data() + w[2].size() || c < 0)
-        {
-          why = at + "an element needs a name and a count >= 0";
-          return false;
-        }
-        count = static_cast<uint64_t>(c);
-        this->Elements.push_back({ w[1], count, {} });
-      }
-      else if (w[0] == "property")
-      {
-        if (this->Elements.empty())
-        {
-          why = at + "a property before any element";
-          return false;
-        }
-        PlyProperty p;
-        if (w.size() == 5 && w[1] == "list")
-        {
-          p.CountType = PlyTypeOf(w[2]);
-          p.Type = PlyTypeOf(w[3]);
-          p.Name = w[4];
-          if (p.CountType == PlyType::None || !IsInteger(p.CountType) || p.Type == PlyType::None)
-          {
-            why = at + "a bad list property";
-            return false;
-          }
-        }
-        else if (w.size() == 3)
-        {
-          p.Type = PlyTypeOf(w[1]);
-          p.Name = w[2];
-          if (p.Type == PlyType::None)
-          {
-            why = at + "unknown property type '" + w[1] + "'";
-            return false;
-          }
-        }
-        else
-        {
-          why = at + "a bad property line";
-          return false;
-        }
-        this->Elements.back().Properties.push_back(p);
-      }
-      else
-      {
-        why = at + "unknown keyword '" + w[0] + "'";
+        why = "header line " + std::to_string(lineNo) + ": " + why;
         return false;
       }
     }
@@ -922,6 +851,99 @@ private:
       return false;
     }
     this->BodySize = this->Size - pos;
+    return true;
+  }
+
+  /// One header line of words `w` (format, element or property).
+  bool HeaderKeyword(const std::vector<std::string>& w, bool& format, std::string& why)
+  {
+    if (w[0] == "format")
+    {
+      if (w.size() < 2 || format)
+      {
+        why = "a bad format line";
+        return false;
+      }
+      format = true;
+      return this->FormatLine(w[1], why);
+    }
+    if (w[0] == "element")
+    {
+      return this->ElementLine(w, why);
+    }
+    if (w[0] == "property")
+    {
+      return this->PropertyLine(w, why);
+    }
+    why = "unknown keyword '" + w[0] + "'";
+    return false;
+  }
+
+  bool FormatLine(const std::string& name, std::string& why)
+  {
+    if (name == "ascii")
+      this->Enc = PlyValues::Ascii;
+    else if (name == "binary_little_endian")
+      this->Enc = PlyValues::LittleEndian;
+    else if (name == "binary_big_endian")
+      this->Enc = PlyValues::BigEndian;
+    else
+    {
+      why = "unknown format '" + name + "'";
+      return false;
+    }
+    return true;
+  }
+
+  bool ElementLine(const std::vector<std::string>& w, std::string& why)
+  {
+    const char* stop = nullptr;
+    int64_t c = 0;
+    if (w.size() != 3 || !ParseInt(w[2].data(), w[2].data() + w[2].size(), c, &stop) ||
+      stop != w[2].data() + w[2].size() || c < 0)
+    {
+      why = "an element needs a name and a count >= 0";
+      return false;
+    }
+    this->Elements.push_back({ w[1], static_cast<uint64_t>(c), {} });
+    return true;
+  }
+
+  bool PropertyLine(const std::vector<std::string>& w, std::string& why)
+  {
+    if (this->Elements.empty())
+    {
+      why = "a property before any element";
+      return false;
+    }
+    PlyProperty p;
+    if (w.size() == 5 && w[1] == "list")
+    {
+      p.CountType = PlyTypeOf(w[2]);
+      p.Type = PlyTypeOf(w[3]);
+      p.Name = w[4];
+      if (p.CountType == PlyType::None || !IsInteger(p.CountType) || p.Type == PlyType::None)
+      {
+        why = "a bad list property";
+        return false;
+      }
+    }
+    else if (w.size() == 3)
+    {
+      p.Type = PlyTypeOf(w[1]);
+      p.Name = w[2];
+      if (p.Type == PlyType::None)
+      {
+        why = "unknown property type '" + w[1] + "'";
+        return false;
+      }
+    }
+    else
+    {
+      why = "a bad property line";
+      return false;
+    }
+    this->Elements.back().Properties.push_back(p);
     return true;
   }
 
@@ -955,63 +977,78 @@ private:
     return MeshReadStatus::Read;
   }
 
-  bool Body(const PlyElement& e, PlyValues& values, MeshData& mesh, std::string& why)
+  /// The columns of an element's properties that the mesh takes (-1: none).
+  struct PlyColumns
   {
-    const bool vertex = e.Name == "vertex";
-    const bool face = e.Name == "face";
-    int x = -1, y = -1, z = -1, nx = -1, ny = -1, nz = -1, u = -1, v = -1;
-    int r = -1, g = -1, b = -1, a = -1, ids = -1;
-    if (vertex)
+    bool Vertex = false, Face = false;
+    int X = -1, Y = -1, Z = -1, NX = -1, NY = -1, NZ = -1, U = -1, V = -1;
+    int R = -1, G = -1, B = -1, A = -1, Ids = -1;
+    int Colors = 0; ///< colour components: 0, 3 or 4
+  };
+
+  /// The columns of `e`: positions, normals and texture coordinates of a
+  /// vertex element, colours of a vertex or face element, a face's ids.
+  static bool FindColumns(const PlyElement& e, PlyColumns& c, std::string& why)
+  {
+    c.Vertex = e.Name == "vertex";
+    c.Face = e.Name == "face";
+    if (c.Vertex)
     {
-      x = e.Find("x"), y = e.Find("y"), z = e.Find("z");
-      if (x < 0 || y < 0 || z < 0)
+      c.X = e.Find("x"), c.Y = e.Find("y"), c.Z = e.Find("z");
+      if (c.X < 0 || c.Y < 0 || c.Z < 0)
       {
         why = "the vertex element has no x, y and z";
         return false;
       }
-      nx = e.Find("nx"), ny = e.Find("ny"), nz = e.Find("nz");
-      if (nx < 0 || ny < 0 || nz < 0)
-        nx = ny = nz = -1;
+      c.NX = e.Find("nx"), c.NY = e.Find("ny"), c.NZ = e.Find("nz");
+      if (c.NX < 0 || c.NY < 0 || c.NZ < 0)
+        c.NX = c.NY = c.NZ = -1;
       static const char* const uvNames[4][2] = { { "u", "v" }, { "texture_u", "texture_v" },
         { "s", "t" }, { "texture_s", "texture_t" } };
       for (const auto& n : uvNames)
       {
-        if (u < 0 && e.Find(n[0]) >= 0 && e.Find(n[1]) >= 0)
+        if (c.U < 0 && e.Find(n[0]) >= 0 && e.Find(n[1]) >= 0)
         {
-          u = e.Find(n[0]), v = e.Find(n[1]);
+          c.U = e.Find(n[0]), c.V = e.Find(n[1]);
         }
       }
     }
-    if (vertex || face)
+    if (c.Vertex || c.Face)
     {
-      r = e.Find("red"), g = e.Find("green"), b = e.Find("blue"), a = e.Find("alpha");
-      if (r < 0 || g < 0 || b < 0)
-        r = g = b = a = -1;
+      c.R = e.Find("red"), c.G = e.Find("green"), c.B = e.Find("blue"), c.A = e.Find("alpha");
+      if (c.R < 0 || c.G < 0 || c.B < 0)
+        c.R = c.G = c.B = c.A = -1;
     }
-    if (face)
+    if (c.Face)
     {
-      ids = e.FindList("vertex_indices");
-      if (ids < 0)
-        ids = e.FindList("vertex_index");
-      if (ids < 0)
+      c.Ids = e.FindList("vertex_indices");
+      if (c.Ids < 0)
+        c.Ids = e.FindList("vertex_index");
+      if (c.Ids < 0)
       {
         why = "the face element has no vertex_indices list";
         return false;
       }
     }
-    const int colors = r < 0 ? 0 : a < 0 ? 3 : 4;
-    const uint64_t n = e.Properties.empty() ? 0 : e.Count; // no properties: no data
-    if (vertex)
+    c.Colors = c.R < 0 ? 0 : c.A < 0 ? 3 : 4;
+    return true;
+  }
+
+  /// Sizes the mesh's arrays for n items of a vertex or face element, within the memory limit.
+  bool Allocate(const PlyColumns& c, uint64_t n, MeshData& mesh, std::string& why)
+  {
+    const int colors = c.Colors;
+    if (c.Vertex)
     {
-      if (!this->Memory.Take(n, 12 + (nx >= 0 ? 12 : 0) + (u >= 0 ? 8 : 0) + colors, "the vertices", why))
+      if (!this->Memory.Take(n, 12 + (c.NX >= 0 ? 12 : 0) + (c.U >= 0 ? 8 : 0) + colors, "the vertices", why))
         return false;
       mesh.Points.resize(3 * n);
-      mesh.Normals.resize(nx >= 0 ? 3 * n : 0);
-      mesh.TCoords.resize(u >= 0 ? 2 * n : 0);
+      mesh.Normals.resize(c.NX >= 0 ? 3 * n : 0);
+      mesh.TCoords.resize(c.U >= 0 ? 2 * n : 0);
       mesh.PointColors.resize(colors * n);
       mesh.PointColorComponents = colors;
     }
-    if (face)
+    if (c.Face)
     {
       if (!this->Memory.Take(n, 8 + 3 * 8 + colors, "the faces", why))
         return false;
@@ -1020,43 +1057,64 @@ private:
       mesh.CellColors.resize(colors * n);
       mesh.CellColorComponents = colors;
     }
+    return true;
+  }
+
+  /// Item i's values `row` into the mesh (a face's ids are already in it).
+  static void StoreRow(const PlyColumns& c, uint64_t i, const std::vector<double>& row, MeshData& mesh)
+  {
+    if (c.Vertex)
+    {
+      double* pt = &mesh.Points[3 * i];
+      pt[0] = ToFloat(row[c.X]), pt[1] = ToFloat(row[c.Y]), pt[2] = ToFloat(row[c.Z]);
+      if (c.NX >= 0)
+      {
+        float* nm = &mesh.Normals[3 * i];
+        nm[0] = ToFloat(row[c.NX]), nm[1] = ToFloat(row[c.NY]), nm[2] = ToFloat(row[c.NZ]);
+      }
+      if (c.U >= 0)
+      {
+        mesh.TCoords[2 * i] = ToFloat(row[c.U]), mesh.TCoords[2 * i + 1] = ToFloat(row[c.V]);
+      }
+    }
+    if (c.Face)
+    {
+      mesh.Offsets.push_back(static_cast<int64_t>(mesh.Connectivity.size()));
+    }
+    if (c.Colors)
+    {
+      uint8_t* out = c.Vertex ? &mesh.PointColors[c.Colors * i] : &mesh.CellColors[c.Colors * i];
+      out[0] = ToByte(row[c.R]), out[1] = ToByte(row[c.G]), out[2] = ToByte(row[c.B]);
+      if (c.Colors == 4)
+        out[3] = ToByte(row[c.A]);
+    }
+  }
+
+  bool Body(const PlyElement& e, PlyValues& values, MeshData& mesh, std::string& why)
+  {
+    PlyColumns c;
+    if (!FindColumns(e, c, why))
+    {
+      return false;
+    }
+    const uint64_t n = e.Properties.empty() ? 0 : e.Count; // no properties: no data
+    if (!this->Allocate(c, n, mesh, why))
+    {
+      return false;
+    }
     std::vector<double> row(e.Properties.size());
     for (uint64_t i = 0; i < n; ++i)
     {
       for (std::size_t k = 0; k < e.Properties.size(); ++k)
       {
         const PlyProperty& p = e.Properties[k];
-        if (!this->Value(p, static_cast<int>(k) == ids, values, row[k], mesh, why))
+        if (!this->Value(p, static_cast<int>(k) == c.Ids, values, row[k], mesh, why))
         {
           why = "element '" + e.Name + "' " + std::to_string(i) + ", property '" + p.Name + "': " + why;
           return false;
         }
       }
-      if (vertex)
-      {
-        double* pt = &mesh.Points[3 * i];
-        pt[0] = ToFloat(row[x]), pt[1] = ToFloat(row[y]), pt[2] = ToFloat(row[z]);
-        if (nx >= 0)
-        {
-          float* nm = &mesh.Normals[3 * i];
-          nm[0] = ToFloat(row[nx]), nm[1] = ToFloat(row[ny]), nm[2] = ToFloat(row[nz]);
-        }
-        if (u >= 0)
-        {
-          mesh.TCoords[2 * i] = ToFloat(row[u]), mesh.TCoords[2 * i + 1] = ToFloat(row[v]);
-        }
-      }
-      if (face)
-      {
-        mesh.Offsets.push_back(static_cast<int64_t>(mesh.Connectivity.size()));
-      }
-      if (colors)
-      {
-        uint8_t* c = vertex ? &mesh.PointColors[colors * i] : &mesh.CellColors[colors * i];
-        c[0] = ToByte(row[r]), c[1] = ToByte(row[g]), c[2] = ToByte(row[b]);
-        if (colors == 4)
-          c[3] = ToByte(row[a]);
-      }
+      StoreRow(c, i, row, mesh);
     }
     return true;
   }
@@ -1240,50 +1298,100 @@ MeshReadStatus ReadBinarySTL(const char* data, std::size_t size, Budget& memory,
   return MeshReadStatus::Read;
 }
 
+/// Words and lines of an ASCII STL.
+struct StlCursor
+{
+  const char* P;
+  const char* End;
+
+  /// The next word (false at the end).
+  bool Word(std::string& w)
+  {
+    while (this->P < this->End && (IsSpace(*this->P) || *this->P == '\n'))
+      ++this->P;
+    const char* s = this->P;
+    while (this->P < this->End && !(IsSpace(*this->P) || *this->P == '\n'))
+      ++this->P;
+    w.assign(s, this->P);
+    return !w.empty();
+  }
+
+  void SkipLine()
+  {
+    while (this->P < this->End && *this->P != '\n')
+      ++this->P;
+  }
+};
+
+/// A facet after its 'facet' word: [normal ...], outer loop, three vertex
+/// lines (their nine numbers into v), endloop, endfacet.
+bool ReadStlFacet(StlCursor& in, float v[9], std::string& why)
+{
+  std::string w;
+  in.SkipLine();
+  if (!in.Word(w) || w != "outer" || !in.Word(w) || w != "loop")
+  {
+    why = "expected 'outer loop'";
+    return false;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    if (!in.Word(w) || w != "vertex")
+    {
+      why = "expected 'vertex' (a facet needs three)";
+      return false;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      while (in.P < in.End && IsSpace(*in.P))
+        ++in.P;
+      const char* stop = nullptr;
+      if (!ParseFloat(in.P, in.End, v[3 * k + c], &stop))
+      {
+        why = "a vertex needs three numbers";
+        return false;
+      }
+      in.P = stop;
+    }
+  }
+  if (!in.Word(w) || w != "endloop" || !in.Word(w) || w != "endfacet")
+  {
+    why = "expected 'endloop' and 'endfacet'";
+    return false;
+  }
+  return true;
+}
+
 /// ASCII STL: solid, facet [normal ...], outer loop, three vertex lines, endloop, endfacet, endsolid.
 MeshReadStatus ReadAsciiSTL(const char* data, std::size_t size, MeshData& mesh, std::string& why)
 {
-  const char* p = data;
-  const char* end = data + size;
-  auto word = [&](std::string& w) {
-    while (p < end && (IsSpace(*p) || *p == '\n'))
-      ++p;
-    const char* s = p;
-    while (p < end && !(IsSpace(*p) || *p == '\n'))
-      ++p;
-    w.assign(s, p);
-    return !w.empty();
-  };
-  auto skipLine = [&] {
-    while (p < end && *p != '\n')
-      ++p;
-  };
+  StlCursor in{ data, data + size };
   std::string w;
-  if (!word(w) || w != "solid")
+  if (!in.Word(w) || w != "solid")
   {
     why = "an ASCII STL starts with 'solid'";
     return MeshReadStatus::Failed;
   }
-  skipLine();
+  in.SkipLine();
   PointMerger merger(mesh);
   for (;;)
   {
-    if (!word(w))
+    if (!in.Word(w))
     {
       why = "no endsolid (truncated file?)"; // VTK refuses it too
       return MeshReadStatus::Failed;
     }
     if (w == "endsolid")
     {
-      skipLine();
-      if (!word(w))
+      in.SkipLine();
+      if (!in.Word(w))
         return MeshReadStatus::Read;
       if (w != "solid")
       {
         why = "'" + w.substr(0, 40) + "' after endsolid";
         return MeshReadStatus::Failed;
       }
-      skipLine();
+      in.SkipLine();
       continue;
     }
     if (w != "facet")
@@ -1291,36 +1399,9 @@ MeshReadStatus ReadAsciiSTL(const char* data, std::size_t size, MeshData& mesh, 
       why = "expected 'facet', got '" + w.substr(0, 40) + "'";
       return MeshReadStatus::Failed;
     }
-    skipLine();
-    if (!word(w) || w != "outer" || !word(w) || w != "loop")
-    {
-      why = "expected 'outer loop'";
-      return MeshReadStatus::Failed;
-    }
     float v[9];
-    for (int k = 0; k < 3; ++k)
+    if (!ReadStlFacet(in, v, why))
     {
-      if (!word(w) || w != "vertex")
-      {
-        why = "expected 'vertex' (a facet needs three)";
-        return MeshReadStatus::Failed;
-      }
-      for (int c = 0; c < 3; ++c)
-      {
-        while (p < end && IsSpace(*p))
-          ++p;
-        const char* stop = nullptr;
-        if (!ParseFloat(p, end, v[3 * k + c], &stop))
-        {
-          why = "a vertex needs three numbers";
-          return MeshReadStatus::Failed;
-        }
-        p = stop;
-      }
-    }
-    if (!word(w) || w != "endloop" || !word(w) || w != "endfacet")
-    {
-      why = "expected 'endloop' and 'endfacet'";
       return MeshReadStatus::Failed;
     }
     AddTriangle(mesh, merger, v);
