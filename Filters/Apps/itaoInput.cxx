@@ -326,21 +326,107 @@ void RemoveDirectory(const std::string& dir)
   rmdir(dir.c_str());
 }
 
-/// VTK's reader for `ext`, run in a child process; the data it passes back.
-vtkSmartPointer<vtkDataSet> ReadInChild(
-  const std::string& fileName, const std::string& ext, std::string& error)
+/// A new private directory in $TMPDIR (else /tmp); false and `error` on failure.
+bool MakeTemporaryDirectory(std::string& dir, std::string& error)
 {
   const char* tmp = std::getenv("TMPDIR");
-  std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/itao-read-XXXXXX";
+  const std::string base = tmp && *tmp ? tmp : "/tmp";
+  std::string pattern = base + "/itao-read-XXXXXX";
   std::vector<char> buf(pattern.begin(), pattern.end());
   buf.push_back(0);
   if (!mkdtemp(buf.data()))
   {
-    error = "cannot make a temporary directory in " + std::string(tmp && *tmp ? tmp : "/tmp") +
-      ": " + std::strerror(errno);
+    error = "cannot make a temporary directory in " + base + ": " + std::strerror(errno);
+    return false;
+  }
+  dir = buf.data();
+  return true;
+}
+
+/// What the child writes to `fd` until it closes it (the first 64 KiB or so).
+std::string ReadMessage(int fd)
+{
+  std::string message;
+  char chunk[4096];
+  for (;;)
+  {
+    const ssize_t n = read(fd, chunk, sizeof(chunk));
+    if (n > 0 && message.size() < 65536)
+      message.append(chunk, n);
+    else if (n == 0 || (n < 0 && errno != EINTR))
+      break;
+  }
+  return message;
+}
+
+/// The child's exit status.
+int WaitForChild(pid_t pid)
+{
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+  {
+  }
+  return status;
+}
+
+/// Why the child failed, from its exit `status` and `message`; empty when it succeeded.
+std::string ChildFailure(int status, const std::string& message, unsigned timeLimit)
+{
+  if (WIFSIGNALED(status))
+  {
+    const int sig = WTERMSIG(status);
+    return sig == SIGALRM
+      ? "VTK's reader ran past the time limit of " + std::to_string(timeLimit) +
+        " s (raise it with ITAO_READ_TIME_LIMIT)"
+      : std::string("VTK's reader crashed on this file (") + strsignal(sig) +
+        "; a corrupt file, or one past the memory limit, ITAO_MEMORY_LIMIT_MB)";
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || message.size() < 3 || message[0] != '0')
+  {
+    return message.size() > 2 ? message.substr(2) : "VTK's reader failed";
+  }
+  return std::string();
+}
+
+/// The data set the child wrote as `dir`/data`xml` (a VTK XML extension),
+/// read back; `dir` is removed once the file is open, so that nothing is left
+/// behind in $TMPDIR whatever happens to this process later.
+vtkSmartPointer<vtkDataSet> ReadBack(
+  const std::string& dir, const std::string& xml, std::string& error)
+{
+  const int fd = open((dir + "/data" + xml).c_str(), O_RDONLY);
+  RemoveDirectory(dir);
+  vtkSmartPointer<vtkAlgorithm> back =
+    fd >= 0 ? MakeVTKReader(xml, "/proc/self/fd/" + std::to_string(fd)) : nullptr;
+  FirstError errors;
+  vtkSmartPointer<vtkDataSet> result;
+  if (back)
+  {
+    errors.Watch(back);
+    back->Update();
+    result = vtkDataSet::SafeDownCast(back->GetOutputDataObject(0));
+  }
+  if (fd >= 0)
+  {
+    close(fd);
+  }
+  if (!back || !result || !errors.Text.empty())
+  {
+    error = "cannot read back what VTK's reader passed on (" + errors.Text + ")";
+    result = nullptr;
+  }
+  return result;
+}
+
+/// VTK's reader for `ext`, run in a child process; the data it passes back.
+vtkSmartPointer<vtkDataSet> ReadInChild(
+  const std::string& fileName, const std::string& ext, std::string& error)
+{
+  std::string dir;
+  if (!MakeTemporaryDirectory(dir, error))
+  {
     return nullptr;
   }
-  const std::string dir = buf.data();
   int fds[2];
   if (pipe(fds) != 0)
   {
@@ -366,65 +452,17 @@ vtkSmartPointer<vtkDataSet> ReadInChild(
     ChildRead(fileName, ext, dir, fds[1], memoryLimit, timeLimit);
   }
   close(fds[1]);
-  std::string message;
-  char chunk[4096];
-  for (;;)
-  {
-    const ssize_t n = read(fds[0], chunk, sizeof(chunk));
-    if (n > 0 && message.size() < 65536)
-      message.append(chunk, n);
-    else if (n == 0 || (n < 0 && errno != EINTR))
-      break;
-  }
+  const std::string message = ReadMessage(fds[0]);
   close(fds[0]);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+  const int status = WaitForChild(pid);
+  const std::string failure = ChildFailure(status, message, timeLimit);
+  if (!failure.empty())
   {
-  }
-  vtkSmartPointer<vtkDataSet> result;
-  if (WIFSIGNALED(status))
-  {
-    const int sig = WTERMSIG(status);
-    error = sig == SIGALRM
-      ? "VTK's reader ran past the time limit of " + std::to_string(timeLimit) +
-        " s (raise it with ITAO_READ_TIME_LIMIT)"
-      : std::string("VTK's reader crashed on this file (") + strsignal(sig) +
-        "; a corrupt file, or one past the memory limit, ITAO_MEMORY_LIMIT_MB)";
-  }
-  else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || message.size() < 3 ||
-    message[0] != '0')
-  {
-    error = message.size() > 2 ? message.substr(2) : "VTK's reader failed";
-  }
-  else
-  {
-    // Opened, then the directory removed at once: nothing is left behind in
-    // $TMPDIR whatever happens to this process later.
-    const std::string xml = message.substr(2);
-    const int fd = open((dir + "/data" + xml).c_str(), O_RDONLY);
+    error = failure;
     RemoveDirectory(dir);
-    vtkSmartPointer<vtkAlgorithm> back =
-      fd >= 0 ? MakeVTKReader(xml, "/proc/self/fd/" + std::to_string(fd)) : nullptr;
-    FirstError errors;
-    if (back)
-    {
-      errors.Watch(back);
-      back->Update();
-      result = vtkDataSet::SafeDownCast(back->GetOutputDataObject(0));
-    }
-    if (fd >= 0)
-    {
-      close(fd);
-    }
-    if (!back || !result || !errors.Text.empty())
-    {
-      error = "cannot read back what VTK's reader passed on (" + errors.Text + ")";
-      result = nullptr;
-    }
-    return result;
+    return nullptr;
   }
-  RemoveDirectory(dir);
-  return result;
+  return ReadBack(dir, message.substr(2), error);
 }
 
 } // namespace

@@ -93,91 +93,59 @@ bool RenderToonPicture(const Scene& scene, const std::vector<float>& pointRGB, c
 
 namespace
 {
-/// toonBands 0: plain interpolated colour; > 0: times the quantised headlight.
-bool RenderPicture(const Scene& scene, const std::vector<float>& pointRGB, const Camera& cam,
-  int toonBands, std::vector<uint8_t>& rgb, std::string& error)
+/// The colour of pixel (x, y) (in HalfExtent units) of `cam` that shows
+/// triangle `id` - 1: the point colours interpolated at the pixel centre ray's
+/// hit on that triangle; with toonBands > 0 times the quantised headlight.
+cv::Vec3f PixelColor(const Scene& scene, const std::vector<float>& pointRGB,
+  const std::vector<float>& normals, const Camera& cam, int toonBands, uint32_t id, double x,
+  double y)
 {
-  if (pointRGB.size() != scene.Points.size())
+  double o[3], d[3];
+  for (int k = 0; k < 3; ++k)
   {
-    error = "one colour per point expected";
-    return false;
-  }
-  const std::vector<float> normals = toonBands > 0 ? PointNormals(scene) : std::vector<float>();
-  auto backend = CreateOSMesaBackend(error);
-  if (!backend || !backend->SetScene(scene, false, error))
-  {
-    return false;
-  }
-  // The id image says which triangle each pixel shows; the colour is
-  // interpolated at the pixel centre's hit on that triangle. Rendered at twice
-  // the size and averaged down, for smooth silhouettes.
-  const int out = cam.Resolution;
-  const int ss = out <= 2048 ? 2 : 1;
-  Camera big = cam;
-  big.Resolution = out * ss;
-  const int R = big.Resolution;
-  std::vector<uint32_t> ids(static_cast<std::size_t>(R) * R);
-  if (!backend->Render(big, ids.data(), error))
-  {
-    return false;
-  }
-  cv::Mat hi(R, R, CV_32FC3);
-  for (int j = 0; j < R; ++j)
-  {
-    const double y = (2.0 * (j + 0.5) / R - 1.0) * big.HalfExtent;
-    cv::Vec3f* row = hi.ptr<cv::Vec3f>(R - 1 - j); // image rows top first
-    for (int i = 0; i < R; ++i)
+    if (cam.Proj == Projection::Perspective)
     {
-      const uint32_t id = ids[static_cast<std::size_t>(j) * R + i];
-      if (id == 0)
-      {
-        row[i] = Background;
-        continue;
-      }
-      const double x = (2.0 * (i + 0.5) / R - 1.0) * big.HalfExtent;
-      double o[3], d[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        if (big.Proj == Projection::Perspective)
-        {
-          o[k] = big.Eye[k];
-          d[k] = big.Forward[k] + x * big.Right[k] + y * big.Up[k];
-        }
-        else
-        {
-          o[k] = big.Eye[k] + x * big.Right[k] + y * big.Up[k];
-          d[k] = big.Forward[k];
-        }
-      }
-      const uint32_t* t = &scene.Triangles[3 * static_cast<std::size_t>(id - 1)];
-      double u = 0, v = 0;
-      Barycentric(o, d, &scene.Points[3 * t[0]], &scene.Points[3 * t[1]], &scene.Points[3 * t[2]], u, v);
-      cv::Vec3f c;
-      for (int k = 0; k < 3; ++k)
-      {
-        c[k] = static_cast<float>((1.0 - u - v) * pointRGB[3 * t[0] + k] +
-          u * pointRGB[3 * t[1] + k] + v * pointRGB[3 * t[2] + k]);
-      }
-      if (toonBands > 0)
-      {
-        double n[3], len = 0.0, dl = 0.0, ndl = 0.0;
-        for (int k = 0; k < 3; ++k)
-        {
-          n[k] = (1.0 - u - v) * normals[3 * t[0] + k] + u * normals[3 * t[1] + k] +
-            v * normals[3 * t[2] + k];
-          len += n[k] * n[k];
-          dl += d[k] * d[k];
-          ndl -= n[k] * d[k]; // l = -d: towards the eye
-        }
-        const double cosine = len > 0 && dl > 0 ? std::fabs(ndl) / std::sqrt(len * dl) : 1.0;
-        const int band = std::min(toonBands - 1, static_cast<int>(std::floor(cosine * toonBands)));
-        c *= static_cast<float>(band + 1) / static_cast<float>(toonBands);
-      }
-      row[i] = c;
+      o[k] = cam.Eye[k];
+      d[k] = cam.Forward[k] + x * cam.Right[k] + y * cam.Up[k];
+    }
+    else
+    {
+      o[k] = cam.Eye[k] + x * cam.Right[k] + y * cam.Up[k];
+      d[k] = cam.Forward[k];
     }
   }
+  const uint32_t* t = &scene.Triangles[3 * static_cast<std::size_t>(id - 1)];
+  double u = 0, v = 0;
+  Barycentric(o, d, &scene.Points[3 * t[0]], &scene.Points[3 * t[1]], &scene.Points[3 * t[2]], u, v);
+  cv::Vec3f c;
+  for (int k = 0; k < 3; ++k)
+  {
+    c[k] = static_cast<float>((1.0 - u - v) * pointRGB[3 * t[0] + k] +
+      u * pointRGB[3 * t[1] + k] + v * pointRGB[3 * t[2] + k]);
+  }
+  if (toonBands > 0)
+  {
+    double n[3], len = 0.0, dl = 0.0, ndl = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      n[k] = (1.0 - u - v) * normals[3 * t[0] + k] + u * normals[3 * t[1] + k] +
+        v * normals[3 * t[2] + k];
+      len += n[k] * n[k];
+      dl += d[k] * d[k];
+      ndl -= n[k] * d[k]; // l = -d: towards the eye
+    }
+    const double cosine = len > 0 && dl > 0 ? std::fabs(ndl) / std::sqrt(len * dl) : 1.0;
+    const int band = std::min(toonBands - 1, static_cast<int>(std::floor(cosine * toonBands)));
+    c *= static_cast<float>(band + 1) / static_cast<float>(toonBands);
+  }
+  return c;
+}
+
+/// The float image, top row first, averaged down to out x out, as 8-bit RGB.
+void ToBytes(const cv::Mat& hi, int out, std::vector<uint8_t>& rgb)
+{
   cv::Mat small;
-  if (ss > 1)
+  if (hi.rows != out)
   {
     cv::resize(hi, small, cv::Size(out, out), 0, 0, cv::INTER_AREA);
   }
@@ -199,6 +167,48 @@ bool RenderPicture(const Scene& scene, const std::vector<float>& pointRGB, const
       }
     }
   }
+}
+
+/// toonBands 0: plain interpolated colour; > 0: times the quantised headlight.
+bool RenderPicture(const Scene& scene, const std::vector<float>& pointRGB, const Camera& cam,
+  int toonBands, std::vector<uint8_t>& rgb, std::string& error)
+{
+  if (pointRGB.size() != scene.Points.size())
+  {
+    error = "one colour per point expected";
+    return false;
+  }
+  const std::vector<float> normals = toonBands > 0 ? PointNormals(scene) : std::vector<float>();
+  auto backend = CreateOSMesaBackend(error);
+  if (!backend || !backend->SetScene(scene, false, error))
+  {
+    return false;
+  }
+  // The id image says which triangle each pixel shows. Rendered at twice
+  // the size and averaged down, for smooth silhouettes.
+  const int out = cam.Resolution;
+  const int ss = out <= 2048 ? 2 : 1;
+  Camera big = cam;
+  big.Resolution = out * ss;
+  const int R = big.Resolution;
+  std::vector<uint32_t> ids(static_cast<std::size_t>(R) * R);
+  if (!backend->Render(big, ids.data(), error))
+  {
+    return false;
+  }
+  cv::Mat hi(R, R, CV_32FC3);
+  for (int j = 0; j < R; ++j)
+  {
+    const double y = (2.0 * (j + 0.5) / R - 1.0) * big.HalfExtent;
+    cv::Vec3f* row = hi.ptr<cv::Vec3f>(R - 1 - j); // image rows top first
+    for (int i = 0; i < R; ++i)
+    {
+      const uint32_t id = ids[static_cast<std::size_t>(j) * R + i];
+      const double x = (2.0 * (i + 0.5) / R - 1.0) * big.HalfExtent;
+      row[i] = id == 0 ? Background : PixelColor(scene, pointRGB, normals, big, toonBands, id, x, y);
+    }
+  }
+  ToBytes(hi, out, rgb);
   return true;
 }
 } // namespace

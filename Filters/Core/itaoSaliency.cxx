@@ -11,21 +11,23 @@
 namespace itao
 {
 
-void BuildCellAdjacency(const Scene& scene, const std::vector<uint32_t>& triangleCell,
-  std::size_t numberOfCells, CellAdjacency& adj)
+namespace
 {
-  adj = CellAdjacency();
-  adj.Offsets.assign(numberOfCells + 1, 0);
+
+/// A triangle edge (welded point ids A < B) and the cell of its triangle.
+struct EdgeCell
+{
+  uint32_t A, B, Cell;
+};
+
+/// Every edge of the valid triangles with its cell, sorted by edge then
+/// cell, without repeats; edges whose welded ends coincide are left out.
+std::vector<EdgeCell> CellEdges(
+  const Scene& scene, const std::vector<uint32_t>& triangleCell, std::size_t numberOfCells)
+{
   const std::size_t np = scene.GetNumberOfPoints();
   const std::size_t nt = std::min(scene.GetNumberOfTriangles(), triangleCell.size());
-
   const std::vector<uint32_t> canon = WeldPoints(scene.Points);
-
-  // Every triangle edge with its cell, grouped by edge.
-  struct EdgeCell
-  {
-    uint32_t A, B, Cell;
-  };
   std::vector<EdgeCell> ec;
   ec.reserve(3 * nt);
   for (std::size_t t = 0; t < nt; ++t)
@@ -53,7 +55,12 @@ void BuildCellAdjacency(const Scene& scene, const std::vector<uint32_t>& triangl
                return x.A == y.A && x.B == y.B && x.Cell == y.Cell;
              }),
     ec.end());
+  return ec;
+}
 
+/// The pairs of cells (first < second) that share an edge, sorted, without repeats.
+std::vector<std::pair<uint32_t, uint32_t>> AdjacentCellPairs(const std::vector<EdgeCell>& ec)
+{
   std::vector<std::pair<uint32_t, uint32_t>> pairs;
   for (std::size_t i = 0; i < ec.size();)
   {
@@ -71,9 +78,20 @@ void BuildCellAdjacency(const Scene& scene, const std::vector<uint32_t>& triangl
     }
     i = j;
   }
-  std::vector<EdgeCell>().swap(ec);
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
+} // namespace
+
+void BuildCellAdjacency(const Scene& scene, const std::vector<uint32_t>& triangleCell,
+  std::size_t numberOfCells, CellAdjacency& adj)
+{
+  adj = CellAdjacency();
+  adj.Offsets.assign(numberOfCells + 1, 0);
+  const std::vector<std::pair<uint32_t, uint32_t>> pairs =
+    AdjacentCellPairs(CellEdges(scene, triangleCell, numberOfCells));
   adj.NumberOfEdges = pairs.size();
 
   for (const auto& pr : pairs)
@@ -104,7 +122,65 @@ inline double PlogP(double x)
 {
   return x > 0.0 ? x * std::log2(x) : 0.0;
 }
+
+/**
+ * View v's terms (p(v) = pv, histogram h): subtracted from H(V|o) of each
+ * cell it sees and from H of each adjacent pair's mixture (once per pair).
+ * `pov` is zero on entry and on return.
+ */
+void AddViewEntropies(double pv, const ViewHistogram& h, const std::vector<double>& po,
+  const CellAdjacency& adj, std::vector<double>& pov, std::vector<double>& hCell,
+  std::vector<double>& hEdge)
+{
+  const double inv = 1.0 / h.Total;
+  for (std::size_t k = 0; k < h.Cells.size(); ++k)
+  {
+    pov[h.Cells[k]] = h.Areas[k] * inv;
+  }
+  for (std::size_t k = 0; k < h.Cells.size(); ++k)
+  {
+    const uint32_t i = h.Cells[k];
+    const double pi = pov[i];
+    hCell[i] -= PlogP(pv * pi / po[i]);
+    for (uint64_t n = adj.Offsets[i]; n < adj.Offsets[i + 1]; ++n)
+    {
+      const uint32_t j = adj.Neighbors[n];
+      const double pj = pov[j];
+      if ((pj > 0.0 && j < i) || !(po[j] > 0.0))
+      {
+        continue; // done from j, or j never seen (not in the mean)
+      }
+      hEdge[adj.Edges[n]] -= PlogP(pv * (pi + pj) / (po[i] + po[j]));
+    }
+  }
+  for (uint32_t c : h.Cells)
+  {
+    pov[c] = 0.0;
+  }
 }
+
+/// Cell i's saliency: the mean over its seen neighbours of the Jensen-Shannon
+/// divergence of their p(V|o), clamped to [0, 1]; 0 without seen neighbours.
+double MeanNeighbourDivergence(std::size_t i, const std::vector<double>& po,
+  const CellAdjacency& adj, const std::vector<double>& hCell, const std::vector<double>& hEdge)
+{
+  double sum = 0.0;
+  int count = 0;
+  for (uint64_t n = adj.Offsets[i]; n < adj.Offsets[i + 1]; ++n)
+  {
+    const uint32_t j = adj.Neighbors[n];
+    if (!(po[j] > 0.0))
+    {
+      continue;
+    }
+    const double wi = po[i] / (po[i] + po[j]), wj = 1.0 - wi;
+    const double js = hEdge[adj.Edges[n]] - wi * hCell[i] - wj * hCell[j];
+    sum += std::min(std::max(js, 0.0), 1.0);
+    ++count;
+  }
+  return count ? sum / count : 0.0;
+}
+} // namespace
 
 bool ComputeSaliency(const InformationChannel& channel, const SaliencyHistogramSource& source,
   const CellAdjacency& adj, std::vector<double>& saliency, std::string& error)
@@ -137,57 +213,17 @@ bool ComputeSaliency(const InformationChannel& channel, const SaliencyHistogramS
       }
       return false;
     }
-    if (!(h->Total > 0.0))
+    if (h->Total > 0.0)
     {
-      continue;
-    }
-    const double inv = 1.0 / h->Total;
-    for (std::size_t k = 0; k < h->Cells.size(); ++k)
-    {
-      pov[h->Cells[k]] = h->Areas[k] * inv;
-    }
-    for (std::size_t k = 0; k < h->Cells.size(); ++k)
-    {
-      const uint32_t i = h->Cells[k];
-      const double pi = pov[i];
-      hCell[i] -= PlogP(pv[v] * pi / po[i]);
-      for (uint64_t n = adj.Offsets[i]; n < adj.Offsets[i + 1]; ++n)
-      {
-        const uint32_t j = adj.Neighbors[n];
-        const double pj = pov[j];
-        if ((pj > 0.0 && j < i) || !(po[j] > 0.0))
-        {
-          continue; // done from j, or j never seen (not in the mean)
-        }
-        hEdge[adj.Edges[n]] -= PlogP(pv[v] * (pi + pj) / (po[i] + po[j]));
-      }
-    }
-    for (uint32_t c : h->Cells)
-    {
-      pov[c] = 0.0;
+      AddViewEntropies(pv[v], *h, po, adj, pov, hCell, hEdge);
     }
   }
   for (std::size_t i = 0; i < nc; ++i)
   {
-    if (!(po[i] > 0.0))
+    if (po[i] > 0.0)
     {
-      continue;
+      saliency[i] = MeanNeighbourDivergence(i, po, adj, hCell, hEdge);
     }
-    double sum = 0.0;
-    int count = 0;
-    for (uint64_t n = adj.Offsets[i]; n < adj.Offsets[i + 1]; ++n)
-    {
-      const uint32_t j = adj.Neighbors[n];
-      if (!(po[j] > 0.0))
-      {
-        continue;
-      }
-      const double wi = po[i] / (po[i] + po[j]), wj = 1.0 - wi;
-      const double js = hEdge[adj.Edges[n]] - wi * hCell[i] - wj * hCell[j];
-      sum += std::min(std::max(js, 0.0), 1.0);
-      ++count;
-    }
-    saliency[i] = count ? sum / count : 0.0;
   }
   return true;
 }
