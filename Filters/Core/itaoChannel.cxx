@@ -451,12 +451,19 @@ std::vector<float> NormalizeToAmbientOcclusion(const std::vector<double>& pmi, d
   {
     return ao;
   }
+  return AmbientOcclusionInRange(pmi, lo, hi, minimumRange);
+}
+
+std::vector<float> AmbientOcclusionInRange(
+  const std::vector<double>& values, double lo, double hi, double minimumRange)
+{
+  std::vector<float> ao(values.size(), 0.0f);
   const double range = std::max(hi - lo, minimumRange);
-  for (std::size_t i = 0; i < pmi.size(); ++i)
+  for (std::size_t i = 0; i < values.size(); ++i)
   {
-    if (std::isfinite(pmi[i]))
+    if (std::isfinite(values[i]))
     {
-      const double t = std::min(std::max((pmi[i] - lo) / range, 0.0), 1.0);
+      const double t = std::min(std::max((values[i] - lo) / range, 0.0), 1.0);
       ao[i] = static_cast<float>(1.0 - t);
     }
   }

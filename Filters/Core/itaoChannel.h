@@ -200,6 +200,13 @@ bool WeightedPercentileRange(const std::vector<double>& values, const std::vecto
   double clipPercent, double& lo, double& hi, std::size_t stride = 1, std::size_t offset = 0);
 
 /**
+ * 1 - clamp((x - lo) / max(hi - lo, minimumRange), 0, 1) for each finite x of
+ * `values`, 0 for the others: the AO of values normalised to [lo, hi].
+ */
+std::vector<float> AmbientOcclusionInRange(
+  const std::vector<double>& values, double lo, double hi, double minimumRange);
+
+/**
  * Maps PMI to an ambient-occlusion value in [0, 1] (1 = fully exposed):
  * AO = 1 - clamp((PMI - lo) / max(hi - lo, minimumRange), 0, 1), where lo and
  * hi are the `clipPercent` and 100 - `clipPercent` percentiles of the PMI of

@@ -13,7 +13,6 @@ namespace itao
 std::vector<float> NormalizeColorToAmbientOcclusion(const std::vector<double>& info,
   double clipPercent, const std::vector<double>& cellArea, double minimumRange)
 {
-  std::vector<float> ao(info.size(), 0.0f);
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
   for (std::size_t c = 0; c < 3; ++c)
@@ -27,18 +26,9 @@ std::vector<float> NormalizeColorToAmbientOcclusion(const std::vector<double>& i
   }
   if (!(lo <= hi))
   {
-    return ao; // nothing visible
+    return std::vector<float>(info.size(), 0.0f); // nothing visible
   }
-  const double range = std::max(hi - lo, minimumRange);
-  for (std::size_t i = 0; i < info.size(); ++i)
-  {
-    if (std::isfinite(info[i]))
-    {
-      const double t = std::min(std::max((info[i] - lo) / range, 0.0), 1.0);
-      ao[i] = static_cast<float>(1.0 - t);
-    }
-  }
-  return ao;
+  return AmbientOcclusionInRange(info, lo, hi, minimumRange);
 }
 
 bool ViewColorsFromPoints(const std::vector<double>& viewDirections,

@@ -640,6 +640,15 @@ private:
     return ok;
   }
 
+  /// The T in the first sizeof(T) bytes of b (in the machine's byte order).
+  template <typename T>
+  static double Load(const unsigned char* b)
+  {
+    T x;
+    std::memcpy(&x, b, sizeof(T));
+    return static_cast<double>(x);
+  }
+
   bool NextBinary(PlyType t, double& v)
   {
     const int n = PlySize(t);
@@ -657,53 +666,29 @@ private:
     switch (t)
     {
       case PlyType::Int8:
-        v = static_cast<int8_t>(b[0]);
+        v = Load<int8_t>(b);
         break;
       case PlyType::UInt8:
-        v = b[0];
+        v = Load<uint8_t>(b);
         break;
       case PlyType::Int16:
-      {
-        int16_t x;
-        std::memcpy(&x, b, 2);
-        v = x;
+        v = Load<int16_t>(b);
         break;
-      }
       case PlyType::UInt16:
-      {
-        uint16_t x;
-        std::memcpy(&x, b, 2);
-        v = x;
+        v = Load<uint16_t>(b);
         break;
-      }
       case PlyType::Int32:
-      {
-        int32_t x;
-        std::memcpy(&x, b, 4);
-        v = x;
+        v = Load<int32_t>(b);
         break;
-      }
       case PlyType::UInt32:
-      {
-        uint32_t x;
-        std::memcpy(&x, b, 4);
-        v = x;
+        v = Load<uint32_t>(b);
         break;
-      }
       case PlyType::Float32:
-      {
-        float x;
-        std::memcpy(&x, b, 4);
-        v = x;
+        v = Load<float>(b);
         break;
-      }
       default:
-      {
-        double x;
-        std::memcpy(&x, b, 8);
-        v = x;
+        v = Load<double>(b);
         break;
-      }
     }
     return true;
   }
