@@ -5,12 +5,14 @@
 #include "vtkInformationAmbientOcclusion.h"
 
 #include "ITAOTestBoxGrid.h"
+#include "ITAOTestFiles.h"
 
 #include "itaoTypes.h"
 
 #include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkDoubleArray.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
@@ -20,6 +22,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkXMLPolyDataReader.h"
 
 #include <gtest/gtest.h>
 
@@ -48,6 +51,31 @@ inline vtkSmartPointer<vtkPolyData> ReadOBJ(const std::string& name)
   r->Update();
   vtkSmartPointer<vtkPolyData> pd = r->GetOutput();
   return pd;
+}
+
+/// The polydata of a .vtp file (keep the pointer while its arrays are in
+/// use: the reader is gone).
+inline vtkSmartPointer<vtkPolyData> ReadVTP(const std::string& file)
+{
+  vtkNew<vtkXMLPolyDataReader> r;
+  r->SetFileName(file.c_str());
+  r->Update();
+  vtkSmartPointer<vtkPolyData> pd = r->GetOutput();
+  return pd;
+}
+
+/// Data/cup.obj with a point array Temperature = 20 + 10 z.
+inline vtkSmartPointer<vtkPolyData> CupWithTemperature()
+{
+  vtkSmartPointer<vtkPolyData> cup = ReadOBJ("cup.obj");
+  vtkNew<vtkDoubleArray> t;
+  t->SetName("Temperature");
+  for (vtkIdType p = 0; p < cup->GetNumberOfPoints(); ++p)
+  {
+    t->InsertNextValue(20.0 + 10.0 * cup->GetPoint(p)[2]);
+  }
+  cup->GetPointData()->AddArray(t);
+  return cup;
 }
 
 /// An axis-aligned box [lo, hi]^3 made of n x n quads per face, faces outward.

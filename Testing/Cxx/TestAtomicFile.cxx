@@ -3,6 +3,8 @@
 // a second writer); nothing the user had is ever removed.
 #include "itaoAtomicFile.h"
 
+#include "ITAOTestFiles.h"
+
 #include <gtest/gtest.h>
 
 #include <cerrno>
@@ -22,35 +24,9 @@
 namespace
 {
 
-std::string Slurp(const std::string& f)
-{
-  std::ifstream in(f, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void Put(const std::string& f, const std::string& bytes)
-{
-  std::ofstream(f, std::ios::binary) << bytes;
-}
-
-/// The names in `dir` other than . and ..
-std::vector<std::string> Entries(const std::string& dir)
-{
-  std::vector<std::string> names;
-  if (DIR* d = opendir(dir.c_str()))
-  {
-    while (dirent* e = readdir(d))
-    {
-      const std::string n = e->d_name;
-      if (n != "." && n != "..")
-        names.push_back(n);
-    }
-    closedir(d);
-  }
-  return names;
-}
+using itaotest::Entries;
+using itaotest::Put;
+using itaotest::Slurp;
 
 /// A fresh, empty directory for one test.
 class AtomicFileTest : public ::testing::Test

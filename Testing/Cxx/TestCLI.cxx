@@ -31,14 +31,7 @@ int Itao(const std::string& args, std::string& err)
   return itaotest::RunItao(args, err, Out + "/stderr.txt");
 }
 
-vtkSmartPointer<vtkPolyData> ReadVTP(const std::string& f)
-{
-  vtkNew<vtkXMLPolyDataReader> r;
-  r->SetFileName(f.c_str());
-  r->Update();
-  vtkSmartPointer<vtkPolyData> pd = r->GetOutput();
-  return pd;
-}
+using itaotest::ReadVTP;
 
 class CLI : public ::testing::Test
 {

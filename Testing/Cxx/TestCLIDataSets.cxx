@@ -28,14 +28,7 @@ int Itao(const std::string& args, std::string& err)
   return itaotest::RunItao(args, err, Out + "/stderr.txt");
 }
 
-vtkSmartPointer<vtkPolyData> ReadVTP(const std::string& f)
-{
-  vtkNew<vtkXMLPolyDataReader> r;
-  r->SetFileName(f.c_str());
-  r->Update();
-  vtkSmartPointer<vtkPolyData> pd = r->GetOutput();
-  return pd;
-}
+using itaotest::ReadVTP;
 
 /// Writes `ds` as VTK XML (the extension follows its type) or legacy .vtk.
 void Write(vtkDataSet* ds, const std::string& file)

@@ -35,37 +35,12 @@
 namespace
 {
 
+using itaotest::Entries;
+using itaotest::Put;
+using itaotest::ReadVTP;
+using itaotest::Slurp;
+
 const std::string Fast = " --subdivision 1 --resolution 32 -q";
-
-std::string Slurp(const std::string& f)
-{
-  std::ifstream in(f, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void Put(const std::string& f, const std::string& bytes)
-{
-  std::ofstream(f, std::ios::binary) << bytes;
-}
-
-std::vector<std::string> Entries(const std::string& dir)
-{
-  std::vector<std::string> names;
-  if (DIR* d = opendir(dir.c_str()))
-  {
-    while (dirent* e = readdir(d))
-    {
-      const std::string n = e->d_name;
-      if (n != "." && n != "..")
-        names.push_back(n);
-    }
-    closedir(d);
-  }
-  std::sort(names.begin(), names.end());
-  return names;
-}
 
 struct Limits
 {
@@ -117,14 +92,6 @@ int RunExit(const std::string& args, std::string& err, const std::string& dir, L
 bool OneLine(const std::string& err)
 {
   return !err.empty() && err.find('\n') == err.size() - 1;
-}
-
-vtkSmartPointer<vtkPolyData> ReadVTP(const std::string& f)
-{
-  vtkNew<vtkXMLPolyDataReader> r;
-  r->SetFileName(f.c_str());
-  r->Update();
-  return r->GetOutput();
 }
 
 void WriteVTP(vtkPolyData* pd, const std::string& f)

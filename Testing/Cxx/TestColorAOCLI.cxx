@@ -42,15 +42,7 @@ void ItaoSucceeds(const std::string& args, const std::vector<std::string>& outpu
   ASSERT_EQ(Itao(args, err), 0) << err;
 }
 
-/// The polydata of a .vtp file that itao wrote (keep the pointer while its
-/// arrays are in use: the reader is gone).
-vtkSmartPointer<vtkPolyData> ReadVTP(const std::string& file)
-{
-  vtkNew<vtkXMLPolyDataReader> r;
-  r->SetFileName(file.c_str());
-  r->Update();
-  return r->GetOutput();
-}
+using itaotest::ReadVTP;
 }
 
 TEST(ColorCLI, TextureAndToonPicture)

@@ -28,14 +28,7 @@ protected:
     std::system(("mkdir -p " + Out).c_str());
     // The cup with a point array Temperature = 20 + 10 z and a cell array
     // Pressure = cell id mod 5.
-    vtkSmartPointer<vtkPolyData> cup = itaotest::ReadOBJ("cup.obj");
-    vtkNew<vtkDoubleArray> t;
-    t->SetName("Temperature");
-    for (vtkIdType p = 0; p < cup->GetNumberOfPoints(); ++p)
-    {
-      t->InsertNextValue(20.0 + 10.0 * cup->GetPoint(p)[2]);
-    }
-    cup->GetPointData()->AddArray(t);
+    vtkSmartPointer<vtkPolyData> cup = itaotest::CupWithTemperature();
     vtkNew<vtkDoubleArray> pressure;
     pressure->SetName("Pressure");
     for (vtkIdType c = 0; c < cup->GetNumberOfCells(); ++c)
@@ -52,14 +45,6 @@ protected:
   int Run(const std::string& args, std::string& err)
   {
     return itaotest::RunItao(args, err, Out + "/shading-cli.err");
-  }
-
-  static vtkSmartPointer<vtkPolyData> Read(const std::string& file)
-  {
-    vtkNew<vtkXMLPolyDataReader> r;
-    r->SetFileName(file.c_str());
-    r->Update();
-    return r->GetOutput();
   }
 
   const std::string Cup = Out + "/shading-cup.vtp";
@@ -98,7 +83,7 @@ TEST_F(ShadingCLI, PointArrayAndPicture)
   ASSERT_EQ(this->Run(this->Cup + " -o " + out + " --shade Temperature --colormap viridis "
                 "--shade-range 20,30 --png " + png + " --png-size 200" + Fast, err), 0)
     << err;
-  vtkSmartPointer<vtkPolyData> result = Read(out);
+  vtkSmartPointer<vtkPolyData> result = itaotest::ReadVTP(out);
   vtkUnsignedCharArray* rgb =
     vtkUnsignedCharArray::SafeDownCast(result->GetPointData()->GetArray("ShadedScalar"));
   ASSERT_NE(rgb, nullptr);
@@ -128,7 +113,7 @@ TEST_F(ShadingCLI, CellArray)
   std::string err;
   ASSERT_EQ(this->Run(this->Cup + " -o " + out + " --shade Pressure --colormap inferno" + Fast, err), 0)
     << err;
-  vtkSmartPointer<vtkPolyData> result = Read(out);
+  vtkSmartPointer<vtkPolyData> result = itaotest::ReadVTP(out);
   vtkDataArray* rgb = result->GetPointData()->GetArray("ShadedScalar");
   ASSERT_NE(rgb, nullptr);
   EXPECT_EQ(rgb->GetNumberOfTuples(), result->GetNumberOfPoints());
@@ -146,7 +131,7 @@ TEST_F(ShadingCLI, ModelTexture)
               err),
     0)
     << err;
-  vtkSmartPointer<vtkPolyData> result = Read(out);
+  vtkSmartPointer<vtkPolyData> result = itaotest::ReadVTP(out);
   vtkUnsignedCharArray* rgb =
     vtkUnsignedCharArray::SafeDownCast(result->GetPointData()->GetArray("ShadedTexture"));
   ASSERT_NE(rgb, nullptr);

@@ -59,14 +59,7 @@ struct Errors
 /// from cell to cell so that the weighting of the average shows.
 vtkSmartPointer<vtkPolyData> Cup()
 {
-  vtkSmartPointer<vtkPolyData> cup = itaotest::ReadOBJ("cup.obj");
-  vtkNew<vtkDoubleArray> t;
-  t->SetName("Temperature");
-  for (vtkIdType p = 0; p < cup->GetNumberOfPoints(); ++p)
-  {
-    t->InsertNextValue(20.0 + 10.0 * cup->GetPoint(p)[2]);
-  }
-  cup->GetPointData()->AddArray(t);
+  vtkSmartPointer<vtkPolyData> cup = itaotest::CupWithTemperature();
   vtkNew<vtkFloatArray> pressure;
   pressure->SetName("Pressure");
   for (vtkIdType c = 0; c < cup->GetNumberOfCells(); ++c)
