@@ -392,9 +392,9 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
   const int R = c.R;
   const uint32_t nt = c.nt;
   // Two loops per chunk of samples: the arithmetic, then the look-ups. In
-  // one loop every vector of samples was one long chain (projection, pixel,
-  // emulated gather, test) that the out-of-order window could not overlap
-  // with the next one's.
+  // one loop every vector of samples would be one long chain (projection,
+  // pixel, emulated gather, test) that the out-of-order window cannot
+  // overlap with the next one's.
   constexpr std::size_t Chunk = 256;
   alignas(64) uint32_t pixel[Chunk], shownId[Chunk];
   alignas(64) float shownDepth[Chunk];
@@ -498,8 +498,8 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
       // Visibility from a previous Build: only the weights are computed
       // (the rest of the loop above is dead code here), the same bits. The
       // chunk's words are spread to one byte per sample first, eight at a
-      // time: testing each sample's bit in its word vectorised into
-      // emulated gathers, half of this loop's time.
+      // time: testing each sample's bit in its word would vectorise into
+      // emulated gathers.
       const uint8_t* bytes = reinterpret_cast<const uint8_t*>(bitsIn + (s0 >> 6));
       for (std::size_t b = 0; b * 8 < m; ++b)
       {
@@ -628,8 +628,8 @@ ITAO_ALWAYS_INLINE inline void MarkLoop(const ViewConstants& c, const MarkArrays
   const float* __restrict py = a.py;
   const float* __restrict pz = a.pz;
   uint32_t* __restrict pixels = a.pixels;
-  // A local copy: through `a`, every byte stored below could have changed
-  // the pointer, which was then loaded again for each store.
+  // A local copy: through `a`, every byte stored below could change the
+  // pointer, which would then be loaded again for each store.
   uint8_t* __restrict blocks = a.blocks;
   for (std::size_t s0 = 0; s0 < a.ns; s0 += Chunk)
   {

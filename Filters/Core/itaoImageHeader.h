@@ -3,7 +3,7 @@
  * @file itaoImageHeader.h
  * @brief The size an image file declares, read from its header before any
  *        decoding, and the limit on it: a 1 MB PNG can declare 32768 x 32768
- *        pixels and make a decoder allocate gigabytes (issue 24).
+ *        pixels and make a decoder allocate gigabytes.
  *
  * Parsed here rather than asked of OpenCV: OpenCV 4.6 (Debian 12) has no
  * header-only query (cv::ImageCollection came later), and its own limit

@@ -45,9 +45,8 @@ bool SetAVX2Allowed(bool allowed);
 /**
  * Whether the loops may use AVX-512: true when UseAVX2() and the CPU has
  * AVX-512 F, VL, BW and DQ, unless turned off with SetAVX512Allowed(false).
- * The vectors stay 256 bits wide (on the 2-core Xeon of
- * Testing/Benchmarks/RESULTS.md, 512-bit ones made the block marking slower);
- * what AVX-512 adds is mask registers and 32 vector registers. The same bits
+ * The vectors stay 256 bits wide (512-bit ones make the block marking
+ * slower); what AVX-512 adds is mask registers and 32 vector registers. The same bits
  * as the other paths: the files that hold the loops are compiled with
  * -ffp-contract=off, so no multiply-add is fused.
  *

@@ -1,6 +1,6 @@
 // A cup made of voxels, as vtkImageData and as an unstructured grid of
 // hexahedra, with point and cell arrays: grid input for the filter and itao
-// tests (issue 20).
+// tests.
 #ifndef ITAOTestCupGrid_h
 #define ITAOTestCupGrid_h
 

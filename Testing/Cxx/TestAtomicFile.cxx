@@ -1,4 +1,4 @@
-// AtomicFile (issue 24): an output is the old file or the complete new one,
+// AtomicFile: an output is the old file or the complete new one,
 // whatever happens during the write (a full disk, a file-size limit, a kill,
 // a second writer); nothing the user had is ever removed.
 #include "itaoAtomicFile.h"

@@ -1,4 +1,4 @@
-// Issue 24, the itao program's side: outputs are never lost or half-written
+// The itao program's outputs are never lost or half-written
 // (disk full, a file-size limit, a kill, two writers, --png failing), nothing
 // the user had is deleted, conflicting or unwritable outputs are refused
 // before any work, numbers are parsed strictly, a run that computed nothing
