@@ -433,40 +433,46 @@ private:
     f.Backend->RenderTilesImpl(f);
   }
 
-  void RenderTilesImpl(Frame& f) const
+  /// Runs the caller's job if this thread is the first to take it, in the
+  /// caller's floating-point mode (the thread's own for tracing), so that its
+  /// results do not depend on which thread ran it; keeps what it threw.
+  static void RunCallerJob(Frame& f)
   {
-    if (f.Job && !f.JobTaken.exchange(true, std::memory_order_relaxed))
+    if (!f.Job || f.JobTaken.exchange(true, std::memory_order_relaxed))
     {
-      // The thread's flush-to-zero mode for tracing, the caller's for the
-      // job, so that its results do not depend on which thread ran it.
-      const unsigned int tracingMode = _mm_getcsr();
-      _mm_setcsr(f.CallerMode);
-      try
-      {
-        (*f.Job)();
-      }
-      catch (...)
-      {
-        f.JobFailure = std::current_exception();
-      }
-      _mm_setcsr(tracingMode);
+      return;
     }
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    const int R = f.Resolution;
-    const float invR = 1.0f / static_cast<float>(R);
+    const unsigned int tracingMode = _mm_getcsr();
+    _mm_setcsr(f.CallerMode);
+    try
+    {
+      (*f.Job)();
+    }
+    catch (...)
+    {
+      f.JobFailure = std::current_exception();
+    }
+    _mm_setcsr(tracingMode);
+  }
 
-    // Every lane is initialised (Embree's coherent path reads invalid lanes
-    // too); the fields Embree never writes are set once.
-    alignas(64) RTCRayHit16 packet;
-    alignas(64) int valid[PacketSize];
-    // The constant part of the rays: the direction (orthographic) or the
-    // origin (perspective). The varying part is base + x Right + y Up.
+  /// The part of a packet's rays that changes from packet to packet: the
+  /// origins (orthographic) or the directions (perspective) are
+  /// Base + x Right + y Up.
+  struct VaryingRays
+  {
+    float (*Varying)[16];
+    const float* Base;
+  };
+
+  /**
+   * Initialises every lane of `packet` (Embree's coherent path reads invalid
+   * lanes too): the fields Embree never writes, and the constant part of the
+   * rays, the direction (orthographic) or the origin (perspective).
+   */
+  static VaryingRays InitializePacket(const Frame& f, RTCRayHit16& packet)
+  {
     float(*fixed)[16] = f.Orthographic ? &packet.ray.dir_x : &packet.ray.org_x;
-    float(*varying)[16] = f.Orthographic ? &packet.ray.org_x : &packet.ray.dir_x;
     const float* fixedValue = f.Orthographic ? f.Forward : f.Eye;
-    const float* base = f.Orthographic ? f.Eye : f.Forward;
     for (int r = 0; r < PacketSize; ++r)
     {
       for (int k = 0; k < 3; ++k)
@@ -480,15 +486,144 @@ private:
       packet.ray.flags[r] = 0;
       packet.hit.instID[0][r] = RTC_INVALID_GEOMETRY_ID;
     }
+    return { f.Orthographic ? &packet.ray.org_x : &packet.ray.dir_x,
+      f.Orthographic ? f.Eye : f.Forward };
+  }
 
-    const __m128i lane = _mm_set_epi32(3, 2, 1, 0);
+  /**
+   * The valid lanes of the packet at pixel (pi, pj) with `rows` rows: lane r
+   * is pixel (pi + r % 4, pj + r / 4), each packet row one SSE vector, valid
+   * when its pixel is in its row's span. Returns whether the packet is traced:
+   * a lane is valid and the packet's block is asked for.
+   */
+  bool PacketLanes(const Frame& f, int pi, int pj, int rows, int* valid) const
+  {
+    const __m128i column = _mm_add_epi32(_mm_set1_epi32(pi), _mm_set_epi32(3, 2, 1, 0));
+    __m128i any = _mm_setzero_si128();
+    for (int q = 0; q < PacketHeight; ++q)
+    {
+      __m128i rowValid = _mm_setzero_si128();
+      if (q < rows)
+      {
+        rowValid =
+          _mm_andnot_si128(_mm_cmpgt_epi32(_mm_set1_epi32(this->SpanBegin[pj + q]), column),
+            _mm_cmpgt_epi32(_mm_set1_epi32(this->SpanEnd[pj + q]), column));
+      }
+      _mm_store_si128(reinterpret_cast<__m128i*>(valid + 4 * q), rowValid);
+      any = _mm_or_si128(any, rowValid);
+    }
+    return _mm_movemask_epi8(any) != 0 &&
+      (!f.Blocks || f.Blocks[(pj / PacketHeight) * f.BlocksPerRow + pi / PacketWidth]);
+  }
+
+  /// Sets the rays of the packet at pixel (pi, pj) and traces it.
+  void TracePacket(const Frame& f, int pi, int pj, const VaryingRays& rays, RTCRayHit16& packet,
+    const int* valid, RTCIntersectContext& context) const
+  {
+    const int R = f.Resolution;
+    const float invR = 1.0f / static_cast<float>(R);
+    const __m128i column = _mm_add_epi32(_mm_set1_epi32(pi), _mm_set_epi32(3, 2, 1, 0));
+    const __m128 x = _mm_sub_ps(
+      _mm_mul_ps(
+        _mm_cvtepi32_ps(_mm_add_epi32(_mm_add_epi32(column, column), _mm_set1_epi32(1))),
+        _mm_set1_ps(invR)),
+      _mm_set1_ps(1.0f));
+    for (int q = 0; q < PacketHeight; ++q)
+    {
+      const float y = static_cast<float>(2 * (pj + q) + 1) * invR - 1.0f;
+      for (int k = 0; k < 3; ++k)
+      {
+        const __m128 rowBase = _mm_set1_ps(rays.Base[k] + y * f.Up[k]);
+        _mm_store_ps(rays.Varying[k] + 4 * q,
+          _mm_add_ps(rowBase, _mm_mul_ps(x, _mm_set1_ps(f.Right[k]))));
+      }
+      _mm_store_ps(packet.ray.tfar + 4 * q, _mm_set1_ps(f.Far));
+      _mm_store_si128(reinterpret_cast<__m128i*>(packet.hit.geomID + 4 * q), _mm_set1_epi32(-1));
+    }
+    rtcIntersect16(valid, this->Embree.GetScene(), &context, &packet);
+  }
+
+  /// The first PacketWidth (fewer at the right edge) values of `v` to `out`.
+  static void StoreRow(uint32_t* out, __m128i v, int count)
+  {
+    if (count >= PacketWidth)
+    {
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(out), v);
+    }
+    else
+    {
+      alignas(16) uint32_t tmp[PacketWidth];
+      _mm_store_si128(reinterpret_cast<__m128i*>(tmp), v);
+      std::copy(tmp, tmp + count, out);
+    }
+  }
+
+  static void StoreRow(float* out, __m128 v, int count)
+  {
+    if (count >= PacketWidth)
+    {
+      _mm_storeu_ps(out, v);
+    }
+    else
+    {
+      alignas(16) float tmp[PacketWidth];
+      _mm_store_ps(tmp, v);
+      std::copy(tmp, tmp + count, out);
+    }
+  }
+
+  /**
+   * Writes every pixel of the packet at (pi, pj): primID + 1 where a valid
+   * lane hit, else background; with a depth image the depth along Forward
+   * (tfar: the rays' directions have a Forward component of 1), negated
+   * where Ng . d >= 0 (a back face).
+   */
+  static void WritePacket(const Frame& f, int pi, int pj, int rows, bool traced,
+    const RTCRayHit16& packet, const int* valid)
+  {
+    const int R = f.Resolution;
     const __m128i allOnes = _mm_set1_epi32(-1);
-    const __m128 invRv = _mm_set1_ps(invR);
-    const __m128 one = _mm_set1_ps(1.0f);
-    const __m128 far = _mm_set1_ps(f.Far);
-    const int* spanBegin = this->SpanBegin.data();
-    const int* spanEnd = this->SpanEnd.data();
+    for (int q = 0; q < rows; ++q)
+    {
+      __m128i ids = _mm_setzero_si128();
+      if (traced)
+      {
+        const __m128i hit = _mm_andnot_si128(
+          _mm_cmpeq_epi32(
+            _mm_load_si128(reinterpret_cast<const __m128i*>(packet.hit.geomID + 4 * q)), allOnes),
+          _mm_load_si128(reinterpret_cast<const __m128i*>(valid + 4 * q)));
+        ids = _mm_and_si128(hit,
+          _mm_sub_epi32(
+            _mm_load_si128(reinterpret_cast<const __m128i*>(packet.hit.primID + 4 * q)), allOnes));
+      }
+      const std::size_t at = static_cast<std::size_t>(pj + q) * R + pi;
+      StoreRow(f.Image + at, ids, R - pi);
+      if (f.Depth && traced)
+      {
+        const __m128 ngd = _mm_add_ps(
+          _mm_add_ps(
+            _mm_mul_ps(_mm_load_ps(packet.hit.Ng_x + 4 * q), _mm_load_ps(packet.ray.dir_x + 4 * q)),
+            _mm_mul_ps(_mm_load_ps(packet.hit.Ng_y + 4 * q), _mm_load_ps(packet.ray.dir_y + 4 * q))),
+          _mm_mul_ps(_mm_load_ps(packet.hit.Ng_z + 4 * q), _mm_load_ps(packet.ray.dir_z + 4 * q)));
+        const __m128 t = _mm_load_ps(packet.ray.tfar + 4 * q);
+        const __m128 back = _mm_cmpge_ps(ngd, _mm_setzero_ps());
+        StoreRow(f.Depth + at, _mm_xor_ps(t, _mm_and_ps(back, _mm_set1_ps(-0.0f))), R - pi);
+      }
+    }
+  }
 
+  /// A thread's share of a frame: the caller's job if it takes it, then
+  /// tiles from the frame's counter until none is left, packet by packet.
+  void RenderTilesImpl(Frame& f) const
+  {
+    RunCallerJob(f);
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    const int R = f.Resolution;
+    alignas(64) RTCRayHit16 packet;
+    alignas(64) int valid[PacketSize];
+    const VaryingRays rays = InitializePacket(f, packet);
     for (int tile = f.NextTile.fetch_add(1, std::memory_order_relaxed); tile < f.NumberOfTiles;
          tile = f.NextTile.fetch_add(1, std::memory_order_relaxed))
     {
@@ -501,101 +636,12 @@ private:
         const int rows = std::min(PacketHeight, j1 - pj);
         for (int pi = i0; pi < i1; pi += PacketWidth)
         {
-          // Lane r is pixel (pi + r % 4, pj + r / 4): each packet row is one
-          // SSE vector. A lane is valid when its pixel is in its row's span.
-          const __m128i column = _mm_add_epi32(_mm_set1_epi32(pi), lane);
-          __m128i any = _mm_setzero_si128();
-          for (int q = 0; q < PacketHeight; ++q)
-          {
-            __m128i rowValid = _mm_setzero_si128();
-            if (q < rows)
-            {
-              rowValid =
-                _mm_andnot_si128(_mm_cmpgt_epi32(_mm_set1_epi32(spanBegin[pj + q]), column),
-                  _mm_cmpgt_epi32(_mm_set1_epi32(spanEnd[pj + q]), column));
-            }
-            _mm_store_si128(reinterpret_cast<__m128i*>(valid + 4 * q), rowValid);
-            any = _mm_or_si128(any, rowValid);
-          }
-          const bool traced = _mm_movemask_epi8(any) != 0 &&
-            (!f.Blocks || f.Blocks[(pj / PacketHeight) * f.BlocksPerRow + pi / PacketWidth]);
+          const bool traced = this->PacketLanes(f, pi, pj, rows, valid);
           if (traced)
           {
-            const __m128 x = _mm_sub_ps(
-              _mm_mul_ps(_mm_cvtepi32_ps(_mm_add_epi32(_mm_add_epi32(column, column),
-                           _mm_set1_epi32(1))),
-                invRv),
-              one);
-            for (int q = 0; q < PacketHeight; ++q)
-            {
-              const float y = static_cast<float>(2 * (pj + q) + 1) * invR - 1.0f;
-              for (int k = 0; k < 3; ++k)
-              {
-                const __m128 rowBase = _mm_set1_ps(base[k] + y * f.Up[k]);
-                _mm_store_ps(varying[k] + 4 * q,
-                  _mm_add_ps(rowBase, _mm_mul_ps(x, _mm_set1_ps(f.Right[k]))));
-              }
-              _mm_store_ps(packet.ray.tfar + 4 * q, far);
-              _mm_store_si128(reinterpret_cast<__m128i*>(packet.hit.geomID + 4 * q), allOnes);
-            }
-            rtcIntersect16(valid, this->Embree.GetScene(), &context, &packet);
+            this->TracePacket(f, pi, pj, rays, packet, valid, context);
           }
-          // Every pixel of the packet is written: primID + 1 where a valid
-          // lane hit, else background.
-          for (int q = 0; q < rows; ++q)
-          {
-            __m128i ids = _mm_setzero_si128();
-            if (traced)
-            {
-              const __m128i hit = _mm_andnot_si128(
-                _mm_cmpeq_epi32(
-                  _mm_load_si128(reinterpret_cast<const __m128i*>(packet.hit.geomID + 4 * q)),
-                  allOnes),
-                _mm_load_si128(reinterpret_cast<const __m128i*>(valid + 4 * q)));
-              ids = _mm_and_si128(hit,
-                _mm_sub_epi32(
-                  _mm_load_si128(reinterpret_cast<const __m128i*>(packet.hit.primID + 4 * q)),
-                  allOnes));
-            }
-            uint32_t* out = f.Image + static_cast<std::size_t>(pj + q) * R + pi;
-            if (pi + PacketWidth <= R)
-            {
-              _mm_storeu_si128(reinterpret_cast<__m128i*>(out), ids);
-            }
-            else
-            {
-              alignas(16) uint32_t tmp[PacketWidth];
-              _mm_store_si128(reinterpret_cast<__m128i*>(tmp), ids);
-              std::copy(tmp, tmp + (R - pi), out);
-            }
-            if (f.Depth && traced)
-            {
-              // tfar is the depth along Forward (the rays' directions have a
-              // Forward component of 1); negated where Ng . d >= 0 (back face).
-              const __m128 ngd = _mm_add_ps(
-                _mm_add_ps(_mm_mul_ps(_mm_load_ps(packet.hit.Ng_x + 4 * q),
-                             _mm_load_ps(packet.ray.dir_x + 4 * q)),
-                  _mm_mul_ps(_mm_load_ps(packet.hit.Ng_y + 4 * q),
-                    _mm_load_ps(packet.ray.dir_y + 4 * q))),
-                _mm_mul_ps(_mm_load_ps(packet.hit.Ng_z + 4 * q),
-                  _mm_load_ps(packet.ray.dir_z + 4 * q)));
-              const __m128 t = _mm_load_ps(packet.ray.tfar + 4 * q);
-              const __m128 back = _mm_cmpge_ps(ngd, _mm_setzero_ps());
-              const __m128 signedDepth =
-                _mm_xor_ps(t, _mm_and_ps(back, _mm_set1_ps(-0.0f)));
-              float* depthOut = f.Depth + static_cast<std::size_t>(pj + q) * R + pi;
-              if (pi + PacketWidth <= R)
-              {
-                _mm_storeu_ps(depthOut, signedDepth);
-              }
-              else
-              {
-                alignas(16) float tmp[PacketWidth];
-                _mm_store_ps(tmp, signedDepth);
-                std::copy(tmp, tmp + (R - pi), depthOut);
-              }
-            }
-          }
+          WritePacket(f, pi, pj, rows, traced, packet, valid);
         }
       }
     }
