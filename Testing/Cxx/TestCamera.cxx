@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <string>
 
 namespace
 {
@@ -85,4 +86,33 @@ TEST(Camera, PixelSolidAnglesSumToTheFrustum)
   EXPECT_LT(w[0], w[64 * 128 + 64]);
   const auto ones = itao::PixelWeights(cam, false);
   EXPECT_EQ(std::accumulate(ones.begin(), ones.end(), 0.0), 128.0 * 128.0);
+}
+
+// ValidateScene: whole triples, point indices in range, the prefix on every message.
+TEST(Scene, Validation)
+{
+  itao::Scene s;
+  s.Points = { 0, 0, 0, 1, 0, 0, 0, 1, 0 };
+  s.Triangles = { 0, 1, 2 };
+  std::string error;
+  EXPECT_TRUE(itao::ValidateScene(s, "X: ", error)) << error;
+  EXPECT_TRUE(error.empty());
+  EXPECT_TRUE(itao::ValidateScene(itao::Scene(), "X: ", error)) << error;
+
+  s.Triangles = { 0, 1, 3 };
+  EXPECT_FALSE(itao::ValidateScene(s, "X: ", error));
+  EXPECT_EQ(error, "X: triangle point index 3 out of range (3 points)");
+
+  s.Triangles = { 0, 1 };
+  EXPECT_FALSE(itao::ValidateScene(s, "X: ", error));
+  EXPECT_EQ(error, "X: the scene's point or triangle array length is not a multiple of 3");
+
+  s.Triangles = { 0, 1, 2 };
+  s.Points.pop_back();
+  EXPECT_FALSE(itao::ValidateScene(s, "Y: ", error));
+  EXPECT_EQ(error, "Y: the scene's point or triangle array length is not a multiple of 3");
+
+  // Points need not be finite.
+  s.Points = { 0, 0, 0, 1, 0, 0, 0, std::nanf(""), 0 };
+  EXPECT_TRUE(itao::ValidateScene(s, "X: ", error)) << error;
 }

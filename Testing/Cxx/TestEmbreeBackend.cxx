@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Tests of the Embree visibility backend against analytic pixel counts and a
 // double-precision reference ray caster.
+#include "itaoEmbreeScene.h"
 #include "itaoVisibility.h"
 
 #include <gtest/gtest.h>
@@ -827,6 +828,33 @@ TEST(EmbreeBackend, SceneReplacementAndEmptyScene)
   const auto h = Histogram(Render(*backend, cam));
   ASSERT_EQ(h.size(), 1u);
   EXPECT_EQ(h.begin()->first, 0u);
+}
+
+// EmbreeScene: a device and a scene built from a Scene, replaced by the next
+// Build, none after a failed one; messages carry the prefix.
+TEST(EmbreeScene, BuildReplaceAndFail)
+{
+  itao::EmbreeScene embree("T: ");
+  std::string error;
+  Scene square;
+  AddSquare(square, 0.5, 0.0);
+  EXPECT_FALSE(embree.Build(square, nullptr, error));
+  EXPECT_EQ(error, "T: no device");
+  ASSERT_TRUE(embree.CreateDevice(error)) << error;
+  ASSERT_TRUE(embree.Build(square, nullptr, error)) << error;
+  EXPECT_NE(embree.GetScene(), nullptr);
+  ASSERT_TRUE(embree.Build(Scene(), nullptr, error)) << error;
+  EXPECT_NE(embree.GetScene(), nullptr);
+
+  Scene bad = square;
+  bad.Triangles.back() = 99;
+  error.clear();
+  EXPECT_FALSE(embree.Build(bad, nullptr, error));
+  EXPECT_EQ(embree.GetScene(), nullptr);
+  EXPECT_EQ(error.rfind("T: triangle point index 99 out of range", 0), 0u) << error;
+  ASSERT_TRUE(embree.Build(square, nullptr, error)) << error;
+  embree.ReleaseScene();
+  EXPECT_EQ(embree.GetScene(), nullptr);
 }
 
 TEST(EmbreeBackend, Errors)
