@@ -140,6 +140,15 @@ public:
 private:
   /// S0 from VisibleArea, which it equals while every view had w(v) = a(v).
   void SeparateS0();
+  /**
+   * AddView for Shannon measures without view colours, fused: per block of
+   * entries p(o|v) = a(o,v) * inv and its log2 (vectorised), then the sums
+   * while both are in L1; also records the view's sum of p log2 p.
+   */
+  void AddShannonView(std::size_t v, double w, double inv, bool areaWeighted, const ViewHistogram& h);
+  /// AddView for generalised measures or view colours: p(o|v) and its log2
+  /// for the whole view first (vectorised), then the sums.
+  void AddGeneralView(std::size_t v, double w, double inv, bool areaWeighted, const ViewHistogram& h);
 
   double Q = 1.0;
   std::vector<double> Weights, ViewArea, PV;
@@ -177,6 +186,13 @@ constexpr double DefaultMinimumNormalizationRange = 0.5;
  */
 bool WeightedPercentileRange(const std::vector<double>& values, const std::vector<double>& weights,
   double clipPercent, double& lo, double& hi, std::size_t stride = 1, std::size_t offset = 0);
+
+/**
+ * 1 - clamp((x - lo) / max(hi - lo, minimumRange), 0, 1) for each finite x of
+ * `values`, 0 for the others: the AO of values normalised to [lo, hi].
+ */
+std::vector<float> AmbientOcclusionInRange(
+  const std::vector<double>& values, double lo, double hi, double minimumRange);
 
 /**
  * Maps PMI to an ambient-occlusion value in [0, 1] (1 = fully exposed):

@@ -5,6 +5,7 @@
  *        centre, traced in packets by a small persistent thread pool.
  */
 #include "itaoVisibility.h"
+#include "itaoEmbreeScene.h"
 #include "itaoEmbreeUtilities.h"
 #include "itaoParallel.h"
 
@@ -32,25 +33,6 @@ namespace itao
 namespace
 {
 
-/// Sets flush-to-zero and denormals-are-zero for the calling thread (Embree's
-/// recommendation for tracing speed) and restores the old mode on destruction.
-class ScopedDenormalsOff
-{
-public:
-  ScopedDenormalsOff()
-    : Saved(_mm_getcsr())
-  {
-    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
-  }
-  ~ScopedDenormalsOff() { _mm_setcsr(this->Saved); }
-  ScopedDenormalsOff(const ScopedDenormalsOff&) = delete;
-  ScopedDenormalsOff& operator=(const ScopedDenormalsOff&) = delete;
-
-private:
-  unsigned int Saved;
-};
-
 /// Intersection filter that rejects back-facing hits (the ray goes on).
 /// Embree's Ng is (v1 - v0) x (v2 - v0), so a hit is front-facing in our
 /// convention ((b - a) x (c - a)) . d < 0 iff Ng . d < 0. Edge-on hits are
@@ -74,6 +56,25 @@ void CullBackFaces(const RTCFilterFunctionNArguments* args)
   }
 }
 
+/// The squared radius, with a margin, of the origin-centred ball holding
+/// every finite point: rays whose line misses it cannot hit anything and are
+/// not traced.
+double CullRadius2Of(const Scene& scene)
+{
+  double radius2 = 0.0;
+  for (std::size_t p = 0; p < scene.GetNumberOfPoints(); ++p)
+  {
+    const double x = scene.Points[3 * p], y = scene.Points[3 * p + 1], z = scene.Points[3 * p + 2];
+    const double r2 = x * x + y * y + z * z;
+    if (std::isfinite(r2))
+    {
+      radius2 = std::max(radius2, r2);
+    }
+  }
+  // A relative margin far above Embree's float epsilons.
+  return radius2 * (1.0 + 1e-4) + 1e-12;
+}
+
 /// Square tiles of pixels handed out to the threads one at a time.
 constexpr int TileSize = 16;
 /// Packets of 16 rays (rtcIntersect16) cover 4x4 pixels.
@@ -88,132 +89,24 @@ class EmbreeBackend final : public VisibilityBackend
 public:
   EmbreeBackend(int numberOfThreads)
     : Pool(numberOfThreads)
+    , Embree("Embree: ")
   {
   }
 
-  ~EmbreeBackend() override
-  {
-    this->ReleaseScene();
-    if (this->Device)
-    {
-      rtcReleaseDevice(this->Device);
-    }
-  }
-
-  /**
-   * Creates the device; returns false and fills `error` on failure. The
-   * device gets no "threads=" setting: with TBB tasking Embree 3 turns it into
-   * a process-wide tbb::global_control that would cap every other TBB user
-   * (VTK's SMP tools in ParaView). Only the BVH build runs on Embree's (TBB)
-   * threads; the tracing runs on the pool.
-   */
-  bool Initialize(std::string& error)
-  {
-    this->Device = rtcNewDevice(nullptr);
-    if (!this->Device)
-    {
-      error = "Embree: rtcNewDevice failed (" + EmbreeErrorName(rtcGetDeviceError(nullptr)) + ")";
-      return false;
-    }
-    rtcSetDeviceErrorFunction(this->Device, &EmbreeBackend::OnDeviceError, this);
-    return true;
-  }
+  /// Creates the device (see EmbreeScene::CreateDevice: only the BVH build
+  /// runs on Embree's threads, the tracing runs on the pool); returns false
+  /// and fills `error` on failure.
+  bool Initialize(std::string& error) { return this->Embree.CreateDevice(error); }
 
   const char* GetName() const override { return "Embree"; }
 
   bool SetScene(const Scene& scene, bool cullBackFaces, std::string& error) override
   {
-    this->ReleaseScene();
-    const std::size_t numPoints = scene.GetNumberOfPoints();
-    const std::size_t numTriangles = scene.GetNumberOfTriangles();
-    if (scene.Points.size() % 3 != 0 || scene.Triangles.size() % 3 != 0)
+    if (!this->Embree.Build(scene, cullBackFaces ? &CullBackFaces : nullptr, error))
     {
-      error = "Embree: the scene's point or triangle array length is not a multiple of 3";
       return false;
     }
-    // Triangle t is written as t + 1, and Embree counts in unsigned int.
-    if (numTriangles >= std::numeric_limits<uint32_t>::max() ||
-      numPoints >= std::numeric_limits<uint32_t>::max())
-    {
-      error = "Embree: the scene has too many triangles or points";
-      return false;
-    }
-    for (const uint32_t index : scene.Triangles)
-    {
-      if (index >= numPoints)
-      {
-        error = "Embree: triangle point index " + std::to_string(index) + " out of range (" +
-          std::to_string(numPoints) + " points)";
-        return false;
-      }
-    }
-
-    // The radius of the origin-centred ball holding every point: rays whose
-    // line misses it cannot hit anything and are not traced.
-    double radius2 = 0.0;
-    for (std::size_t p = 0; p < numPoints; ++p)
-    {
-      const double x = scene.Points[3 * p], y = scene.Points[3 * p + 1],
-                   z = scene.Points[3 * p + 2];
-      const double r2 = x * x + y * y + z * z;
-      if (std::isfinite(r2))
-      {
-        radius2 = std::max(radius2, r2);
-      }
-    }
-    // A relative margin far above Embree's float epsilons.
-    this->CullRadius2 = radius2 * (1.0 + 1e-4) + 1e-12;
-
-    this->ClearDeviceError();
-    this->SceneHandle = rtcNewScene(this->Device);
-    if (!this->SceneHandle)
-    {
-      error = this->DeviceErrorMessage("rtcNewScene");
-      return false;
-    }
-    // Watertight edges: a ray through a shared edge hits one of its
-    // triangles. Without it closed meshes show about one pin hole per 512^2
-    // view at 100k triangles; it costs about 10% of the tracing time.
-    rtcSetSceneFlags(this->SceneHandle, RTC_SCENE_FLAG_ROBUST);
-    if (numTriangles > 0)
-    {
-      RTCGeometry geometry = rtcNewGeometry(this->Device, RTC_GEOMETRY_TYPE_TRIANGLE);
-      if (!geometry)
-      {
-        error = this->DeviceErrorMessage("rtcNewGeometry");
-        this->ReleaseScene();
-        return false;
-      }
-      // rtcSetNewGeometryBuffer pads the vertex buffer as Embree requires.
-      auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry,
-        RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), numPoints));
-      auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geometry,
-        RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), numTriangles));
-      if (!vertices || !indices)
-      {
-        rtcReleaseGeometry(geometry);
-        error = this->DeviceErrorMessage("rtcSetNewGeometryBuffer");
-        this->ReleaseScene();
-        return false;
-      }
-      std::memcpy(vertices, scene.Points.data(), scene.Points.size() * sizeof(float));
-      std::memcpy(indices, scene.Triangles.data(), scene.Triangles.size() * sizeof(uint32_t));
-      if (cullBackFaces)
-      {
-        rtcSetGeometryIntersectFilterFunction(geometry, &CullBackFaces);
-      }
-      rtcCommitGeometry(geometry);
-      // The scene holds its own reference to the geometry.
-      rtcAttachGeometry(this->SceneHandle, geometry);
-      rtcReleaseGeometry(geometry);
-    }
-    rtcCommitScene(this->SceneHandle);
-    if (rtcGetDeviceError(this->Device) != RTC_ERROR_NONE)
-    {
-      error = this->DeviceErrorMessage("building the scene");
-      this->ReleaseScene();
-      return false;
-    }
+    this->CullRadius2 = CullRadius2Of(scene);
     return true;
   }
 
@@ -255,7 +148,7 @@ private:
       error = std::move(message);
       return false;
     };
-    if (!this->SceneHandle)
+    if (!this->Embree.GetScene())
     {
       return fail("Embree: Render called without a scene");
     }
@@ -433,40 +326,46 @@ private:
     f.Backend->RenderTilesImpl(f);
   }
 
-  void RenderTilesImpl(Frame& f) const
+  /// Runs the caller's job if this thread is the first to take it, in the
+  /// caller's floating-point mode (the thread's own for tracing), so that its
+  /// results do not depend on which thread ran it; keeps what it threw.
+  static void RunCallerJob(Frame& f)
   {
-    if (f.Job && !f.JobTaken.exchange(true, std::memory_order_relaxed))
+    if (!f.Job || f.JobTaken.exchange(true, std::memory_order_relaxed))
     {
-      // The thread's flush-to-zero mode for tracing, the caller's for the
-      // job, so that its results do not depend on which thread ran it.
-      const unsigned int tracingMode = _mm_getcsr();
-      _mm_setcsr(f.CallerMode);
-      try
-      {
-        (*f.Job)();
-      }
-      catch (...)
-      {
-        f.JobFailure = std::current_exception();
-      }
-      _mm_setcsr(tracingMode);
+      return;
     }
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    const int R = f.Resolution;
-    const float invR = 1.0f / static_cast<float>(R);
+    const unsigned int tracingMode = _mm_getcsr();
+    _mm_setcsr(f.CallerMode);
+    try
+    {
+      (*f.Job)();
+    }
+    catch (...)
+    {
+      f.JobFailure = std::current_exception();
+    }
+    _mm_setcsr(tracingMode);
+  }
 
-    // Every lane is initialised (Embree's coherent path reads invalid lanes
-    // too); the fields Embree never writes are set once.
-    alignas(64) RTCRayHit16 packet;
-    alignas(64) int valid[PacketSize];
-    // The constant part of the rays: the direction (orthographic) or the
-    // origin (perspective). The varying part is base + x Right + y Up.
+  /// The part of a packet's rays that changes from packet to packet: the
+  /// origins (orthographic) or the directions (perspective) are
+  /// Base + x Right + y Up.
+  struct VaryingRays
+  {
+    float (*Varying)[16];
+    const float* Base;
+  };
+
+  /**
+   * Initialises every lane of `packet` (Embree's coherent path reads invalid
+   * lanes too): the fields Embree never writes, and the constant part of the
+   * rays, the direction (orthographic) or the origin (perspective).
+   */
+  static VaryingRays InitializePacket(const Frame& f, RTCRayHit16& packet)
+  {
     float(*fixed)[16] = f.Orthographic ? &packet.ray.dir_x : &packet.ray.org_x;
-    float(*varying)[16] = f.Orthographic ? &packet.ray.org_x : &packet.ray.dir_x;
     const float* fixedValue = f.Orthographic ? f.Forward : f.Eye;
-    const float* base = f.Orthographic ? f.Eye : f.Forward;
     for (int r = 0; r < PacketSize; ++r)
     {
       for (int k = 0; k < 3; ++k)
@@ -480,15 +379,144 @@ private:
       packet.ray.flags[r] = 0;
       packet.hit.instID[0][r] = RTC_INVALID_GEOMETRY_ID;
     }
+    return { f.Orthographic ? &packet.ray.org_x : &packet.ray.dir_x,
+      f.Orthographic ? f.Eye : f.Forward };
+  }
 
-    const __m128i lane = _mm_set_epi32(3, 2, 1, 0);
+  /**
+   * The valid lanes of the packet at pixel (pi, pj) with `rows` rows: lane r
+   * is pixel (pi + r % 4, pj + r / 4), each packet row one SSE vector, valid
+   * when its pixel is in its row's span. Returns whether the packet is traced:
+   * a lane is valid and the packet's block is asked for.
+   */
+  bool PacketLanes(const Frame& f, int pi, int pj, int rows, int* valid) const
+  {
+    const __m128i column = _mm_add_epi32(_mm_set1_epi32(pi), _mm_set_epi32(3, 2, 1, 0));
+    __m128i any = _mm_setzero_si128();
+    for (int q = 0; q < PacketHeight; ++q)
+    {
+      __m128i rowValid = _mm_setzero_si128();
+      if (q < rows)
+      {
+        rowValid =
+          _mm_andnot_si128(_mm_cmpgt_epi32(_mm_set1_epi32(this->SpanBegin[pj + q]), column),
+            _mm_cmpgt_epi32(_mm_set1_epi32(this->SpanEnd[pj + q]), column));
+      }
+      _mm_store_si128(reinterpret_cast<__m128i*>(valid + 4 * q), rowValid);
+      any = _mm_or_si128(any, rowValid);
+    }
+    return _mm_movemask_epi8(any) != 0 &&
+      (!f.Blocks || f.Blocks[(pj / PacketHeight) * f.BlocksPerRow + pi / PacketWidth]);
+  }
+
+  /// Sets the rays of the packet at pixel (pi, pj) and traces it.
+  void TracePacket(const Frame& f, int pi, int pj, const VaryingRays& rays, RTCRayHit16& packet,
+    const int* valid, RTCIntersectContext& context) const
+  {
+    const int R = f.Resolution;
+    const float invR = 1.0f / static_cast<float>(R);
+    const __m128i column = _mm_add_epi32(_mm_set1_epi32(pi), _mm_set_epi32(3, 2, 1, 0));
+    const __m128 x = _mm_sub_ps(
+      _mm_mul_ps(
+        _mm_cvtepi32_ps(_mm_add_epi32(_mm_add_epi32(column, column), _mm_set1_epi32(1))),
+        _mm_set1_ps(invR)),
+      _mm_set1_ps(1.0f));
+    for (int q = 0; q < PacketHeight; ++q)
+    {
+      const float y = static_cast<float>(2 * (pj + q) + 1) * invR - 1.0f;
+      for (int k = 0; k < 3; ++k)
+      {
+        const __m128 rowBase = _mm_set1_ps(rays.Base[k] + y * f.Up[k]);
+        _mm_store_ps(rays.Varying[k] + 4 * q,
+          _mm_add_ps(rowBase, _mm_mul_ps(x, _mm_set1_ps(f.Right[k]))));
+      }
+      _mm_store_ps(packet.ray.tfar + 4 * q, _mm_set1_ps(f.Far));
+      _mm_store_si128(reinterpret_cast<__m128i*>(packet.hit.geomID + 4 * q), _mm_set1_epi32(-1));
+    }
+    rtcIntersect16(valid, this->Embree.GetScene(), &context, &packet);
+  }
+
+  /// The first PacketWidth (fewer at the right edge) values of `v` to `out`.
+  static void StoreRow(uint32_t* out, __m128i v, int count)
+  {
+    if (count >= PacketWidth)
+    {
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(out), v);
+    }
+    else
+    {
+      alignas(16) uint32_t tmp[PacketWidth];
+      _mm_store_si128(reinterpret_cast<__m128i*>(tmp), v);
+      std::copy(tmp, tmp + count, out);
+    }
+  }
+
+  static void StoreRow(float* out, __m128 v, int count)
+  {
+    if (count >= PacketWidth)
+    {
+      _mm_storeu_ps(out, v);
+    }
+    else
+    {
+      alignas(16) float tmp[PacketWidth];
+      _mm_store_ps(tmp, v);
+      std::copy(tmp, tmp + count, out);
+    }
+  }
+
+  /**
+   * Writes every pixel of the packet at (pi, pj): primID + 1 where a valid
+   * lane hit, else background; with a depth image the depth along Forward
+   * (tfar: the rays' directions have a Forward component of 1), negated
+   * where Ng . d >= 0 (a back face).
+   */
+  static void WritePacket(const Frame& f, int pi, int pj, int rows, bool traced,
+    const RTCRayHit16& packet, const int* valid)
+  {
+    const int R = f.Resolution;
     const __m128i allOnes = _mm_set1_epi32(-1);
-    const __m128 invRv = _mm_set1_ps(invR);
-    const __m128 one = _mm_set1_ps(1.0f);
-    const __m128 far = _mm_set1_ps(f.Far);
-    const int* spanBegin = this->SpanBegin.data();
-    const int* spanEnd = this->SpanEnd.data();
+    for (int q = 0; q < rows; ++q)
+    {
+      __m128i ids = _mm_setzero_si128();
+      if (traced)
+      {
+        const __m128i hit = _mm_andnot_si128(
+          _mm_cmpeq_epi32(
+            _mm_load_si128(reinterpret_cast<const __m128i*>(packet.hit.geomID + 4 * q)), allOnes),
+          _mm_load_si128(reinterpret_cast<const __m128i*>(valid + 4 * q)));
+        ids = _mm_and_si128(hit,
+          _mm_sub_epi32(
+            _mm_load_si128(reinterpret_cast<const __m128i*>(packet.hit.primID + 4 * q)), allOnes));
+      }
+      const std::size_t at = static_cast<std::size_t>(pj + q) * R + pi;
+      StoreRow(f.Image + at, ids, R - pi);
+      if (f.Depth && traced)
+      {
+        const __m128 ngd = _mm_add_ps(
+          _mm_add_ps(
+            _mm_mul_ps(_mm_load_ps(packet.hit.Ng_x + 4 * q), _mm_load_ps(packet.ray.dir_x + 4 * q)),
+            _mm_mul_ps(_mm_load_ps(packet.hit.Ng_y + 4 * q), _mm_load_ps(packet.ray.dir_y + 4 * q))),
+          _mm_mul_ps(_mm_load_ps(packet.hit.Ng_z + 4 * q), _mm_load_ps(packet.ray.dir_z + 4 * q)));
+        const __m128 t = _mm_load_ps(packet.ray.tfar + 4 * q);
+        const __m128 back = _mm_cmpge_ps(ngd, _mm_setzero_ps());
+        StoreRow(f.Depth + at, _mm_xor_ps(t, _mm_and_ps(back, _mm_set1_ps(-0.0f))), R - pi);
+      }
+    }
+  }
 
+  /// A thread's share of a frame: the caller's job if it takes it, then
+  /// tiles from the frame's counter until none is left, packet by packet.
+  void RenderTilesImpl(Frame& f) const
+  {
+    RunCallerJob(f);
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    const int R = f.Resolution;
+    alignas(64) RTCRayHit16 packet;
+    alignas(64) int valid[PacketSize];
+    const VaryingRays rays = InitializePacket(f, packet);
     for (int tile = f.NextTile.fetch_add(1, std::memory_order_relaxed); tile < f.NumberOfTiles;
          tile = f.NextTile.fetch_add(1, std::memory_order_relaxed))
     {
@@ -501,153 +529,21 @@ private:
         const int rows = std::min(PacketHeight, j1 - pj);
         for (int pi = i0; pi < i1; pi += PacketWidth)
         {
-          // Lane r is pixel (pi + r % 4, pj + r / 4): each packet row is one
-          // SSE vector. A lane is valid when its pixel is in its row's span.
-          const __m128i column = _mm_add_epi32(_mm_set1_epi32(pi), lane);
-          __m128i any = _mm_setzero_si128();
-          for (int q = 0; q < PacketHeight; ++q)
-          {
-            __m128i rowValid = _mm_setzero_si128();
-            if (q < rows)
-            {
-              rowValid =
-                _mm_andnot_si128(_mm_cmpgt_epi32(_mm_set1_epi32(spanBegin[pj + q]), column),
-                  _mm_cmpgt_epi32(_mm_set1_epi32(spanEnd[pj + q]), column));
-            }
-            _mm_store_si128(reinterpret_cast<__m128i*>(valid + 4 * q), rowValid);
-            any = _mm_or_si128(any, rowValid);
-          }
-          const bool traced = _mm_movemask_epi8(any) != 0 &&
-            (!f.Blocks || f.Blocks[(pj / PacketHeight) * f.BlocksPerRow + pi / PacketWidth]);
+          const bool traced = this->PacketLanes(f, pi, pj, rows, valid);
           if (traced)
           {
-            const __m128 x = _mm_sub_ps(
-              _mm_mul_ps(_mm_cvtepi32_ps(_mm_add_epi32(_mm_add_epi32(column, column),
-                           _mm_set1_epi32(1))),
-                invRv),
-              one);
-            for (int q = 0; q < PacketHeight; ++q)
-            {
-              const float y = static_cast<float>(2 * (pj + q) + 1) * invR - 1.0f;
-              for (int k = 0; k < 3; ++k)
-              {
-                const __m128 rowBase = _mm_set1_ps(base[k] + y * f.Up[k]);
-                _mm_store_ps(varying[k] + 4 * q,
-                  _mm_add_ps(rowBase, _mm_mul_ps(x, _mm_set1_ps(f.Right[k]))));
-              }
-              _mm_store_ps(packet.ray.tfar + 4 * q, far);
-              _mm_store_si128(reinterpret_cast<__m128i*>(packet.hit.geomID + 4 * q), allOnes);
-            }
-            rtcIntersect16(valid, this->SceneHandle, &context, &packet);
+            this->TracePacket(f, pi, pj, rays, packet, valid, context);
           }
-          // Every pixel of the packet is written: primID + 1 where a valid
-          // lane hit, else background.
-          for (int q = 0; q < rows; ++q)
-          {
-            __m128i ids = _mm_setzero_si128();
-            if (traced)
-            {
-              const __m128i hit = _mm_andnot_si128(
-                _mm_cmpeq_epi32(
-                  _mm_load_si128(reinterpret_cast<const __m128i*>(packet.hit.geomID + 4 * q)),
-                  allOnes),
-                _mm_load_si128(reinterpret_cast<const __m128i*>(valid + 4 * q)));
-              ids = _mm_and_si128(hit,
-                _mm_sub_epi32(
-                  _mm_load_si128(reinterpret_cast<const __m128i*>(packet.hit.primID + 4 * q)),
-                  allOnes));
-            }
-            uint32_t* out = f.Image + static_cast<std::size_t>(pj + q) * R + pi;
-            if (pi + PacketWidth <= R)
-            {
-              _mm_storeu_si128(reinterpret_cast<__m128i*>(out), ids);
-            }
-            else
-            {
-              alignas(16) uint32_t tmp[PacketWidth];
-              _mm_store_si128(reinterpret_cast<__m128i*>(tmp), ids);
-              std::copy(tmp, tmp + (R - pi), out);
-            }
-            if (f.Depth && traced)
-            {
-              // tfar is the depth along Forward (the rays' directions have a
-              // Forward component of 1); negated where Ng . d >= 0 (back face).
-              const __m128 ngd = _mm_add_ps(
-                _mm_add_ps(_mm_mul_ps(_mm_load_ps(packet.hit.Ng_x + 4 * q),
-                             _mm_load_ps(packet.ray.dir_x + 4 * q)),
-                  _mm_mul_ps(_mm_load_ps(packet.hit.Ng_y + 4 * q),
-                    _mm_load_ps(packet.ray.dir_y + 4 * q))),
-                _mm_mul_ps(_mm_load_ps(packet.hit.Ng_z + 4 * q),
-                  _mm_load_ps(packet.ray.dir_z + 4 * q)));
-              const __m128 t = _mm_load_ps(packet.ray.tfar + 4 * q);
-              const __m128 back = _mm_cmpge_ps(ngd, _mm_setzero_ps());
-              const __m128 signedDepth =
-                _mm_xor_ps(t, _mm_and_ps(back, _mm_set1_ps(-0.0f)));
-              float* depthOut = f.Depth + static_cast<std::size_t>(pj + q) * R + pi;
-              if (pi + PacketWidth <= R)
-              {
-                _mm_storeu_ps(depthOut, signedDepth);
-              }
-              else
-              {
-                alignas(16) float tmp[PacketWidth];
-                _mm_store_ps(tmp, signedDepth);
-                std::copy(tmp, tmp + (R - pi), depthOut);
-              }
-            }
-          }
+          WritePacket(f, pi, pj, rows, traced, packet, valid);
         }
       }
     }
   }
 
-  void ReleaseScene()
-  {
-    if (this->SceneHandle)
-    {
-      rtcReleaseScene(this->SceneHandle);
-      this->SceneHandle = nullptr;
-    }
-  }
-
-
-  /// Records Embree's messages (may be called from Embree's build threads).
-  static void OnDeviceError(void* userPtr, RTCError code, const char* message)
-  {
-    auto* self = static_cast<EmbreeBackend*>(userPtr);
-    std::lock_guard<std::mutex> lock(self->ErrorMutex);
-    if (!self->LastError.empty())
-    {
-      self->LastError += "; ";
-    }
-    self->LastError += EmbreeErrorName(code);
-    if (message && *message)
-    {
-      self->LastError += std::string(": ") + message;
-    }
-  }
-
-  void ClearDeviceError()
-  {
-    rtcGetDeviceError(this->Device); // resets the device's error code
-    std::lock_guard<std::mutex> lock(this->ErrorMutex);
-    this->LastError.clear();
-  }
-
-  std::string DeviceErrorMessage(const char* what)
-  {
-    std::lock_guard<std::mutex> lock(this->ErrorMutex);
-    return std::string("Embree: ") + what + " failed" +
-      (this->LastError.empty() ? std::string() : " (" + this->LastError + ")");
-  }
-
   ThreadPool Pool;
-  RTCDevice Device = nullptr;
-  RTCScene SceneHandle = nullptr;
+  EmbreeScene Embree;
   double CullRadius2 = 0.0;
   std::vector<int> SpanBegin, SpanEnd;
-  std::mutex ErrorMutex;
-  std::string LastError;
 };
 
 } // namespace
