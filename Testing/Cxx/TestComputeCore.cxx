@@ -2,7 +2,8 @@
 // and not of unit size it gives, to the bit, what the engine gives on the
 // surface normalised by hand; its point values are the area-weighted
 // averages of the cells around each point; classic AO runs in the input's
-// units; invalid surfaces, missing weights and aborts are reported; the
+// units; the kept visibility, the cross-check and the colour texture work
+// through it; invalid surfaces, missing weights and aborts are reported; the
 // backend kinds convert only from their own values.
 #include "itaoBackendFactory.h"
 #include "itaoClassicAO.h"
@@ -11,6 +12,7 @@
 #include "itaoSceneNormalization.h"
 #include "itaoTypes.h"
 #include "itaoVisibility.h"
+#include "itaoVisibilityCache.h"
 
 #include <gtest/gtest.h>
 
@@ -312,4 +314,70 @@ TEST(BackendFactory, KindsConvertOnlyFromTheirValuesAndNames)
   EXPECT_TRUE(errors.empty());
   EXPECT_STREQ(backends.Primary->GetName(), "Embree");
   EXPECT_FALSE(backends.Secondary);
+}
+
+TEST(Compute, KeptVisibilityGivesTheSameResultsWithoutRendering)
+{
+  const itao::Surface s = Spheres(2);
+  itao::VisibilityCache cache;
+  itao::Services services;
+  services.Cache = &cache;
+  itao::ComputeOptions o = EmbreeOptions();
+  o.ReuseVisibility = true;
+  itao::ComputeResult first, second;
+  std::string error;
+  ASSERT_TRUE(itao::Compute(s, o, services, first, error)) << error;
+  EXPECT_FALSE(first.Channel.VisibilityReused);
+  EXPECT_GT(cache.GetMemoryBytes(), 0u);
+  ASSERT_TRUE(itao::Compute(s, o, services, second, error)) << error;
+  EXPECT_TRUE(second.Channel.VisibilityReused);
+  ExpectSameBits(second.Channel.PMI, first.Channel.PMI, "PMI");
+  ExpectSameBits(second.Channel.VMI, first.Channel.VMI, "VMI");
+
+  o.ReuseVisibility = false; // the cache is released, nothing is reused
+  ASSERT_TRUE(itao::Compute(s, o, services, second, error)) << error;
+  EXPECT_FALSE(second.Channel.VisibilityReused);
+  EXPECT_EQ(cache.GetMemoryBytes(), 0u);
+  ExpectSameBits(second.Channel.PMI, first.Channel.PMI, "PMI");
+}
+
+TEST(Compute, CrossCheckRunsBothBackends)
+{
+  itao::ComputeOptions o = EmbreeOptions();
+  o.Backend = itao::BackendKind::CrossCheck;
+  itao::ComputeResult r;
+  std::string error;
+  std::vector<std::string> errors;
+  itao::Services services;
+  services.Error = [&errors](const std::string& e) { errors.push_back(e); };
+  ASSERT_TRUE(itao::Compute(Spheres(2), o, services, r, error)) << error;
+  EXPECT_TRUE(errors.empty());
+  EXPECT_TRUE(r.CrossChecked);
+  EXPECT_EQ(r.BackendName, "CrossCheck");
+  EXPECT_GT(r.CrossCheck.Pixels, 0u);
+  EXPECT_GE(r.CrossCheck.PixelAgreement, 0.99);
+  EXPECT_GT(r.CrossCheck.PMICorrelation, 0.99);
+}
+
+TEST(Compute, ColourTextureGivesColourAOAndABadFileAnError)
+{
+  itao::ComputeOptions o = EmbreeOptions();
+  o.ColorTexture.FileName = std::string(ITAO_DATA_DIR) + "/spot-texture.png";
+  itao::ComputeResult r;
+  std::string error;
+  std::vector<std::string> errors;
+  itao::Services services;
+  services.Error = [&errors](const std::string& e) { errors.push_back(e); };
+  const itao::Surface s = Spheres(1);
+  ASSERT_TRUE(itao::Compute(s, o, services, r, error)) << error;
+  EXPECT_TRUE(errors.empty());
+  EXPECT_EQ(r.Channel.ViewColors.size(), 3 * r.Channel.VMI.size());
+  EXPECT_EQ(r.Channel.ColorAmbientOcclusion.size(), 3 * (s.Triangles.size() / 3));
+
+  o.ColorTexture.FileName = "/nonexistent/texture.png";
+  ASSERT_TRUE(itao::Compute(s, o, services, r, error)) << error;
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].rfind("ColorTextureFileName: ", 0), 0u) << errors[0];
+  EXPECT_TRUE(r.Channel.ColorAmbientOcclusion.empty());
+  EXPECT_FALSE(r.Channel.PMI.empty());
 }
