@@ -200,6 +200,10 @@ bool ReorderSpatially(const SurfaceInput& in, SurfaceInput& out, std::vector<uin
 bool RunEngine(const SurfaceInput& input, const Options& options, const EngineServices& services,
   Result& result, std::string& error)
 {
+  if (services.Aborted)
+  {
+    *services.Aborted = false;
+  }
   EngineRun run(input, options, services, result, error);
   const bool ok = run.Execute();
   if (services.Aborted)

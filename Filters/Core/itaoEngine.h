@@ -7,8 +7,9 @@
  * backend (or two, for the cross-check), turns each id image into the
  * per-cell visible areas a(o,v) of that view, streams them through an
  * InformationChannel (pass 1) and computes the per-view measures (pass 2)
- * from a bounded cache of the sparse histograms or, past the cache budget, by
- * rendering the views again.
+ * from what the ViewStore kept of the histograms (itaoViewStore.h) or, past
+ * the cache budget, by rendering the views again. The run's passes are the
+ * methods of EngineRun (itaoEngineRun.h).
  */
 #ifndef itaoEngine_h
 #define itaoEngine_h
@@ -189,8 +190,8 @@ struct EngineServices
   /**
    * The threads of the engine's own passes (the histograms beside the
    * rendering, the per-view measures); 0 (default): the hardware threads.
-   * A backend's threads are its own (CreateEmbreeBackend). The results do
-   * not depend on it.
+   * Fewer when some cannot be started. A backend's threads are its own
+   * (CreateEmbreeBackend). The results do not depend on it.
    */
   int NumberOfThreads = 0;
   /// Set to true when the run was aborted by Progress, else to false.

@@ -77,7 +77,7 @@ EngineRun::EngineRun(const SurfaceInput& input, const Options& options,
   , Primary(result)
   , Error(error)
   , Start(Clock::now())
-  , Pool(services.NumberOfThreads)
+  , Pool(services.NumberOfThreads, ThreadPool::StartFailure::RunWithFewer)
 {
 }
 
