@@ -97,8 +97,8 @@ VisibilityKey MakeVisibilityKey(
 {
   VisibilityKey k;
   k.Backend = backend;
-  k.Level = std::max(0, std::min(opt.ViewpointSubdivision, 5));
-  k.Resolution = std::max(16, std::min(opt.Resolution, 4096));
+  k.Level = options::ViewpointSubdivision.Clamp(opt.ViewpointSubdivision);
+  k.Resolution = options::Resolution.Clamp(opt.Resolution);
   k.DistanceFactor = opt.DistanceFactor;
   k.Proj = opt.Proj;
   k.SolidAngleWeighting = opt.SolidAngleWeighting;

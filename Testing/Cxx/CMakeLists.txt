@@ -18,6 +18,7 @@ itao_core_test(TestDistributedCore)
 itao_core_test(TestCellOrderCore)
 itao_core_test(TestParallel)
 itao_core_test(TestWeld)
+itao_core_test(TestComputeCore)
 itao_core_test(TestAtomicFile)
 set_tests_properties(TestAtomicFile PROPERTIES LABELS "fast;core;reliability")
 
