@@ -12,6 +12,7 @@ add_library(ITAOCore STATIC
   itaoImportance.cxx
   itaoSaliency.cxx
   itaoWeld.cxx
+  itaoTopology.cxx
   itaoPicture.cxx
   itaoGLRenderer.cxx
   itaoOSMesaBackend.cxx

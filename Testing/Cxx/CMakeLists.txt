@@ -17,6 +17,7 @@ itao_core_test(TestImportanceCore)
 itao_core_test(TestDistributedCore)
 itao_core_test(TestCellOrderCore)
 itao_core_test(TestWeld)
+itao_core_test(TestTopology)
 itao_core_test(TestAtomicFile)
 set_tests_properties(TestAtomicFile PROPERTIES LABELS "fast;core;reliability")
 
