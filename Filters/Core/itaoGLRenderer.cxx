@@ -14,12 +14,15 @@
  */
 #include "itaoGLRenderer.h"
 
+#include "itaoTopology.h"
+
 #include <GL/glcorearb.h> // types, enums and PFN typedefs only (no prototypes)
 
 #include <dlfcn.h>
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
 #include <cstddef>
 #include <condition_variable>
 #include <cstdio>
@@ -291,8 +294,18 @@ private:
   // Everything below runs on, or is only touched by, the worker thread
   // (Initialize sets MaxTile before the first job is posted).
   bool InitializeGL(std::string& error);
+  bool LoadEntryPoints(std::string& error);
+  bool ChooseMaxTile(std::string& error);
+  bool BuildProgram(std::string& error);
+  void CreateObjects();
   bool UploadScene(const Scene& scene, bool cullBackFaces, std::string& error);
+  bool ValidateScene(const Scene& scene, std::string& error);
+  void ChooseSceneCulling(const Scene& scene, bool cullBackFaces);
+  void BoundScene(const Scene& scene);
+  bool FillVertexBuffer(const Scene& scene, std::string& error);
   bool RenderImage(const Camera& cam, uint32_t* image, std::string& error);
+  void ApplyCulling(const Camera& cam);
+  void DrawTiles(const Camera& cam, int targetSize, uint32_t* image);
   bool ResizeTarget(int size, std::string& error);
   bool CompileShader(GLenum type, const char* source, GLuint& shader, std::string& error);
   /// Drains the GL error flags; returns false naming the first one.
@@ -318,6 +331,19 @@ private:
   int TargetSize = 0; ///< side of the renderbuffers (0: not allocated yet)
   int MaxTile = 0;    ///< largest square the target and viewport can hold
 
+  bool CullClosed = true; ///< cull on closed surfaces (ITAO_GL_CULL_CLOSED=0 turns it off)
+  bool UserCull = false;  ///< SetScene's cullBackFaces: cull GL_BACK in every view
+  int ClosedSide = 0;     ///< +1 Outward, -1 Inward closed surface, 0 neither (or not analysed)
+  double Centre[3] = { 0, 0, 0 }; ///< a sphere holding every point of the scene
+  double Radius = 0.0;
+  GLCulling Culling = GLCulling::None;                 ///< what the last Render culled
+
+public:
+  /// The faces the last Render culled (GetGLCulling).
+  GLCulling GetCulling() const { return this->Culling; }
+
+private:
+
   WorkerThread Worker; ///< last: joined before the members above go away
 };
 
@@ -328,6 +354,10 @@ bool GLBackend::Initialize(std::string& error)
   {
     const long requested = std::strtol(env, nullptr, 10);
     this->MaxTile = requested > 0 && requested <= INT_MAX ? static_cast<int>(requested) : 0;
+  }
+  if (const char* env = std::getenv("ITAO_GL_CULL_CLOSED"))
+  {
+    this->CullClosed = std::strcmp(env, "0") != 0;
   }
   bool ok = false;
   auto job = [&] { ok = this->InitializeGL(error); };
@@ -365,6 +395,28 @@ bool GLBackend::InitializeGL(std::string& error)
     this->Context->Release();
     return false;
   }
+  if (!this->LoadEntryPoints(error) || !this->ChooseMaxTile(error) || !this->BuildProgram(error))
+  {
+    return false;
+  }
+  this->CreateObjects();
+
+  // Fixed state: exact integer ids, nearest surface wins. Culling is chosen
+  // per view (ApplyCulling); counter-clockwise in the window is the front.
+  this->gl.Enable(GL_DEPTH_TEST);
+  this->gl.DepthFunc(GL_LESS);
+  this->gl.Disable(GL_BLEND);
+  this->gl.Disable(GL_DITHER);
+  this->gl.Disable(GL_MULTISAMPLE);
+  this->gl.Disable(GL_CULL_FACE);
+  this->gl.FrontFace(GL_CCW);
+  this->gl.CullFace(GL_BACK);
+  this->gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+  return this->CheckGLError("initialisation", error);
+}
+
+bool GLBackend::LoadEntryPoints(std::string& error)
+{
   std::string missing;
   if (!this->gl.Load(*this->Context, missing))
   {
@@ -377,9 +429,13 @@ bool GLBackend::InitializeGL(std::string& error)
   this->Description = std::string(this->Context->GetName()) + " (" + this->Context->Describe() +
     "; GL_RENDERER " + (renderer ? renderer : "?") + ", GL_VERSION " + (version ? version : "?") +
     ")";
+  return true;
+}
 
-  // Tile size: what both the renderbuffers and the viewport can hold, or less
-  // when ITAO_GL_MAX_TILE asked for it (MaxTile already holds that or 0).
+bool GLBackend::ChooseMaxTile(std::string& error)
+{
+  // What both the renderbuffers and the viewport can hold, or less when
+  // ITAO_GL_MAX_TILE asked for it (MaxTile already holds that or 0).
   GLint maxRenderbuffer = 0, maxViewport[2] = { 0, 0 };
   this->gl.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRenderbuffer);
   this->gl.GetIntegerv(GL_MAX_VIEWPORT_DIMS, maxViewport);
@@ -390,7 +446,11 @@ bool GLBackend::InitializeGL(std::string& error)
     error = this->Prefix() + "the GL context reports no usable renderbuffer/viewport size";
     return false;
   }
+  return true;
+}
 
+bool GLBackend::BuildProgram(std::string& error)
+{
   GLuint vs = 0, fs = 0;
   if (!this->CompileShader(GL_VERTEX_SHADER, VertexShaderSource, vs, error) ||
     !this->CompileShader(GL_FRAGMENT_SHADER, FragmentShaderSource, fs, error))
@@ -418,7 +478,11 @@ bool GLBackend::InitializeGL(std::string& error)
   }
   this->MatrixLocation = this->gl.GetUniformLocation(this->Program, "uMatrix");
   this->gl.UseProgram(this->Program);
+  return true;
+}
 
+void GLBackend::CreateObjects()
+{
   // Vertex layout: position (location 0) and integer id (location 1).
   this->gl.GenVertexArrays(1, &this->VertexArray);
   this->gl.BindVertexArray(this->VertexArray);
@@ -434,17 +498,6 @@ bool GLBackend::InitializeGL(std::string& error)
   this->gl.GenRenderbuffers(1, &this->ColorBuffer);
   this->gl.GenRenderbuffers(1, &this->DepthBuffer);
   this->gl.BindFramebuffer(GL_FRAMEBUFFER, this->Framebuffer);
-
-  // Fixed state: exact integer ids, nearest surface wins.
-  this->gl.Enable(GL_DEPTH_TEST);
-  this->gl.DepthFunc(GL_LESS);
-  this->gl.Disable(GL_BLEND);
-  this->gl.Disable(GL_DITHER);
-  this->gl.Disable(GL_MULTISAMPLE);
-  this->gl.FrontFace(GL_CCW);
-  this->gl.CullFace(GL_BACK);
-  this->gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
-  return this->CheckGLError("initialisation", error);
 }
 
 bool GLBackend::CompileShader(
@@ -484,6 +537,22 @@ bool GLBackend::CheckGLError(const char* where, std::string& error)
 
 bool GLBackend::UploadScene(const Scene& scene, bool cullBackFaces, std::string& error)
 {
+  this->VertexCount = 0;
+  if (!this->ValidateScene(scene, error))
+  {
+    return false;
+  }
+  this->ChooseSceneCulling(scene, cullBackFaces);
+  if (!this->FillVertexBuffer(scene, error) || !this->CheckGLError("SetScene", error))
+  {
+    return false;
+  }
+  this->VertexCount = static_cast<GLsizei>(scene.GetNumberOfTriangles() * 3);
+  return true;
+}
+
+bool GLBackend::ValidateScene(const Scene& scene, std::string& error)
+{
   const std::size_t numTriangles = scene.GetNumberOfTriangles();
   const std::size_t numPoints = scene.GetNumberOfPoints();
   if (numTriangles > static_cast<std::size_t>(INT_MAX / 3))
@@ -500,53 +569,98 @@ bool GLBackend::UploadScene(const Scene& scene, bool cullBackFaces, std::string&
       return false;
     }
   }
+  return true;
+}
 
-  if (cullBackFaces)
+/**
+ * With `cullBackFaces` every view culls the faces that are clockwise in the
+ * window. Otherwise, on a closed, consistently oriented surface
+ * (AnalyseSurface: Outward or Inward) the views whose rays all start outside
+ * it cull the faces turned away from the eye (ApplyCulling): there the first
+ * hit of every ray faces the eye, so the id image is the two-sided one.
+ * Open, inconsistent, flat and mixed surfaces are rendered two-sided.
+ */
+void GLBackend::ChooseSceneCulling(const Scene& scene, bool cullBackFaces)
+{
+  this->UserCull = cullBackFaces;
+  this->ClosedSide = 0;
+  if (!cullBackFaces && this->CullClosed && scene.GetNumberOfTriangles() > 0)
   {
-    this->gl.Enable(GL_CULL_FACE);
+    const SurfaceOrientation o = AnalyseSurface(scene).Orientation;
+    this->ClosedSide =
+      o == SurfaceOrientation::Outward ? 1 : (o == SurfaceOrientation::Inward ? -1 : 0);
   }
-  else
-  {
-    this->gl.Disable(GL_CULL_FACE);
-  }
+  this->BoundScene(scene);
+}
 
+void GLBackend::BoundScene(const Scene& scene)
+{
+  // Two candidate centres, the origin (that of a normalised scene) and the
+  // middle of the bounding box; the sphere with the smaller radius is kept.
+  double low[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, high[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+  for (std::size_t i = 0; i < scene.Points.size(); ++i)
+  {
+    low[i % 3] = std::min(low[i % 3], double(scene.Points[i]));
+    high[i % 3] = std::max(high[i % 3], double(scene.Points[i]));
+  }
+  const double middle[3] = { 0.5 * (low[0] + high[0]), 0.5 * (low[1] + high[1]),
+    0.5 * (low[2] + high[2]) };
+  double origin2 = 0.0, middle2 = 0.0;
+  for (std::size_t p = 0; p < scene.GetNumberOfPoints(); ++p)
+  {
+    double o = 0.0, m = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double x = scene.Points[3 * p + k];
+      o += x * x;
+      m += (x - middle[k]) * (x - middle[k]);
+    }
+    origin2 = std::max(origin2, o);
+    middle2 = std::max(middle2, m);
+  }
+  const bool useOrigin = !(middle2 < origin2); // also when the box is empty or NaN
+  for (int k = 0; k < 3; ++k)
+  {
+    this->Centre[k] = useOrigin ? 0.0 : middle[k];
+  }
+  this->Radius = std::sqrt(useOrigin ? origin2 : middle2);
+}
+
+bool GLBackend::FillVertexBuffer(const Scene& scene, std::string& error)
+{
   // Unroll straight into the buffer's storage (no host-side copy).
-  this->VertexCount = 0;
+  const std::size_t numTriangles = scene.GetNumberOfTriangles();
   const GLsizeiptr bytes = static_cast<GLsizeiptr>(numTriangles * 3 * sizeof(Vertex));
   this->gl.BufferData(GL_ARRAY_BUFFER, bytes, nullptr, GL_STATIC_DRAW);
-  if (bytes > 0)
+  if (bytes == 0)
   {
-    auto* vertices = static_cast<Vertex*>(this->gl.MapBufferRange(
-      GL_ARRAY_BUFFER, 0, bytes, GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
-    if (!vertices)
-    {
-      this->CheckGLError("SetScene", error);
-      error = this->Prefix() + "could not map a vertex buffer of " + std::to_string(bytes) +
-        " bytes (" + error + ")";
-      return false;
-    }
-    const float* points = scene.Points.data();
-    const uint32_t* triangles = scene.Triangles.data();
-    for (std::size_t t = 0; t < numTriangles; ++t)
-    {
-      const uint32_t id = static_cast<uint32_t>(t + 1);
-      for (int k = 0; k < 3; ++k)
-      {
-        const float* p = points + 3 * static_cast<std::size_t>(triangles[3 * t + k]);
-        vertices[3 * t + k] = Vertex{ p[0], p[1], p[2], id };
-      }
-    }
-    if (!this->gl.UnmapBuffer(GL_ARRAY_BUFFER))
-    {
-      error = this->Prefix() + "the vertex buffer was corrupted while mapped";
-      return false;
-    }
+    return true;
   }
-  if (!this->CheckGLError("SetScene", error))
+  auto* vertices = static_cast<Vertex*>(this->gl.MapBufferRange(
+    GL_ARRAY_BUFFER, 0, bytes, GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
+  if (!vertices)
   {
+    this->CheckGLError("SetScene", error);
+    error = this->Prefix() + "could not map a vertex buffer of " + std::to_string(bytes) +
+      " bytes (" + error + ")";
     return false;
   }
-  this->VertexCount = static_cast<GLsizei>(numTriangles * 3);
+  const float* points = scene.Points.data();
+  const uint32_t* triangles = scene.Triangles.data();
+  for (std::size_t t = 0; t < numTriangles; ++t)
+  {
+    const uint32_t id = static_cast<uint32_t>(t + 1);
+    for (int k = 0; k < 3; ++k)
+    {
+      const float* p = points + 3 * static_cast<std::size_t>(triangles[3 * t + k]);
+      vertices[3 * t + k] = Vertex{ p[0], p[1], p[2], id };
+    }
+  }
+  if (!this->gl.UnmapBuffer(GL_ARRAY_BUFFER))
+  {
+    error = this->Prefix() + "the vertex buffer was corrupted while mapped";
+    return false;
+  }
   return true;
 }
 
@@ -577,6 +691,46 @@ bool GLBackend::ResizeTarget(int size, std::string& error)
   return true;
 }
 
+/**
+ * Culling for `cam`: GL_BACK in every view when SetScene asked for it; on a
+ * closed surface, when the sphere of BoundScene lies beyond the near plane (so every ray starts outside the surface), the faces turned
+ * away from the eye: clockwise in the window for an Outward surface seen by
+ * a right-handed camera (Right x Up = -Forward), counter-clockwise when
+ * either is mirrored; no culling otherwise.
+ */
+void GLBackend::ApplyCulling(const Camera& cam)
+{
+  GLCulling culling = this->UserCull ? GLCulling::BackFaces : GLCulling::None;
+  if (!this->UserCull && this->ClosedSide != 0)
+  {
+    double centreDepth = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      centreDepth += (this->Centre[k] - cam.Eye[k]) * cam.Forward[k];
+    }
+    const bool beyondNear = centreDepth - this->Radius > cam.Near; // false for NaN
+    const double* r = cam.Right;
+    const double* u = cam.Up;
+    const double handed = -((r[1] * u[2] - r[2] * u[1]) * cam.Forward[0] +
+      (r[2] * u[0] - r[0] * u[2]) * cam.Forward[1] + (r[0] * u[1] - r[1] * u[0]) * cam.Forward[2]);
+    const double side = this->ClosedSide * handed;
+    if (beyondNear && side != 0.0)
+    {
+      culling = side > 0.0 ? GLCulling::BackFaces : GLCulling::FrontFaces;
+    }
+  }
+  if (culling == GLCulling::None)
+  {
+    this->gl.Disable(GL_CULL_FACE);
+  }
+  else
+  {
+    this->gl.Enable(GL_CULL_FACE);
+    this->gl.CullFace(culling == GLCulling::BackFaces ? GL_BACK : GL_FRONT);
+  }
+  this->Culling = culling;
+}
+
 bool GLBackend::RenderImage(const Camera& cam, uint32_t* image, std::string& error)
 {
   const int R = cam.Resolution;
@@ -590,7 +744,14 @@ bool GLBackend::RenderImage(const Camera& cam, uint32_t* image, std::string& err
   {
     return false;
   }
+  this->ApplyCulling(cam);
+  this->DrawTiles(cam, targetSize, image);
+  return this->CheckGLError("Render", error);
+}
 
+void GLBackend::DrawTiles(const Camera& cam, int targetSize, uint32_t* image)
+{
+  const int R = cam.Resolution;
   double full[4][4];
   CameraMatrix(cam, full);
   const GLuint clearId = 0;
@@ -632,7 +793,6 @@ bool GLBackend::RenderImage(const Camera& cam, uint32_t* image, std::string& err
         image + static_cast<std::size_t>(y0) * R + x0);
     }
   }
-  return this->CheckGLError("Render", error);
 }
 
 void GLBackend::ReleaseGL()
@@ -665,6 +825,12 @@ std::unique_ptr<VisibilityBackend> CreateGLBackend(
     return nullptr;
   }
   return backend;
+}
+
+GLCulling GetGLCulling(const VisibilityBackend& backend)
+{
+  const auto* gl = dynamic_cast<const GLBackend*>(&backend);
+  return gl ? gl->GetCulling() : GLCulling::None;
 }
 
 LoadedLibrary OpenLibrary(const char* variable, std::initializer_list<const char*> defaults)

@@ -69,11 +69,32 @@ public:
 /**
  * The visibility backend rendering with `context`: starts the renderer's
  * thread, makes the context current there and builds the id program. Reads
- * ITAO_GL_MAX_TILE (largest tile side, for testing the tiling) on the
- * caller's thread. Returns nullptr and fills `error` on failure.
+ * ITAO_GL_MAX_TILE (largest tile side, for testing the tiling) and
+ * ITAO_GL_CULL_CLOSED (GetGLCulling) on the caller's thread. Returns nullptr
+ * and fills `error` on failure.
  */
 std::unique_ptr<VisibilityBackend> CreateGLBackend(
   std::unique_ptr<GLContextProvider> context, std::string& error);
+
+/// The faces a GL backend's last Render culled.
+enum class GLCulling
+{
+  None,      ///< two-sided
+  BackFaces, ///< GL_BACK: clockwise in the window
+  FrontFaces ///< GL_FRONT: counter-clockwise in the window
+};
+
+/**
+ * What the last Render of a backend made by CreateGLBackend culled: BackFaces
+ * in every view when SetScene's cullBackFaces was set; otherwise, when the
+ * scene is a closed, consistently oriented surface (itaoTopology.h) and the
+ * whole scene lies beyond the camera's near plane, the faces turned away from
+ * the eye (an exact shortcut: the id image is the two-sided one); None
+ * otherwise, for a backend not made by CreateGLBackend, and before the first
+ * Render. ITAO_GL_CULL_CLOSED=0 in the environment of CreateGLBackend turns
+ * the shortcut off.
+ */
+GLCulling GetGLCulling(const VisibilityBackend& backend);
 
 /// A run-time loaded library (OSMesa, EGL), found by OpenLibrary.
 struct LoadedLibrary

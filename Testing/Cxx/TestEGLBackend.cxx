@@ -3,6 +3,7 @@
 // without a GPU) it must give the very same id images as OSMesa, which runs
 // the same rasteriser; on a GPU (another rasteriser) the images may differ
 // only at a few edge pixels.
+#include "itaoCullingCheck.h"
 #include "itaoVisibility.h"
 
 #include <gtest/gtest.h>
@@ -429,4 +430,14 @@ TEST(EGLBackend, SceneReplacementAndBadScene)
   EXPECT_FALSE(egl->SetScene(broken, true, error));
   EXPECT_NE(error.find("EGL backend: "), std::string::npos) << error;
   EXPECT_NE(error.find("out of range"), std::string::npos) << error;
+}
+
+TEST(EGLBackend, ClosedBoxesCullOnlyWhereExact)
+{
+  itao::testing::CheckBoxes([](std::string& error) { return itao::CreateEGLBackend(error); });
+}
+
+TEST(EGLBackend, ClosedMeshesCulledEqualTwoSided)
+{
+  itao::testing::CheckClosedMeshes([](std::string& error) { return itao::CreateEGLBackend(error); });
 }

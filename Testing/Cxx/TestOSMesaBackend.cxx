@@ -1,6 +1,7 @@
 // The OSMesa visibility backend (itaoVisibility.h): id images against
 // analytic areas and a double-precision reference ray caster that follows the
 // pixel/ray conventions of itaoTypes.h.
+#include "itaoCullingCheck.h"
 #include "itaoVisibility.h"
 
 #include <gtest/gtest.h>
@@ -602,4 +603,15 @@ TEST(OSMesaBackend, ConcurrentBackendsMatchSequential)
       EXPECT_EQ(results[w][n], expected[c]) << "thread " << w << " camera " << c;
     }
   }
+}
+
+TEST(OSMesaBackend, ClosedBoxesCullOnlyWhereExact)
+{
+  itao::testing::CheckBoxes([](std::string& error) { return itao::CreateOSMesaBackend(error); });
+}
+
+TEST(OSMesaBackend, ClosedMeshesCulledEqualTwoSided)
+{
+  itao::testing::CheckClosedMeshes(
+    [](std::string& error) { return itao::CreateOSMesaBackend(error); });
 }
