@@ -275,89 +275,108 @@ std::string Lower(std::string s)
   return s;
 }
 
-/// The enumerated EGL devices as displays, NVIDIA first, software last.
-void DeviceCandidates(
-  const EGLLibrary& egl, const EGLSelection& sel, std::vector<Candidate>& out, std::string& notes)
+/// The devices that eglQueryDevicesEXT lists (and ITAO_EGL_DEVICE allows);
+/// false with a note when there are none.
+bool EnumerateDevices(const EGLLibrary& egl, const EGLSelection& sel,
+  std::vector<EGLDeviceEXT>& devices, std::string& notes)
 {
   if (!egl.QueryDevicesEXT || !egl.GetPlatformDisplayEXT ||
     !HasExtension(egl.ClientExtensions.c_str(), "EGL_EXT_platform_device"))
   {
     notes += "device platform: no EGL_EXT_device_enumeration + EGL_EXT_platform_device; ";
-    return;
+    return false;
   }
   EGLint count = 0;
   if (!egl.QueryDevicesEXT(0, nullptr, &count) || count <= 0)
   {
     notes += "device platform: eglQueryDevicesEXT found no device (" +
       ErrorName(egl.GetError()) + "); ";
-    return;
+    return false;
   }
-  std::vector<EGLDeviceEXT> devices(static_cast<std::size_t>(count));
+  devices.resize(static_cast<std::size_t>(count));
   if (!egl.QueryDevicesEXT(count, devices.data(), &count))
   {
     notes += "device platform: eglQueryDevicesEXT failed (" + ErrorName(egl.GetError()) + "); ";
-    return;
+    return false;
   }
   devices.resize(static_cast<std::size_t>(std::max<EGLint>(count, 0)));
   if (sel.DeviceIndex >= static_cast<int>(devices.size()))
   {
     notes += "device platform: ITAO_EGL_DEVICE=" + std::to_string(sel.DeviceIndex) +
       " but only " + std::to_string(devices.size()) + " device(s); ";
+    return false;
+  }
+  return true;
+}
+
+/// A device as a candidate display, and its rank: 0 NVIDIA, 1 other GPU, 2 software.
+struct RankedCandidate
+{
+  int Rank;
+  Candidate C;
+};
+
+/// Device `i` of `count`: what it is (extensions, DRM node, driver) and its display.
+RankedCandidate DeviceCandidate(
+  const EGLLibrary& egl, EGLDeviceEXT device, std::size_t i, std::size_t count)
+{
+  // A query that is not supported only sets an error; clear it each time.
+  auto query = [&](EGLint name) -> std::string {
+    const char* s = egl.QueryDeviceStringEXT ? egl.QueryDeviceStringEXT(device, name) : nullptr;
+    egl.GetError();
+    return s ? s : "";
+  };
+  const std::string ext = query(EGL_EXTENSIONS);
+  const bool software = HasExtension(ext.c_str(), "EGL_MESA_device_software");
+  const std::string drmFile =
+    HasExtension(ext.c_str(), "EGL_EXT_device_drm") ? query(EGL_DRM_DEVICE_FILE_EXT) : "";
+  const std::string driver =
+    HasExtension(ext.c_str(), "EGL_EXT_device_persistent_id") ? query(EGL_DRIVER_NAME_EXT) : "";
+  const unsigned long vendor = DrmVendor(drmFile.empty() ? nullptr : drmFile.c_str());
+  const bool nvidia = HasExtension(ext.c_str(), "EGL_NV_device_cuda") ||
+    Lower(driver).find("nvidia") != std::string::npos || vendor == 0x10de;
+
+  RankedCandidate r;
+  r.Rank = nvidia ? 0 : software ? 2 : 1;
+  r.C.What = "EGL device " + std::to_string(i) + " of " + std::to_string(count) +
+    (nvidia ? " [NVIDIA]" : software ? " [software]" : " [GPU]");
+  if (!drmFile.empty())
+  {
+    r.C.What += " " + drmFile;
+  }
+  if (!driver.empty())
+  {
+    r.C.What += " driver " + driver;
+  }
+  r.C.Display = egl.GetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
+  if (r.C.Display == EGL_NO_DISPLAY)
+  {
+    r.C.Why = "eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT) failed (" +
+      ErrorName(egl.GetError()) + ")";
+  }
+  return r;
+}
+
+/// The enumerated EGL devices as displays, NVIDIA first, software last.
+void DeviceCandidates(
+  const EGLLibrary& egl, const EGLSelection& sel, std::vector<Candidate>& out, std::string& notes)
+{
+  std::vector<EGLDeviceEXT> devices;
+  if (!EnumerateDevices(egl, sel, devices, notes))
+  {
     return;
   }
-
-  struct Ranked
-  {
-    int Rank;
-    Candidate C;
-  };
-  std::vector<Ranked> ranked;
+  std::vector<RankedCandidate> ranked;
   for (std::size_t i = 0; i < devices.size(); ++i)
   {
-    if (sel.DeviceIndex >= 0 && static_cast<std::size_t>(sel.DeviceIndex) != i)
+    if (sel.DeviceIndex < 0 || static_cast<std::size_t>(sel.DeviceIndex) == i)
     {
-      continue;
+      ranked.push_back(DeviceCandidate(egl, devices[i], i, devices.size()));
     }
-    // A query that is not supported only sets an error; clear it each time.
-    auto query = [&](EGLint name) -> std::string {
-      const char* s = egl.QueryDeviceStringEXT ? egl.QueryDeviceStringEXT(devices[i], name) : nullptr;
-      egl.GetError();
-      return s ? s : "";
-    };
-    const std::string ext = query(EGL_EXTENSIONS);
-    const bool software = HasExtension(ext.c_str(), "EGL_MESA_device_software");
-    const std::string drmFile =
-      HasExtension(ext.c_str(), "EGL_EXT_device_drm") ? query(EGL_DRM_DEVICE_FILE_EXT) : "";
-    const std::string driver = HasExtension(ext.c_str(), "EGL_EXT_device_persistent_id")
-      ? query(EGL_DRIVER_NAME_EXT)
-      : "";
-    const unsigned long vendor = DrmVendor(drmFile.empty() ? nullptr : drmFile.c_str());
-    const bool nvidia = HasExtension(ext.c_str(), "EGL_NV_device_cuda") ||
-      Lower(driver).find("nvidia") != std::string::npos || vendor == 0x10de;
-
-    Ranked r;
-    r.Rank = nvidia ? 0 : software ? 2 : 1;
-    r.C.What = "EGL device " + std::to_string(i) + " of " + std::to_string(devices.size()) +
-      (nvidia ? " [NVIDIA]" : software ? " [software]" : " [GPU]");
-    if (!drmFile.empty())
-    {
-      r.C.What += " " + drmFile;
-    }
-    if (!driver.empty())
-    {
-      r.C.What += " driver " + driver;
-    }
-    r.C.Display = egl.GetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
-    if (r.C.Display == EGL_NO_DISPLAY)
-    {
-      r.C.Why = "eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT) failed (" +
-        ErrorName(egl.GetError()) + ")";
-    }
-    ranked.push_back(std::move(r));
   }
   std::stable_sort(ranked.begin(), ranked.end(),
-    [](const Ranked& a, const Ranked& b) { return a.Rank < b.Rank; });
-  for (Ranked& r : ranked)
+    [](const RankedCandidate& a, const RankedCandidate& b) { return a.Rank < b.Rank; });
+  for (RankedCandidate& r : ranked)
   {
     out.push_back(std::move(r.C));
   }
@@ -390,6 +409,16 @@ public:
 private:
   /// Makes a GL 3.3 core context current on `display`; else says why in `why`.
   bool TryDisplay(EGLDisplay display, std::string& why, bool& initialised);
+  /// eglInitialize, the version in words, a core profile possible, eglBindAPI.
+  bool InitializeDisplay(EGLDisplay display, std::string& version, const char*& ext,
+    std::string& why, bool& initialised);
+  /// A pbuffer-capable config, else none (EGL_KHR_no_config_context), else any.
+  bool ChooseConfig(EGLDisplay display, const char* ext, bool surfaceless, EGLConfig& config,
+    bool& pbufferConfig, std::string& why);
+  /// Makes `context` current with no surface, else on a 1x1 pbuffer (then kept
+  /// in Surface); on failure destroys `context` and says why.
+  bool MakeContextCurrent(EGLDisplay display, EGLConfig config, EGLContext context,
+    bool surfaceless, bool pbufferConfig, std::string& how, std::string& why);
 
   EGLLibrary Lib;
   EGLSelection Selection;
@@ -468,6 +497,47 @@ bool EGLContextProvider::MakeCurrent(std::string& error)
 
 bool EGLContextProvider::TryDisplay(EGLDisplay display, std::string& why, bool& initialised)
 {
+  std::string version;
+  const char* ext = nullptr;
+  if (!this->InitializeDisplay(display, version, ext, why, initialised))
+  {
+    return false;
+  }
+  // A config that can back a 1x1 pbuffer if surfaceless contexts are not
+  // supported; else none at all (EGL_KHR_no_config_context), else any.
+  const bool surfaceless = HasExtension(ext, "EGL_KHR_surfaceless_context");
+  EGLConfig config = nullptr;
+  bool pbufferConfig = false;
+  if (!this->ChooseConfig(display, ext, surfaceless, config, pbufferConfig, why))
+  {
+    why = version + why;
+    return false;
+  }
+  const EGLLibrary& egl = this->Lib;
+  const EGLint contextAttribs[] = { EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+    EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE };
+  EGLContext context = egl.CreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
+  if (context == EGL_NO_CONTEXT)
+  {
+    why = version + ": eglCreateContext for OpenGL 3.3 core profile failed (" +
+      ErrorName(egl.GetError()) + ")";
+    return false;
+  }
+  std::string how;
+  if (!this->MakeContextCurrent(display, config, context, surfaceless, pbufferConfig, how, why))
+  {
+    why = version + why;
+    return false;
+  }
+  this->Display = display;
+  this->Context = context;
+  this->Chosen = version + ", current with " + how;
+  return true;
+}
+
+bool EGLContextProvider::InitializeDisplay(EGLDisplay display, std::string& version,
+  const char*& ext, std::string& why, bool& initialised)
+{
   const EGLLibrary& egl = this->Lib;
   EGLint major = 0, minor = 0;
   if (!egl.Initialize(display, &major, &minor))
@@ -476,11 +546,11 @@ bool EGLContextProvider::TryDisplay(EGLDisplay display, std::string& why, bool& 
     return false;
   }
   initialised = true;
-  const char* ext = egl.QueryString(display, EGL_EXTENSIONS);
+  ext = egl.QueryString(display, EGL_EXTENSIONS);
   const char* vendor = egl.QueryString(display, EGL_VENDOR);
-  const std::string version = "EGL " + std::to_string(major) + "." + std::to_string(minor) +
-    " (" + (vendor ? vendor : "unknown vendor") + ")";
-  // The context attributes below are EGL 1.5's, with the same values as EGL_KHR_create_context's.
+  version = "EGL " + std::to_string(major) + "." + std::to_string(minor) + " (" +
+    (vendor ? vendor : "unknown vendor") + ")";
+  // The context attributes of TryDisplay are EGL 1.5's, with the same values as EGL_KHR_create_context's.
   if ((major == 1 && minor < 5) && !HasExtension(ext, "EGL_KHR_create_context"))
   {
     why = version + " has neither EGL 1.5 nor EGL_KHR_create_context (no core profile)";
@@ -492,74 +562,67 @@ bool EGLContextProvider::TryDisplay(EGLDisplay display, std::string& why, bool& 
       ErrorName(egl.GetError()) + ")";
     return false;
   }
+  return true;
+}
 
-  // A config that can back a 1x1 pbuffer if surfaceless contexts are not
-  // supported; else none at all (EGL_KHR_no_config_context), else any.
-  const bool surfaceless = HasExtension(ext, "EGL_KHR_surfaceless_context");
+bool EGLContextProvider::ChooseConfig(EGLDisplay display, const char* ext, bool surfaceless,
+  EGLConfig& config, bool& pbufferConfig, std::string& why)
+{
+  const EGLLibrary& egl = this->Lib;
   const EGLint pbufferAttribs[] = { EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
     EGL_OPENGL_BIT, EGL_NONE };
   const EGLint anyAttribs[] = { EGL_SURFACE_TYPE, EGL_DONT_CARE, EGL_RENDERABLE_TYPE,
     EGL_OPENGL_BIT, EGL_NONE };
-  EGLConfig config = nullptr;
   EGLint numConfigs = 0;
-  bool pbufferConfig = egl.ChooseConfig(display, pbufferAttribs, &config, 1, &numConfigs) &&
+  pbufferConfig = egl.ChooseConfig(display, pbufferAttribs, &config, 1, &numConfigs) &&
     numConfigs > 0;
-  if (!pbufferConfig)
+  if (pbufferConfig)
   {
-    config = nullptr;
-    if (surfaceless && HasExtension(ext, "EGL_KHR_no_config_context"))
-    {
-      config = EGL_NO_CONFIG_KHR;
-    }
-    else if (!(egl.ChooseConfig(display, anyAttribs, &config, 1, &numConfigs) && numConfigs > 0))
-    {
-      why = version + ": no EGL config renders OpenGL (" + ErrorName(egl.GetError()) + ")";
-      return false;
-    }
+    return true;
   }
-
-  const EGLint contextAttribs[] = { EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-    EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE };
-  EGLContext context = egl.CreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
-  if (context == EGL_NO_CONTEXT)
+  config = nullptr;
+  if (surfaceless && HasExtension(ext, "EGL_KHR_no_config_context"))
   {
-    why = version + ": eglCreateContext for OpenGL 3.3 core profile failed (" +
-      ErrorName(egl.GetError()) + ")";
+    config = EGL_NO_CONFIG_KHR;
+  }
+  else if (!(egl.ChooseConfig(display, anyAttribs, &config, 1, &numConfigs) && numConfigs > 0))
+  {
+    why = ": no EGL config renders OpenGL (" + ErrorName(egl.GetError()) + ")";
     return false;
   }
-
-  EGLSurface surface = EGL_NO_SURFACE;
-  bool current = surfaceless &&
-    egl.MakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context) == EGL_TRUE;
-  std::string how = "no surface";
-  if (!current)
-  {
-    const std::string surfacelessWhy = surfaceless
-      ? "surfaceless eglMakeCurrent failed (" + ErrorName(egl.GetError()) + ")"
-      : "no EGL_KHR_surfaceless_context";
-    const EGLint size[] = { EGL_WIDTH, 1, EGL_HEIGHT, 1, EGL_NONE };
-    surface = pbufferConfig ? egl.CreatePbufferSurface(display, config, size) : EGL_NO_SURFACE;
-    current = surface != EGL_NO_SURFACE &&
-      egl.MakeCurrent(display, surface, surface, context) == EGL_TRUE;
-    if (!current)
-    {
-      why = version + ": " + surfacelessWhy + ", and " +
-        (pbufferConfig ? "no current 1x1 pbuffer (" + ErrorName(egl.GetError()) + ")"
-                       : std::string("no pbuffer config"));
-      if (surface != EGL_NO_SURFACE)
-      {
-        egl.DestroySurface(display, surface);
-      }
-      egl.DestroyContext(display, context);
-      return false;
-    }
-    how = "1x1 pbuffer";
-  }
-  this->Display = display;
-  this->Context = context;
-  this->Surface = surface;
-  this->Chosen = version + ", current with " + how;
   return true;
+}
+
+bool EGLContextProvider::MakeContextCurrent(EGLDisplay display, EGLConfig config,
+  EGLContext context, bool surfaceless, bool pbufferConfig, std::string& how, std::string& why)
+{
+  const EGLLibrary& egl = this->Lib;
+  how = "no surface";
+  if (surfaceless && egl.MakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context) == EGL_TRUE)
+  {
+    return true;
+  }
+  const std::string surfacelessWhy = surfaceless
+    ? "surfaceless eglMakeCurrent failed (" + ErrorName(egl.GetError()) + ")"
+    : "no EGL_KHR_surfaceless_context";
+  const EGLint size[] = { EGL_WIDTH, 1, EGL_HEIGHT, 1, EGL_NONE };
+  EGLSurface surface =
+    pbufferConfig ? egl.CreatePbufferSurface(display, config, size) : EGL_NO_SURFACE;
+  if (surface != EGL_NO_SURFACE && egl.MakeCurrent(display, surface, surface, context) == EGL_TRUE)
+  {
+    this->Surface = surface;
+    how = "1x1 pbuffer";
+    return true;
+  }
+  why = ": " + surfacelessWhy + ", and " +
+    (pbufferConfig ? "no current 1x1 pbuffer (" + ErrorName(egl.GetError()) + ")"
+                   : std::string("no pbuffer config"));
+  if (surface != EGL_NO_SURFACE)
+  {
+    egl.DestroySurface(display, surface);
+  }
+  egl.DestroyContext(display, context);
+  return false;
 }
 
 void EGLContextProvider::Release()
