@@ -693,7 +693,8 @@ bool GLBackend::ResizeTarget(int size, std::string& error)
 
 /**
  * Culling for `cam`: GL_BACK in every view when SetScene asked for it; on a
- * closed surface, when the sphere of BoundScene lies beyond the near plane (so every ray starts outside the surface), the faces turned
+ * closed surface, when the sphere of BoundScene lies beyond the near plane
+ * (by 1e-5 of the near distance plus the radius) (so every ray starts outside the surface), the faces turned
  * away from the eye: clockwise in the window for an Outward surface seen by
  * a right-handed camera (Right x Up = -Forward), counter-clockwise when
  * either is mirrored; no culling otherwise.
@@ -708,7 +709,10 @@ void GLBackend::ApplyCulling(const Camera& cam)
     {
       centreDepth += (this->Centre[k] - cam.Eye[k]) * cam.Forward[k];
     }
-    const bool beyondNear = centreDepth - this->Radius > cam.Near; // false for NaN
+    // With a relative margin, so that no point is clipped by the rounding of
+    // the near plane in single precision; false for NaN.
+    const bool beyondNear =
+      centreDepth - this->Radius > cam.Near + 1e-5 * (std::abs(cam.Near) + this->Radius);
     const double* r = cam.Right;
     const double* u = cam.Up;
     const double handed = -((r[1] * u[2] - r[2] * u[1]) * cam.Forward[0] +

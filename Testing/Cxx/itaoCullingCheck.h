@@ -129,7 +129,8 @@ inline Differences CompareWithTwoSided(const BackendFactory& make, const Scene& 
 
 /// The boxes: closed (culls back faces), one side missing and one triangle
 /// flipped (two-sided), inside out (culls front faces); the same ids as
-/// two-sided in every view. A view from inside the closed box does not cull.
+/// two-sided in every view. A view from inside the closed box does not cull;
+/// a mirrored camera culls the other side.
 inline void CheckBoxes(const BackendFactory& make)
 {
   const std::vector<Camera> cams = TestCameras(64);
@@ -148,6 +149,19 @@ inline void CheckBoxes(const BackendFactory& make)
   }
   inside.Near = 0.01;
   EXPECT_EQ(CompareWithTwoSided(make, Box(0.5), GLCulling::None, { inside }).Pixels, 0);
+
+  // A mirrored camera (Right x Up = Forward) sees the outward box's front
+  // faces clockwise: the front is culled.
+  std::vector<Camera> mirrored(cams.begin(), cams.begin() + 6);
+  for (Camera& cam : mirrored)
+  {
+    for (double& r : cam.Right)
+    {
+      r = -r;
+    }
+  }
+  EXPECT_EQ(CompareWithTwoSided(make, Box(0.5), GLCulling::FrontFaces, mirrored).Pixels, 0);
+  EXPECT_EQ(CompareWithTwoSided(make, InsideOut(Box(0.5)), GLCulling::BackFaces, mirrored).Pixels, 0);
 
   // SetScene's cullBackFaces culls back faces in every view, open or closed.
   auto user = MakeWithCullClosed(make, nullptr);
