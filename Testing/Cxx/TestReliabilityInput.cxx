@@ -362,7 +362,10 @@ TEST_P(Reliability, CoincidentFacesAreDeterministic)
   for (int estimator : { vtkInformationAmbientOcclusion::PIXELS,
          vtkInformationAmbientOcclusion::ANALYTIC })
   {
+  // The single box is closed: rendered two-sided, as the doubled one is.
+  setenv("ITAO_GL_CULL_CLOSED", "0", 1);
   auto single = this->Run(make(estimator), box);
+  unsetenv("ITAO_GL_CULL_CLOSED");
   std::vector<double> first;
   for (int run = 0; run < 3; ++run)
   {
