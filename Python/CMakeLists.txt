@@ -42,8 +42,6 @@ endif ()
 set(ITAO_CORE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/Core")
 add_subdirectory("${ITAO_CORE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/Core" EXCLUDE_FROM_ALL)
 
-nanobind_add_module(_itao NB_STATIC
-  src/itaoPythonModule.cxx
-  src/itaoPythonCompute.cxx)
+nanobind_add_module(_itao NB_STATIC src/itaoPythonModule.cxx)
 target_link_libraries(_itao PRIVATE ITAOCore)
 install(TARGETS _itao LIBRARY DESTINATION itao)

@@ -5,7 +5,7 @@ import warnings
 import numpy as np
 
 from . import _itao
-from ._errors import ITAOWarning
+from ._errors import Aborted, ComputeError, ITAOWarning
 from ._options import resolve
 from ._surface import as_points, cell_array, triangulate
 
@@ -81,60 +81,55 @@ def compute_surface(surface, options, progress=None):
     nc = surface.number_of_cells
     res = Result()
     res.points = surface.points
-    fields = res.field_data
-    if nc > 0xFFFFFFFE or len(surface.points) > 0xFFFFFFFF:
-        raise ValueError("More than 2^32 - 2 cells or 2^32 points are not supported.")
-    out = None
     if (nc > 0 or len(surface.points) > 0) and surface.surface_cells == 0:
         warnings.warn("The input has no polygons: nothing to occlude.", ITAOWarning, stacklevel=3)
-    elif surface.surface_cells > 0 and len(surface.triangles) == 0:
+    out = _itao.compute(surface.points, surface.triangles, surface.triangle_cell, nc,
+                        surface.cell_offsets, surface.cell_connectivity, opts, progress)
+    if surface.surface_cells > 0 and out.get("Triangles", 1) == 0:
         warnings.warn("Every polygon has zero area (collinear or coincident points, or coordinates "
                       "too large for an area): nothing to occlude.", ITAOWarning, stacklevel=3)
-    if len(surface.triangles) > 0:
-        if np.ptp(surface.points[surface.triangles.ravel()], axis=0).max() == 0.0:
-            warnings.warn("The polygons have no extent (all points coincide): nothing to occlude.",
-                          ITAOWarning, stacklevel=3)
-        else:
-            out = _itao.compute(surface.points, surface.triangles, surface.triangle_cell, nc, opts,
-                                progress)
-    cd = res.cell_data
-    if out is None:
-        cd["PMI"] = np.full(nc, _NAN)
-        cd["InformationAO"] = np.zeros(nc, np.float32)
-        cd["VisibleArea"] = np.zeros(nc)
-        if opts.get("EntropicIndex", 1.0) != 1.0:
-            cd["GeneralizedPMI"] = np.full(nc, _NAN)
-    else:
-        _cell_results(out, opts, cd)
+    for message in out["Messages"]:
+        warnings.warn(message, ITAOWarning, stacklevel=3)
+    if "Error" in out:
+        raise (Aborted if out["Aborted"] else ComputeError)(out["Error"])
+    computed = out["Computed"]
+    if computed:
+        _cell_results(out, opts, res.cell_data, res.point_data)
         _view_results(out, opts, res.viewpoints)
-    _point_results(surface, cd, res.point_data)
-    _field_results(out, opts, fields)
+    else:
+        _never_seen(nc, len(surface.points), opts, res.cell_data, res.point_data)
+    _field_results(out, opts, res.field_data)
     return res
 
 
-def _cell_results(out, opts, cd):
+def _never_seen(nc, np_, opts, cd, pd):
+    cd["PMI"] = np.full(nc, _NAN)
+    cd["InformationAO"] = np.zeros(nc, np.float32)
+    cd["VisibleArea"] = np.zeros(nc)
+    if opts.get("EntropicIndex", 1.0) != 1.0:
+        cd["GeneralizedPMI"] = np.full(nc, _NAN)
+    pd["PMI"] = np.full(np_, _NAN)
+    pd["InformationAO"] = np.zeros(np_, np.float32)
+
+
+def _cell_results(out, opts, cd, pd):
     cd["PMI"] = out["PMI"]
     cd["InformationAO"] = out["InformationAO"]
     cd["VisibleArea"] = out["VisibleArea"]
     if opts.get("EntropicIndex", 1.0) != 1.0:
         cd["GeneralizedPMI"] = out["GeneralizedPMI"]
-    if len(out["Saliency"]) == len(cd["PMI"]):
+    pd["PMI"] = out["PointPMI"]
+    pd["InformationAO"] = out["PointInformationAO"]
+    if "PointSaliency" in out:
         cd["Saliency"] = out["Saliency"]
-    if not np.any(out["VisibleArea"] > 0):
-        warnings.warn("No viewpoint sees any cell of the mesh: PMI is NaN everywhere.",
-                      ITAOWarning, stacklevel=4)
-    if opts.get("ComputeClassicAO"):
-        if len(out["ClassicAO"]) == len(cd["PMI"]):
-            cd["ClassicAO"] = out["ClassicAO"].astype(np.float32)
-        else:
-            warnings.warn(f"{out['ClassicAOError']} (no ClassicAO; the other arrays are computed).",
-                          ITAOWarning, stacklevel=4)
-    if out["ColorError"]:
-        warnings.warn(f"{out['ColorError']} (no colour AO; the other arrays are computed).",
-                      ITAOWarning, stacklevel=4)
-    if len(out["ColorAOFloat"]):
+        pd["Saliency"] = out["PointSaliency"]
+    if "PointClassicAO" in out:
+        cd["ClassicAO"] = out["ClassicAO"].astype(np.float32)
+        pd["ClassicAO"] = out["PointClassicAO"].astype(np.float32)
+    if "PointColorAOFloat" in out:
         cd["ColorAOFloat"], cd["ColorAO"] = _clamped(out["ColorAOFloat"])
         cd["ColorPMI"] = out["ColorPMI"]
+        pd["ColorAOFloat"], pd["ColorAO"] = _clamped(out["PointColorAOFloat"])
 
 
 def _clamped(rgb):
@@ -159,36 +154,10 @@ def _view_results(out, opts, vp):
         vp["Color"] = out["Color"]
 
 
-def _point_results(surface, cd, pd):
-    """Point arrays as the filter makes them (itao._itao.cell_to_point)."""
-    weld = _itao.weld_points(surface.points)
-
-    def average(values):
-        return _itao.cell_to_point(len(surface.points), surface.offsets, surface.connectivity,
-                                   surface.cells, surface.cell_area,
-                                   np.ascontiguousarray(values, np.float64), weld)
-
-    pmi = cd["PMI"]
-    pd["PMI"] = average(pmi)
-    ao = np.where(np.isfinite(pmi), cd["InformationAO"].astype(np.float64), _NAN)
-    point_ao = average(ao)
-    pd["InformationAO"] = np.where(np.isfinite(point_ao), point_ao, 0.0).astype(np.float32)
-    if "Saliency" in cd:
-        pd["Saliency"] = average(cd["Saliency"])
-    if "ClassicAO" in cd:
-        pd["ClassicAO"] = average(cd["ClassicAO"].astype(np.float64)).astype(np.float32)
-    if "ColorAOFloat" in cd:
-        seen = np.isfinite(cd["ColorPMI"])
-        channels = [average(np.where(seen[:, k], cd["ColorAOFloat"][:, k].astype(np.float64), _NAN))
-                    for k in range(3)]
-        rgb = np.stack(channels, axis=1)
-        pd["ColorAOFloat"], pd["ColorAO"] = _clamped(np.where(np.isfinite(rgb), rgb, 0.0))
-
-
 def _field_results(out, opts, fields):
-    computed = out is not None
+    computed = out["Computed"]
     for name in ("CrossCheckPixelAgreement", "CrossCheckMaxPMIDifference", "CrossCheckPMICorrelation"):
-        if computed and name in out:
+        if name in out:
             fields[name] = out[name]
     fields["MutualInformation"] = out["MutualInformation"] if computed else 0.0
     fields["BestViewpoint"] = out["BestViewpoint"] if computed else -1
@@ -197,14 +166,10 @@ def _field_results(out, opts, fields):
     if opts.get("EntropicIndex", 1.0) != 1.0:
         fields["GeneralizedMutualInformation"] = (
             out["GeneralizedMutualInformation"] if computed else 0.0)
-    names = ("OSMesa", "Embree", "CrossCheck", "EGL")
-    fields["Backend"] = names[opts.get("Backend", 0)]
+    fields["Backend"] = out["Backend"]
     if computed:
         for name in ("SetupSeconds", "VisibilitySeconds", "ChannelSeconds"):
             fields[name] = out[name]
-        if "CrossCheckPixelAgreement" in out and out["CrossCheckPixelAgreement"] < 0.99:
-            warnings.warn(f"OSMesa and Embree agree on only {100.0 * out['CrossCheckPixelAgreement']}% "
-                          "of the covered pixels (expected >= 99%).", ITAOWarning, stacklevel=4)
 
 
 def compute(points, faces, progress=None, **options):

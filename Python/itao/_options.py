@@ -31,6 +31,7 @@ class Option:
     maximum: object = None
     values: tuple = ()  # enum names, in the filter's numbering
     doc: str = ""
+    keywords: tuple = ()  # enum names as the itao program reads them
 
     @property
     def python_name(self):
@@ -44,55 +45,42 @@ def snake_case(name):
     return s.lower()
 
 
-OPTIONS = (
-    Option("ViewpointSubdivision", "int", 3, 0, 5,
-           doc="Icosphere level of the viewpoint sphere: 12, 42, 162, 642, 2562, 10242 viewpoints."),
-    Option("DistanceFactor", "float", 3.0, 1.001, 1000.0,
-           doc="Camera distance from the bounding-sphere centre, in bounding-sphere radii."),
-    Option("Projection", "enum", 0, values=("Perspective", "Orthographic"),
-           doc="Perspective or orthographic cameras."),
-    Option("Resolution", "int", 256, 16, 4096, doc="Image side in pixels."),
-    Option("PixelWeighting", "enum", 0, values=("SolidAngle", "PixelCount"),
-           doc="A pixel counts its solid angle, or 1."),
-    Option("AreaEstimator", "enum", 1, values=("Pixels", "Analytic"),
-           doc="How an id image becomes the visible areas a(o,v)."),
-    Option("CullBackFaces", "bool", False, doc="Back faces are invisible."),
-    Option("ImportanceMode", "enum", 0,
-           values=("ProjectedArea", "Uniform", "BestViews", "SalientViews", "Custom"),
-           doc="Viewpoint importance p(V)."),
-    Option("NumberOfBestViews", "int", 4, 1, 64, doc="Views selected by BestViews/SalientViews."),
-    Option("ImportanceFloor", "float", 0.01, 0.0, 1.0,
-           doc="BestViews/SalientViews: the share of p(V) of the views not selected."),
-    Option("ViewSelectionThreshold", "float", 0.0, 0.0, 1.0,
-           doc="BestViews/SalientViews: stop once I(v_hat,O) <= this x I(V,O) (0: off)."),
-    Option("NormalizationClip", "float", 1.0, 0.0, 49.0,
-           doc="Percent of the visible area clipped at each end before PMI -> InformationAO."),
-    Option("EntropicIndex", "float", 1.0, 0.1, 3.0,
-           doc="Havrda-Charvat/Tsallis index q (1: Shannon); q != 1 adds the Generalized arrays."),
-    Option("Backend", "enum", 0, values=("OSMesa", "Embree", "CrossCheck", "EGL"),
-           doc="Visibility backend."),
-    Option("NumberOfThreads", "int", 0, 0, 1024,
-           doc="Threads for the Embree backend and ClassicAO, 0 = all hardware threads."),
-    Option("VisibilityCacheSize", "int", 512, 0, 65536,
-           doc="MiB for the second pass's histograms before views are rendered again."),
-    Option("ComputeSaliency", "bool", False, doc="Also the polygonal saliency (Saliency)."),
+from . import _itao
+
+# Options of the filter that do not apply to one call on data in memory.
+_NOT_HERE = {"VisibilityReuseMemory", "CustomViewpointPositionsAbsolute", "ShadeColorMap",
+             "UseShadeRange"}
+
+
+def _from_table():
+    """The options of the core's table (itaoOptionTable.h): the one definition."""
+    out = []
+    for spec in _itao.option_table():
+        if not spec["filter_property"] or spec["name"] in _NOT_HERE:
+            continue
+        kind = spec["kind"]
+        default = spec["default"]
+        if kind in ("int", "enum"):
+            default = int(default)
+        elif kind == "bool":
+            default = bool(default)
+        lo, hi = spec["minimum"], spec["maximum"]
+        if kind == "int":
+            lo, hi = int(lo), int(hi)
+        out.append(Option(spec["name"], kind, default, lo, hi, spec["values"], spec["doc"],
+                          spec["keywords"]))
+    return out
+
+
+OPTIONS = tuple(_from_table()) + (
     Option("ColorTextureFileName", "str", "",
-           doc="Colour AO from this environment texture (PNG, JPEG, TIFF, BMP)."),
-    Option("TextureMapping", "enum", 0, values=("Equirectangular", "CubeMap"),
-           doc="How the texture wraps the viewpoint sphere."),
-    Option("TextureUpAxis", "enum", 4, values=("PlusX", "MinusX", "PlusY", "MinusY", "PlusZ", "MinusZ"),
-           doc="The world axis that is up in the texture (also '+x', '-z'...)."),
-    Option("ComputeClassicAO", "bool", False, doc="Also classic ray-traced AO (ClassicAO)."),
-    Option("ClassicAOSamples", "int", 256, 1, 65536, doc="Rays per cell and hemisphere for ClassicAO."),
-    Option("ClassicAOMaxDistance", "float", 0.0, 0.0, 1e30,
-           doc="Longest ClassicAO ray in the input's units, 0 = infinite."),
+           doc="colour AO from this environment texture (PNG, JPEG, TIFF, BMP)"),
     Option("ViewUp", "vector3", (0.0, 1.0, 0.0),
-           doc="The scene's up direction: it chooses PictureViewpoint, no measure."),
+           doc="the scene's up direction: it chooses PictureViewpoint, no measure"),
     Option("ViewpointWeights", "weights", None,
-           doc="Custom importance: one weight >= 0 per viewpoint, not all zero."),
+           doc="Custom importance: one weight >= 0 per viewpoint, not all zero"),
     Option("ViewpointColors", "colors", None,
-           doc="Colour AO from one colour in [0, 1]^3 per viewpoint (the filter's port-1 'Color')."),
-    Option("Preview", "bool", False, doc="At most 162 viewpoints and resolution 128."),
+           doc="colour AO from one colour in [0, 1]^3 per viewpoint (the filter's port-1 'Color')"),
 )
 
 BY_NAME = {}
@@ -100,19 +88,15 @@ for _o in OPTIONS:
     BY_NAME[_o.name] = _o
     BY_NAME[_o.python_name] = _o
 
-_AXES = {"+x": 0, "-x": 1, "+y": 2, "-y": 3, "+z": 4, "-z": 5}
-
 
 def _key(text):
-    return re.sub(r"[-_ ]", "", str(text)).lower()
+    return re.sub(r"(?<=\w)[-_ ](?=\w)", "", str(text)).lower()
 
 
 def _enum(option, value):
     if isinstance(value, str):
-        if option.name == "TextureUpAxis" and value.lower() in _AXES:
-            return _AXES[value.lower()]
         for i, name in enumerate(option.values):
-            if _key(name) == _key(value):
+            if _key(name) == _key(value) or (option.keywords and option.keywords[i] == value.lower()):
                 return i
         raise ValueError(f"{option.name} must be one of {', '.join(option.values)}, got {value!r}.")
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
@@ -121,13 +105,18 @@ def _enum(option, value):
     return _clamp(option, int(value), 0, len(option.values) - 1)
 
 
+def _g(x):
+    """A number as C++'s ostream writes it (the filter's messages)."""
+    return f"{x:g}"
+
+
 def _clamp(option, value, lo, hi):
     if isinstance(value, float) and math.isnan(value):
-        raise ValueError(f"{option.name} must be a number in {lo}..{hi}, got NaN.")
+        raise ValueError(f"{option.name} must be a number in {_g(lo)}..{_g(hi)}, got NaN.")
     clamped = min(max(value, lo), hi)
     if clamped != value:
-        warnings.warn(f"{option.name} {value} is outside {lo}..{hi}: clamped to {clamped}.",
-                      ITAOWarning, stacklevel=4)
+        warnings.warn(f"{option.name} {_g(value)} is outside {_g(lo)}..{_g(hi)}: clamped to "
+                      f"{_g(clamped)}.", ITAOWarning, stacklevel=5)
     return clamped
 
 
@@ -137,7 +126,8 @@ def _number(option, value):
     if option.kind == "int":
         if isinstance(value, (float, np.floating)):
             if math.isnan(value):
-                raise ValueError(f"{option.name} must be a number in {option.minimum}..{option.maximum}, got NaN.")
+                raise ValueError(f"{option.name} must be a number in {_g(option.minimum)}.."
+                                 f"{_g(option.maximum)}, got NaN.")
             if value != int(value):
                 raise TypeError(f"{option.name} must be an integer, got {value!r}.")
         value = int(value)

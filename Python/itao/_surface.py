@@ -2,8 +2,8 @@
 
 Triangles as they are, quads (0 1 2)(0 2 3), triangle strips with alternating
 winding, polygons of more than four points by VTK's vtkPolygon when the
-``vtk`` package is importable (as the filter), else as a fan. Zero-area
-triangles are dropped, cells with a point id out of range or a non-finite
+``vtk`` package is importable (as the filter), else as a fan. The core drops
+zero-area triangles (KeepTriangle); cells with a point id out of range or a non-finite
 coordinate are skipped (counted in a warning, as the filter does).
 """
 
@@ -17,9 +17,10 @@ from ._errors import ITAOWarning
 class Surface:
     """A triangulated surface and what the point averages need.
 
-    ``points`` (n, 3) float64; ``triangles`` (t, 3) uint32; ``triangle_cell`` (t,)
-    uint32; ``number_of_cells``; ``cell_area`` (per cell, the kept triangles' area);
-    ``offsets``/``connectivity``/``cells``: the polygonal cells (for the point averages).
+    ``points`` (n, 3) float64; ``triangles`` (t, 3) uint32 (zero-area ones are left out by
+    the core's KeepTriangle); ``triangle_cell`` (t,) uint32; ``number_of_cells``;
+    ``cell_offsets``/``cell_connectivity``: every cell's points, VTK-style, for the point
+    averages (none for cells that are not polygonal or were skipped).
     """
 
     def __init__(self, points, number_of_cells):
@@ -27,10 +28,8 @@ class Surface:
         self.number_of_cells = number_of_cells
         self.triangles = np.zeros((0, 3), np.uint32)
         self.triangle_cell = np.zeros(0, np.uint32)
-        self.cell_area = np.zeros(number_of_cells)
-        self.offsets = np.zeros(1, np.int64)
-        self.connectivity = np.zeros(0, np.int64)
-        self.cells = np.zeros(0, np.int64)
+        self.cell_offsets = np.zeros(number_of_cells + 1, np.uint32)
+        self.cell_connectivity = np.zeros(0, np.uint32)
         self.surface_cells = 0
 
 
@@ -154,23 +153,6 @@ def _cell_triangles(points, offsets, connectivity, cell_ids, strips):
     return tris[order], owner[order]
 
 
-def _areas(points, tris):
-    """Each triangle's area and whether the filter keeps it (area > 1e-12 x longest edge^2)."""
-    p, q, r = points[tris[:, 0]], points[tris[:, 1]], points[tris[:, 2]]
-    u, v = q - p, r - p
-    n0 = u[:, 1] * v[:, 2] - u[:, 2] * v[:, 1]
-    n1 = u[:, 2] * v[:, 0] - u[:, 0] * v[:, 2]
-    n2 = u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
-    area = 0.5 * np.sqrt(n0 * n0 + n1 * n1 + n2 * n2)
-    e2 = np.zeros(len(tris))
-    for e, f in ((p, q), (q, r), (r, p)):
-        d = e - f
-        e2 = np.maximum(e2, d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] + d[:, 2] * d[:, 2])
-    with np.errstate(invalid="ignore"):
-        keep = area > 1e-12 * e2
-    return area, keep
-
-
 def triangulate(points, groups, number_of_cells):
     """The Surface of `points` and `groups`: a list of (offsets, connectivity,
     first cell id, strips) cell arrays whose cells are numbered from their first
@@ -178,16 +160,11 @@ def triangulate(points, groups, number_of_cells):
     s = Surface(points, number_of_cells)
     n = len(points)
     finite = np.all(np.isfinite(points), axis=1)
-    all_tris, all_cells, offs, conns, cells = [], [], [], [], []
+    all_tris, all_cells, used, used_conn = [], [], [], []
     invalid = skipped = 0
-    base = 0
     for offsets, connectivity, first, strips in groups:
         sizes = np.diff(offsets)
         cell_ids = first + np.arange(len(sizes), dtype=np.int64)
-        offs.append(offsets[:-1] + base)
-        conns.append(connectivity)
-        cells.append(cell_ids)
-        base += connectivity.size
         polygonal = sizes >= 3
         s.surface_cells += int(np.count_nonzero(polygonal))
         owner = np.repeat(np.arange(len(sizes)), sizes)
@@ -206,6 +183,8 @@ def triangulate(points, groups, number_of_cells):
         sub_conn = (connectivity[np.repeat(offsets[sel], sub_sizes) + np.arange(sub_off[-1])
                                  - np.repeat(sub_off[:-1], sub_sizes)]
                     if sel.size else np.zeros(0, np.int64))
+        used.append((cell_ids[sel], sub_sizes))
+        used_conn.append(sub_conn)
         t, c = _cell_triangles(points, sub_off, sub_conn, cell_ids[sel], strips)
         all_tris.append(t)
         all_cells.append(c)
@@ -217,14 +196,14 @@ def triangulate(points, groups, number_of_cells):
                       ITAOWarning, stacklevel=3)
     tris = np.concatenate(all_tris) if all_tris else np.zeros((0, 3), np.int64)
     tri_cell = np.concatenate(all_cells) if all_cells else np.zeros(0, np.int64)
-    if len(groups) > 1:
-        order = np.argsort(tri_cell, kind="stable")
-        tris, tri_cell = tris[order], tri_cell[order]
-    area, keep = _areas(points, tris)
-    s.triangles = np.ascontiguousarray(tris[keep], dtype=np.uint32)
-    s.triangle_cell = np.ascontiguousarray(tri_cell[keep], dtype=np.uint32)
-    np.add.at(s.cell_area, s.triangle_cell.astype(np.int64), area[keep])
-    s.offsets = np.concatenate(offs + [[base]]).astype(np.int64)
-    s.connectivity = np.clip(np.concatenate(conns).astype(np.int64), 0, max(n - 1, 0))
-    s.cells = np.concatenate(cells).astype(np.int64)
+    s.triangles = np.ascontiguousarray(tris, dtype=np.uint32)
+    s.triangle_cell = np.ascontiguousarray(tri_cell, dtype=np.uint32)
+    # Every cell's points (the point averages); cells skipped or not polygonal: none.
+    sizes = np.zeros(number_of_cells, np.int64)
+    for cell_ids, conn_sizes in used:
+        sizes[cell_ids] = conn_sizes
+    s.cell_offsets = np.concatenate([[0], np.cumsum(sizes)]).astype(np.uint32)
+    s.cell_connectivity = np.ascontiguousarray(np.concatenate(used_conn) if used_conn
+                                               else np.zeros(0), dtype=np.uint32)
     return s
+
