@@ -142,9 +142,9 @@ class InformationAmbientOcclusion(VTKPythonAlgorithmBase):
     def __init__(self, **options):
         VTKPythonAlgorithmBase.__init__(self, nInputPorts=1, inputType="vtkDataSet",
                                         nOutputPorts=2, outputType="vtkPolyData")
-        from ._options import resolve
+        from ._options import BY_NAME, resolve
         resolve(options)  # the names and values checked now
-        self._options = dict(options)
+        self._options = {BY_NAME[k].name: v for k, v in options.items()}
         self._error = None
         self.Result = None
 
@@ -158,14 +158,21 @@ class InformationAmbientOcclusion(VTKPythonAlgorithmBase):
         return ok
 
     def SetOption(self, name, value):
-        from ._options import resolve
+        """Sets option `name` (the filter's name or its snake_case one), checked now."""
+        from ._options import BY_NAME, resolve
         resolve({name: value})
-        self._options[name] = value
+        self._options[BY_NAME[name].name] = value
         self.Modified()
 
     def GetOption(self, name):
+        """The value set for option `name`, or its default."""
         from ._options import BY_NAME
-        return self._options.get(name, BY_NAME[name].default)
+        option = BY_NAME[name]
+        return self._options.get(option.name, option.default)
+
+    def GetOutput(self, port=0):
+        """Output `port`: 0 the surface with the arrays, 1 the viewpoint sphere."""
+        return self.GetOutputDataObject(port)
 
     def __getattr__(self, name):
         from ._options import BY_NAME
