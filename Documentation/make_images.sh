@@ -9,7 +9,10 @@
 #   bash Documentation/make_images.sh [BUILD]     (BUILD: the build folder, default build/)
 #
 # Needs a build (itao, the plugin) and ParaView's pvpython; the ParaView
-# screenshots run under Testing/Python/run_under_xvfb.sh. A few minutes on 2 cores.
+# screenshots run under Testing/Python/run_under_xvfb.sh. The Python page's
+# picture needs the itao package with PyVista in a virtual environment
+# ($ITAO_PYTHON, default venv/bin/python: see Documentation/Python.md).
+# A few minutes on 2 cores.
 #
 # IMAGES (the pictures it writes, one per line after "# image:"):
 # image: readme.png
@@ -25,6 +28,7 @@
 # image: teapot-temperature-ao.png
 # image: spot-texture.png
 # image: spot-texture-ao.png
+# image: python-pyvista.png
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD=$(cd "${1:-$ROOT/build}" && pwd)
@@ -54,4 +58,7 @@ pvpython "$EX/generalized_and_classic_ao.py" --itao "$ITAO"
 step "a scalar and a model texture shaded by the AO (UserGuide.md)"
 ITAO_PLUGIN=$PLUGIN bash "$ROOT/Testing/Python/run_under_xvfb.sh" pvpython "$EX/shading_by_ao.py" \
   --output-dir "$OUT"
+step "the PyVista example (Python.md)"
+VTK_DEFAULT_OPENGL_WINDOW=vtkOSOpenGLRenderWindow "${ITAO_PYTHON:-$ROOT/venv/bin/python}" \
+  "$EX/pyvista_ambient_occlusion.py" "$ROOT/Data/bunny.obj" "$OUT/python-pyvista.png"
 echo "wrote the pictures of $OUT"
