@@ -170,6 +170,8 @@ def resolve(options):
         elif option.kind in ("int", "float"):
             out[option.name] = _number(option, value)
         elif option.kind == "bool":
+            if not isinstance(value, (bool, int, np.bool_, np.integer)):
+                raise TypeError(f"{option.name} must be True or False, got {value!r}.")
             out[option.name] = bool(value)
         elif option.kind == "str":
             out[option.name] = str(value)

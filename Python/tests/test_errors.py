@@ -41,6 +41,8 @@ def test_bad_options(sphere_mesh):
         itao.compute(points, tris, resolution=64, Resolution=64)
     with pytest.raises(ValueError, match="ViewUp must be three finite numbers"):
         itao.compute(points, tris, view_up=(0, 0, 0))
+    with pytest.raises(TypeError, match="CullBackFaces must be True or False"):
+        itao.compute(points, tris, cull_back_faces="no")
     with pytest.raises(TypeError, match="progress must be a callable"):
         itao.compute(points, tris, progress=3, **FAST)
 

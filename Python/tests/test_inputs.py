@@ -137,3 +137,17 @@ def test_return_viewpoints(sphere_mesh):
     out, sphere = itao.ambient_occlusion(mesh, return_viewpoints=True, **FAST)
     assert isinstance(sphere, pv.PolyData) and sphere.n_points == 42
     assert "VMI" in sphere.point_data and "ViewpointProbability" in sphere.point_data
+
+
+def test_accessor_without_importing_itao():
+    """mesh.itao comes from the package's pyvista.accessors entry point."""
+    import subprocess
+    import sys
+
+    code = ("import sys, pyvista as pv\n"
+            "m = pv.Sphere(theta_resolution=12, phi_resolution=8)\n"
+            "assert 'itao' not in sys.modules\n"
+            "out = m.itao.ambient_occlusion(backend='embree', viewpoint_subdivision=0, resolution=32)\n"
+            "print(out.n_cells, 'PMI' in out.cell_data)\n")
+    done = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True)
+    assert done.stdout.split()[-1] == "True"
