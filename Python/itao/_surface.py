@@ -97,7 +97,7 @@ def _legacy(f):
 def _polygon_triangles(points, ids):
     """vtkPolygon's triangulation of one polygon (as the filter), local ids; None: fan."""
     try:
-        from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
+        from vtkmodules.vtkCommonCore import vtkIdList
         from vtkmodules.vtkCommonDataModel import vtkPolygon
     except ImportError:
         return None
@@ -110,7 +110,8 @@ def _polygon_triangles(points, ids):
         poly.GetPointIds().SetId(k, k)
         poly.GetPoints().SetPoint(k, *points[ids[k]])
     local = vtkIdList()
-    if not poly.Triangulate(local) or local.GetNumberOfIds() != 3 * (n - 2):
+    # vtkPolygon::Triangulate(vtkIdList*) of the filter's VTK is this ear cut (local ids).
+    if not poly.EarCutTriangulation(local) or local.GetNumberOfIds() != 3 * (n - 2):
         return None
     return np.array([local.GetId(k) for k in range(local.GetNumberOfIds())], np.int64)
 
@@ -132,11 +133,9 @@ def _cell_triangles(points, offsets, connectivity, cell_ids, strips):
             sel = np.nonzero(sizes == n)[0]
             ids = connectivity[offsets[sel][:, None] + np.arange(n)]
             if n == 3:
-                local = np.array([[0, 1, 2]])
-                t = ids[:, None, :][:, :, [0, 1, 2]]
+                t = ids[:, None, :]
             elif n == 4:
-                local = np.array([[0, 1, 2], [0, 2, 3]])
-                t = ids[:, local]
+                t = ids[:, [[0, 1, 2], [0, 2, 3]]]
             else:
                 fan = np.stack([np.zeros(n - 2, np.int64), np.arange(1, n - 1), np.arange(2, n)], 1)
                 t = ids[:, fan]

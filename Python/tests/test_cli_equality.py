@@ -70,3 +70,24 @@ def test_cup_other_options(run_cli):
     assert_same(result, reference)
     np.testing.assert_allclose(result.cell_data["GeneralizedPMI"], reference.cell_data["GeneralizedPMI"],
                                rtol=0, atol=TOLERANCE)
+
+
+def _polygons_and_strips():
+    """A cylinder (12-gon caps, quads) above a sphere made of triangle strips, one polydata."""
+    cylinder = pv.Cylinder(resolution=12, capping=True).translate((0, 0, 1.2))
+    strips = pv.Sphere(theta_resolution=16, phi_resolution=10).strip()
+    assert strips.n_strips > 0 and cylinder.n_cells > 0
+    return cylinder, strips
+
+
+@pytest.mark.parametrize("which", ["polygons", "strips"])
+def test_polygons_and_strips_as_the_filter(which, run_cli, tmp_path):
+    cylinder, strips = _polygons_and_strips()
+    mesh = cylinder if which == "polygons" else strips
+    path = tmp_path / f"{which}.vtp"
+    mesh.save(path)
+    flags = ("--backend", "embree", "--subdivision", "2", "--resolution", "96")
+    reference = run_cli(path, *flags)
+    result = mesh.itao.ambient_occlusion(backend="embree", viewpoint_subdivision=2, resolution=96)
+    assert result.n_cells == reference.n_cells
+    assert_same(result, reference)
