@@ -151,3 +151,27 @@ def test_accessor_without_importing_itao():
             "print(out.n_cells, 'PMI' in out.cell_data)\n")
     done = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True)
     assert done.stdout.split()[-1] == "True"
+
+
+def test_algorithm_abort_and_errors():
+    source = vtkSphereSource()
+    alg = itao.InformationAmbientOcclusion(**FAST)
+    alg.SetInputConnection(source.GetOutputPort())
+    fractions = []
+
+    def on_progress(caller, event):
+        fractions.append(caller.GetProgress())
+        if caller.GetProgress() > 0.3:
+            caller.SetAbortExecute(1)
+
+    tag = alg.AddObserver("ProgressEvent", on_progress)
+    alg.Update()
+    assert fractions and alg.GetOutput().GetNumberOfCells() == 0
+    alg.RemoveObserver(tag)
+    alg.SetAbortExecute(0)
+    alg.SetOption("importance_mode", "custom")
+    with pytest.raises(itao.ComputeError, match="ImportanceMode is Custom but there are no weights"):
+        alg.Update()
+    alg.SetOption("importance_mode", "uniform")
+    alg.Update()
+    assert alg.GetOutput().GetCellData().GetArray("PMI") is not None
