@@ -100,16 +100,15 @@ TEST(Compute, EqualsTheEngineOnTheSurfaceNormalisedByHand)
   auto backend = itao::CreateBackend(itao::BackendKind::Embree, 1, error);
   ASSERT_TRUE(backend) << error;
   itao::Result expected;
-  bool aborted = false;
-  ASSERT_TRUE(itao::RunAmbientOcclusion(in, EmbreeOptions().Engine, backend.get(), nullptr,
-    nullptr, expected, nullptr, nullptr, aborted, error))
-    << error;
+  itao::EngineServices services;
+  services.Primary = backend.get();
+  ASSERT_TRUE(itao::RunEngine(in, EmbreeOptions().Engine, services, expected, error)) << error;
   ExpectSameBits(r.Channel.PMI, expected.PMI, "PMI");
   ExpectSameBits(r.Channel.AmbientOcclusion, expected.AmbientOcclusion, "AO");
   ExpectSameBits(r.Channel.VMI, expected.VMI, "VMI");
   EXPECT_EQ(r.Channel.MutualInformation, expected.MutualInformation);
   EXPECT_GT(r.Channel.MutualInformation, 0.0);
-  const double up[3] = { 0.0, 0.0, 1.0 };
+  const double up[3] = { 0.0, 1.0, 0.0 }; // ComputeOptions::ViewUp by default
   EXPECT_EQ(r.PictureViewpoint, itao::PictureViewpoint(expected.ViewDirections, expected.VMI, up));
   EXPECT_GE(r.PictureViewpoint, 0);
 }
