@@ -168,6 +168,134 @@ void ClassicAODirections(int samples, double r1, double r2, std::vector<double>&
   }
 }
 
+namespace
+{
+
+/// Traces the hemisphere rays of the cells of one scene.
+class HemisphereTracer
+{
+public:
+  HemisphereTracer(RTCScene scene, const ClassicAOOptions& options, double radius)
+    : Scene(scene)
+    , Samples(std::max(1, options.Samples))
+    , TFar(options.MaxDistance > 0.0 ? static_cast<float>(options.MaxDistance)
+                                     : std::numeric_limits<float>::infinity())
+    , Offset(options.RayOffset * (radius > 0.0 ? radius : 1.0))
+    , Seed(options.Seed)
+  {
+  }
+
+  /// Classic AO of cell `o` with frame `f`: the open fraction of the
+  /// hemisphere around the normal, or of the one around its opposite where
+  /// that is larger. `local` is scratch space for the directions.
+  double CellAO(std::size_t o, const CellFrame& f, std::vector<double>& local,
+    RTCIntersectContext& context) const
+  {
+    const uint64_t h1 = SplitMix64(this->Seed ^ (0xD1B54A32D192ED03ull * (o + 1)));
+    const uint64_t h2 = SplitMix64(h1);
+    ClassicAODirections(this->Samples, (h1 >> 11) * (1.0 / 9007199254740992.0),
+      (h2 >> 11) * (1.0 / 9007199254740992.0), local);
+    double a = this->OpenFraction(f, 1.0, local, context);
+    if (a < 1.0)
+    {
+      a = std::max(a, this->OpenFraction(f, -1.0, local, context));
+    }
+    return a;
+  }
+
+private:
+  /// Fraction of the rays from `f`'s hemisphere around side * normal that escape.
+  double OpenFraction(const CellFrame& f, double side, const std::vector<double>& local,
+    RTCIntersectContext& context) const
+  {
+    const double n[3] = { side * f.Normal[0], side * f.Normal[1], side * f.Normal[2] };
+    double t[3], b[3];
+    Basis(n, t, b);
+    const float org[3] = { static_cast<float>(f.Centroid[0] + this->Offset * n[0]),
+      static_cast<float>(f.Centroid[1] + this->Offset * n[1]),
+      static_cast<float>(f.Centroid[2] + this->Offset * n[2]) };
+    int open = 0;
+    RTCRay16 rays;
+    int valid[16];
+    for (int start = 0; start < this->Samples; start += 16)
+    {
+      const int count = std::min(16, this->Samples - start);
+      for (int k = 0; k < 16; ++k)
+      {
+        valid[k] = k < count ? -1 : 0;
+        const double* d = &local[3 * static_cast<std::size_t>(k < count ? start + k : start)];
+        rays.org_x[k] = org[0];
+        rays.org_y[k] = org[1];
+        rays.org_z[k] = org[2];
+        rays.dir_x[k] = static_cast<float>(d[0] * t[0] + d[1] * b[0] + d[2] * n[0]);
+        rays.dir_y[k] = static_cast<float>(d[0] * t[1] + d[1] * b[1] + d[2] * n[1]);
+        rays.dir_z[k] = static_cast<float>(d[0] * t[2] + d[1] * b[2] + d[2] * n[2]);
+        rays.tnear[k] = 0.0f;
+        rays.tfar[k] = this->TFar;
+        rays.time[k] = 0.0f;
+        rays.mask[k] = 0xFFFFFFFFu;
+        rays.id[k] = static_cast<unsigned>(k);
+        rays.flags[k] = 0;
+      }
+      rtcOccluded16(valid, this->Scene, &context, &rays);
+      for (int k = 0; k < count; ++k)
+      {
+        // An occluded ray comes back with tfar = -inf.
+        open += rays.tfar[k] >= 0.0f ? 1 : 0;
+      }
+    }
+    return static_cast<double>(open) / this->Samples;
+  }
+
+  RTCScene Scene;
+  int Samples;
+  float TFar;
+  double Offset;
+  uint64_t Seed;
+};
+
+/**
+ * ao[o] = tracer.CellAO of every valid frame, in chunks of cells shared out
+ * over `numberOfThreads` threads; the calling thread reports `progress`
+ * after each of its chunks. Returns false when `progress` asked to stop.
+ */
+bool TraceCells(const HemisphereTracer& tracer, const std::vector<CellFrame>& frames,
+  int numberOfThreads, const std::function<bool(double)>& progress, std::vector<double>& ao)
+{
+  constexpr std::size_t Chunk = 64;
+  const std::size_t numberOfCells = frames.size();
+  const int threads = static_cast<int>(std::min<std::size_t>(
+    ResolveThreadCount(numberOfThreads), std::max<std::size_t>(1, numberOfCells / Chunk + 1)));
+  // Fewer threads than asked when some cannot start: the work is shared by those that did.
+  ThreadPool pool(threads, ThreadPool::StartFailure::RunWithFewer);
+  std::vector<std::vector<double>> local(pool.GetNumberOfThreads());
+  std::atomic<bool> abort{ false };
+  ParallelFor(pool, numberOfCells, Chunk, [&](std::size_t begin, std::size_t end, int participant) {
+    if (abort.load(std::memory_order_relaxed))
+    {
+      return;
+    }
+    ScopedDenormalsOff denormals;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    for (std::size_t o = begin; o < end; ++o)
+    {
+      if (frames[o].Valid)
+      {
+        ao[o] = tracer.CellAO(o, frames[o], local[participant], context);
+      }
+    }
+    if (participant == 0 && progress && !progress(std::min(1.0, double(end) / numberOfCells)))
+    {
+      abort = true;
+    }
+  });
+  return !abort;
+}
+
+} // namespace
+
 bool ComputeClassicAO(const Scene& scene, const std::vector<uint32_t>& triangleCell,
   std::size_t numberOfCells, const ClassicAOOptions& options, std::vector<double>& ao,
   std::string& error, const std::function<bool(double)>& progress)
@@ -183,112 +311,13 @@ bool ComputeClassicAO(const Scene& scene, const std::vector<uint32_t>& triangleC
     return true;
   }
   const std::vector<CellFrame> frames = CellFrames(scene, triangleCell, numberOfCells);
-  const double radius = TriangleBoxRadius(scene);
   EmbreeScene embree("ClassicAO: Embree ");
   if (!embree.CreateDevice(error) || !embree.Build(scene, nullptr, error))
   {
     return false;
   }
-  const RTCScene rtScene = embree.GetScene();
-
-  const int samples = std::max(1, options.Samples);
-  const float tfar = options.MaxDistance > 0.0 ? static_cast<float>(options.MaxDistance)
-                                               : std::numeric_limits<float>::infinity();
-  const double offset = options.RayOffset * (radius > 0.0 ? radius : 1.0);
-  std::atomic<std::size_t> next{ 0 };
-  std::atomic<bool> abort{ false };
-  constexpr std::size_t Chunk = 64;
-
-  // Fraction of the rays from `f`'s hemisphere around side * normal that escape.
-  auto hemisphere = [&](const CellFrame& f, double side, const std::vector<double>& local,
-                      RTCIntersectContext& context) {
-    const double n[3] = { side * f.Normal[0], side * f.Normal[1], side * f.Normal[2] };
-    double t[3], b[3];
-    Basis(n, t, b);
-    const float org[3] = { static_cast<float>(f.Centroid[0] + offset * n[0]),
-      static_cast<float>(f.Centroid[1] + offset * n[1]),
-      static_cast<float>(f.Centroid[2] + offset * n[2]) };
-    int open = 0;
-    RTCRay16 rays;
-    int valid[16];
-    for (int start = 0; start < samples; start += 16)
-    {
-      const int count = std::min(16, samples - start);
-      for (int k = 0; k < 16; ++k)
-      {
-        valid[k] = k < count ? -1 : 0;
-        const double* d = &local[3 * static_cast<std::size_t>(k < count ? start + k : start)];
-        rays.org_x[k] = org[0];
-        rays.org_y[k] = org[1];
-        rays.org_z[k] = org[2];
-        rays.dir_x[k] = static_cast<float>(d[0] * t[0] + d[1] * b[0] + d[2] * n[0]);
-        rays.dir_y[k] = static_cast<float>(d[0] * t[1] + d[1] * b[1] + d[2] * n[1]);
-        rays.dir_z[k] = static_cast<float>(d[0] * t[2] + d[1] * b[2] + d[2] * n[2]);
-        rays.tnear[k] = 0.0f;
-        rays.tfar[k] = tfar;
-        rays.time[k] = 0.0f;
-        rays.mask[k] = 0xFFFFFFFFu;
-        rays.id[k] = static_cast<unsigned>(k);
-        rays.flags[k] = 0;
-      }
-      rtcOccluded16(valid, rtScene, &context, &rays);
-      for (int k = 0; k < count; ++k)
-      {
-        // An occluded ray comes back with tfar = -inf.
-        open += rays.tfar[k] >= 0.0f ? 1 : 0;
-      }
-    }
-    return static_cast<double>(open) / samples;
-  };
-
-  auto work = [&](bool reporting) {
-    ScopedDenormalsOff denormals;
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
-    std::vector<double> local;
-    while (!abort.load(std::memory_order_relaxed))
-    {
-      const std::size_t begin = next.fetch_add(Chunk);
-      if (begin >= numberOfCells)
-      {
-        break;
-      }
-      const std::size_t end = std::min(numberOfCells, begin + Chunk);
-      for (std::size_t o = begin; o < end; ++o)
-      {
-        const CellFrame& f = frames[o];
-        if (!f.Valid)
-        {
-          continue;
-        }
-        const uint64_t h1 = SplitMix64(options.Seed ^ (0xD1B54A32D192ED03ull * (o + 1)));
-        const uint64_t h2 = SplitMix64(h1);
-        ClassicAODirections(samples, (h1 >> 11) * (1.0 / 9007199254740992.0),
-          (h2 >> 11) * (1.0 / 9007199254740992.0), local);
-        double a = hemisphere(f, 1.0, local, context);
-        if (a < 1.0)
-        {
-          a = std::max(a, hemisphere(f, -1.0, local, context));
-        }
-        ao[o] = a;
-      }
-      if (reporting && progress && !progress(std::min(1.0, double(end) / numberOfCells)))
-      {
-        abort = true;
-      }
-    }
-  };
-
-  const int threads = static_cast<int>(
-    std::min<std::size_t>(ResolveThreadCount(options.NumberOfThreads),
-      std::max<std::size_t>(1, numberOfCells / Chunk + 1)));
-  {
-    // Fewer threads than asked when some cannot start: the work is shared by those that did.
-    ThreadPool pool(threads, ThreadPool::StartFailure::RunWithFewer);
-    pool.Run([&work](int participant) { work(participant == 0); });
-  }
-  if (abort)
+  const HemisphereTracer tracer(embree.GetScene(), options, TriangleBoxRadius(scene));
+  if (!TraceCells(tracer, frames, options.NumberOfThreads, progress, ao))
   {
     ao.assign(numberOfCells, nan);
     error = "aborted";

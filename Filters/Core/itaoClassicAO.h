@@ -29,8 +29,8 @@
  * RayOffset x (bounding radius of the scene) along the hemisphere's normal;
  * rays start at t = 0. Cells with no triangle or zero area get NaN.
  *
- * The cells are shared among NumberOfThreads threads through an atomic
- * counter; Embree (3) builds one robust (watertight) BVH of the scene.
+ * The cells are shared among NumberOfThreads threads in chunks of 64 by
+ * itao::ParallelFor; Embree (3) builds one robust (watertight) BVH of the scene.
  */
 #ifndef itaoClassicAO_h
 #define itaoClassicAO_h
