@@ -10,6 +10,7 @@
 #include "itaoPointValues.h"
 #include "itaoSceneNormalization.h"
 #include "itaoShading.h"
+#include "itaoStrip.h"
 #include "itaoTexture.h"
 #include "itaoVisibilityCache.h"
 #include "itaoWeld.h"
@@ -314,18 +315,9 @@ void Triangulator::AddTriangle(vtkIdType cell, vtkIdType a, vtkIdType b, vtkIdTy
 
 void Triangulator::AddStrip(vtkIdType cell, vtkIdType n, const vtkIdType* ids)
 {
-  for (vtkIdType k = 0; k + 2 < n; ++k)
-  {
-    // Alternate the winding so every triangle keeps the strip's orientation.
-    if (k % 2 == 0)
-    {
-      this->AddTriangle(cell, ids[k], ids[k + 1], ids[k + 2]);
-    }
-    else
-    {
-      this->AddTriangle(cell, ids[k + 1], ids[k], ids[k + 2]);
-    }
-  }
+  itao::ForEachStripTriangle(n, ids, [this, cell](vtkIdType a, vtkIdType b, vtkIdType c) {
+    this->AddTriangle(cell, a, b, c);
+  });
 }
 
 void Triangulator::AddPolygon(vtkIdType cell, vtkIdType n, const vtkIdType* ids)
