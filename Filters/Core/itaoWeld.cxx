@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "itaoWeld.h"
+#include "itaoDisjointSets.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,47 +12,6 @@ namespace itao
 {
 namespace
 {
-
-/// Union-find whose root is the smallest index of its set.
-class SmallestIndexSets
-{
-public:
-  explicit SmallestIndexSets(std::size_t n)
-    : Parent(n)
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), 0u);
-  }
-  uint32_t Find(uint32_t i)
-  {
-    while (this->Parent[i] != i)
-    {
-      this->Parent[i] = this->Parent[this->Parent[i]];
-      i = this->Parent[i];
-    }
-    return i;
-  }
-  void Unite(uint32_t a, uint32_t b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a != b)
-    {
-      this->Parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-  std::vector<uint32_t> Roots()
-  {
-    std::vector<uint32_t> root(this->Parent.size());
-    for (std::size_t i = 0; i < root.size(); ++i)
-    {
-      root[i] = this->Find(static_cast<uint32_t>(i));
-    }
-    return root;
-  }
-
-private:
-  std::vector<uint32_t> Parent;
-};
 
 bool IsFinitePoint(const double* p)
 {
@@ -84,7 +44,7 @@ double BoundingDiagonal(const std::vector<double>& xyz, double low[3])
 }
 
 /// Welds the points with identical coordinates.
-void WeldIdentical(const std::vector<double>& xyz, SmallestIndexSets& sets)
+void WeldIdentical(const std::vector<double>& xyz, DisjointSets& sets)
 {
   const std::size_t n = xyz.size() / 3;
   std::vector<uint32_t> order;
@@ -169,7 +129,7 @@ PointGrid BucketPoints(const std::vector<double>& xyz, const double low[3], doub
 /// Welds the points closer than `tolerance`: each grid cell against itself
 /// and the 13 neighbour cells after it, so that every pair is tested once.
 void WeldClose(const std::vector<double>& xyz, const double low[3], double tolerance,
-  SmallestIndexSets& sets)
+  DisjointSets& sets)
 {
   const PointGrid g = BucketPoints(xyz, low, tolerance);
   const double tol2 = tolerance * tolerance;
@@ -208,7 +168,7 @@ void WeldClose(const std::vector<double>& xyz, const double low[3], double toler
 
 std::vector<uint32_t> WeldPoints(const std::vector<double>& xyz, double relativeTolerance)
 {
-  SmallestIndexSets sets(xyz.size() / 3);
+  DisjointSets sets(xyz.size() / 3);
   double low[3];
   const double tolerance = std::max(relativeTolerance, 0.0) * BoundingDiagonal(xyz, low);
   if (tolerance > 0.0 && std::isfinite(tolerance))
