@@ -1,5 +1,5 @@
 # The command-line program itao.
-add_executable(itao itao.cxx itaoCommandLine.cxx itaoInput.cxx)
+add_executable(itao itao.cxx itaoCommandLine.cxx itaoInput.cxx itaoMessageTrap.cxx)
 target_link_libraries(itao PRIVATE
   ITAO::Filters ITAOCore
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore

@@ -5,8 +5,10 @@
 #include "itaoAtomicFile.h"
 #include "itaoCommandLine.h"
 #include "itaoInput.h"
+#include "itaoMessageTrap.h"
 #include "itaoPicture.h"
 #include "itaoShading.h"
+#include "itaoStrip.h"
 #include "itaoTexture.h"
 #include "itaoTypes.h"
 
@@ -65,58 +67,7 @@ std::string Extension(const std::string& name)
   return dot == std::string::npos ? std::string() : Lower(name.substr(dot));
 }
 
-/// A VTK message without the source location VTK prefixes, on one line.
-std::string MessageText(const void* data)
-{
-  std::string text = data ? static_cast<const char*>(data) : "";
-  const auto pos = text.find("): ");
-  if (pos != std::string::npos)
-  {
-    text = text.substr(pos + 3);
-  }
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-  {
-    text.pop_back();
-  }
-  std::replace(text.begin(), text.end(), '\n', ' ');
-  return text;
-}
-
-/// Collects the error and warning texts of VTK objects instead of printing them.
-struct MessageTrap
-{
-  std::string First;                 // the first error
-  std::vector<std::string> Warnings; // with WatchWarnings
-  vtkNew<vtkCallbackCommand> Command;
-  vtkNew<vtkCallbackCommand> WarningCommand;
-  MessageTrap()
-  {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback([](vtkObject*, unsigned long, void* cd, void* data) {
-      auto* self = static_cast<MessageTrap*>(cd);
-      if (self->First.empty() && data)
-      {
-        self->First = MessageText(data);
-      }
-    });
-    this->WarningCommand->SetClientData(this);
-    this->WarningCommand->SetCallback([](vtkObject*, unsigned long, void* cd, void* data) {
-      if (data)
-      {
-        static_cast<MessageTrap*>(cd)->Warnings.push_back(MessageText(data));
-      }
-    });
-  }
-  void Watch(vtkObject* o)
-  {
-    o->AddObserver(vtkCommand::ErrorEvent, this->Command);
-  }
-  /// Also the warnings: they can explain a run that computed nothing.
-  void WatchWarnings(vtkObject* o)
-  {
-    o->AddObserver(vtkCommand::WarningEvent, this->WarningCommand);
-  }
-};
+using itao::MessageTrap;
 
 int Fail(const std::string& message)
 {
@@ -144,14 +95,10 @@ void CollectPLYFaces(vtkPolyData* pd, std::vector<vtkIdType>& faceIds, std::vect
     const vtkIdType n = ids->GetNumberOfIds();
     if (type == VTK_TRIANGLE_STRIP)
     {
-      // Triangle k of a strip: (k, k+1, k+2), its first two swapped for odd k.
-      for (vtkIdType k = 0; k + 2 < n; ++k)
-      {
-        const bool even = k % 2 == 0;
-        faceIds.insert(faceIds.end(),
-          { ids->GetId(even ? k : k + 1), ids->GetId(even ? k + 1 : k), ids->GetId(k + 2) });
+      itao::ForEachStripTriangle(n, ids->GetPointer(0), [&](vtkIdType a, vtkIdType b, vtkIdType c) {
+        faceIds.insert(faceIds.end(), { a, b, c });
         faceSizes.push_back(3);
-      }
+      });
     }
     else if (n > 255 && type == VTK_POLYGON)
     {
@@ -598,6 +545,21 @@ int CheckOutputs(const std::vector<OutputFile>& outputs, const std::vector<Outpu
   return 0;
 }
 
+/// Runs the VTK writer `w` into memory and puts what it wrote in `bytes`
+/// (`output` is its accessor of the string); on failure says which (`kind`) writer failed.
+template <typename Writer, typename Output>
+bool WriteToString(Writer* w, Output output, const char* kind, std::string& bytes, std::string& error)
+{
+  w->WriteToOutputStringOn();
+  if (!w->Write() || w->GetErrorCode() != 0)
+  {
+    error = std::string("the VTK ") + kind + " writer failed";
+    return false;
+  }
+  bytes = (w->*output)();
+  return true;
+}
+
 /// The .vtp (XML, all arrays, compressed as `compression` says) or .vtk (legacy binary) output in memory.
 bool EncodeVTK(vtkPolyData* pd, bool xml, itao::cli::Compression compression, std::string& bytes,
   std::string& error)
@@ -618,26 +580,12 @@ bool EncodeVTK(vtkPolyData* pd, bool xml, itao::cli::Compression compression, st
         w->SetCompressorTypeToZLib();
         break;
     }
-    w->WriteToOutputStringOn();
-    if (!w->Write() || w->GetErrorCode() != 0)
-    {
-      error = "the VTK XML writer failed";
-      return false;
-    }
-    bytes = w->GetOutputString();
-    return true;
+    return WriteToString(w.GetPointer(), &vtkXMLPolyDataWriter::GetOutputString, "XML", bytes, error);
   }
   vtkNew<vtkPolyDataWriter> w;
   w->SetInputData(pd);
   w->SetFileTypeToBinary();
-  w->WriteToOutputStringOn();
-  if (!w->Write() || w->GetErrorCode() != 0)
-  {
-    error = "the VTK legacy writer failed";
-    return false;
-  }
-  bytes = w->GetOutputStdString();
-  return true;
+  return WriteToString(w.GetPointer(), &vtkPolyDataWriter::GetOutputStdString, "legacy", bytes, error);
 }
 
 /**
@@ -852,17 +800,17 @@ int CheckResult(const Settings& s, vtkInformationAmbientOcclusion* filter, vtkDa
   const MessageTrap& trap)
 {
   vtkPolyData* result = filter->GetOutput(0);
-  if (trap.First.empty() && !vtkPolyData::SafeDownCast(mesh) &&
+  if (trap.GetFirstError().empty() && !vtkPolyData::SafeDownCast(mesh) &&
     result->GetNumberOfPolys() + result->GetNumberOfStrips() == 0)
   {
     return Fail("the outer surface of " + s.Input + " holds no polygons (a " +
       mesh->GetClassName() + " of " + std::to_string(mesh->GetNumberOfCells()) +
       " cells without faces)");
   }
-  if (!trap.First.empty() || !result->GetCellData()->GetArray("PMI") ||
+  if (!trap.GetFirstError().empty() || !result->GetCellData()->GetArray("PMI") ||
     !result->GetFieldData()->GetArray("MutualInformation"))
   {
-    std::string why = trap.First.empty() ? "the filter produced no result" : trap.First;
+    std::string why = trap.GetFirstError().empty() ? "the filter produced no result" : trap.GetFirstError();
     if (why.find("OSMesa") != std::string::npos)
     {
       why += "\n  install it with: apt-get install libosmesa6   (or use --backend embree)";
@@ -876,14 +824,14 @@ int CheckResult(const Settings& s, vtkInformationAmbientOcclusion* filter, vtkDa
   if (NothingComputed(result, filter->GetOutput(1)))
   {
     std::string why;
-    for (const std::string& w : trap.Warnings)
+    for (const std::string& w : trap.GetWarnings())
     {
       why += (why.empty() ? "" : " ") + w;
     }
     return Fail("nothing computed for " + s.Input + ": " +
       (why.empty() ? std::string("no viewpoint sees the mesh") : why));
   }
-  for (const std::string& w : trap.Warnings)
+  for (const std::string& w : trap.GetWarnings())
   {
     if (!s.Quiet)
       std::cerr << "itao: warning: " << w << "\n";

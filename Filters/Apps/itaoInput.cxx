@@ -2,14 +2,13 @@
 #include "itaoInput.h"
 
 #include "itaoCellArrays.h"
+#include "itaoMessageTrap.h"
 #include "itaoMeshReader.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
-#include "vtkCommand.h"
 #include "vtkDataSetReader.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
@@ -57,39 +56,6 @@ const char* const InputExtensions = ".obj .ply .stl .vtp .vtu .vts .vtr .vti .vt
 
 namespace
 {
-
-/// The first error text of the watched VTK objects (without VTK's source prefix).
-struct FirstError
-{
-  std::string Text;
-  vtkNew<vtkCallbackCommand> Command;
-  FirstError()
-  {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback([](vtkObject*, unsigned long, void* cd, void* data) {
-      auto* self = static_cast<FirstError*>(cd);
-      if (self->Text.empty() && data)
-      {
-        std::string text = static_cast<const char*>(data);
-        const auto pos = text.find("): ");
-        if (pos != std::string::npos)
-        {
-          text = text.substr(pos + 3);
-        }
-        for (char& c : text)
-        {
-          c = c == '\n' || c == '\r' ? ' ' : c;
-        }
-        while (!text.empty() && text.back() == ' ')
-        {
-          text.pop_back();
-        }
-        self->Text = text;
-      }
-    });
-  }
-  void Watch(vtkObject* o) { o->AddObserver(vtkCommand::ErrorEvent, this->Command); }
-};
 
 /// VTK's reader for the extension, or null.
 vtkSmartPointer<vtkAlgorithm> MakeVTKReader(const std::string& ext, const std::string& file)
@@ -213,13 +179,11 @@ vtkSmartPointer<vtkPolyData> ToPolyData(MeshData& m)
   _exit(status);
 }
 
-/// What the child runs: VTK's reader, the checks, the XML file in `dir`.
-[[noreturn]] void ChildRead(const std::string& fileName, const std::string& ext,
-  const std::string& dir, int fd, std::size_t memoryLimit, unsigned timeLimit)
+/// Sends the child's stdout and stderr to /dev/null: what the child has to
+/// say goes through the pipe; whatever VTK or a sanitizer prints on its way
+/// down is not the user's one line.
+void SilenceOutput()
 {
-  alarm(timeLimit);
-  // What the child has to say goes through the pipe; whatever VTK or a
-  // sanitizer prints on its way down is not the user's one line.
   const int devnull = open("/dev/null", O_WRONLY);
   if (devnull >= 0)
   {
@@ -227,33 +191,45 @@ vtkSmartPointer<vtkPolyData> ToPolyData(MeshData& m)
     dup2(devnull, 2);
     close(devnull);
   }
+}
+
+/// Limits the process's address space to what it is now plus `memoryLimit`
+/// bytes (not under AddressSanitizer, whose shadow memory needs more).
+void LimitAddressSpace(std::size_t memoryLimit)
+{
 #if !defined(__SANITIZE_ADDRESS__)
+  long pages = 0;
+  if (std::FILE* f = std::fopen("/proc/self/statm", "r"))
   {
-    // The process's address space now, plus the limit.
-    long pages = 0;
-    if (std::FILE* f = std::fopen("/proc/self/statm", "r"))
-    {
-      if (std::fscanf(f, "%ld", &pages) != 1)
-        pages = 0;
-      std::fclose(f);
-    }
-    const rlim_t now = static_cast<rlim_t>(pages) * static_cast<rlim_t>(sysconf(_SC_PAGE_SIZE));
-    struct rlimit lim;
-    lim.rlim_cur = lim.rlim_max = now + memoryLimit;
-    setrlimit(RLIMIT_AS, &lim);
+    if (std::fscanf(f, "%ld", &pages) != 1)
+      pages = 0;
+    std::fclose(f);
   }
+  const rlim_t now = static_cast<rlim_t>(pages) * static_cast<rlim_t>(sysconf(_SC_PAGE_SIZE));
+  struct rlimit lim;
+  lim.rlim_cur = lim.rlim_max = now + memoryLimit;
+  setrlimit(RLIMIT_AS, &lim);
 #else
   (void)memoryLimit;
 #endif
+}
+
+/// What the child runs: VTK's reader, the checks, the XML file in `dir`.
+[[noreturn]] void ChildRead(const std::string& fileName, const std::string& ext,
+  const std::string& dir, int fd, std::size_t memoryLimit, unsigned timeLimit)
+{
+  alarm(timeLimit);
+  SilenceOutput();
+  LimitAddressSpace(memoryLimit);
   try
   {
     vtkSmartPointer<vtkAlgorithm> reader = MakeVTKReader(ext, fileName);
-    FirstError errors;
+    MessageTrap errors;
     errors.Watch(reader);
     reader->Update();
-    if (!errors.Text.empty())
+    if (!errors.GetFirstError().empty())
     {
-      ChildExit(fd, 1, errors.Text);
+      ChildExit(fd, 1, errors.GetFirstError());
     }
     vtkDataSet* data = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
     const char* xml = data ? XMLExtension(data) : nullptr;
@@ -267,16 +243,16 @@ vtkSmartPointer<vtkPolyData> ToPolyData(MeshData& m)
       ChildExit(fd, 1, why);
     }
     vtkNew<vtkXMLDataSetWriter> writer;
-    FirstError writeErrors;
+    MessageTrap writeErrors;
     writeErrors.Watch(writer);
     writer->SetInputData(data);
     writer->SetFileName((dir + "/data" + xml).c_str());
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();
     writer->SetCompressorTypeToNone();
-    if (!writer->Write() || !writeErrors.Text.empty())
+    if (!writer->Write() || !writeErrors.GetFirstError().empty())
     {
-      ChildExit(fd, 1, "cannot pass the data on through " + dir + " (" + writeErrors.Text + ")");
+      ChildExit(fd, 1, "cannot pass the data on through " + dir + " (" + writeErrors.GetFirstError() + ")");
     }
     ChildExit(fd, 0, xml);
   }
@@ -398,7 +374,7 @@ vtkSmartPointer<vtkDataSet> ReadBack(
   RemoveDirectory(dir);
   vtkSmartPointer<vtkAlgorithm> back =
     fd >= 0 ? MakeVTKReader(xml, "/proc/self/fd/" + std::to_string(fd)) : nullptr;
-  FirstError errors;
+  MessageTrap errors;
   vtkSmartPointer<vtkDataSet> result;
   if (back)
   {
@@ -410,9 +386,9 @@ vtkSmartPointer<vtkDataSet> ReadBack(
   {
     close(fd);
   }
-  if (!back || !result || !errors.Text.empty())
+  if (!back || !result || !errors.GetFirstError().empty())
   {
-    error = "cannot read back what VTK's reader passed on (" + errors.Text + ")";
+    error = "cannot read back what VTK's reader passed on (" + errors.GetFirstError() + ")";
     result = nullptr;
   }
   return result;
