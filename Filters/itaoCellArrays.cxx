@@ -108,6 +108,46 @@ int FixedPoints(int type)
   }
 }
 
+/// Whether the face stream of polyhedron `c` of `ug` (number of faces, then
+/// for each its size and point ids) is whole and refers to the np points.
+bool CheckPolyhedronFaces(vtkUnstructuredGrid* ug, vtkIdType c, vtkIdType np, std::string& error)
+{
+  vtkIdTypeArray* faces = ug->GetFaces();
+  vtkIdTypeArray* locations = ug->GetFaceLocations();
+  const vtkIdType nf = faces ? faces->GetNumberOfValues() : 0;
+  const vtkIdType at = locations && locations->GetNumberOfValues() > c ? locations->GetValue(c) : -1;
+  if (at < 0 || at >= nf)
+  {
+    error = "polyhedron " + std::to_string(c) + " has no faces";
+    return false;
+  }
+  vtkIdType pos = at;
+  const vtkIdType count = faces->GetValue(pos++);
+  for (vtkIdType f = 0; f < count; ++f)
+  {
+    const vtkIdType m = pos < nf ? faces->GetValue(pos++) : -1;
+    if (m < 0 || m > nf - pos)
+    {
+      error = "polyhedron " + std::to_string(c) + " has broken faces";
+      return false;
+    }
+    for (vtkIdType k = 0; k < m; ++k, ++pos)
+    {
+      if (faces->GetValue(pos) < 0 || faces->GetValue(pos) >= np)
+      {
+        error = "polyhedron " + std::to_string(c) + " has a face with a point out of range";
+        return false;
+      }
+    }
+  }
+  if (count < 0)
+  {
+    error = "polyhedron " + std::to_string(c) + " has broken faces";
+    return false;
+  }
+  return true;
+}
+
 bool CheckGridCells(vtkUnstructuredGrid* ug, std::string& error)
 {
   vtkCellArray* cells = ug->GetCells();
@@ -123,8 +163,6 @@ bool CheckGridCells(vtkUnstructuredGrid* ug, std::string& error)
     return false;
   }
   const vtkIdType np = ug->GetNumberOfPoints();
-  vtkIdTypeArray* faces = ug->GetFaces();
-  vtkIdTypeArray* locations = ug->GetFaceLocations();
   for (vtkIdType c = 0; c < nc; ++c)
   {
     vtkIdType n = 0;
@@ -147,40 +185,9 @@ bool CheckGridCells(vtkUnstructuredGrid* ug, std::string& error)
         std::to_string(n) + " points";
       return false;
     }
-    if (type == VTK_POLYHEDRON)
+    if (type == VTK_POLYHEDRON && !CheckPolyhedronFaces(ug, c, np, error))
     {
-      // The face stream: number of faces, then for each its size and ids.
-      const vtkIdType nf = faces ? faces->GetNumberOfValues() : 0;
-      const vtkIdType at = locations && locations->GetNumberOfValues() > c ? locations->GetValue(c) : -1;
-      if (at < 0 || at >= nf)
-      {
-        error = "polyhedron " + std::to_string(c) + " has no faces";
-        return false;
-      }
-      vtkIdType pos = at;
-      const vtkIdType count = faces->GetValue(pos++);
-      for (vtkIdType f = 0; f < count; ++f)
-      {
-        const vtkIdType m = pos < nf ? faces->GetValue(pos++) : -1;
-        if (m < 0 || m > nf - pos)
-        {
-          error = "polyhedron " + std::to_string(c) + " has broken faces";
-          return false;
-        }
-        for (vtkIdType k = 0; k < m; ++k, ++pos)
-        {
-          if (faces->GetValue(pos) < 0 || faces->GetValue(pos) >= np)
-          {
-            error = "polyhedron " + std::to_string(c) + " has a face with a point out of range";
-            return false;
-          }
-        }
-      }
-      if (count < 0)
-      {
-        error = "polyhedron " + std::to_string(c) + " has broken faces";
-        return false;
-      }
+      return false;
     }
   }
   return true;
