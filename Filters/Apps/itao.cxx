@@ -169,6 +169,17 @@ std::string EncodePLY(vtkPolyData* pd)
   return out;
 }
 
+/// The polygons and strips of `mesh` as triangles (vtkTriangleFilter), without its vertices and lines.
+vtkSmartPointer<vtkPolyData> Triangulated(vtkPolyData* mesh)
+{
+  vtkNew<vtkTriangleFilter> tri;
+  tri->SetInputData(mesh);
+  tri->PassVertsOff();
+  tri->PassLinesOff();
+  tri->Update();
+  return tri->GetOutput();
+}
+
 /**
  * For --png-cells and --png-wireframe: every triangle of `mesh` with points of
  * its own, carrying the cell value of `arrayName` (cells) or, for the
@@ -177,12 +188,7 @@ std::string EncodePLY(vtkPolyData* pd)
  */
 vtkSmartPointer<vtkPolyData> ExplodeTriangles(vtkPolyData* mesh, const char* arrayName, bool wireframe)
 {
-  vtkNew<vtkTriangleFilter> tri;
-  tri->SetInputData(mesh);
-  tri->PassVertsOff();
-  tri->PassLinesOff();
-  tri->Update();
-  vtkPolyData* t = tri->GetOutput();
+  vtkSmartPointer<vtkPolyData> t = Triangulated(mesh);
   vtkDataArray* values = t->GetCellData()->GetArray(arrayName);
   auto out = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> pts;
@@ -318,12 +324,7 @@ bool PictureView(vtkDataObject* result, const std::vector<double>& offsets, cons
 void PictureScene(vtkPolyData* mesh, const char* arrayName, const double centre[3], double radius,
   itao::Scene& scene, std::vector<float>& rgb)
 {
-  vtkNew<vtkTriangleFilter> tri;
-  tri->SetInputData(mesh);
-  tri->PassVertsOff();
-  tri->PassLinesOff();
-  tri->Update();
-  vtkPolyData* t = tri->GetOutput();
+  vtkSmartPointer<vtkPolyData> t = Triangulated(mesh);
   const vtkIdType np = t->GetNumberOfPoints();
   scene.Points.resize(3 * np);
   rgb.assign(3 * np, 0.0f);
