@@ -5,6 +5,7 @@
  *        components and their signed volumes.
  */
 #include "itaoTopology.h"
+#include "itaoDisjointSets.h"
 
 #include "itaoWeld.h"
 
@@ -25,38 +26,6 @@ struct EdgeUse
   uint64_t Key;      ///< smaller welded point << 32 | larger welded point
   uint32_t Triangle; ///< index into the analysed (non-degenerate) triangles
   uint32_t Forward;  ///< 1 when the triangle runs from the smaller point to the larger
-};
-
-/// Disjoint sets of triangles (union by index, path halving).
-class TriangleSets
-{
-public:
-  explicit TriangleSets(std::size_t n)
-    : Parent(n)
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), 0u);
-  }
-  uint32_t Find(uint32_t i)
-  {
-    while (this->Parent[i] != i)
-    {
-      this->Parent[i] = this->Parent[this->Parent[i]];
-      i = this->Parent[i];
-    }
-    return i;
-  }
-  void Join(uint32_t a, uint32_t b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a != b)
-    {
-      this->Parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-
-private:
-  std::vector<uint32_t> Parent;
 };
 
 /// The non-degenerate triangles of `scene`, as welded point triples.
@@ -98,7 +67,7 @@ std::vector<EdgeUse> SortedEdges(const std::vector<uint32_t>& welded)
 
 /// Counts the edges used once, three times or more, and twice the same way;
 /// joins the two triangles of every edge used twice.
-void CountEdges(const std::vector<EdgeUse>& edges, SurfaceTopology& topo, TriangleSets& sets)
+void CountEdges(const std::vector<EdgeUse>& edges, SurfaceTopology& topo, DisjointSets& sets)
 {
   for (std::size_t i = 0; i < edges.size();)
   {
@@ -119,7 +88,7 @@ void CountEdges(const std::vector<EdgeUse>& edges, SurfaceTopology& topo, Triang
     else
     {
       topo.MisorientedEdges += edges[i].Forward == edges[i + 1].Forward ? 1 : 0;
-      sets.Join(edges[i].Triangle, edges[i + 1].Triangle);
+      sets.Unite(edges[i].Triangle, edges[i + 1].Triangle);
     }
     i = j;
   }
@@ -127,7 +96,7 @@ void CountEdges(const std::vector<EdgeUse>& edges, SurfaceTopology& topo, Triang
 
 /// Signed volume and area of every component (indexed by its root triangle).
 void ComponentMeasures(const Scene& scene, const std::vector<uint32_t>& original,
-  TriangleSets& sets, std::vector<double>& volume, std::vector<double>& area)
+  DisjointSets& sets, std::vector<double>& volume, std::vector<double>& area)
 {
   volume.assign(original.size(), 0.0);
   area.assign(original.size(), 0.0);
@@ -149,7 +118,7 @@ void ComponentMeasures(const Scene& scene, const std::vector<uint32_t>& original
 }
 
 /// The number of sets (triangles that are their own root).
-std::size_t CountComponents(TriangleSets& sets, std::size_t n)
+std::size_t CountComponents(DisjointSets& sets, std::size_t n)
 {
   std::size_t components = 0;
   for (std::size_t i = 0; i < n; ++i)
@@ -161,7 +130,7 @@ std::size_t CountComponents(TriangleSets& sets, std::size_t n)
 
 /// Outward, Inward, Mixed or Flat from the components' volumes.
 SurfaceOrientation Orient(
-  const std::vector<double>& volume, const std::vector<double>& area, TriangleSets& sets)
+  const std::vector<double>& volume, const std::vector<double>& area, DisjointSets& sets)
 {
   bool outward = false, inward = false, flat = false;
   for (std::size_t i = 0; i < volume.size(); ++i)
@@ -195,7 +164,7 @@ SurfaceTopology AnalyseSurface(const Scene& scene)
   std::vector<uint32_t> original;
   const std::vector<uint32_t> welded = WeldedTriangles(scene, original);
   topo.Triangles = original.size();
-  TriangleSets sets(original.size());
+  DisjointSets sets(original.size());
   CountEdges(SortedEdges(welded), topo, sets);
   topo.Components = CountComponents(sets, original.size());
   if (!topo.IsClosed())
