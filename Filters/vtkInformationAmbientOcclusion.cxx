@@ -1649,7 +1649,10 @@ void AddFields(vtkInformationAmbientOcclusion* self, const itao::ComputeResult& 
   AddScalarField<vtkIntArray>(fd, "Preview", self->GetPreview() ? 1 : 0);
   vtkNew<vtkStringArray> backendName;
   backendName->SetName("Backend");
-  backendName->InsertNextValue(vtkInformationAmbientOcclusion::GetBackendName(self->GetBackend()));
+  // The backend that ran (Auto resolved); the property's when nothing ran.
+  backendName->InsertNextValue(r.BackendName.empty()
+      ? vtkInformationAmbientOcclusion::GetBackendName(self->GetBackend())
+      : r.BackendName.c_str());
   fd->AddArray(backendName);
 }
 
@@ -1754,7 +1757,7 @@ static_assert(EndsAt(opt::Projection, vtkInformationAmbientOcclusion::ORTHOGRAPH
 static_assert(EndsAt(opt::PixelWeighting, vtkInformationAmbientOcclusion::PIXEL_COUNT), "PixelWeighting");
 static_assert(EndsAt(opt::AreaEstimator, vtkInformationAmbientOcclusion::ANALYTIC), "AreaEstimator");
 static_assert(EndsAt(opt::ImportanceMode, vtkInformationAmbientOcclusion::CUSTOM), "ImportanceMode");
-static_assert(EndsAt(opt::Backend, vtkInformationAmbientOcclusion::EGL), "Backend");
+static_assert(EndsAt(opt::Backend, vtkInformationAmbientOcclusion::AUTO), "Backend");
 static_assert(EndsAt(opt::TextureMapping, vtkInformationAmbientOcclusion::CUBE_MAP), "TextureMapping");
 static_assert(EndsAt(opt::TextureUpAxis, vtkInformationAmbientOcclusion::MINUS_Z), "TextureUpAxis");
 static_assert(EndsAt(opt::ShadeColorMap, vtkInformationAmbientOcclusion::GRAYSCALE), "ShadeColorMap");

@@ -34,7 +34,7 @@
  *   `MutualInformation` I(V,O), `BestViewpoint` (the viewpoint of lowest VMI),
  *   `PictureViewpoint` (the lowest-VMI viewpoint 10 to 50 degrees above the
  *   horizon of ViewUp: the view a person would photograph it from), `ViewUp`
- *   (3 components) and `Backend`. With CrossCheck also `CrossCheckPixelAgreement`,
+ *   (3 components) and `Backend` (the backend that ran). With CrossCheck also `CrossCheckPixelAgreement`,
  *   `CrossCheckMaxPMIDifference` and `CrossCheckPMICorrelation`.
  * - port 1: the viewpoint sphere (icosphere points at the camera positions and
  *   its triangles) with point arrays `VMI`, `ViewpointProbability` p(v),
@@ -86,11 +86,15 @@
  * (SetAbortExecute from a ProgressEvent observer) stops the run within one
  * view and leaves an empty output and nothing kept.
  *
- * Backends: OSMesa (default; software OpenGL 3.3 loaded at run time, on a
- * thread of its own so that the application's OpenGL is untouched), Embree
- * (ray casting), CrossCheck (both; the OSMesa result is output), EGL (the
- * OSMesa backend's OpenGL code in a windowless EGL context: an NVIDIA GPU on
- * a headless server, else Mesa's software EGL; libEGL loaded at run time).
+ * Backends: Auto (default: EGL when the EGL backend renders on a hardware
+ * GPU, else Embree; probed once per process, itaoGPUProbe.h), OSMesa (the
+ * reference rasteriser: software OpenGL 3.3 loaded at run time, on a thread
+ * of its own so that the application's OpenGL is untouched), Embree (ray
+ * casting), CrossCheck (OSMesa and Embree; the OSMesa result is output), EGL
+ * (the OSMesa backend's OpenGL code in a windowless EGL context: an NVIDIA
+ * GPU on a headless server, else Mesa's software EGL; libEGL loaded at run
+ * time). The field data's `Backend` names the backend that ran (Auto
+ * resolved: "EGL" or "Embree").
  *
  * Composite input (vtkMultiBlockDataSet, vtkPartitionedDataSet,
  * vtkPartitionedDataSetCollection): all data set leaves together form ONE
@@ -169,7 +173,8 @@ public:
     OSMESA = 0,
     EMBREE = 1,
     CROSS_CHECK = 2,
-    EGL = 3
+    EGL = 3,
+    AUTO = 4
   };
 
   ///@{
@@ -309,9 +314,10 @@ public:
 
   ///@{
   /**
-   * Visibility backend: OSMesa (0, default), Embree (1), CrossCheck (2) or
-   * EGL (3: GPU through EGL, same ids as OSMesa under Mesa's software EGL).
-   * Range 0..3.
+   * Visibility backend: OSMesa (0: the software reference), Embree (1),
+   * CrossCheck (2), EGL (3: GPU through EGL, same ids as OSMesa under Mesa's
+   * software EGL) or Auto (4, default: EGL on a hardware GPU, else Embree).
+   * Range 0..4.
    */
   vtkITAOSetClampMacro(Backend, int);
   vtkGetMacro(Backend, int);
@@ -319,6 +325,7 @@ public:
   void SetBackendToEmbree() { this->SetBackend(EMBREE); }
   void SetBackendToCrossCheck() { this->SetBackend(CROSS_CHECK); }
   void SetBackendToEGL() { this->SetBackend(EGL); }
+  void SetBackendToAuto() { this->SetBackend(AUTO); }
   ///@}
 
   ///@{
@@ -581,7 +588,7 @@ public:
   vtkGetCharFromStdStringMacro(ModelTextureFileName);
   ///@}
 
-  /** The backend's name for an enum value ("OSMesa", "Embree", "CrossCheck", "EGL"). */
+  /** The backend's name for an enum value ("OSMesa", "Embree", "CrossCheck", "EGL", "Auto"). */
   static const char* GetBackendName(int backend);
 
   ///@{

@@ -225,21 +225,24 @@ inside of thin walls does not count.
       <IntVectorProperty name="Backend"
                          command="SetBackend"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="4">
         <EnumerationDomain name="enum">
           <Entry value="0" text="OSMesa" />
           <Entry value="1" text="Embree" />
           <Entry value="2" text="CrossCheck" />
           <Entry value="3" text="EGL" />
+          <Entry value="4" text="Auto" />
         </EnumerationDomain>
         <Documentation>
-The visibility backend that produces the cell-id images: OSMesa (default;
-software OpenGL 3.3 on a thread of its own, so ParaView's own rendering is
-untouched), Embree (ray casting on the CPU cores), CrossCheck (both; the
-OSMesa result is output, with the field arrays CrossCheckPixelAgreement,
-CrossCheckMaxPMIDifference and CrossCheckPMICorrelation) or EGL (the same GL
-code on an EGL context: an NVIDIA GPU on a headless server when there is one,
-else Mesa's software EGL).
+The visibility backend that produces the cell-id images: Auto (default: EGL
+when the EGL backend renders on a hardware GPU, else Embree; decided once per
+process), OSMesa (the reference rasteriser: software OpenGL 3.3 on a thread of
+its own, so ParaView's own rendering is untouched), Embree (ray casting on the
+CPU cores), CrossCheck (OSMesa and Embree; the OSMesa result is output, with
+the field arrays CrossCheckPixelAgreement, CrossCheckMaxPMIDifference and
+CrossCheckPMICorrelation) or EGL (the same GL code on an EGL context: an
+NVIDIA GPU on a headless server when there is one, else Mesa's software EGL).
+The field array Backend names the backend that ran.
         </Documentation>
       </IntVectorProperty>
 

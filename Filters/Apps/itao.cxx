@@ -29,6 +29,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataWriter.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 #include "vtkTriangleFilter.h"
 #include "vtkXMLPolyDataWriter.h"
 
@@ -1001,10 +1002,15 @@ void PrintSummary(const Settings& s, vtkInformationAmbientOcclusion* filter, dou
 {
   vtkPolyData* result = filter->GetOutput(0);
   const double mi = result->GetFieldData()->GetArray("MutualInformation")->GetComponent(0, 0);
+  // The backend that ran (--backend auto resolved), as the field data says.
+  auto* ran = vtkStringArray::SafeDownCast(result->GetFieldData()->GetAbstractArray("Backend"));
+  const std::string backend = ran && ran->GetNumberOfValues() > 0
+    ? ran->GetValue(0)
+    : std::string(vtkInformationAmbientOcclusion::GetBackendName(filter->GetBackend()));
   std::printf("itao: %lld cells, %lld views, %s, %.2f s, I(V,O) = %.6f bits\n",
     static_cast<long long>(result->GetNumberOfCells()),
-    static_cast<long long>(filter->GetOutput(1)->GetNumberOfPoints()),
-    vtkInformationAmbientOcclusion::GetBackendName(filter->GetBackend()), seconds, mi);
+    static_cast<long long>(filter->GetOutput(1)->GetNumberOfPoints()), backend.c_str(), seconds,
+    mi);
   if (!s.Picture.empty())
   {
     std::printf("itao: picture from viewpoint %d; best viewpoint (lowest VMI) %d\n", pictureView,

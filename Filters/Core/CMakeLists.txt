@@ -30,6 +30,7 @@ add_library(ITAOCore STATIC
   itaoMeshReader.cxx
   itaoImageHeader.cxx
   itaoBackendFactory.cxx
+  itaoGPUProbe.cxx
   itaoSceneNormalization.cxx
   itaoCompute.cxx
   )

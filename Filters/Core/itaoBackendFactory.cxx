@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "itaoBackendFactory.h"
 
+#include "itaoGPUProbe.h"
+
 #include <cctype>
 
 namespace itao
@@ -22,6 +24,9 @@ bool BackendKindFromInt(int value, BackendKind& kind)
     case static_cast<int>(BackendKind::EGL):
       kind = BackendKind::EGL;
       return true;
+    case static_cast<int>(BackendKind::Auto):
+      kind = BackendKind::Auto;
+      return true;
     default:
       return false;
   }
@@ -39,6 +44,8 @@ const char* BackendKindName(BackendKind kind)
       return "CrossCheck";
     case BackendKind::EGL:
       return "EGL";
+    case BackendKind::Auto:
+      return "Auto";
   }
   return "Unknown";
 }
@@ -54,7 +61,8 @@ bool BackendKindFromName(const std::string& name, BackendKind& kind)
   };
   const std::string wanted = lower(name);
   for (BackendKind k :
-    { BackendKind::OSMesa, BackendKind::Embree, BackendKind::CrossCheck, BackendKind::EGL })
+    { BackendKind::OSMesa, BackendKind::Embree, BackendKind::CrossCheck, BackendKind::EGL,
+      BackendKind::Auto })
   {
     if (lower(BackendKindName(k)) == wanted)
     {
@@ -65,10 +73,19 @@ bool BackendKindFromName(const std::string& name, BackendKind& kind)
   return false;
 }
 
+BackendKind ResolveBackendKind(BackendKind kind)
+{
+  if (kind != BackendKind::Auto)
+  {
+    return kind;
+  }
+  return CachedGPUProbe().HardwareGPU ? BackendKind::EGL : BackendKind::Embree;
+}
+
 std::unique_ptr<VisibilityBackend> CreateBackend(
   BackendKind kind, int numberOfThreads, std::string& error)
 {
-  switch (kind)
+  switch (ResolveBackendKind(kind))
   {
     case BackendKind::OSMesa:
       return CreateOSMesaBackend(error);
@@ -77,6 +94,7 @@ std::unique_ptr<VisibilityBackend> CreateBackend(
     case BackendKind::EGL:
       return CreateEGLBackend(error);
     case BackendKind::CrossCheck:
+    case BackendKind::Auto:
       break;
   }
   error = "CrossCheck is two backends (CreateBackends)";
@@ -84,8 +102,9 @@ std::unique_ptr<VisibilityBackend> CreateBackend(
 }
 
 bool CreateBackends(
-  BackendKind kind, int numberOfThreads, Backends& backends, std::vector<std::string>& errors)
+  BackendKind requested, int numberOfThreads, Backends& backends, std::vector<std::string>& errors)
 {
+  const BackendKind kind = ResolveBackendKind(requested);
   const bool osmesa = kind == BackendKind::OSMesa || kind == BackendKind::CrossCheck;
   const bool embree = kind == BackendKind::Embree || kind == BackendKind::CrossCheck;
   std::string error;

@@ -25,34 +25,43 @@ namespace itao
 /// Backend property and the XML.
 enum class BackendKind
 {
-  OSMesa = 0,     ///< software OpenGL 3.3 (libOSMesa, loaded at run time; the default)
+  OSMesa = 0,     ///< software OpenGL 3.3 (libOSMesa, loaded at run time): the reference
   Embree = 1,     ///< Embree 3 ray casting
   CrossCheck = 2, ///< OSMesa and Embree, compared (CrossCheckStats)
-  EGL = 3         ///< OpenGL 3.3 without a window (libEGL, loaded at run time)
+  EGL = 3,        ///< OpenGL 3.3 without a window (libEGL, loaded at run time)
+  Auto = 4        ///< EGL on a hardware GPU, else Embree (ResolveBackendKind; the default)
 };
 
 /// The default backend kind.
-constexpr BackendKind DefaultBackendKind = BackendKind::OSMesa;
+constexpr BackendKind DefaultBackendKind = BackendKind::Auto;
 
 /**
- * `value` (0..3, the values of BackendKind) as a BackendKind. Returns false,
+ * The backend kind that runs for `kind`: `kind` itself, except Auto, which
+ * is EGL when the EGL backend renders on a hardware GPU (CachedGPUProbe,
+ * itaoGPUProbe.h: probed once per process, on the first Auto) and Embree
+ * otherwise. Never Auto.
+ */
+BackendKind ResolveBackendKind(BackendKind kind);
+
+/**
+ * `value` (0..4, the values of BackendKind) as a BackendKind. Returns false,
  * leaving `kind` alone, for any other value.
  */
 bool BackendKindFromInt(int value, BackendKind& kind);
 
 /**
- * `name` as a BackendKind: "OSMesa", "Embree", "CrossCheck" or "EGL", case
- * insensitive. Returns false, leaving `kind` alone, for any other name.
+ * `name` as a BackendKind: "OSMesa", "Embree", "CrossCheck", "EGL" or
+ * "Auto", case insensitive. Returns false, leaving `kind` alone, for any other name.
  */
 bool BackendKindFromName(const std::string& name, BackendKind& kind);
 
-/// The name of `kind`: "OSMesa", "Embree", "CrossCheck" or "EGL" (the
-/// VisibilityBackend::GetName() of the single backends).
+/// The name of `kind`: "OSMesa", "Embree", "CrossCheck", "EGL" or "Auto" (the
+/// first four the VisibilityBackend::GetName() of the single backends).
 const char* BackendKindName(BackendKind kind);
 
 /**
  * One backend: OSMesa, Embree (on `numberOfThreads` threads, 0 = every
- * hardware thread) or EGL. Returns null with `error` set when it is
+ * hardware thread), EGL or what Auto resolves to. Returns null with `error` set when it is
  * unavailable or `kind` is CrossCheck (two backends: CreateBackends).
  */
 std::unique_ptr<VisibilityBackend> CreateBackend(
@@ -68,7 +77,7 @@ struct Backends
 };
 
 /**
- * The backends of `kind`. Returns false when one is unavailable, with one
+ * The backends of `kind` (Auto: of ResolveBackendKind(kind)). Returns false when one is unavailable, with one
  * message in `errors` per unavailable backend (OSMesa first), each naming the
  * backend and what to do without it.
  */

@@ -169,8 +169,9 @@ bool RunChannel(const PreparedSurface& surface, const ComputeOptions& options, c
   const Services& services, ComputeResult& result, std::string& error)
 {
   VisibilityCache* cache = services.Cache;
-  const bool keeps = cache && options.ReuseVisibility && options.Backend != BackendKind::CrossCheck;
-  const std::string backendName = BackendKindName(options.Backend);
+  const BackendKind kind = ResolveBackendKind(options.Backend);
+  const bool keeps = cache && options.ReuseVisibility && kind != BackendKind::CrossCheck;
+  const std::string backendName = BackendKindName(kind);
   if (cache && !keeps)
   {
     cache->Release();
@@ -178,7 +179,7 @@ bool RunChannel(const PreparedSurface& surface, const ComputeOptions& options, c
   Backends backends;
   std::vector<std::string> errors;
   if (!(keeps && cache->Holds(surface.Normalized, opt, backendName)) &&
-    !CreateBackends(options.Backend, options.NumberOfThreads, backends, errors))
+    !CreateBackends(kind, options.NumberOfThreads, backends, errors))
   {
     for (std::size_t i = 0; i + 1 < errors.size(); ++i)
     {
@@ -350,6 +351,7 @@ bool Compute(const PreparedSurface& surface, const ComputeOptions& options,
   {
     return true;
   }
+  result.BackendName = BackendKindName(ResolveBackendKind(options.Backend));
   Options opt = EngineOptions(options);
   if (opt.Importance == ImportanceMode::Custom && opt.CustomWeights.empty())
   {

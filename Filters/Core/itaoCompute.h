@@ -99,7 +99,7 @@ struct ComputeOptions
   /// The engine's options (itaoEngine.h: ranges and defaults there). Its
   /// CustomWeights and ViewColors may be filled by the front-end.
   Options Engine;
-  BackendKind Backend = DefaultBackendKind; ///< default OSMesa
+  BackendKind Backend = DefaultBackendKind; ///< default Auto (ResolveBackendKind)
   int NumberOfThreads = 0; ///< every pass; 0 = every hardware thread
   /// At most 162 viewpoints (subdivision <= 2; not with Custom weights, which
   /// are per viewpoint) and resolution <= 128 (ApplyPreview).
@@ -148,7 +148,9 @@ struct ComputeResult
   std::vector<float> PointInformationAO;
   bool CrossChecked = false;   ///< two backends ran
   CrossCheckStats CrossCheck;  ///< when CrossChecked
-  std::string BackendName;     ///< BackendKindName of the backend(s) used
+  /// BackendKindName of the backend(s) that ran (Auto resolved: "Embree" or
+  /// "EGL"); with nothing to occlude, of the backend asked for.
+  std::string BackendName;
   double Centre[3] = { 0, 0, 0 }; ///< bounding-sphere centre, input frame
   double Radius = 1.0;         ///< bounding-sphere radius, input units
   int PictureViewpoint = -1;   ///< itao::PictureViewpoint about ViewUp

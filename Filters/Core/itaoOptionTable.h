@@ -129,7 +129,7 @@ inline constexpr OptionChoice ImportanceModeChoices[] = { { "ProjectedArea", "pr
   { "Uniform", "uniform" }, { "BestViews", "best-views" }, { "SalientViews", "salient-views" },
   { "Custom", "custom" } };
 inline constexpr OptionChoice BackendChoices[] = { { "OSMesa", "osmesa" },
-  { "Embree", "embree" }, { "CrossCheck", "crosscheck" }, { "EGL", "egl" } };
+  { "Embree", "embree" }, { "CrossCheck", "crosscheck" }, { "EGL", "egl" }, { "Auto", "auto" } };
 inline constexpr OptionChoice TextureMappingChoices[] = { { "Equirectangular",
                                                             "equirectangular" },
   { "CubeMap", "cubemap" } };
@@ -157,8 +157,9 @@ inline constexpr OptionSpec AreaEstimator = MakeChoice("AreaEstimator", "--area-
 inline constexpr OptionSpec CullBackFaces =
   MakeBoolean("CullBackFaces", "--cull-back-faces", false, "back faces are invisible");
 // ---- Rendering ----
-inline constexpr OptionSpec Backend = MakeChoice("Backend", "--backend", "B", 0, BackendChoices,
-  "visibility backend (egl: GPU via EGL)");
+inline constexpr OptionSpec Backend = MakeChoice("Backend", "--backend", "B", 4, BackendChoices,
+  "visibility backend (auto: egl on a hardware GPU, else embree; osmesa: the software "
+  "reference; egl: GPU via EGL)");
 inline constexpr OptionSpec NumberOfThreads = MakeNumber("NumberOfThreads", "--threads", "N",
   OptionType::Integer, 0, 0, 1024, "threads for the Embree backend; 0: all");
 inline constexpr OptionSpec VisibilityCacheSize = MakeNumber("VisibilityCacheSize", nullptr,

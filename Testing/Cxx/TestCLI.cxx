@@ -1,6 +1,9 @@
 // Test 8: the itao program: files and exit codes, good and bad input.
 #include "ITAOTestUtilities.h"
+#include "itaoGPUProbe.h"
 
+#include "vtkFieldData.h"
+#include "vtkStringArray.h"
 #include "vtkXMLPolyDataReader.h"
 
 #include <opencv2/core.hpp>
@@ -217,4 +220,37 @@ TEST_F(CLI, AreaEstimatorOption)
   EXPECT_NE(err.find("unknown area estimator 'exact' (analytic, pixels)"), std::string::npos)
     << err;
   EXPECT_FALSE(Exists(pixels));
+}
+
+// --backend auto (the default) runs EGL on a hardware GPU, Embree otherwise:
+// the summary line and the field data name the backend that ran, never
+// "Auto"; --backend osmesa stays OSMesa.
+TEST_F(CLI, AutoBackendNamesTheBackendThatRan)
+{
+  const itao::GPUProbeResult& probe = itao::CachedGPUProbe();
+  const std::string expected = probe.HardwareGPU ? "EGL" : "Embree";
+  if (probe.Renderer.empty() || itao::IsSoftwareRenderer(probe.Renderer))
+  {
+    EXPECT_EQ(expected, "Embree") << "no hardware GPU here: auto must be Embree";
+  }
+  const std::string vtp = Out + "/auto.vtp", summary = Out + "/auto-stdout.txt";
+  const std::string base = itaotest::DataFile("cup.obj") + " --subdivision 1 --resolution 64 -o " +
+    vtp + " >" + summary;
+  auto ran = [&](const std::string& options, std::string& line) {
+    std::remove(vtp.c_str());
+    std::string err;
+    EXPECT_EQ(Itao(base + options, err), 0) << err;
+    std::ifstream in(summary);
+    std::getline(in, line);
+    auto pd = ReadVTP(vtp);
+    auto* names = vtkStringArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("Backend"));
+    return names && names->GetNumberOfValues() > 0 ? names->GetValue(0) : std::string();
+  };
+  std::string line;
+  EXPECT_EQ(ran("", line), expected);
+  EXPECT_NE(line.find(" views, " + expected + ", "), std::string::npos) << line;
+  EXPECT_EQ(ran(" --backend auto", line), expected);
+  EXPECT_NE(line.find(" views, " + expected + ", "), std::string::npos) << line;
+  EXPECT_EQ(ran(" --backend osmesa", line), "OSMesa");
+  EXPECT_NE(line.find(" views, OSMesa, "), std::string::npos) << line;
 }

@@ -9,6 +9,7 @@
 #include "itaoClassicAO.h"
 #include "itaoCompute.h"
 #include "itaoEngine.h"
+#include "itaoGPUProbe.h"
 #include "itaoSceneNormalization.h"
 #include "itaoTypes.h"
 #include "itaoVisibility.h"
@@ -17,7 +18,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <iostream>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -288,7 +291,7 @@ TEST(Compute, CustomWeightsFromPointsGoToTheNearestViewpoint)
 
 TEST(BackendFactory, KindsConvertOnlyFromTheirValuesAndNames)
 {
-  for (int v = 0; v < 4; ++v)
+  for (int v = 0; v < 5; ++v)
   {
     itao::BackendKind k = itao::BackendKind::Embree;
     ASSERT_TRUE(itao::BackendKindFromInt(v, k));
@@ -298,12 +301,16 @@ TEST(BackendFactory, KindsConvertOnlyFromTheirValuesAndNames)
     EXPECT_EQ(byName, k);
   }
   itao::BackendKind k = itao::BackendKind::EGL;
-  EXPECT_FALSE(itao::BackendKindFromInt(4, k));
+  EXPECT_FALSE(itao::BackendKindFromInt(5, k));
   EXPECT_FALSE(itao::BackendKindFromInt(-1, k));
   EXPECT_FALSE(itao::BackendKindFromName("vulkan", k));
   EXPECT_EQ(k, itao::BackendKind::EGL);
   ASSERT_TRUE(itao::BackendKindFromName("crosscheck", k));
   EXPECT_EQ(k, itao::BackendKind::CrossCheck);
+  ASSERT_TRUE(itao::BackendKindFromName("AUTO", k));
+  EXPECT_EQ(k, itao::BackendKind::Auto);
+  EXPECT_EQ(static_cast<int>(itao::BackendKind::Auto), 4);
+  EXPECT_EQ(itao::DefaultBackendKind, itao::BackendKind::Auto);
   std::string error;
   EXPECT_FALSE(itao::CreateBackend(itao::BackendKind::CrossCheck, 1, error));
   EXPECT_FALSE(error.empty());
@@ -313,6 +320,100 @@ TEST(BackendFactory, KindsConvertOnlyFromTheirValuesAndNames)
   EXPECT_TRUE(errors.empty());
   EXPECT_STREQ(backends.Primary->GetName(), "Embree");
   EXPECT_FALSE(backends.Secondary);
+}
+
+TEST(GPUProbe, SoftwareRasterisersAreNoHardwareGPU)
+{
+  for (const char* software : { "llvmpipe (LLVM 15.0.6, 256 bits)", "softpipe", "Mesa X11 swrast",
+         "Software Rasterizer", "lavapipe", "Google SwiftShader",
+         "D3D12 (Microsoft Basic Render Driver)", "GDI Generic", "", "  ",
+         "zink (llvmpipe (LLVM 15.0.6, 256 bits))", "LLVMPIPE" })
+  {
+    EXPECT_TRUE(itao::IsSoftwareRenderer(software)) << software;
+  }
+  for (const char* hardware : { "NVIDIA H100 80GB HBM3/PCIe/SSE2", "NVIDIA GeForce RTX 4090/PCIe/SSE2",
+         "AMD Radeon RX 7900 XTX (radeonsi, navi31, LLVM 15.0.6, DRM 3.54)",
+         "Mesa Intel(R) UHD Graphics 630 (CFL GT2)", "Apple M2" })
+  {
+    EXPECT_FALSE(itao::IsSoftwareRenderer(hardware)) << hardware;
+  }
+}
+
+TEST(GPUProbe, RendererFromAGLBackendDescription)
+{
+  EXPECT_EQ(itao::RendererFromDescription("EGL (libEGL.so.1, EGL device 0 of 1 [NVIDIA]; "
+                                          "GL_RENDERER NVIDIA H100/PCIe/SSE2, GL_VERSION 4.6.0)"),
+    "NVIDIA H100/PCIe/SSE2");
+  EXPECT_EQ(itao::RendererFromDescription("EGL (x; GL_RENDERER llvmpipe (LLVM 15.0.6, 256 bits))"),
+    "llvmpipe (LLVM 15.0.6, 256 bits))");
+  EXPECT_EQ(itao::RendererFromDescription("Embree"), "");
+}
+
+TEST(GPUProbe, NoLibEGLIsNoHardwareGPU)
+{
+  const char* before = std::getenv("ITAO_EGL_LIBRARY");
+  const std::string saved = before ? before : "";
+  setenv("ITAO_EGL_LIBRARY", "/nonexistent/libEGL.so.1", 1);
+  const itao::GPUProbeResult r = itao::ProbeGPU();
+  if (before)
+  {
+    setenv("ITAO_EGL_LIBRARY", saved.c_str(), 1);
+  }
+  else
+  {
+    unsetenv("ITAO_EGL_LIBRARY");
+  }
+  EXPECT_FALSE(r.HardwareGPU);
+  EXPECT_TRUE(r.Renderer.empty()) << r.Renderer;
+  EXPECT_NE(r.Why.find("/nonexistent/libEGL.so.1"), std::string::npos) << r.Why;
+}
+
+TEST(BackendFactory, AutoIsEGLOnAHardwareGPUElseEmbree)
+{
+  const itao::GPUProbeResult& probe = itao::CachedGPUProbe();
+  std::cout << "GPU probe: " << (probe.HardwareGPU ? "hardware GPU" : "no hardware GPU")
+            << ", GL_RENDERER '" << probe.Renderer << "'" << (probe.Why.empty() ? "" : ": ")
+            << probe.Why << "\n";
+  EXPECT_EQ(&probe, &itao::CachedGPUProbe()) << "probed once per process";
+  EXPECT_EQ(probe.HardwareGPU, !probe.Renderer.empty() && !itao::IsSoftwareRenderer(probe.Renderer) &&
+      probe.Why.empty());
+  const itao::BackendKind autoKind = itao::ResolveBackendKind(itao::BackendKind::Auto);
+  EXPECT_EQ(autoKind, probe.HardwareGPU ? itao::BackendKind::EGL : itao::BackendKind::Embree);
+  for (itao::BackendKind k : { itao::BackendKind::OSMesa, itao::BackendKind::Embree,
+         itao::BackendKind::CrossCheck, itao::BackendKind::EGL })
+  {
+    EXPECT_EQ(itao::ResolveBackendKind(k), k) << itao::BackendKindName(k);
+  }
+  itao::Backends backends;
+  std::vector<std::string> errors;
+  ASSERT_TRUE(itao::CreateBackends(itao::BackendKind::Auto, 1, backends, errors));
+  EXPECT_STREQ(backends.Primary->GetName(), itao::BackendKindName(autoKind));
+  EXPECT_FALSE(backends.Secondary);
+  std::string error;
+  auto one = itao::CreateBackend(itao::BackendKind::Auto, 1, error);
+  ASSERT_TRUE(one) << error;
+  EXPECT_STREQ(one->GetName(), itao::BackendKindName(autoKind));
+}
+
+TEST(Compute, AutoReportsTheBackendThatRan)
+{
+  const itao::Surface s = Spheres(2);
+  itao::ComputeOptions o = EmbreeOptions();
+  o.Backend = itao::BackendKind::Auto;
+  itao::ComputeResult autoRun, embreeRun;
+  std::string error;
+  ASSERT_TRUE(itao::Compute(s, o, itao::Services(), autoRun, error)) << error;
+  const itao::BackendKind ran = itao::ResolveBackendKind(itao::BackendKind::Auto);
+  EXPECT_EQ(autoRun.BackendName, itao::BackendKindName(ran));
+  if (ran == itao::BackendKind::Embree)
+  {
+    // Without a hardware GPU, Auto is Embree bit for bit.
+    o.Backend = itao::BackendKind::Embree;
+    ASSERT_TRUE(itao::Compute(s, o, itao::Services(), embreeRun, error)) << error;
+    EXPECT_EQ(embreeRun.BackendName, "Embree");
+    ExpectSameBits(autoRun.Channel.PMI, embreeRun.Channel.PMI, "PMI");
+    EXPECT_EQ(autoRun.Channel.MutualInformation, embreeRun.Channel.MutualInformation);
+  }
 }
 
 TEST(Compute, KeptVisibilityGivesTheSameResultsWithoutRendering)

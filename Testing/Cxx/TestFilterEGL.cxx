@@ -2,6 +2,7 @@
 // EGL the backend renders the same id images as OSMesa (TestEGLBackend), so
 // the filter's output must be the same numbers, bit for bit.
 #include "ITAOTestUtilities.h"
+#include "itaoGPUProbe.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
@@ -94,14 +95,53 @@ TEST(FilterEGL, SamePMIAsOSMesa)
 TEST(FilterEGL, BackendPropertyAndNames)
 {
   vtkNew<vtkInformationAmbientOcclusion> f;
-  EXPECT_EQ(f->GetBackend(), vtkInformationAmbientOcclusion::OSMESA);
+  EXPECT_EQ(f->GetBackend(), vtkInformationAmbientOcclusion::AUTO);
+  EXPECT_EQ(f->GetBackend(), 4);
+  EXPECT_STREQ(vtkInformationAmbientOcclusion::GetBackendName(f->GetBackend()), "Auto");
   f->SetBackendToEGL();
   EXPECT_EQ(f->GetBackend(), 3);
   EXPECT_STREQ(vtkInformationAmbientOcclusion::GetBackendName(f->GetBackend()), "EGL");
   f->SetBackend(99); // clamped to the last backend
-  EXPECT_EQ(f->GetBackend(), vtkInformationAmbientOcclusion::EGL);
+  EXPECT_EQ(f->GetBackend(), vtkInformationAmbientOcclusion::AUTO);
   f->SetBackend(-4);
   EXPECT_EQ(f->GetBackend(), vtkInformationAmbientOcclusion::OSMESA);
+  f->SetBackendToAuto();
+  EXPECT_EQ(f->GetBackend(), vtkInformationAmbientOcclusion::AUTO);
+}
+
+// Auto (the default) runs EGL on a hardware GPU, Embree otherwise, and the
+// field data names the backend that ran; an explicit OSMesa stays OSMesa.
+TEST(FilterAuto, FieldDataNamesTheBackendThatRan)
+{
+  auto cup = itaotest::ReadOBJ("cup.obj");
+  const itao::GPUProbeResult& probe = itao::CachedGPUProbe();
+  std::printf("GPU probe: %s, GL_RENDERER '%s' %s\n",
+    probe.HardwareGPU ? "hardware GPU" : "no hardware GPU", probe.Renderer.c_str(),
+    probe.Why.c_str());
+  const bool software = probe.Renderer.empty() || itao::IsSoftwareRenderer(probe.Renderer);
+  const std::string expected = probe.HardwareGPU ? "EGL" : "Embree";
+  if (software)
+  {
+    EXPECT_EQ(expected, "Embree") << "no hardware GPU here: Auto must be Embree";
+  }
+  vtkNew<vtkInformationAmbientOcclusion> defaults;
+  ASSERT_EQ(defaults->GetBackend(), vtkInformationAmbientOcclusion::AUTO);
+  auto autoRun = RunFilter(vtkInformationAmbientOcclusion::AUTO, cup, false,
+    vtkInformationAmbientOcclusion::PERSPECTIVE);
+  EXPECT_EQ(BackendField(autoRun), expected);
+  ASSERT_EQ(CellArray(autoRun, "PMI").size(), 6144u) << "Auto computed nothing";
+  EXPECT_GT(FieldValue(autoRun, "MutualInformation"), 0.1);
+  const int explicitKind = probe.HardwareGPU ? vtkInformationAmbientOcclusion::EGL
+                                             : vtkInformationAmbientOcclusion::EMBREE;
+  auto explicitRun =
+    RunFilter(explicitKind, cup, false, vtkInformationAmbientOcclusion::PERSPECTIVE);
+  EXPECT_EQ(BackendField(explicitRun), expected);
+  EXPECT_EQ(CellArray(autoRun, "PMI"), CellArray(explicitRun, "PMI")) << "Auto is " << expected;
+  EXPECT_EQ(FieldValue(autoRun, "MutualInformation"), FieldValue(explicitRun, "MutualInformation"));
+  auto osmesa = RunFilter(vtkInformationAmbientOcclusion::OSMESA, cup, false,
+    vtkInformationAmbientOcclusion::PERSPECTIVE);
+  EXPECT_EQ(BackendField(osmesa), "OSMesa");
+  ASSERT_EQ(CellArray(osmesa, "PMI").size(), 6144u);
 }
 
 TEST(FilterEGL, MissingLibraryGivesErrorAndGeometry)
