@@ -611,6 +611,7 @@ TEST(MissingOSMesa, ClearErrorEmbreeUnaffectedCliHint)
   auto box = UnitBox(1);
   {
     vtkNew<vtkInformationAmbientOcclusion> f;
+    f->SetBackendToOSMesa();
     f->SetViewpointSubdivision(0);
     f->SetResolution(32);
     Messages m(f);
@@ -642,7 +643,8 @@ TEST(MissingOSMesa, ClearErrorEmbreeUnaffectedCliHint)
     const std::string out = std::string(ITAO_TEST_OUTPUT_DIR) + "/missing-osmesa.vtp";
     std::remove(out.c_str());
     const std::string cmd = std::string("\"") + ITAO_EXECUTABLE + "\" \"" +
-      itaotest::DataFile("cup.obj") + "\" -q --subdivision 0 --resolution 32 -o \"" + out + "\" 2>&1";
+      itaotest::DataFile("cup.obj") + "\" -q --backend osmesa --subdivision 0 --resolution 32 -o \"" + out +
+      "\" 2>&1";
     FILE* p = popen(cmd.c_str(), "r");
     ASSERT_NE(p, nullptr);
     std::string text;

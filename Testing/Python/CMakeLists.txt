@@ -15,7 +15,7 @@ set(common_env "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}")
 # The C++ reference: the itao program on the same input and settings.
 add_test(NAME ITAOPythonReference
   COMMAND itao "${data}/cup.obj" -o "${CMAKE_CURRENT_BINARY_DIR}/cup-reference.vtp"
-    --subdivision 2 --resolution 128 -q)
+    --backend osmesa --subdivision 2 --resolution 128 -q)
 set_tests_properties(ITAOPythonReference PROPERTIES
   FIXTURES_SETUP itao_python_reference LABELS "paraview;fast")
 
@@ -118,7 +118,7 @@ if (ITAO_MPIEXEC)
   add_test(NAME ITAODistributedReference
     COMMAND itao "${data}/cup.obj" -o "${CMAKE_CURRENT_BINARY_DIR}/cup-distributed-reference.vtp"
       --viewpoints "${CMAKE_CURRENT_BINARY_DIR}/cup-distributed-reference-views.vtp"
-      --subdivision 2 --resolution 128 -q)
+      --backend osmesa --subdivision 2 --resolution 128 -q)
   set_tests_properties(ITAODistributedReference PROPERTIES
     FIXTURES_SETUP itao_distributed_reference LABELS "paraview;mpi")
   # A rank with an invalid input: every rank stops (no hang), none computes.

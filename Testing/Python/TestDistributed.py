@@ -155,8 +155,8 @@ os.makedirs(args.output, exist_ok=True)
 grid_file = os.path.join(args.output, "cup-grid.vtu")
 grid_ref_file = os.path.join(args.output, "cup-grid-serial.vtp")
 cup_grid(grid_file)
-subprocess.run([itao, grid_file, "-o", grid_ref_file, "--subdivision", "2", "--resolution", "128",
-                "-q"], check=True)
+subprocess.run([itao, grid_file, "-o", grid_ref_file, "--backend", "osmesa", "--subdivision", "2",
+                "--resolution", "128", "-q"], check=True)
 grid_ref = t.read_vtp(grid_ref_file)
 grid_ref_index = {key: c for c, key in enumerate(centroid_keys(grid_ref))}
 t.check(len(grid_ref_index) == grid_ref.GetNumberOfCells(), "serial face centroids are not unique")

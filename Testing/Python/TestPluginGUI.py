@@ -25,6 +25,7 @@ def main():
     ao = simple.InformationAmbientOcclusion(Input=mesh)
     ao.ViewpointSubdivision = 2
     ao.Resolution = 128
+    ao.Backend = "OSMesa"
     view = simple.GetActiveViewOrCreate("RenderView")
     display = simple.Show(ao, view)
     simple.ColorBy(display, ("POINTS", "InformationAO"))

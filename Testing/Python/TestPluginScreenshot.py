@@ -21,7 +21,8 @@ SIZE = [300, 300]
 BACKGROUND = [1.0, 1.0, 1.0]
 
 mesh = OpenDataFile(args.data + "/spot.obj")
-ao = InformationAmbientOcclusion(Input=mesh, ViewpointSubdivision=2, Resolution=128)
+ao = InformationAmbientOcclusion(Input=mesh, ViewpointSubdivision=2, Resolution=128,
+                                 Backend="OSMesa")
 view = CreateView("RenderView")
 view.ViewSize = SIZE
 view.OrientationAxesVisibility = 0
