@@ -60,6 +60,14 @@ python3 "$here/Testing/Benchmarks/split_mesh.py" "$here/Data/$large_file" "$larg
 status=0
 fail() { echo "DISAGREE: $*"; status=1; }
 
+# The default backend, auto, must pick EGL where EGL renders on a GPU.
+auto_line="$("$itao" "$here/Data/cup.obj" -o "$work/cup-auto.vtp" --subdivision 0 \
+  --resolution 64 2>&1 | grep '^itao:' || true)"
+echo "== the default backend (auto): ${auto_line:-did not run}"
+if [ "$require_nvidia" = 1 ] && ! grep -q ', EGL, ' <<<"$auto_line"; then
+  fail "the default backend (auto) did not pick EGL on this GPU: $auto_line"
+fi
+
 # run MESH NAME BACKEND: the itao output NAME-BACKEND.vtp, and the filter's and
 # the bare loop's times per view.
 run() {

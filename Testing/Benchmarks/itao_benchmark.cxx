@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // itao_benchmark: time the filter against the bare cost of visibility.
 //
-//   itao_benchmark MESH [--backend osmesa|embree|egl] [--subdivision S] [--resolution R]
+//   itao_benchmark MESH [--backend osmesa|embree|egl|auto] [--subdivision S] [--resolution R]
 //                       [--threads N] [--refine K] [--decimate N]
 //                       [--mode filter|bare|bare-depth|stages|stages-live|accuracy|reuse]
 //                       [--estimator analytic|pixels] [--reference-resolution R2]
@@ -52,6 +52,7 @@
 #include "vtkXMLPolyDataReader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -321,6 +322,8 @@ int FilterBackend(itao::BackendKind kind)
       return vtkInformationAmbientOcclusion::EGL;
     case itao::BackendKind::CrossCheck:
       return vtkInformationAmbientOcclusion::CROSS_CHECK;
+    case itao::BackendKind::Auto:
+      return vtkInformationAmbientOcclusion::AUTO;
     case itao::BackendKind::Embree:
       break;
   }
@@ -331,7 +334,7 @@ int main(int argc, char* argv[])
 {
   if (argc < 2)
   {
-    std::fprintf(stderr, "usage: itao_benchmark MESH [--backend osmesa|embree|egl] [--subdivision S] "
+    std::fprintf(stderr, "usage: itao_benchmark MESH [--backend osmesa|embree|egl|auto] [--subdivision S] "
                          "[--resolution R] [--threads N] [--refine K] [--decimate N] "
                          "[--mode filter|bare|bare-depth|stages|stages-live|accuracy|reuse] [--estimator analytic|pixels] "
                          "[--reference-resolution R2] [--reference-estimator analytic|pixels] "
@@ -373,10 +376,15 @@ int main(int argc, char* argv[])
   if (!itao::BackendKindFromName(backend, backendKind) ||
     backendKind == itao::BackendKind::CrossCheck)
   {
-    std::fprintf(stderr, "itao_benchmark: unknown backend %s (osmesa, embree or egl)\n",
+    std::fprintf(stderr, "itao_benchmark: unknown backend %s (osmesa, embree, egl or auto)\n",
       backend.c_str());
     return 2;
   }
+  // auto: the backend it resolves to here (egl on a hardware GPU, else embree), by that name.
+  backendKind = itao::ResolveBackendKind(backendKind);
+  backend = itao::BackendKindName(backendKind);
+  std::transform(backend.begin(), backend.end(), backend.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
 
   vtkSmartPointer<vtkPolyData> pd = Load(mesh);
   if (decimate > 0 && decimate < pd->GetNumberOfCells())
