@@ -3,6 +3,8 @@
 
 #include "itaoVisibility.h"
 
+#include <glob.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
@@ -53,7 +55,28 @@ bool RendersATriangle(VisibilityBackend& backend, std::string& why)
   return true;
 }
 
+/// Whether `pattern` (a glob) matches anything.
+bool Matches(const std::string& pattern)
+{
+  glob_t found;
+  const bool any = glob(pattern.c_str(), 0, nullptr, &found) == 0 && found.gl_pathc > 0;
+  globfree(&found);
+  return any;
+}
+
 } // namespace
+
+bool HasGPUDeviceNode(const std::string& devRoot)
+{
+  for (const char* node : { "/dri/renderD*", "/dri/card*", "/nvidia[0-9]*", "/dxg" })
+  {
+    if (Matches(devRoot + node))
+    {
+      return true;
+    }
+  }
+  return false;
+}
 
 bool IsSoftwareRenderer(const std::string& glRenderer)
 {
@@ -82,6 +105,17 @@ std::string RendererFromDescription(const std::string& description)
 }
 
 GPUProbeResult ProbeGPU()
+{
+  if (!HasGPUDeviceNode())
+  {
+    GPUProbeResult result;
+    result.Why = "no GPU device node (/dev/dri/renderD*, /dev/dri/card*, /dev/nvidia*, /dev/dxg)";
+    return result;
+  }
+  return ProbeEGL();
+}
+
+GPUProbeResult ProbeEGL()
 {
   GPUProbeResult result;
   std::string error;

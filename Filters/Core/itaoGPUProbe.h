@@ -4,7 +4,9 @@
  * @brief Whether this process has a hardware GPU that the EGL backend can
  *        render on: what the Auto backend (itaoBackendFactory.h) decides by.
  *
- * The probe creates the EGL backend (libEGL loaded at run time, its display
+ * The probe first looks for a GPU's device node under /dev (HasGPUDeviceNode:
+ * without one no EGL driver can reach a GPU, and the probe stops there, at no
+ * cost). It then creates the EGL backend (libEGL loaded at run time, its display
  * order as documented at CreateEGLBackend in itaoVisibility.h), renders one
  * triangle with it and reads its GL_RENDERER. The GPU counts as hardware when
  * the backend is created, the triangle shows where it must, and GL_RENDERER
@@ -47,7 +49,22 @@ bool IsSoftwareRenderer(const std::string& glRenderer);
  */
 std::string RendererFromDescription(const std::string& description);
 
-/// Probes now (every call creates an EGL backend: tens of milliseconds).
+/**
+ * True when `devRoot` (normally "/dev") holds a GPU's device node: a DRM node
+ * (dri/renderD*, dri/card*), an NVIDIA device (nvidia0, nvidia1, ...) or
+ * WSL's GPU (dxg).
+ */
+bool HasGPUDeviceNode(const std::string& devRoot = "/dev");
+
+/**
+ * The EGL part of the probe, whatever /dev holds: creates the EGL backend
+ * (a fraction of a second), reads its GL_RENDERER and, when that is no
+ * software rasteriser, renders the test triangle.
+ */
+GPUProbeResult ProbeEGL();
+
+/// Probes now: no hardware GPU without a device node (HasGPUDeviceNode),
+/// else ProbeEGL.
 GPUProbeResult ProbeGPU();
 
 /**

@@ -23,6 +23,7 @@
 #include <iostream>
 #include <numeric>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 namespace
@@ -354,7 +355,7 @@ TEST(GPUProbe, NoLibEGLIsNoHardwareGPU)
   const char* before = std::getenv("ITAO_EGL_LIBRARY");
   const std::string saved = before ? before : "";
   setenv("ITAO_EGL_LIBRARY", "/nonexistent/libEGL.so.1", 1);
-  const itao::GPUProbeResult r = itao::ProbeGPU();
+  const itao::GPUProbeResult r = itao::ProbeEGL();
   if (before)
   {
     setenv("ITAO_EGL_LIBRARY", saved.c_str(), 1);
@@ -366,6 +367,45 @@ TEST(GPUProbe, NoLibEGLIsNoHardwareGPU)
   EXPECT_FALSE(r.HardwareGPU);
   EXPECT_TRUE(r.Renderer.empty()) << r.Renderer;
   EXPECT_NE(r.Why.find("/nonexistent/libEGL.so.1"), std::string::npos) << r.Why;
+}
+
+// On the EGL this machine has: a hardware GPU exactly when GL_RENDERER names
+// none of the software rasterisers (Mesa's llvmpipe without a GPU).
+TEST(GPUProbe, EGLProbeClassifiesItsRenderer)
+{
+  const itao::GPUProbeResult r = itao::ProbeEGL();
+  std::cout << "EGL probe: GL_RENDERER '" << r.Renderer << "' " << r.Why << "\n";
+  if (r.Renderer.empty())
+  {
+    EXPECT_FALSE(r.HardwareGPU) << "no EGL backend here: " << r.Why;
+    return;
+  }
+  if (itao::IsSoftwareRenderer(r.Renderer))
+  {
+    EXPECT_FALSE(r.HardwareGPU);
+    EXPECT_NE(r.Why.find("software rasteriser"), std::string::npos) << r.Why;
+  }
+  else
+  {
+    EXPECT_TRUE(r.HardwareGPU) << r.Why;
+  }
+}
+
+TEST(GPUProbe, DeviceNodes)
+{
+  const std::string root = "/tmp/itao-gpu-probe-dev-" + std::to_string(getpid());
+  std::system(("rm -rf " + root + " && mkdir -p " + root + "/dri").c_str());
+  EXPECT_FALSE(itao::HasGPUDeviceNode(root));
+  std::system(("touch " + root + "/nvidiactl " + root + "/dri/by-path").c_str());
+  EXPECT_FALSE(itao::HasGPUDeviceNode(root)) << "no GPU without nvidia0.. or a DRM node";
+  for (const char* node : { "/dri/renderD128", "/dri/card0", "/nvidia0", "/dxg" })
+  {
+    std::system(("touch " + root + node).c_str());
+    EXPECT_TRUE(itao::HasGPUDeviceNode(root)) << node;
+    std::system(("rm -f " + root + node).c_str());
+  }
+  EXPECT_FALSE(itao::HasGPUDeviceNode(root));
+  std::system(("rm -rf " + root).c_str());
 }
 
 TEST(BackendFactory, AutoIsEGLOnAHardwareGPUElseEmbree)
