@@ -32,8 +32,9 @@ foreach (f
   endif ()
   message(STATUS "installed ${f}")
 endforeach ()
-# The module links the static core privately: nothing of it is installed.
-file(GLOB_RECURSE core_files "${PREFIX}/*ITAOCore*")
+# The module links the static core libraries privately: nothing of them is installed.
+file(GLOB_RECURSE core_files "${PREFIX}/*ITAOCore*" "${PREFIX}/*ITAOBase*"
+  "${PREFIX}/*ITAOVisibility*" "${PREFIX}/*ITAOChannel*" "${PREFIX}/*ITAOEngine*")
 if (core_files)
   message(FATAL_ERROR "the private core leaked into the install: ${core_files}")
 endif ()

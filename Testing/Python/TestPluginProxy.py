@@ -8,7 +8,7 @@
   property group;
 * both output ports are declared, and the representation hints ask for a
   surface (port 0) and points (port 1), and no view for port 1 on Apply;
-* the option table (Filters/Core/itaoOptionTable.h), as `itao --list-options`
+* the option table (Filters/Core/Channel/itaoOptionTable.h), as `itao --list-options`
   prints it, agrees with the XML (defaults, range domains, enumeration
   entries), with the class (Get<Name>MinValue/MaxValue, defaults) and with
   itao's parser (a value past a range is refused with that range, an unknown

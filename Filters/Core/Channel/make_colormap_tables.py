@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Writes itaoColorMapTables.inc: the colour maps of itaoShading as 256-entry tables.
 
-    pvpython Filters/Core/make_colormap_tables.py     # rewrites Filters/Core/itaoColorMapTables.inc
+    pvpython Filters/Core/Channel/make_colormap_tables.py     # rewrites Filters/Core/Channel/itaoColorMapTables.inc
 
 The tables are ParaView 5.11's own presets, so that a scalar shaded by ITAO has
 the colours ParaView shows for the same preset:
