@@ -3,6 +3,7 @@
 // solid angles, against pixel counting at a high resolution, and of the
 // Embree backend's depth image that feeds it.
 #include "itaoAreaEstimator.h"
+#include "itaoEngine.h"
 #include "itaoMath.h"
 #include "itaoVisibility.h"
 
