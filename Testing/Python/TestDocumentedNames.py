@@ -48,8 +48,11 @@ def python_mentions(source, where, first_line=1):
         if not isinstance(node, ast.Call):
             return False
         f = node.func
+        # itao.InformationAmbientOcclusion is the Python package's algorithm (Python.md),
+        # whose keywords are the package's, not the proxy's.
         return (isinstance(f, ast.Name) and f.id == "InformationAmbientOcclusion") or \
-            (isinstance(f, ast.Attribute) and f.attr == "InformationAmbientOcclusion")
+            (isinstance(f, ast.Attribute) and f.attr == "InformationAmbientOcclusion"
+             and not (isinstance(f.value, ast.Name) and f.value.id == "itao"))
     for node in ast.walk(tree):
         if is_filter_call(node):
             for kw in node.keywords:
