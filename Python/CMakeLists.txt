@@ -21,7 +21,7 @@ if (NOT nanobind_FOUND)
 endif ()
 find_package(Threads REQUIRED)
 
-# The imported targets Filters/Core/CMakeLists.txt links (the top-level
+# The imported targets the core's libraries link (the top-level
 # CMakeLists.txt defines the same ones for the VTK build).
 find_package(embree 3 REQUIRED)
 if (NOT TARGET ITAO::embree)
@@ -38,7 +38,10 @@ if (NOT TARGET ITAO::opencv)
   endforeach ()
 endif ()
 
-# The core itself, built from its own CMakeLists.txt (static, position independent).
+# The core itself, built from its own CMake files without VTK: the static,
+# position independent libraries ITAOBase, ITAOVisibility, ITAOChannel and
+# ITAOEngine (Documentation/Architecture.md), and ITAOCore, the INTERFACE
+# target that links the four.
 set(ITAO_CORE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/Core")
 add_subdirectory("${ITAO_CORE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/Core" EXCLUDE_FROM_ALL)
 
