@@ -16,6 +16,7 @@
 // is an id error (e.g. a float round trip above 2^24). Pixel centres within
 // 1e-5 grid cells of an edge are ambiguous and not counted. Exit status 0 iff
 // no backend returned a foreign id, and some pixels had ids > 2^24.
+#include "itaoBackendFactory.h"
 #include "itaoTypes.h"
 #include "itaoVisibility.h"
 
@@ -90,11 +91,11 @@ int main(int argc, char** argv)
   const double dir[3] = { 0, 0, 1 };
   const itao::Camera cam = itao::MakeCamera(dir, 3.0, itao::Projection::Orthographic, R);
   int failures = 0;
-  for (int which = 0; which < 2; ++which)
+  for (const itao::BackendKind kind : { itao::BackendKind::OSMesa, itao::BackendKind::Embree })
   {
     std::string error;
-    auto backend = which == 0 ? itao::CreateOSMesaBackend(error) : itao::CreateEmbreeBackend(0, error);
-    const char* name = which == 0 ? "OSMesa" : "Embree";
+    auto backend = itao::CreateBackend(kind, 0, error);
+    const char* name = itao::BackendKindName(kind);
     if (!backend)
     {
       std::printf("%s: unavailable: %s\n", name, error.c_str());
