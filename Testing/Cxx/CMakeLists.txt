@@ -26,8 +26,8 @@ add_test(NAME TestCoreLayers
 set_tests_properties(TestCoreLayers PROPERTIES LABELS "fast;core")
 
 itao_core_test(TestCamera ITAOBase)
-itao_core_test(TestChannel ITAOEngine)
-itao_core_test(TestAreaEstimator ITAOEngine)
+itao_core_test(TestChannel ITAOChannel)
+itao_core_test(TestAreaEstimator ITAOChannel ITAOVisibility)
 itao_core_test(TestOSMesaBackend ITAOVisibility)
 itao_core_test(TestEmbreeBackend ITAOVisibility)
 target_link_libraries(TestEmbreeBackend PRIVATE ITAO::embree)

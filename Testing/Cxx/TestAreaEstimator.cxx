@@ -3,7 +3,7 @@
 // solid angles, against pixel counting at a high resolution, and of the
 // Embree backend's depth image that feeds it.
 #include "itaoAreaEstimator.h"
-#include "itaoEngine.h"
+#include "itaoViewHistogram.h"
 #include "itaoMath.h"
 #include "itaoVisibility.h"
 

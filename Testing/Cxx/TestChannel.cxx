@@ -1,6 +1,6 @@
 // The channel maths on hand-made counts, against values worked out by hand.
 #include "itaoChannel.h"
-#include "itaoEngine.h"
+#include "itaoViewHistogram.h"
 #include "itaoMath.h"
 
 #include <gtest/gtest.h>

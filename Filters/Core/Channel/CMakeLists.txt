@@ -4,6 +4,7 @@
 add_library(ITAOChannel STATIC
   itaoAreaEstimator.cxx
   itaoChannel.cxx
+  itaoViewHistogram.cxx
   itaoImportance.cxx
   itaoSaliency.cxx
   itaoColorAO.cxx

@@ -5,7 +5,7 @@
  *        area times the fraction of its sample points that the id image shows
  *        as visible.
  *
- * Counting the pixels that show a cell (BuildHistogram in itaoEngine.h) is
+ * Counting the pixels that show a cell (BuildHistogram in itaoViewHistogram.h) is
  * unbiased only for cells much larger than a pixel. A cell smaller than a
  * pixel is hit in a random subset of the views, so p(v|o) gets spiky and its
  * PMI is biased upwards; the error falls only slowly with the resolution (on

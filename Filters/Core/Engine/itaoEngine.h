@@ -164,14 +164,6 @@ struct EngineServices
 bool RunEngine(const SurfaceInput& input, const Options& options, const EngineServices& services,
   Result& result, std::string& error);
 
-/**
- * Builds the sparse histogram of one id image: a(o,v) = sum of the weights of
- * the pixels showing a triangle of cell o. `scratch` (size = cells, zeroed)
- * is left zeroed.
- */
-void BuildHistogram(const uint32_t* image, std::size_t pixels, const std::vector<double>& weights,
-  const std::vector<uint32_t>& triangleCell, std::vector<double>& scratch, ViewHistogram& h);
-
 } // namespace itao
 
 #endif
