@@ -50,20 +50,8 @@ else ()
   find_package(VTK REQUIRED COMPONENTS ${ITAO_VTK_COMPONENTS})
 endif ()
 
-# Embree 3 (Debian: libembree-dev).
-find_package(embree 3 REQUIRED)
-add_library(ITAO::embree INTERFACE IMPORTED)
-target_link_libraries(ITAO::embree INTERFACE embree)
-
-# OpenCV core, imgproc and imgcodecs (Debian: libopencv-imgcodecs-dev and
-# libopencv-imgproc-dev; the full libopencv-dev would pull in a second VTK).
-find_path(ITAO_OPENCV_INCLUDE_DIR opencv2/imgcodecs.hpp PATH_SUFFIXES opencv4 REQUIRED)
-add_library(ITAO::opencv INTERFACE IMPORTED)
-target_include_directories(ITAO::opencv INTERFACE "${ITAO_OPENCV_INCLUDE_DIR}")
-foreach (lib opencv_core opencv_imgproc opencv_imgcodecs)
-  find_library(ITAO_${lib}_LIBRARY ${lib} REQUIRED)
-  target_link_libraries(ITAO::opencv INTERFACE "${ITAO_${lib}_LIBRARY}")
-endforeach ()
+# Embree 3 and OpenCV: the imported targets the core links.
+include("${CMAKE_CURRENT_SOURCE_DIR}/CMake/ITAOCoreDependencies.cmake")
 
 # The VTK module ITAO::Filters (it builds the VTK-free core in Filters/Core).
 vtk_module_scan(

@@ -21,22 +21,8 @@ if (NOT nanobind_FOUND)
 endif ()
 find_package(Threads REQUIRED)
 
-# The imported targets the core's libraries link (the top-level
-# CMakeLists.txt defines the same ones for the VTK build).
-find_package(embree 3 REQUIRED)
-if (NOT TARGET ITAO::embree)
-  add_library(ITAO::embree INTERFACE IMPORTED)
-  target_link_libraries(ITAO::embree INTERFACE embree)
-endif ()
-if (NOT TARGET ITAO::opencv)
-  find_path(ITAO_OPENCV_INCLUDE_DIR opencv2/imgcodecs.hpp PATH_SUFFIXES opencv4 REQUIRED)
-  add_library(ITAO::opencv INTERFACE IMPORTED)
-  target_include_directories(ITAO::opencv INTERFACE "${ITAO_OPENCV_INCLUDE_DIR}")
-  foreach (lib opencv_core opencv_imgproc opencv_imgcodecs)
-    find_library(ITAO_${lib}_LIBRARY ${lib} REQUIRED)
-    target_link_libraries(ITAO::opencv INTERFACE "${ITAO_${lib}_LIBRARY}")
-  endforeach ()
-endif ()
+# The imported targets the core's libraries link (shared with the VTK build).
+include("${CMAKE_CURRENT_SOURCE_DIR}/../CMake/ITAOCoreDependencies.cmake")
 
 # The core itself, built from its own CMake files without VTK: the static,
 # position independent libraries ITAOBase, ITAOVisibility, ITAOChannel and
