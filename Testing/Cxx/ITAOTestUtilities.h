@@ -153,26 +153,6 @@ inline void CellCentroid(vtkPolyData* pd, vtkIdType cell, double c[3])
   }
 }
 
-inline double Pearson(const std::vector<double>& a, const std::vector<double>& b)
-{
-  double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-  {
-    if (std::isfinite(a[i]) && std::isfinite(b[i]))
-    {
-      sa += a[i];
-      sb += b[i];
-      saa += a[i] * a[i];
-      sbb += b[i] * b[i];
-      sab += a[i] * b[i];
-      ++n;
-    }
-  }
-  const double cov = sab - sa * sb / n, va = saa - sa * sa / n, vb = sbb - sb * sb / n;
-  return cov / std::sqrt(va * vb);
-}
-
 #ifdef ITAO_EXECUTABLE
 /**
  * Runs the itao program with `args`; returns its exit code and fills `err`

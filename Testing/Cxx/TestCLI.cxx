@@ -1,5 +1,6 @@
 // Test 8: the itao program: files and exit codes, good and bad input.
 #include "ITAOTestUtilities.h"
+#include "itaoStatistics.h"
 #include "itaoGPUProbe.h"
 
 #include "vtkFieldData.h"
@@ -203,7 +204,7 @@ TEST_F(CLI, AreaEstimatorOption)
   ASSERT_EQ(pa.size(), 6144u);
   ASSERT_EQ(pp.size(), 6144u);
   EXPECT_NE(pa, pp) << "the option changed nothing";
-  const double r = itaotest::Pearson(pa, pp);
+  const double r = itao::PearsonCorrelation(pa, pp);
   std::printf("cup PMI, analytic vs pixels at 128^2: r = %.4f\n", r);
   EXPECT_GT(r, 0.9);
   // The explicit default gives the default's result.

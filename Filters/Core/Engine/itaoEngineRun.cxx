@@ -4,6 +4,7 @@
 #include "itaoColorAO.h"
 #include "itaoImportance.h"
 #include "itaoSaliency.h"
+#include "itaoStatistics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,36 +15,6 @@ namespace itao
 {
 namespace
 {
-
-double Pearson(const std::vector<double>& a, const std::vector<double>& b)
-{
-  double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-  {
-    if (std::isfinite(a[i]) && std::isfinite(b[i]))
-    {
-      sa += a[i];
-      sb += b[i];
-      saa += a[i] * a[i];
-      sbb += b[i] * b[i];
-      sab += a[i] * b[i];
-      ++n;
-    }
-  }
-  if (n < 2)
-  {
-    return 1.0;
-  }
-  const double cov = sab - sa * sb / n;
-  const double va = saa - sa * sa / n;
-  const double vb = sbb - sb * sb / n;
-  if (va <= 0 || vb <= 0)
-  {
-    return va == vb ? 1.0 : 0.0;
-  }
-  return cov / std::sqrt(va * vb);
-}
 
 /// Puts per-cell values (`components` per cell) back in the input's cell
 /// order: a[oldCell[c]] = reordered a[c]. Arrays of another size are left.
@@ -952,7 +923,7 @@ void EngineRun::CrossCheck()
     }
   }
   stats->MaxPMIDifference = maxDiff;
-  stats->PMICorrelation = Pearson(a.PMI, b.PMI);
+  stats->PMICorrelation = PearsonCorrelation(a.PMI, b.PMI);
 }
 
 /// Leaves this run's visibility (histograms or bits, and the estimator) in the VisibilityCache.
