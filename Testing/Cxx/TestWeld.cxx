@@ -1,9 +1,11 @@
 // WeldPoints: points at the same position (within the tolerance relative to
 // the bounding box) become one, transitively, the smallest id representing them.
 #include "itaoWeld.h"
+#include "itaoDisjointSets.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -89,4 +91,61 @@ TEST(Weld, AllPointsCoincide)
   const std::vector<uint32_t> expected = { 0, 0, 0 };
   EXPECT_EQ(itao::WeldPoints(xyz), expected);
   EXPECT_TRUE(itao::WeldPoints(std::vector<double>()).empty());
+}
+
+// Every pair tested by brute force (O(n^2)) and welded transitively gives the
+// same roots as the grid's neighbour runs, on clusters of points spread across
+// grid-cell boundaries in every direction.
+TEST(Weld, GridNeighboursEqualBruteForce)
+{
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> box(0.0, 1.0), jitter(-2e-6, 2e-6);
+  std::vector<double> xyz;
+  for (int cluster = 0; cluster < 300; ++cluster)
+  {
+    const double c[3] = { box(random), box(random), box(random) };
+    for (int k = 0; k < 5; ++k)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        xyz.push_back(c[d] + jitter(random));
+      }
+    }
+  }
+  const double tolerance = 1e-6;
+  double diagonal2 = 0.0;
+  for (int d = 0; d < 3; ++d)
+  {
+    double lo = INFINITY, hi = -INFINITY;
+    for (std::size_t p = d; p < xyz.size(); p += 3)
+    {
+      lo = std::min(lo, xyz[p]);
+      hi = std::max(hi, xyz[p]);
+    }
+    diagonal2 += (hi - lo) * (hi - lo);
+  }
+  const double tol2 = tolerance * tolerance * diagonal2;
+  const std::size_t n = xyz.size() / 3;
+  itao::DisjointSets sets(n);
+  std::size_t closePairs = 0, crossAxis = 0;
+  for (std::size_t a = 0; a < n; ++a)
+  {
+    for (std::size_t b = a + 1; b < n; ++b)
+    {
+      double d2 = 0.0;
+      for (int d = 0; d < 3; ++d)
+      {
+        d2 += (xyz[3 * a + d] - xyz[3 * b + d]) * (xyz[3 * a + d] - xyz[3 * b + d]);
+      }
+      if (d2 <= tol2)
+      {
+        sets.Unite(static_cast<uint32_t>(a), static_cast<uint32_t>(b));
+        ++closePairs;
+      }
+      crossAxis += d2 <= 4.0 * tol2;
+    }
+  }
+  EXPECT_GT(closePairs, 300u); // the clusters weld in part
+  EXPECT_GT(crossAxis, closePairs); // and some pairs just miss
+  EXPECT_EQ(itao::WeldPoints(xyz, tolerance), sets.Roots());
 }

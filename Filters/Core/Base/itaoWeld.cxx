@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <numeric>
-#include <unordered_map>
+#include <utility>
 
 namespace itao
 {
@@ -79,86 +79,102 @@ struct GridKey
   }
 };
 
-struct GridKeyHash
-{
-  std::size_t operator()(const GridKey& k) const
-  {
-    return static_cast<std::size_t>(k.X * 73856093LL ^ k.Y * 19349663LL ^ k.Z * 83492791LL);
-  }
-};
-
 /// The points in grid cells of side `tolerance`, sorted by cell.
 struct PointGrid
 {
-  std::vector<uint32_t> Order;          ///< point ids, grouped by cell
-  std::vector<std::size_t> CellStart;   ///< cell c holds Order[CellStart[c], CellStart[c+1])
-  std::vector<GridKey> CellKey;
-  std::unordered_map<GridKey, std::size_t, GridKeyHash> CellOfKey;
+  std::vector<uint32_t> Order;        ///< point ids, grouped by cell
+  std::vector<std::size_t> CellStart; ///< cell c holds Order[CellStart[c], CellStart[c+1])
+  std::vector<GridKey> CellKey;       ///< increasing
 };
 
 PointGrid BucketPoints(const std::vector<double>& xyz, const double low[3], double tolerance)
 {
   PointGrid g;
   const std::size_t n = xyz.size() / 3;
-  std::vector<GridKey> key(n);
+  std::vector<std::pair<GridKey, uint32_t>> keyed;
+  keyed.reserve(n);
   for (std::size_t i = 0; i < n; ++i)
   {
     if (IsFinitePoint(&xyz[3 * i]))
     {
-      key[i] = { static_cast<int64_t>(std::floor((xyz[3 * i] - low[0]) / tolerance)),
-        static_cast<int64_t>(std::floor((xyz[3 * i + 1] - low[1]) / tolerance)),
-        static_cast<int64_t>(std::floor((xyz[3 * i + 2] - low[2]) / tolerance)) };
-      g.Order.push_back(static_cast<uint32_t>(i));
+      keyed.push_back({ { static_cast<int64_t>(std::floor((xyz[3 * i] - low[0]) / tolerance)),
+                          static_cast<int64_t>(std::floor((xyz[3 * i + 1] - low[1]) / tolerance)),
+                          static_cast<int64_t>(std::floor((xyz[3 * i + 2] - low[2]) / tolerance)) },
+        static_cast<uint32_t>(i) });
     }
   }
-  std::sort(g.Order.begin(), g.Order.end(),
-    [&key](uint32_t a, uint32_t b) { return key[a] < key[b] || (key[a] == key[b] && a < b); });
-  for (std::size_t k = 0; k < g.Order.size(); ++k)
+  std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
+    return a.first < b.first || (a.first == b.first && a.second < b.second);
+  });
+  g.Order.resize(keyed.size());
+  for (std::size_t k = 0; k < keyed.size(); ++k)
   {
-    if (k == 0 || !(key[g.Order[k]] == key[g.Order[k - 1]]))
+    g.Order[k] = keyed[k].second;
+    if (k == 0 || !(keyed[k].first == keyed[k - 1].first))
     {
-      g.CellOfKey.emplace(key[g.Order[k]], g.CellStart.size());
       g.CellStart.push_back(k);
-      g.CellKey.push_back(key[g.Order[k]]);
+      g.CellKey.push_back(keyed[k].first);
     }
   }
   g.CellStart.push_back(g.Order.size());
   return g;
 }
 
+/// Unites the points of grid cells c and o closer than sqrt(tol2) (each pair
+/// of the cell with itself once).
+void WeldCells(const std::vector<double>& xyz, const PointGrid& g, std::size_t c, std::size_t o,
+  double tol2, DisjointSets& sets)
+{
+  for (std::size_t i = g.CellStart[c]; i < g.CellStart[c + 1]; ++i)
+  {
+    const double* a = &xyz[3 * std::size_t(g.Order[i])];
+    for (std::size_t j = o == c ? i + 1 : g.CellStart[o]; j < g.CellStart[o + 1]; ++j)
+    {
+      const double* b = &xyz[3 * std::size_t(g.Order[j])];
+      const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+      if (dx * dx + dy * dy + dz * dz <= tol2)
+      {
+        sets.Unite(g.Order[i], g.Order[j]);
+      }
+    }
+  }
+}
+
 /// Welds the points closer than `tolerance`: each grid cell against itself
-/// and the 13 neighbour cells after it, so that every pair is tested once.
+/// and the 13 neighbour cells after it (offsets (dx, dy, dz) > 0
+/// lexicographically), so that every pair is tested once. The neighbours
+/// with one (dx, dy) form a run of the sorted cells that only moves forward
+/// as the cell does, so each run is found by a cursor instead of a look-up.
 void WeldClose(const std::vector<double>& xyz, const double low[3], double tolerance,
   DisjointSets& sets)
 {
   const PointGrid g = BucketPoints(xyz, low, tolerance);
   const double tol2 = tolerance * tolerance;
-  auto close = [&xyz, tol2](uint32_t a, uint32_t b) {
-    const double dx = xyz[3 * a] - xyz[3 * b], dy = xyz[3 * a + 1] - xyz[3 * b + 1],
-                 dz = xyz[3 * a + 2] - xyz[3 * b + 2];
-    return dx * dx + dy * dy + dz * dz <= tol2;
-  };
-  for (std::size_t c = 0; c + 1 < g.CellStart.size(); ++c)
+  const std::size_t cells = g.CellKey.size();
+  constexpr int Rows = 4;
+  const int64_t rowOffset[Rows][2] = { { 0, 1 }, { 1, -1 }, { 1, 0 }, { 1, 1 } };
+  std::size_t cursor[Rows] = { 0, 0, 0, 0 };
+  for (std::size_t c = 0; c < cells; ++c)
   {
-    for (int d = 13; d < 27; ++d) // offsets (dx, dy, dz) >= (0, 0, 0) lexicographically
+    const GridKey& k = g.CellKey[c];
+    WeldCells(xyz, g, c, c, tol2, sets);
+    if (c + 1 < cells && g.CellKey[c + 1] == GridKey{ k.X, k.Y, k.Z + 1 })
     {
-      const GridKey nk = { g.CellKey[c].X + d / 9 - 1, g.CellKey[c].Y + (d / 3) % 3 - 1,
-        g.CellKey[c].Z + d % 3 - 1 };
-      const auto found = g.CellOfKey.find(nk);
-      if (found == g.CellOfKey.end())
+      WeldCells(xyz, g, c, c + 1, tol2, sets);
+    }
+    for (int r = 0; r < Rows; ++r)
+    {
+      const GridKey first{ k.X + rowOffset[r][0], k.Y + rowOffset[r][1], k.Z - 1 };
+      std::size_t& o = cursor[r];
+      while (o < cells && g.CellKey[o] < first)
       {
-        continue;
+        ++o;
       }
-      const std::size_t o = found->second;
-      for (std::size_t i = g.CellStart[c]; i < g.CellStart[c + 1]; ++i)
+      for (std::size_t q = o; q < cells && g.CellKey[q].X == first.X &&
+           g.CellKey[q].Y == first.Y && g.CellKey[q].Z <= k.Z + 1;
+           ++q)
       {
-        for (std::size_t j = o == c ? i + 1 : g.CellStart[o]; j < g.CellStart[o + 1]; ++j)
-        {
-          if (close(g.Order[i], g.Order[j]))
-          {
-            sets.Unite(g.Order[i], g.Order[j]);
-          }
-        }
+        WeldCells(xyz, g, c, q, tol2, sets);
       }
     }
   }
