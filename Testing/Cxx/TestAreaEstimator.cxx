@@ -481,7 +481,7 @@ TEST(AnalyticAreaEstimator, VectorPathsAgreeBitForBit)
 TEST(AnalyticAreaEstimator, MarkedBlocksGiveTheFullImagesAreas)
 {
   const Scene floorScene = SphereOverFloor(0.5);
-  const Scene fine = Sphere(5, 0.6); // 20480 triangles, most under a pixel at 48^2
+  const Scene fine = Sphere(5, 0.6); // 20480 triangles, most under a pixel at 64^2
   std::vector<double> dirs;
   std::vector<uint32_t> unused;
   itao::MakeIcosphere(1, dirs, unused);
@@ -495,7 +495,7 @@ TEST(AnalyticAreaEstimator, MarkedBlocksGiveTheFullImagesAreas)
     for (std::size_t v = 0; v < dirs.size() / 3; v += 5)
     {
       const Projection proj = v % 2 ? Projection::Orthographic : Projection::Perspective;
-      const int R = scene == &fine ? 48 : 90;
+      const int R = scene == &fine ? 64 : 90; // at most 8 samples per pixel
       const Camera cam = itao::MakeCamera(&dirs[3 * v], 3.0, proj, R);
       const std::size_t n = static_cast<std::size_t>(R) * R;
       std::vector<uint32_t> full(n), part(n);
@@ -554,6 +554,18 @@ TEST(AnalyticAreaEstimator, MarkedBlocksGiveTheFullImagesAreas)
     EXPECT_EQ(blocks, std::vector<uint8_t>(100, 1));
     EXPECT_TRUE(pixels.empty()) << "no pixels where nothing was projected";
   }
+  // More than eight samples per pixel (20480 triangles at 32^2 = 1024
+  // pixels): every block, nothing projected.
+  const Camera cam = itao::MakeCamera(&dirs[0], 3.0, Projection::Perspective, 32);
+  AnalyticAreaEstimator estimator;
+  estimator.Initialize(fine, Identity(fine.GetNumberOfTriangles()),
+    fine.GetNumberOfTriangles(), cam, true, false);
+  ASSERT_GT(estimator.GetNumberOfSamples(), 8u * 32 * 32);
+  std::vector<uint8_t> blocks;
+  std::vector<uint32_t> pixels(5, 7u);
+  estimator.MarkBlocks(cam, 4, blocks, &pixels);
+  EXPECT_EQ(blocks, std::vector<uint8_t>(64, 1));
+  EXPECT_TRUE(pixels.empty());
 }
 
 // Rebuild from the visibility bits that Build kept gives Build's histogram

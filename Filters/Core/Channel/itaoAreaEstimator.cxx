@@ -29,6 +29,11 @@ constexpr double SampleFootprints = 1.0;
 /// Slopes steeper than this cosine use its tolerance (at most two
 /// footprints, so that a grazing sample does not see through a gap).
 constexpr float MinimumCosine = 0.5f;
+/// MarkBlocks projects the samples only where there are at most this many
+/// per pixel of a view: with more, nearly every block that the surface
+/// covers holds one, and projecting them all takes longer than tracing the
+/// background blocks that the marking leaves out (Testing/Benchmarks/RESULTS.md).
+constexpr double MarkingSamplesPerPixel = 8.0;
 } // namespace
 
 namespace
@@ -861,6 +866,17 @@ void AnalyticAreaEstimator::MarkBlocks(const Camera& cam, int blockSize,
     return;
   }
   const int perRow = (R + (1 << shift) - 1) >> shift;
+  if (this->SampleTriangle.size() > MarkingSamplesPerPixel * R * double(R))
+  {
+    // every block: projecting the samples would cost more than the tracing
+    // it saves
+    blocks.assign(static_cast<std::size_t>(perRow) * perRow, 1);
+    if (pixels)
+    {
+      pixels->clear(); // Build projects the samples itself
+    }
+    return;
+  }
   blocks.assign(static_cast<std::size_t>(perRow) * perRow, 0);
   const ViewConstants c = MakeViewConstants(
     cam, static_cast<uint32_t>(this->TriangleCell.size()), this->SolidAngle, this->CullBackFaces);

@@ -152,9 +152,10 @@ public:
    * of a sample, 0 elsewhere. Build then gives the same areas from an image
    * whose other blocks were never rendered
    * (VisibilityBackend::RenderWithDepthAndJob). With a block size that is not
-   * a power of two every block is set. With `pixels`, also each sample's
-   * pixel (i | j << 16, GetNumberOfSamples() of them) for Build; left empty
-   * when every block is set without projecting. Thread-safe.
+   * a power of two, or more than eight samples per pixel of the view, every
+   * block is set. With `pixels`, also each sample's pixel (i | j << 16,
+   * GetNumberOfSamples() of them) for Build; left empty when every block is
+   * set without projecting. Thread-safe.
    */
   void MarkBlocks(const Camera& cam, int blockSize, std::vector<uint8_t>& blocks,
     std::vector<uint32_t>* pixels = nullptr) const;
