@@ -562,7 +562,8 @@ bool WriteToString(Writer* w, Output output, const char* kind, std::string& byte
   return true;
 }
 
-/// The .vtp (XML, all arrays, compressed as `compression` says) or .vtk (legacy binary) output in memory.
+/// The .vtp (XML, all arrays in raw appended data, compressed as `compression` says) or .vtk
+/// (legacy binary) output in memory.
 bool EncodeVTK(vtkPolyData* pd, bool xml, itao::cli::Compression compression, std::string& bytes,
   std::string& error)
 {
@@ -570,6 +571,11 @@ bool EncodeVTK(vtkPolyData* pd, bool xml, itao::cli::Compression compression, st
   {
     vtkNew<vtkXMLPolyDataWriter> w;
     w->SetInputData(pd);
+    // Raw appended data rather than base64: a quarter smaller, and its
+    // encoding took most of the writing time at millions of cells. VTK's and
+    // ParaView's readers read both.
+    w->SetDataModeToAppended();
+    w->EncodeAppendedDataOff();
     switch (compression)
     {
       case itao::cli::Compression::None:
