@@ -30,7 +30,7 @@ constexpr double DefaultWeldTolerance = 1e-6;
  * and welding is transitive (a chain of close points is one point). With a
  * tolerance of 0 (or points that all coincide) only identical coordinates
  * weld. Points with a non-finite coordinate are welded to nothing. Time
- * O(n log n), memory about 40 bytes per point.
+ * O(n log n), memory about 70 bytes per point at the peak.
  */
 std::vector<uint32_t> WeldPoints(
   const std::vector<double>& xyz, double relativeTolerance = DefaultWeldTolerance);
