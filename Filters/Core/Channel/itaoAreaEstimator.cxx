@@ -854,9 +854,12 @@ void AnalyticAreaEstimator::MarkBlocks(const Camera& cam, int blockSize,
   {
     ++shift;
   }
-  if (blockSize <= 0 || R <= 0 || (1 << shift) != blockSize)
+  const bool powerOfTwo = blockSize > 0 && R > 0 && (1 << shift) == blockSize;
+  // Every block (a superset is always valid) for a block size that is not a
+  // power of two, and where projecting the samples would cost more than the
+  // tracing it saves; Build then projects the samples itself.
+  if (!powerOfTwo || this->SampleTriangle.size() > MarkingSamplesPerPixel * R * double(R))
   {
-    // not a power of two: every block (a superset is always valid)
     const std::size_t perRow = blockSize > 0 && R > 0 ? (R + blockSize - 1) / blockSize : 0;
     blocks.assign(perRow * perRow, 1);
     if (pixels)
@@ -865,18 +868,7 @@ void AnalyticAreaEstimator::MarkBlocks(const Camera& cam, int blockSize,
     }
     return;
   }
-  const int perRow = (R + (1 << shift) - 1) >> shift;
-  if (this->SampleTriangle.size() > MarkingSamplesPerPixel * R * double(R))
-  {
-    // every block: projecting the samples would cost more than the tracing
-    // it saves
-    blocks.assign(static_cast<std::size_t>(perRow) * perRow, 1);
-    if (pixels)
-    {
-      pixels->clear(); // Build projects the samples itself
-    }
-    return;
-  }
+  const int perRow = (R + blockSize - 1) >> shift;
   blocks.assign(static_cast<std::size_t>(perRow) * perRow, 0);
   const ViewConstants c = MakeViewConstants(
     cam, static_cast<uint32_t>(this->TriangleCell.size()), this->SolidAngle, this->CullBackFaces);
