@@ -309,6 +309,11 @@ double EngineRun::BaseWeight(std::size_t v, const ViewHistogram& h) const
   }
 }
 
+std::size_t EngineRun::FirstOwned() const
+{
+  return this->NumberOfViews > 0 && this->Owns(0) ? 0 : this->NextOwned(0);
+}
+
 std::size_t EngineRun::NextOwned(std::size_t v) const
 {
   for (++v; v < this->NumberOfViews && !this->Owns(v); ++v)
@@ -411,12 +416,8 @@ bool EngineRun::PipelineOverlapped(
   bool ok = true;
   bool pending = false; // job(pendingView) is still to run
   std::size_t pendingView = 0;
-  for (std::size_t v = 0; v < this->NumberOfViews && ok; ++v)
+  for (std::size_t v = this->FirstOwned(); v < this->NumberOfViews && ok; v = this->NextOwned(v))
   {
-    if (!this->Owns(v))
-    {
-      continue;
-    }
     auto render = [this, &ts, &ok, v]() {
       for (std::size_t k = 0; k < ts.size() && ok; ++k)
       {
@@ -493,7 +494,7 @@ bool EngineRun::PipelineShared(Track& t, const ViewJob& job, bool reportsProgres
   m.BlockSize = this->Analytic ? t.Backend->GetBlockSize() : 0;
   if (m.BlockSize > 0)
   {
-    const std::size_t first = this->Owns(0) ? 0 : this->NextOwned(0);
+    const std::size_t first = this->FirstOwned();
     if (first < this->NumberOfViews)
     {
       this->Estimator->MarkBlocks(this->Cameras(first), m.BlockSize, m.Blocks, &m.Pixels);
@@ -502,12 +503,8 @@ bool EngineRun::PipelineShared(Track& t, const ViewJob& job, bool reportsProgres
   bool ok = true;
   bool pending = false; // job(pendingView) is still to run
   std::size_t pendingView = 0;
-  for (std::size_t v = 0; v < this->NumberOfViews && ok; ++v)
+  for (std::size_t v = this->FirstOwned(); v < this->NumberOfViews && ok; v = this->NextOwned(v))
   {
-    if (!this->Owns(v))
-    {
-      continue;
-    }
     const std::function<void()> side = this->SideJob(job, pending, pendingView, this->NextOwned(v));
     ok = this->Render(t, v, side, m.BlockSize > 0 ? m.Blocks.data() : nullptr);
     m.Blocks.swap(m.NextBlocks);
@@ -589,7 +586,7 @@ bool EngineRun::ReplayViews()
 {
   Track& t = this->Tracks[0];
   ViewHistogram next;
-  std::size_t v = this->Owns(0) ? 0 : this->NextOwned(0);
+  std::size_t v = this->FirstOwned();
   if (v < this->NumberOfViews)
   {
     this->Fetch(t, v, this->Current);

@@ -130,6 +130,9 @@ private:
   bool Step();
   double BaseWeight(std::size_t v, const ViewHistogram& h) const;
   bool Owns(std::size_t v) const { return this->Owned[v] != 0; }
+  /// The first view this process renders, or NumberOfViews.
+  std::size_t FirstOwned() const;
+  /// The next view after v that this process renders, or NumberOfViews.
   std::size_t NextOwned(std::size_t v) const;
   static double Since(Clock::time_point t0);
 
