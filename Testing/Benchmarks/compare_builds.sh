@@ -7,11 +7,10 @@
 # default arguments: Data/bunny.obj --backend embree
 set -uo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+. "$here/Testing/Benchmarks/common.sh" # field, median
 old="$1/bin/itao_benchmark"; new="$2/bin/itao_benchmark"; shift 2
 args=("$@"); [ ${#args[@]} -gt 0 ] || args=("$here/Data/bunny.obj" --backend embree)
 echo "# $(date -u +%F) $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //') ($(nproc) threads): ${args[*]}"
-field() { sed -n "s/.* $1=\([0-9.]*\) .*/\1/p"; }
-median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 for i in $(seq "${REPEAT:-5}"); do
   for m in filter bare; do

@@ -16,9 +16,7 @@ if [ ! -x "$bench" ]; then
 fi
 echo "# $(date -u +%F) $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //') ($(nproc) threads)"
 
-# the value of the field NAME= of a benchmark line
-field() { sed -n "s/.* $1=\([0-9.]*\) .*/\1/p"; }
-median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+. "$here/Testing/Benchmarks/common.sh" # field, median
 # filter / bare (and filter / bare-depth, Embree) for one backend and settings: REPEAT (default
 # 5) interleaved runs of each, as the machine this was written on is shared and runs spread by
 # +-15 %; prints every run and the ratio of the medians.

@@ -10,10 +10,11 @@
 #   PYTHON    an interpreter with pymeshlab (pip install pymeshlab); unset or
 #             without it, the MeshLab column says "-"
 #   OSMESA    1 (default) to time itao --backend osmesa as well, 0 to leave it out
-#   ITAO_MIN_OSMESA_SKIP  meshes above this many triangles skip OSMesa (default: none)
+#   ITAO_MIN_OSMESA_SKIP  meshes above this many cells skip OSMesa (default: none)
 # Prints every run, then one Markdown row per mesh (seconds; ratios
 # whole/filter and filter/bare). Outputs go to a temporary folder.
 set -uo pipefail
+. "$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/common.sh" # field, median
 build="${1:?usage: user_table.sh BUILD MESH [MESH ...]}"; shift
 [ $# -gt 0 ] || { echo "usage: user_table.sh BUILD MESH [MESH ...]" >&2; exit 2; }
 itao="$build/bin/itao"
@@ -25,7 +26,6 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 echo "# $(date -u '+%F %H:%M') UTC; $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //') ($(nproc) threads)"
 
-median() { sort -g | awk '{ v[NR] = $1 } END { if (NR == 0) print "-"; else print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 # Wall seconds of a whole command (its output to $tmp/last.txt).
 wall() {
   local t0 t1
@@ -36,6 +36,7 @@ wall() {
 }
 # The filter's seconds from itao's summary line ("..., Embree, 1.58 s, I(V,O) ...").
 summary_seconds() { sed -n 's/^itao: .*, \([0-9.]*\) s, I(V,O).*/\1/p' "$tmp/last.txt"; }
+summary_cells() { sed -n 's/^itao: \([0-9]*\) cells, .*/\1/p' "$tmp/last.txt"; }
 summary_backend() { sed -n 's/^itao: [0-9]* cells, [0-9]* views, \([A-Za-z]*\), .*/\1/p' "$tmp/last.txt"; }
 
 meshlab() {
@@ -54,24 +55,24 @@ PY
 rows=()
 for mesh in "$@"; do
   name=$(basename "$mesh")
-  triangles=$(grep -c '^f ' "$mesh" 2>/dev/null || echo "?")
+  cells="?"
   : >"$tmp/embree"; : >"$tmp/filter"; : >"$tmp/default"; : >"$tmp/bare"; : >"$tmp/meshlab"; : >"$tmp/osmesa"
   ran=""
   for i in $(seq "${REPEAT:-3}"); do
     s=$(wall "$itao" "$mesh" -o "$tmp/out.vtp" --backend embree) && {
-      echo "$s" >>"$tmp/embree"; summary_seconds >>"$tmp/filter"
+      echo "$s" >>"$tmp/embree"; summary_seconds >>"$tmp/filter"; cells=$(summary_cells)
       echo "$name round $i: itao --backend embree $s s (filter $(summary_seconds) s)"; }
     s=$(wall "$itao" "$mesh" -o "$tmp/out.vtp") && {
       echo "$s" >>"$tmp/default"; ran=$(summary_backend)
       echo "$name round $i: itao (default, ran $ran) $s s"; }
     line=$("$bench" "$mesh" --mode bare 2>/dev/null | tail -1)
-    b=$(echo "$line" | sed -n 's/.* total=\([0-9.]*\) .*/\1/p')
+    b=$(echo "$line" | field total)
     [ -n "$b" ] && { echo "$b" >>"$tmp/bare"; echo "$name round $i: $line"; }
   done
   for i in $(seq "${SLOW_REPEAT:-1}"); do
     m=$(meshlab "$mesh" 2>/dev/null | tail -1) && [ -n "$m" ] && {
       echo "$m" >>"$tmp/meshlab"; echo "$name round $i: meshlab 642 rays $m s"; }
-    if [ "${OSMESA:-1}" = 1 ] && { [ -z "${ITAO_MIN_OSMESA_SKIP:-}" ] || [ "$triangles" -le "$ITAO_MIN_OSMESA_SKIP" ]; }; then
+    if [ "${OSMESA:-1}" = 1 ] && { [ -z "${ITAO_MIN_OSMESA_SKIP:-}" ] || [ "$cells" = "?" ] || [ "$cells" -le "$ITAO_MIN_OSMESA_SKIP" ]; }; then
       s=$(wall "$itao" "$mesh" -o "$tmp/out.vtp" --backend osmesa) && {
         echo "$s" >>"$tmp/osmesa"; echo "$name round $i: itao --backend osmesa $s s"; }
     fi
@@ -81,9 +82,9 @@ for mesh in "$@"; do
   ratios=$(awk -v e="$e" -v f="$f" -v b="$b" 'BEGIN {
     w = (e + 0 > 0 && f + 0 > 0) ? sprintf("%.2f", e / f) : "-";
     r = (f + 0 > 0 && b + 0 > 0) ? sprintf("%.2f", f / b) : "-"; print w " | " r }')
-  rows+=("| $name | $triangles | $e | $f | $ratios | $b | $m | $d ($ran) | $o |")
+  rows+=("| $name | $cells | $e | $f | $ratios | $b | $m | $d ($ran) | $o |")
 done
 echo
-echo "| mesh | triangles | itao --backend embree, whole process | filter alone (summary line) | whole / filter | filter / bare | bare Embree loop, 256² | MeshLab Embree AO, 642 rays | itao default backend, whole process | itao --backend osmesa, whole process |"
+echo "| mesh | cells | itao --backend embree, whole process | filter alone (summary line) | whole / filter | filter / bare | bare Embree loop, 256² | MeshLab Embree AO, 642 rays | itao default backend, whole process | itao --backend osmesa, whole process |"
 echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 printf '%s\n' "${rows[@]}"
