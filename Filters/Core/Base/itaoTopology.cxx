@@ -20,10 +20,10 @@ namespace itao
 namespace
 {
 
-/// One directed edge of a triangle: its undirected key and its direction.
+/// One use of an undirected edge, in the bucket of its smaller welded point.
 struct EdgeUse
 {
-  uint64_t Key;      ///< smaller welded point << 32 | larger welded point
+  uint32_t Larger;   ///< the edge's larger welded point
   uint32_t Triangle; ///< index into the analysed (non-degenerate) triangles
   uint32_t Forward;  ///< 1 when the triangle runs from the smaller point to the larger
 };
@@ -48,49 +48,74 @@ std::vector<uint32_t> WeldedTriangles(const Scene& scene, std::vector<uint32_t>&
   return welded;
 }
 
-/// The three directed edges of every welded triangle, sorted by undirected key.
-std::vector<EdgeUse> SortedEdges(const std::vector<uint32_t>& welded)
+/**
+ * The three directed edges of every welded triangle, bucketed by their
+ * smaller point (a counting sort: `first[p]` is where point p's bucket
+ * starts, `first[points]` the end) and sorted by the larger point inside
+ * each bucket, so that the uses of an edge are adjacent. A comparison sort
+ * of all edges by one 64-bit key took half of AnalyseSurface's time on a
+ * 2M-triangle mesh; the buckets hold a few edges each.
+ */
+std::vector<EdgeUse> SortedEdges(
+  const std::vector<uint32_t>& welded, std::size_t points, std::vector<uint32_t>& first)
 {
-  std::vector<EdgeUse> edges;
-  edges.reserve(welded.size());
+  first.assign(points + 1, 0u);
+  auto next = [&](std::size_t i) { return welded[i % 3 == 2 ? i - 2 : i + 1]; };
   for (std::size_t i = 0; i < welded.size(); ++i)
   {
-    const uint32_t from = welded[i];
-    const uint32_t to = welded[i % 3 == 2 ? i - 2 : i + 1];
-    const uint64_t lo = std::min(from, to), hi = std::max(from, to);
-    edges.push_back({ lo << 32 | hi, static_cast<uint32_t>(i / 3), from < to ? 1u : 0u });
+    ++first[std::min(welded[i], next(i)) + 1];
   }
-  std::sort(edges.begin(), edges.end(),
-    [](const EdgeUse& x, const EdgeUse& y) { return x.Key < y.Key; });
+  for (std::size_t p = 0; p < points; ++p)
+  {
+    first[p + 1] += first[p];
+  }
+  std::vector<uint32_t> fill(first.begin(), first.end() - 1);
+  std::vector<EdgeUse> edges(welded.size());
+  for (std::size_t i = 0; i < welded.size(); ++i)
+  {
+    const uint32_t from = welded[i], to = next(i);
+    edges[fill[std::min(from, to)]++] = { std::max(from, to), static_cast<uint32_t>(i / 3),
+      from < to ? 1u : 0u };
+  }
+  for (std::size_t p = 0; p < points; ++p)
+  {
+    std::sort(edges.begin() + first[p], edges.begin() + first[p + 1],
+      [](const EdgeUse& x, const EdgeUse& y) { return x.Larger < y.Larger; });
+  }
   return edges;
 }
 
 /// Counts the edges used once, three times or more, and twice the same way;
 /// joins the two triangles of every edge used twice.
-void CountEdges(const std::vector<EdgeUse>& edges, SurfaceTopology& topo, DisjointSets& sets)
+void CountEdges(const std::vector<EdgeUse>& edges, const std::vector<uint32_t>& first,
+  SurfaceTopology& topo, DisjointSets& sets)
 {
-  for (std::size_t i = 0; i < edges.size();)
+  for (std::size_t p = 0; p + 1 < first.size(); ++p)
   {
-    std::size_t j = i + 1;
-    while (j < edges.size() && edges[j].Key == edges[i].Key)
+    const std::size_t end = first[p + 1];
+    for (std::size_t i = first[p]; i < end;)
     {
-      ++j;
+      std::size_t j = i + 1;
+      while (j < end && edges[j].Larger == edges[i].Larger)
+      {
+        ++j;
+      }
+      const std::size_t uses = j - i;
+      if (uses == 1)
+      {
+        ++topo.BoundaryEdges;
+      }
+      else if (uses > 2)
+      {
+        ++topo.NonManifoldEdges;
+      }
+      else
+      {
+        topo.MisorientedEdges += edges[i].Forward == edges[i + 1].Forward ? 1 : 0;
+        sets.Unite(edges[i].Triangle, edges[i + 1].Triangle);
+      }
+      i = j;
     }
-    const std::size_t uses = j - i;
-    if (uses == 1)
-    {
-      ++topo.BoundaryEdges;
-    }
-    else if (uses > 2)
-    {
-      ++topo.NonManifoldEdges;
-    }
-    else
-    {
-      topo.MisorientedEdges += edges[i].Forward == edges[i + 1].Forward ? 1 : 0;
-      sets.Unite(edges[i].Triangle, edges[i + 1].Triangle);
-    }
-    i = j;
   }
 }
 
@@ -165,7 +190,9 @@ SurfaceTopology AnalyseSurface(const Scene& scene)
   const std::vector<uint32_t> welded = WeldedTriangles(scene, original);
   topo.Triangles = original.size();
   DisjointSets sets(original.size());
-  CountEdges(SortedEdges(welded), topo, sets);
+  std::vector<uint32_t> first;
+  const std::vector<EdgeUse> edges = SortedEdges(welded, scene.GetNumberOfPoints(), first);
+  CountEdges(edges, first, topo, sets);
   topo.Components = CountComponents(sets, original.size());
   if (!topo.IsClosed())
   {
@@ -177,6 +204,51 @@ SurfaceTopology AnalyseSurface(const Scene& scene)
   const SurfaceOrientation orientation = Orient(volume, area, sets);
   topo.Orientation = topo.IsConsistentlyOriented() ? orientation : SurfaceOrientation::Inconsistent;
   return topo;
+}
+
+BoundingSphere BoundScene(const Scene& scene)
+{
+  // Two candidate centres, the origin and the middle of the bounding box;
+  // the sphere with the smaller radius is kept.
+  double low[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, high[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+  for (std::size_t i = 0; i < scene.Points.size(); ++i)
+  {
+    low[i % 3] = std::min(low[i % 3], double(scene.Points[i]));
+    high[i % 3] = std::max(high[i % 3], double(scene.Points[i]));
+  }
+  const double middle[3] = { 0.5 * (low[0] + high[0]), 0.5 * (low[1] + high[1]),
+    0.5 * (low[2] + high[2]) };
+  double origin2 = 0.0, middle2 = 0.0;
+  for (std::size_t p = 0; p < scene.GetNumberOfPoints(); ++p)
+  {
+    double o = 0.0, m = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double x = scene.Points[3 * p + k];
+      o += x * x;
+      m += (x - middle[k]) * (x - middle[k]);
+    }
+    origin2 = std::max(origin2, o);
+    middle2 = std::max(middle2, m);
+  }
+  const bool useOrigin = !(middle2 < origin2); // also when the box is empty or NaN
+  BoundingSphere sphere;
+  for (int k = 0; k < 3; ++k)
+  {
+    sphere.Centre[k] = useOrigin ? 0.0 : middle[k];
+  }
+  sphere.Radius = std::sqrt(useOrigin ? origin2 : middle2);
+  return sphere;
+}
+
+bool LiesBeyondNear(const BoundingSphere& sphere, const Camera& cam)
+{
+  double centreDepth = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    centreDepth += (sphere.Centre[k] - cam.Eye[k]) * cam.Forward[k];
+  }
+  return centreDepth - sphere.Radius > cam.Near + 1e-5 * (std::abs(cam.Near) + sphere.Radius);
 }
 
 const char* ToString(SurfaceOrientation orientation)

@@ -80,6 +80,30 @@ struct SurfaceTopology
  */
 SurfaceTopology AnalyseSurface(const Scene& scene);
 
+/// A sphere that holds every point of a scene.
+struct BoundingSphere
+{
+  double Centre[3] = { 0.0, 0.0, 0.0 };
+  double Radius = 0.0;
+};
+
+/**
+ * The smaller of two spheres that hold every point of `scene`: about the
+ * origin (the centre of a normalised scene) or about the middle of its
+ * bounding box. Radius 0 for an empty scene.
+ */
+BoundingSphere BoundScene(const Scene& scene);
+
+/**
+ * Whether all of `sphere` lies beyond the near plane of `cam`, with a
+ * relative margin of 1e-5 so that single-precision rounding of the near
+ * plane clips none of it (false for NaN). Then the eye and every ray's start
+ * lie outside any closed surface inside the sphere, so the first hit of every
+ * ray on an Outward surface faces the eye: the rule by which the rasterisers
+ * and the analytic estimator cull closed surfaces.
+ */
+bool LiesBeyondNear(const BoundingSphere& sphere, const Camera& cam);
+
 /// The enumerator's name ("Open", "Outward", ...).
 const char* ToString(SurfaceOrientation orientation);
 

@@ -301,7 +301,6 @@ private:
   bool UploadScene(const Scene& scene, bool cullBackFaces, std::string& error);
   bool ValidateScene(const Scene& scene, std::string& error);
   void ChooseSceneCulling(const Scene& scene, bool cullBackFaces);
-  void BoundScene(const Scene& scene);
   bool FillVertexBuffer(const Scene& scene, std::string& error);
   bool RenderImage(const Camera& cam, uint32_t* image, std::string& error);
   void ApplyCulling(const Camera& cam);
@@ -334,8 +333,7 @@ private:
   bool CullClosed = true; ///< cull on closed surfaces (ITAO_GL_CULL_CLOSED=0 turns it off)
   bool UserCull = false;  ///< SetScene's cullBackFaces: cull GL_BACK in every view
   int ClosedSide = 0;     ///< +1 Outward, -1 Inward closed surface, 0 neither (or not analysed)
-  double Centre[3] = { 0, 0, 0 }; ///< a sphere holding every point of the scene
-  double Radius = 0.0;
+  BoundingSphere Bound; ///< holds every point of the scene
   GLCulling Culling = GLCulling::None;                 ///< what the last Render culled
 
 public:
@@ -590,40 +588,7 @@ void GLBackend::ChooseSceneCulling(const Scene& scene, bool cullBackFaces)
     this->ClosedSide =
       o == SurfaceOrientation::Outward ? 1 : (o == SurfaceOrientation::Inward ? -1 : 0);
   }
-  this->BoundScene(scene);
-}
-
-void GLBackend::BoundScene(const Scene& scene)
-{
-  // Two candidate centres, the origin (that of a normalised scene) and the
-  // middle of the bounding box; the sphere with the smaller radius is kept.
-  double low[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, high[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
-  for (std::size_t i = 0; i < scene.Points.size(); ++i)
-  {
-    low[i % 3] = std::min(low[i % 3], double(scene.Points[i]));
-    high[i % 3] = std::max(high[i % 3], double(scene.Points[i]));
-  }
-  const double middle[3] = { 0.5 * (low[0] + high[0]), 0.5 * (low[1] + high[1]),
-    0.5 * (low[2] + high[2]) };
-  double origin2 = 0.0, middle2 = 0.0;
-  for (std::size_t p = 0; p < scene.GetNumberOfPoints(); ++p)
-  {
-    double o = 0.0, m = 0.0;
-    for (int k = 0; k < 3; ++k)
-    {
-      const double x = scene.Points[3 * p + k];
-      o += x * x;
-      m += (x - middle[k]) * (x - middle[k]);
-    }
-    origin2 = std::max(origin2, o);
-    middle2 = std::max(middle2, m);
-  }
-  const bool useOrigin = !(middle2 < origin2); // also when the box is empty or NaN
-  for (int k = 0; k < 3; ++k)
-  {
-    this->Centre[k] = useOrigin ? 0.0 : middle[k];
-  }
-  this->Radius = std::sqrt(useOrigin ? origin2 : middle2);
+  this->Bound = BoundScene(scene);
 }
 
 bool GLBackend::FillVertexBuffer(const Scene& scene, std::string& error)
@@ -694,7 +659,7 @@ bool GLBackend::ResizeTarget(int size, std::string& error)
 /**
  * Culling for `cam`: GL_BACK in every view when SetScene asked for it; on a
  * closed surface, when the sphere of BoundScene lies beyond the near plane
- * (by 1e-5 of the near distance plus the radius) (so every ray starts outside the surface), the faces turned
+ * (LiesBeyondNear: every ray starts outside the surface), the faces turned
  * away from the eye: clockwise in the window for an Outward surface seen by
  * a right-handed camera (Right x Up = -Forward), counter-clockwise when
  * either is mirrored; no culling otherwise.
@@ -704,15 +669,7 @@ void GLBackend::ApplyCulling(const Camera& cam)
   GLCulling culling = this->UserCull ? GLCulling::BackFaces : GLCulling::None;
   if (!this->UserCull && this->ClosedSide != 0)
   {
-    double centreDepth = 0.0;
-    for (int k = 0; k < 3; ++k)
-    {
-      centreDepth += (this->Centre[k] - cam.Eye[k]) * cam.Forward[k];
-    }
-    // With a relative margin, so that no point is clipped by the rounding of
-    // the near plane in single precision; false for NaN.
-    const bool beyondNear =
-      centreDepth - this->Radius > cam.Near + 1e-5 * (std::abs(cam.Near) + this->Radius);
+    const bool beyondNear = LiesBeyondNear(this->Bound, cam);
     const double* r = cam.Right;
     const double* u = cam.Up;
     const double handed = -((r[1] * u[2] - r[2] * u[1]) * cam.Forward[0] +
