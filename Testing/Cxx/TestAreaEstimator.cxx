@@ -914,3 +914,115 @@ TEST(AnalyticAreaEstimator, BatchedDotsAreEachViewsDot)
     estimator.DotSinglesBatch(0, nullptr, nullptr, perSingle.data(), nullptr);
   }
 }
+
+namespace
+{
+/// `scene` with every triangle turned over (inside out).
+Scene Reversed(Scene scene)
+{
+  for (std::size_t t = 0; t < scene.GetNumberOfTriangles(); ++t)
+  {
+    std::swap(scene.Triangles[3 * t + 1], scene.Triangles[3 * t + 2]);
+  }
+  return scene;
+}
+
+/// `a` and `b` as one scene.
+Scene Joined(const Scene& a, const Scene& b)
+{
+  Scene s = a;
+  const uint32_t base = static_cast<uint32_t>(a.GetNumberOfPoints());
+  s.Points.insert(s.Points.end(), b.Points.begin(), b.Points.end());
+  for (uint32_t i : b.Triangles)
+  {
+    s.Triangles.push_back(base + i);
+  }
+  return s;
+}
+} // namespace
+
+// On a closed, outward-oriented surface (a sphere with a hidden sphere
+// inside) the perspective views beyond the near plane cull back faces: no
+// entry faces away from the eye. Skipping the blocks of samples that face
+// away changes no area, bit or total (against computing every sample), and
+// skips about half the blocks. Orthographic views, views whose near plane
+// cuts the surface, open and inside-out surfaces are not culled.
+TEST(AnalyticAreaEstimator, ClosedSurfacesCullBackFacesExactly)
+{
+  const Scene outer = Sphere(6, 0.8); // 81920 triangles
+  const Scene scene = Joined(outer, Sphere(3, 0.3)); // and 1280
+  const std::size_t nt = scene.GetNumberOfTriangles();
+  const auto cells = Identity(nt);
+  auto backend = Embree(scene, false);
+  ASSERT_TRUE(backend);
+  std::vector<double> dirs;
+  std::vector<uint32_t> unused;
+  itao::MakeIcosphere(1, dirs, unused);
+  for (std::size_t v = 0; v < dirs.size() / 3; v += 5)
+  {
+    // 64 pixels: one sample per small triangle (singles); 384: several
+    // per triangle of the inner sphere
+    const int resolution = v % 2 ? 64 : 384;
+    const Camera cam = itao::MakeCamera(&dirs[3 * v], 3.0, Projection::Perspective, resolution);
+    const std::size_t n = static_cast<std::size_t>(resolution) * resolution;
+    std::vector<uint32_t> image(n);
+    std::vector<float> depth(n);
+    std::string error;
+    ASSERT_TRUE(backend->RenderWithDepth(cam, image.data(), depth.data(), error)) << error;
+    AnalyticAreaEstimator skipping, computing;
+    skipping.Initialize(scene, cells, nt, cam, true, false);
+    computing.Initialize(scene, cells, nt, cam, true, false);
+    computing.SetChunkCulling(false);
+    ASSERT_TRUE(skipping.IsClosedOutward());
+    ASSERT_TRUE(skipping.CullsView(cam));
+    const std::size_t blocks = skipping.GetNumberOfSampleBlocks();
+    const std::size_t live = skipping.CountLiveBlocks(cam);
+    EXPECT_GT(live, blocks / 4) << v;
+    EXPECT_LT(live, 3 * blocks / 4) << v;
+    EXPECT_EQ(computing.CountLiveBlocks(cam), blocks);
+
+    const std::size_t words = skipping.GetNumberOfVisibilityWords();
+    std::vector<uint64_t> bits(words, ~0ull), allBits(words, 0ull);
+    std::vector<double> scratch(nt, 0.0);
+    ViewHistogram skipped, computed, rebuilt;
+    skipping.Build(cam, image.data(), depth.data(), scratch, skipped, bits.data());
+    computing.Build(cam, image.data(), depth.data(), scratch, computed, allBits.data());
+    EXPECT_EQ(skipped.Cells, computed.Cells) << v;
+    EXPECT_EQ(skipped.Areas, computed.Areas) << v;
+    EXPECT_EQ(skipped.Total, computed.Total) << v;
+    skipping.Rebuild(cam, bits.data(), scratch, rebuilt);
+    EXPECT_EQ(rebuilt.Areas, skipped.Areas) << v;
+    EXPECT_EQ(rebuilt.Total, skipped.Total) << v;
+    ASSERT_FALSE(skipped.Cells.empty());
+    for (uint32_t t : skipped.Cells)
+    {
+      double normal[3], facing = 0.0;
+      scene.TriangleCross(t, normal);
+      for (int k = 0; k < 3; ++k)
+      {
+        facing += normal[k] * (scene.Points[3 * scene.Triangles[3 * t] + k] - cam.Eye[k]);
+      }
+      ASSERT_LT(facing, 0.0) << "triangle " << t << " faces away, view " << v;
+      ASSERT_LT(t, outer.GetNumberOfTriangles()) << "the inner sphere is hidden";
+    }
+
+    Camera ortho = itao::MakeCamera(&dirs[3 * v], 3.0, Projection::Orthographic, resolution);
+    EXPECT_FALSE(skipping.CullsView(ortho));
+    Camera close = cam;
+    close.Near = 2.5; // the sphere reaches 2.2 from the eye
+    EXPECT_FALSE(skipping.CullsView(close));
+    EXPECT_EQ(skipping.CountLiveBlocks(close), blocks);
+  }
+  const Camera cam = itao::MakeCamera(&dirs[0], 3.0, Projection::Perspective, 64);
+  AnalyticAreaEstimator insideOut;
+  insideOut.Initialize(Reversed(scene), cells, nt, cam, true, false);
+  EXPECT_FALSE(insideOut.IsClosedOutward());
+  EXPECT_FALSE(insideOut.CullsView(cam));
+  Scene open = scene;
+  open.Triangles.resize(3 * (nt - 1)); // one triangle less: a hole
+  AnalyticAreaEstimator holed;
+  holed.Initialize(open, Identity(nt - 1), nt - 1, cam, true, false);
+  EXPECT_FALSE(holed.IsClosedOutward());
+  EXPECT_FALSE(holed.CullsView(cam));
+  EXPECT_EQ(holed.CountLiveBlocks(cam), holed.GetNumberOfSampleBlocks());
+}

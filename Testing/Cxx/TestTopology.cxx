@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace
 {
@@ -137,4 +139,51 @@ TEST(Topology, BundledMeshes)
       topo.BoundaryEdges, topo.NonManifoldEdges, topo.MisorientedEdges);
     EXPECT_EQ(topo.Orientation, e.Orientation) << e.File;
   }
+}
+
+// ClosedOrientation: AnalyseSurface's orientation on every closed,
+// consistently oriented surface (split points, a degenerate triangle, flat,
+// mixed and overlapping components included), Open on the others (open,
+// inconsistent, non-manifold, nearly coincident points, empty), whose
+// directed edges do not pair.
+TEST(Topology, ClosedOrientationAgreesWithTheAnalysis)
+{
+  std::vector<std::pair<const char*, Scene>> scenes;
+  scenes.emplace_back("box", Box(0.5));
+  scenes.emplace_back("inside out", InsideOut(Box(0.5)));
+  scenes.emplace_back("open box", Box(0.5, 3));
+  Scene flipped = Box(0.5);
+  std::swap(flipped.Triangles[7], flipped.Triangles[8]);
+  scenes.emplace_back("flipped triangle", flipped);
+  Scene split = Split(Box(0.5));
+  split.Triangles.insert(split.Triangles.end(), { 0, 0, 1 });
+  scenes.emplace_back("split, degenerate", split);
+  Scene moved = Split(Box(0.5));
+  moved.Points[0] = std::nextafter(moved.Points[0], 0.0f);
+  scenes.emplace_back("moved point", moved);
+  Scene sheet;
+  sheet.Points = { 0, 0, 0, 0.2f, 0, 0, 0.2f, 0.2f, 0 };
+  sheet.Triangles = { 0, 1, 2, 0, 2, 1 };
+  scenes.emplace_back("flat", sheet);
+  scenes.emplace_back("mixed", Join(Box(0.2), InsideOut(Box(0.2)), 0.6f));
+  scenes.emplace_back("overlapping", Join(Box(0.2), Box(0.2), 0.1f));
+  Scene fin = Box(0.5);
+  fin.Points.insert(fin.Points.end(), { 0.0f, 0.0f, 2.0f });
+  fin.Triangles.insert(fin.Triangles.end(), { 4, 5, 8 });
+  scenes.emplace_back("fin", fin);
+  scenes.emplace_back("empty", Scene());
+  for (const char* file : { "bunny.obj", "spot.obj", "teapot.obj", "cup.obj" })
+  {
+    scenes.emplace_back(file, ReadScene(std::string(ITAO_DATA_DIR) + "/" + file));
+  }
+  std::size_t closed = 0;
+  for (const auto& [name, scene] : scenes)
+  {
+    const auto topo = AnalyseSurface(scene);
+    const bool pairs = topo.IsConsistentlyOriented();
+    closed += pairs ? 1 : 0;
+    EXPECT_EQ(itao::ClosedOrientation(scene), pairs ? topo.Orientation : SurfaceOrientation::Open)
+      << name;
+  }
+  EXPECT_EQ(closed, 8u); // box, inside out, split, flat, mixed, overlapping, spot, cup
 }

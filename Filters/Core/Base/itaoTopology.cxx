@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <numeric>
 #include <vector>
 
@@ -181,7 +182,63 @@ SurfaceOrientation Orient(
   return outward ? SurfaceOrientation::Outward : SurfaceOrientation::Inward;
 }
 
+/// A 64-bit mix of x (the finaliser of MurmurHash3).
+uint64_t Mix(uint64_t x)
+{
+  x ^= x >> 33;
+  x *= 0xff51afd7ed558ccdull;
+  x ^= x >> 33;
+  x *= 0xc4ceb9fe1a85ec53ull;
+  x ^= x >> 33;
+  return x;
+}
+
+/// A hash of a point's coordinates: equal for equal coordinates (-0 as +0).
+uint64_t PointHash(const float* p)
+{
+  uint32_t bits[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const float x = p[k] + 0.0f; // -0 becomes +0
+    std::memcpy(&bits[k], &x, sizeof x);
+  }
+  return Mix(Mix((uint64_t(bits[0]) << 32 | bits[1]) ^ 0x9e3779b97f4a7c15ull) ^ bits[2]);
+}
+
+/// Whether the sum over the directed edges of a hash of (from, to) equals
+/// that of (to, from): true on every closed, consistently oriented surface
+/// (the two sums run over the same edges) and on others only by a 64-bit
+/// coincidence.
+bool DirectedEdgesMayPair(const Scene& scene)
+{
+  const std::size_t np = scene.GetNumberOfPoints();
+  std::vector<uint64_t> hash(np);
+  for (std::size_t p = 0; p < np; ++p)
+  {
+    hash[p] = PointHash(&scene.Points[3 * p]);
+  }
+  auto edge = [](uint64_t from, uint64_t to) { return Mix(from * 0x9e3779b97f4a7c15ull + to); };
+  uint64_t balance = 0;
+  for (std::size_t t = 0; t < scene.GetNumberOfTriangles(); ++t)
+  {
+    const uint64_t a = hash[scene.Triangles[3 * t]], b = hash[scene.Triangles[3 * t + 1]],
+                   c = hash[scene.Triangles[3 * t + 2]];
+    balance += edge(a, b) + edge(b, c) + edge(c, a);
+    balance -= edge(b, a) + edge(c, b) + edge(a, c);
+  }
+  return balance == 0;
+}
+
 } // namespace
+
+SurfaceOrientation ClosedOrientation(const Scene& scene)
+{
+  if (scene.GetNumberOfTriangles() == 0 || !DirectedEdgesMayPair(scene))
+  {
+    return SurfaceOrientation::Open;
+  }
+  return AnalyseSurface(scene).Orientation;
+}
 
 SurfaceTopology AnalyseSurface(const Scene& scene)
 {

@@ -34,6 +34,26 @@ constexpr float MinimumCosine = 0.5f;
 /// covers holds one, and projecting them all takes longer than tracing the
 /// background blocks that the marking leaves out (Testing/Benchmarks/RESULTS.md).
 constexpr double MarkingSamplesPerPixel = 8.0;
+
+/// Samples per chunk of the sample loop.
+constexpr std::size_t SampleChunk = 256;
+
+/// Samples per cone (BuildCones), a quarter of a chunk.
+constexpr std::size_t ConeBlock = 64;
+static_assert(SampleChunk % ConeBlock == 0 && SampleChunk / ConeBlock <= 32,
+  "whole blocks per chunk, one bit each");
+
+/// A cone's floats, each an array of NumberOfCones (BuildCones).
+enum ConeField
+{
+  ConeCX, ConeCY, ConeCZ, ///< the middle of the points' bounding box
+  ConeRadius,            ///< a sphere about it that holds every point
+  ConeAX, ConeAY, ConeAZ, ///< the normals' mean direction (unit)
+  ConeCos,               ///< cosine of the half angle that holds every normal (> 0), or 0: no cone
+  ConeSin,
+  ConeOffset,            ///< at most Axis . p for every point p
+  ConeFields
+};
 } // namespace
 
 namespace
@@ -223,6 +243,96 @@ void AnalyticAreaEstimator::Initialize(const Scene& scene,
         &this->Planes[4 * t], area[t], writer);
     }
   }
+  this->Bound = BoundScene(scene);
+  this->ClosedOutward =
+    nt > 0 && ClosedOrientation(scene) == SurfaceOrientation::Outward;
+  this->BuildCones();
+}
+
+/**
+ * One cone per ConeBlock samples, where a view may cull: the sphere about
+ * the middle of the points' bounding box, the normals' cone about their
+ * mean direction (no cone, cosine 0, when it is not narrower than a half
+ * space), and the least offset of the points along its axis; as floats
+ * rounded outwards. Samples without area (degenerate triangles) weigh
+ * nothing in any view and are left out of the cone.
+ */
+void AnalyticAreaEstimator::BuildCones()
+{
+  this->Cones.clear();
+  this->NumberOfCones = 0;
+  if (!this->ClosedOutward && !this->CullBackFaces)
+  {
+    return;
+  }
+  const std::size_t ns = this->SampleTriangle.size(), nc = (ns + ConeBlock - 1) / ConeBlock;
+  this->NumberOfCones = nc;
+  this->Cones.assign(ConeFields * nc, 0.0f);
+  float* field[ConeFields];
+  for (int f = 0; f < ConeFields; ++f)
+  {
+    field[f] = this->Cones.data() + f * nc;
+  }
+  auto unitNormal = [this](std::size_t s, double u[3]) {
+    const double n[3] = { this->NX[s], this->NY[s], this->NZ[s] };
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (int k = 0; k < 3; ++k)
+    {
+      u[k] = length > 0.0 ? n[k] / length : 0.0;
+    }
+    return length > 0.0;
+  };
+  for (std::size_t q = 0; q < nc; ++q)
+  {
+    const std::size_t first = q * ConeBlock, last = std::min(ns, first + ConeBlock);
+    double low[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, high[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+    double sum[3] = { 0.0, 0.0, 0.0 }, u[3];
+    bool finite = true;
+    for (std::size_t s = first; s < last; ++s)
+    {
+      const double p[3] = { this->X[s], this->Y[s], this->Z[s] };
+      unitNormal(s, u);
+      finite = finite && std::isfinite(p[0] + p[1] + p[2] + u[0] + u[1] + u[2]);
+      for (int k = 0; k < 3; ++k)
+      {
+        low[k] = std::min(low[k], p[k]);
+        high[k] = std::max(high[k], p[k]);
+        sum[k] += u[k];
+      }
+    }
+    const double sumLength = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
+    double centre[3], axis[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      // the float centre and axis the test uses
+      centre[k] = static_cast<float>(0.5 * (low[k] + high[k]));
+      axis[k] = sumLength > 0.0 ? static_cast<float>(sum[k] / sumLength) : 0.0f;
+    }
+    double radius2 = 0.0, cosAngle = finite && sumLength > 0.0 ? 1.0 : 0.0, offset = HUGE_VAL;
+    for (std::size_t s = first; s < last; ++s)
+    {
+      const double p[3] = { this->X[s], this->Y[s], this->Z[s] };
+      const double d[3] = { p[0] - centre[0], p[1] - centre[1], p[2] - centre[2] };
+      radius2 = std::max(radius2, d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      offset = std::min(offset, axis[0] * p[0] + axis[1] * p[1] + axis[2] * p[2]);
+      if (unitNormal(s, u))
+      {
+        cosAngle = std::min(cosAngle, u[0] * axis[0] + u[1] * axis[1] + u[2] * axis[2]);
+      }
+    }
+    // Outwards by far more than the rounding above and to float.
+    const double radius = std::sqrt(radius2) * (1.0 + 1e-6) + 1e-30;
+    cosAngle = cosAngle - 1e-6;
+    for (int k = 0; k < 3; ++k)
+    {
+      field[ConeCX + k][q] = static_cast<float>(centre[k]);
+      field[ConeAX + k][q] = static_cast<float>(axis[k]);
+    }
+    field[ConeRadius][q] = static_cast<float>(radius);
+    field[ConeCos][q] = cosAngle > 0.0 ? static_cast<float>(cosAngle) : 0.0f;
+    field[ConeSin][q] = cosAngle > 0.0 ? static_cast<float>(std::sqrt(1.0 - cosAngle * cosAngle) + 1e-6) : 1.0f;
+    field[ConeOffset][q] = static_cast<float>(offset - 1e-6 * (std::abs(offset) + radius));
+  }
 }
 
 /**
@@ -316,7 +426,53 @@ struct SampleArrays
   const uint32_t* given;
   /// Not null: where the first sink->Count samples' weights go (not to `visible`)
   SingleSink* sink;
+  /// Not null: per block of ConeBlock samples, 0 where every sample weighs
+  /// nothing (LiveBlocks), 1 elsewhere
+  const uint8_t* live;
 };
+
+/**
+ * For each cone of BuildCones, 0 where every sample of its block faces
+ * away from the eye E (N . (p - E) > 0: it weighs nothing where back faces
+ * are culled), 1 where that is not proven. The margin of 1e-3 of the
+ * distance is far more than any rounding of these float products or the
+ * sample loop's can cross. Two lower bounds of N . (p - E) / |N| for a
+ * point p within Radius of the centre C (at distance L from E) and a
+ * normal within the half angle A of the unit Axis: with D = Axis . (C - E)
+ * and P = |Axis x (C - E)|, L cos(B + A) - Radius = D cos A - P sin A -
+ * Radius (the sphere); and where Axis . (p - E) >= Offset - Axis . E > 0,
+ * cos A (Offset - Axis . E) - sin A (L + Radius) (the slab, exact for a
+ * flat block). Branch-free, so that it vectorises.
+ */
+void LiveBlocks(const float* __restrict cones, std::size_t nc, const float E[3],
+  uint8_t* __restrict live)
+{
+  const float E0 = E[0], E1 = E[1], E2 = E[2];
+  const float* __restrict cx = cones + ConeCX * nc;
+  const float* __restrict cy = cones + ConeCY * nc;
+  const float* __restrict cz = cones + ConeCZ * nc;
+  const float* __restrict radius = cones + ConeRadius * nc;
+  const float* __restrict ax = cones + ConeAX * nc;
+  const float* __restrict ay = cones + ConeAY * nc;
+  const float* __restrict az = cones + ConeAZ * nc;
+  const float* __restrict cosA = cones + ConeCos * nc;
+  const float* __restrict sinA = cones + ConeSin * nc;
+  const float* __restrict offset = cones + ConeOffset * nc;
+  for (std::size_t q = 0; q < nc; ++q)
+  {
+    const float w0 = cx[q] - E0, w1 = cy[q] - E1, w2 = cz[q] - E2;
+    const float L = std::sqrt(w0 * w0 + w1 * w1 + w2 * w2);
+    const float D = ax[q] * w0 + ay[q] * w1 + az[q] * w2;
+    const float p0 = ay[q] * w2 - az[q] * w1, p1 = az[q] * w0 - ax[q] * w2,
+                p2 = ax[q] * w1 - ay[q] * w0;
+    const float P = std::sqrt(p0 * p0 + p1 * p1 + p2 * p2);
+    const float margin = 1e-3f * (L + radius[q]);
+    const bool sphere = D * cosA[q] - P * sinA[q] - radius[q] > margin;
+    const float ahead = offset[q] - (ax[q] * E0 + ay[q] * E1 + az[q] * E2);
+    const bool slab = (ahead > 0.0f) & (cosA[q] * ahead - sinA[q] * (L + radius[q]) > margin);
+    live[q] = !((cosA[q] > 0.0f) & (sphere | slab));
+  }
+}
 
 /// Whether any of the bits of `samples` samples (from the first bit of
 /// `words` on) is set.
@@ -385,7 +541,7 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
   const uint32_t* __restrict cellOf, const uint32_t* __restrict image,
   const float* __restrict pixelDepths, const uint64_t* __restrict bitsIn,
   uint64_t* __restrict bitsOut, float* __restrict visible, const uint32_t* __restrict given,
-  SingleSink* sink)
+  SingleSink* sink, const uint8_t* __restrict live)
 {
   const ViewConstants projection = c; // a local copy: nothing the loop stores can alias it
   const float E0 = c.E[0], E1 = c.E[1], E2 = c.E[2], F0 = c.F[0], F1 = c.F[1], F2 = c.F[2];
@@ -400,7 +556,7 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
   // one loop every vector of samples would be one long chain (projection,
   // pixel, emulated gather, test) that the out-of-order window cannot
   // overlap with the next one's.
-  constexpr std::size_t Chunk = 256;
+  constexpr std::size_t Chunk = SampleChunk;
   alignas(64) uint32_t pixel[Chunk], shownId[Chunk];
   alignas(64) float shownDepth[Chunk];
   static_assert(Chunk % 64 == 0, "whole words of visibility bits per chunk");
@@ -427,76 +583,115 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
         continue;
       }
     }
-    for (std::size_t k = 0; k < m; ++k)
+    // The chunk's blocks of ConeBlock samples that may weigh something
+    // (bit b: block b); the others are not computed.
+    const std::size_t blocks = (m + ConeBlock - 1) / ConeBlock;
+    unsigned liveMask = (1u << blocks) - 1u;
+    if (!FromBits && live)
     {
-      const std::size_t s = s0 + k;
-      const float r0 = px[s] - E0, r1 = py[s] - E1, r2 = pz[s] - E2;
-      const float n0 = nx[s], n1 = ny[s], n2 = nz[s];
-      const float nr = n0 * r0 + n1 * r1 + n2 * r2; // < 0: front-facing
-      const float nX = n0 * X0 + n1 * X1 + n2 * X2;
-      const float nY = n0 * Y0 + n1 * Y1 + n2 * Y2;
-      const float nF = n0 * F0 + n1 * F1 + n2 * F2;
-      // The pixel the point falls in.
-      float iz;
-      int32_t i, j;
-      if (Given)
+      liveMask = 0;
+      for (std::size_t b = 0; b < blocks; ++b)
       {
-        // MarkBlocks' pixel (ProjectToPixel's, to the bit), and 1 / depth
-        // as ProjectToPixel has it where the weight needs it
-        i = static_cast<int32_t>(given[s] & 0xFFFFu);
-        j = static_cast<int32_t>(given[s] >> 16);
-        iz = Mode == PerspectivePixels
-          ? 1.0f / std::max(r0 * F0 + r1 * F1 + r2 * F2, 1e-6f)
-          : 1.0f;
+        liveMask |= static_cast<unsigned>(live[s0 / ConeBlock + b]) << b;
       }
-      else
+      if (liveMask == 0)
       {
-        ProjectToPixel<Mode>(projection, r0, r1, r2, iz, i, j);
-      }
-      const float anr = std::fabs(nr), norm = sn[s];
-      const bool front = nr < 0.0f;
-      pixel[k] = static_cast<uint32_t>(j * R + i);
-      // The ray through that pixel's centre: from the eye along
-      // F + cx X + cy Y (perspective), or from E + cx X + cy Y along F. The
-      // plane crosses it at depth num / den.
-      const float cx = (static_cast<float>(i) + 0.5f) * toCentre - halfExtent;
-      const float cy = (static_cast<float>(j) + 0.5f) * toCentre - halfExtent;
-      float a, num, den, tolerance;
-      if (Mode == Orthographic)
-      {
-        // footprint: the pixel side; cosine |nF| / |N|
-        a = std::fabs(nF) * perPixelArea;
-        num = nr - cx * nX - cy * nY;
-        den = nF;
-        tolerance = tolerancePerDepth * norm / std::max(std::fabs(nF), MinimumCosine * norm);
-      }
-      else
-      {
-        // footprint z pixelSide, over the cosine max(|nr| / (|N| d), MinimumCosine)
-        // at the sample; the solid angle |nr| / d^3 shares the division.
-        const float z = r0 * F0 + r1 * F1 + r2 * F2;
-        const float d2 = r0 * r0 + r1 * r1 + r2 * r2;
-        const float d = std::sqrt(d2);
-        const float cosineD = std::max(anr, MinimumCosine * norm * d); // |N| d cos
-        const float inv = 1.0f / (d2 * d * cosineD);
-        if (Mode == PerspectiveSolidAngle)
+        // No sample weighs anything: none is visible, and the sink, which
+        // would add only zeros, is skipped too.
+        std::fill(visible + s0 + singles, visible + s0 + m, 0.0f);
+        if (bitsOut)
         {
-          a = anr * cosineD * inv;
+          std::fill(bitsOut + (s0 >> 6), bitsOut + ((s0 + m + 63) >> 6), uint64_t(0));
+        }
+        continue;
+      }
+      for (std::size_t b = 0; b < blocks; ++b)
+      {
+        if (!((liveMask >> b) & 1u))
+        {
+          const std::size_t k0 = b * ConeBlock, k1 = std::min(m, k0 + ConeBlock);
+          std::fill(chunkVisible + k0, chunkVisible + k1, 0.0f);
+          std::fill(seen + k0, seen + k1, uint8_t(0));
+        }
+      }
+    }
+    for (std::size_t b0 = 0; b0 < m; b0 += ConeBlock)
+    {
+      if (!((liveMask >> (b0 / ConeBlock)) & 1u))
+      {
+        continue;
+      }
+      for (std::size_t k = b0; k < std::min(m, b0 + ConeBlock); ++k)
+      {
+        const std::size_t s = s0 + k;
+        const float r0 = px[s] - E0, r1 = py[s] - E1, r2 = pz[s] - E2;
+        const float n0 = nx[s], n1 = ny[s], n2 = nz[s];
+        const float nr = n0 * r0 + n1 * r1 + n2 * r2; // < 0: front-facing
+        const float nX = n0 * X0 + n1 * X1 + n2 * X2;
+        const float nY = n0 * Y0 + n1 * Y1 + n2 * Y2;
+        const float nF = n0 * F0 + n1 * F1 + n2 * F2;
+        // The pixel the point falls in.
+        float iz;
+        int32_t i, j;
+        if (Given)
+        {
+          // MarkBlocks' pixel (ProjectToPixel's, to the bit), and 1 / depth
+          // as ProjectToPixel has it where the weight needs it
+          i = static_cast<int32_t>(given[s] & 0xFFFFu);
+          j = static_cast<int32_t>(given[s] >> 16);
+          iz = Mode == PerspectivePixels
+            ? 1.0f / std::max(r0 * F0 + r1 * F1 + r2 * F2, 1e-6f)
+            : 1.0f;
         }
         else
         {
-          a = anr * iz * iz * iz * perPixelArea;
+          ProjectToPixel<Mode>(projection, r0, r1, r2, iz, i, j);
         }
-        num = nr;
-        den = nF + cx * nX + cy * nY;
-        tolerance = tolerancePerDepth * std::fabs(z) * norm * d * (d2 * d) * inv;
+        const float anr = std::fabs(nr), norm = sn[s];
+        const bool front = nr < 0.0f;
+        pixel[k] = static_cast<uint32_t>(j * R + i);
+        // The ray through that pixel's centre: from the eye along
+        // F + cx X + cy Y (perspective), or from E + cx X + cy Y along F. The
+        // plane crosses it at depth num / den.
+        const float cx = (static_cast<float>(i) + 0.5f) * toCentre - halfExtent;
+        const float cy = (static_cast<float>(j) + 0.5f) * toCentre - halfExtent;
+        float a, num, den, tolerance;
+        if (Mode == Orthographic)
+        {
+          // footprint: the pixel side; cosine |nF| / |N|
+          a = std::fabs(nF) * perPixelArea;
+          num = nr - cx * nX - cy * nY;
+          den = nF;
+          tolerance = tolerancePerDepth * norm / std::max(std::fabs(nF), MinimumCosine * norm);
+        }
+        else
+        {
+          // footprint z pixelSide, over the cosine max(|nr| / (|N| d), MinimumCosine)
+          // at the sample; the solid angle |nr| / d^3 shares the division.
+          const float z = r0 * F0 + r1 * F1 + r2 * F2;
+          const float d2 = r0 * r0 + r1 * r1 + r2 * r2;
+          const float d = std::sqrt(d2);
+          const float cosineD = std::max(anr, MinimumCosine * norm * d); // |N| d cos
+          const float inv = 1.0f / (d2 * d * cosineD);
+          if (Mode == PerspectiveSolidAngle)
+          {
+            a = anr * cosineD * inv;
+          }
+          else
+          {
+            a = anr * iz * iz * iz * perPixelArea;
+          }
+          num = nr;
+          den = nF + cx * nX + cy * nY;
+          tolerance = tolerancePerDepth * std::fabs(z) * norm * d * (d2 * d) * inv;
+        }
+        // Culling: back-facing samples weigh nothing.
+        weight[k] = front ? a : a * (1.0f - cull);
+        facing[k] = front ? 1.0f : -1.0f;
+        numerator[k] = num;
+        denominator[k] = den;
+        sheet[k] = tolerance;
       }
-      // Culling: back-facing samples weigh nothing.
-      weight[k] = front ? a : a * (1.0f - cull);
-      facing[k] = front ? 1.0f : -1.0f;
-      numerator[k] = num;
-      denominator[k] = den;
-      sheet[k] = tolerance;
     }
     if (FromBits)
     {
@@ -519,39 +714,53 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
     }
     // The look-ups on their own: vectorised together with the test below,
     // the emulated gathers ran out of registers and spilled most of the loop.
-    for (std::size_t k = 0; k < m; ++k)
+    for (std::size_t b0 = 0; b0 < m; b0 += ConeBlock)
     {
-      const uint32_t p = pixel[k];
-      shownId[k] = image[p];
-      shownDepth[k] = pixelDepths[p]; // undefined on background, then unused
-    }
-    for (std::size_t k = 0; k < m; ++k)
-    {
-      const std::size_t s = s0 + k;
-      const bool front = facing[k] > 0.0f;
-      const float tolerance = sheet[k];
-      const uint32_t t = sampleTriangle[s];
-      const uint32_t q = shownId[k] - 1u; // background (0) wraps to 2^32 - 1
-      const float dq = shownDepth[k];
-      const bool hit = q < nt;
-      bool shown = (q == t) | (!hit & front);
-      if (!Identity)
+      if (!((liveMask >> (b0 / ConeBlock)) & 1u))
       {
-        // another triangle of the same cell (the index clamped: an
-        // unconditional load keeps the loop vectorisable)
-        const uint32_t qc = cellOf[std::min(q, nt - 1u)], tc = cellOf[t];
-        shown = shown | (hit & (qc == tc));
+        continue;
       }
-      const bool farSide = !front & (dq > 0.0f);
-      // plane depth num / den <= bound, multiplied out (no division)
-      const float den = denominator[k];
-      const float bound = (std::fabs(dq) + (farSide ? -tolerance : tolerance)) * den;
-      const bool negative = den < 0.0f;
-      const bool notInFront =
-        (negative & (numerator[k] >= bound)) | (!negative & (numerator[k] <= bound));
-      const bool isVisible = shown | (hit & notInFront);
-      seen[k] = isVisible;
-      chunkVisible[k] = isVisible ? weight[k] : 0.0f;
+      for (std::size_t k = b0; k < std::min(m, b0 + ConeBlock); ++k)
+      {
+        const uint32_t p = pixel[k];
+        shownId[k] = image[p];
+        shownDepth[k] = pixelDepths[p]; // undefined on background, then unused
+      }
+    }
+    for (std::size_t b0 = 0; b0 < m; b0 += ConeBlock)
+    {
+      if (!((liveMask >> (b0 / ConeBlock)) & 1u))
+      {
+        continue;
+      }
+      for (std::size_t k = b0; k < std::min(m, b0 + ConeBlock); ++k)
+      {
+        const std::size_t s = s0 + k;
+        const bool front = facing[k] > 0.0f;
+        const float tolerance = sheet[k];
+        const uint32_t t = sampleTriangle[s];
+        const uint32_t q = shownId[k] - 1u; // background (0) wraps to 2^32 - 1
+        const float dq = shownDepth[k];
+        const bool hit = q < nt;
+        bool shown = (q == t) | (!hit & front);
+        if (!Identity)
+        {
+          // another triangle of the same cell (the index clamped: an
+          // unconditional load keeps the loop vectorisable)
+          const uint32_t qc = cellOf[std::min(q, nt - 1u)], tc = cellOf[t];
+          shown = shown | (hit & (qc == tc));
+        }
+        const bool farSide = !front & (dq > 0.0f);
+        // plane depth num / den <= bound, multiplied out (no division)
+        const float den = denominator[k];
+        const float bound = (std::fabs(dq) + (farSide ? -tolerance : tolerance)) * den;
+        const bool negative = den < 0.0f;
+        const bool notInFront =
+          (negative & (numerator[k] >= bound)) | (!negative & (numerator[k] <= bound));
+        const bool isVisible = shown | (hit & notInFront);
+        seen[k] = isVisible;
+        chunkVisible[k] = isVisible ? weight[k] : 0.0f;
+      }
     }
     if (bitsOut)
     {
@@ -578,7 +787,7 @@ struct SampleKernel
   {
     SampleLoop<Mode, Identity, FromBits, Given>(c, a.ns, a.px, a.py, a.pz, a.nx, a.ny, a.nz, a.sn,
       a.sampleTriangle, a.cellOf, a.image, a.pixelDepths, a.bitsIn, a.bitsOut, a.visible, a.given,
-      a.sink);
+      a.sink, a.live);
   }
 };
 
@@ -871,7 +1080,7 @@ void AnalyticAreaEstimator::MarkBlocks(const Camera& cam, int blockSize,
   const int perRow = (R + blockSize - 1) >> shift;
   blocks.assign(static_cast<std::size_t>(perRow) * perRow, 0);
   const ViewConstants c = MakeViewConstants(
-    cam, static_cast<uint32_t>(this->TriangleCell.size()), this->SolidAngle, this->CullBackFaces);
+    cam, static_cast<uint32_t>(this->TriangleCell.size()), this->SolidAngle, this->CullsView(cam));
   MarkArrays a;
   a.ns = this->SampleTriangle.size();
   a.px = this->X.data();
@@ -929,8 +1138,9 @@ void AnalyticAreaEstimator::RunSampleLoop(const Camera& cam, std::size_t first, 
   const uint32_t* image, const float* depths, const uint64_t* bitsIn, uint64_t* bitsOut,
   float* visible, const uint32_t* given, bool identity, SingleSink* sink) const
 {
+  const bool cull = this->CullsView(cam);
   const ViewConstants c = MakeViewConstants(
-    cam, static_cast<uint32_t>(this->TriangleCell.size()), this->SolidAngle, this->CullBackFaces);
+    cam, static_cast<uint32_t>(this->TriangleCell.size()), this->SolidAngle, cull);
   SampleArrays a;
   a.ns = ns;
   a.px = this->X.data() + first;
@@ -949,7 +1159,16 @@ void AnalyticAreaEstimator::RunSampleLoop(const Camera& cam, std::size_t first, 
   a.visible = visible;
   a.given = given;
   a.sink = sink;
-  if (cam.Proj != Projection::Perspective)
+  // The cones start at sample 0 (Build's loop); the loops from bits skip
+  // the chunks without a visible sample anyway.
+  a.live = nullptr;
+  if (cull && this->ChunkCulling && first == 0 && !bitsIn && this->NumberOfCones > 0)
+  {
+    thread_local std::vector<uint8_t> live;
+    live.resize(this->NumberOfCones);
+    LiveBlocks(this->Cones.data(), this->NumberOfCones, c.E, live.data());
+    a.live = live.data();
+  }  if (cam.Proj != Projection::Perspective)
   {
     Samples<Orthographic>(c, a, identity);
   }
@@ -961,6 +1180,19 @@ void AnalyticAreaEstimator::RunSampleLoop(const Camera& cam, std::size_t first, 
   {
     Samples<PerspectivePixels>(c, a, identity);
   }
+}
+
+std::size_t AnalyticAreaEstimator::CountLiveBlocks(const Camera& cam) const
+{
+  if (!this->CullsView(cam) || !this->ChunkCulling || this->NumberOfCones == 0)
+  {
+    return this->GetNumberOfSampleBlocks();
+  }
+  const ViewConstants c = MakeViewConstants(
+    cam, static_cast<uint32_t>(this->TriangleCell.size()), this->SolidAngle, true);
+  std::vector<uint8_t> live(this->NumberOfCones);
+  LiveBlocks(this->Cones.data(), this->NumberOfCones, c.E, live.data());
+  return static_cast<std::size_t>(std::count(live.begin(), live.end(), uint8_t(1)));
 }
 
 std::size_t AnalyticAreaEstimator::ExpandSingles(
@@ -1186,7 +1418,7 @@ void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, 
   const uint32_t nt = static_cast<uint32_t>(this->TriangleCell.size());
   const bool perspective = cam.Proj == Projection::Perspective;
 
-  const ViewConstants c = MakeViewConstants(cam, nt, this->SolidAngle, this->CullBackFaces);
+  const ViewConstants c = MakeViewConstants(cam, nt, this->SolidAngle, this->CullsView(cam));
 
   // Unless the backend gave it: the depth of the visible surface at every
   // covered pixel centre (PlaneDepths).

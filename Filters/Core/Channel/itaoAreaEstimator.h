@@ -39,6 +39,7 @@
 #ifndef itaoAreaEstimator_h
 #define itaoAreaEstimator_h
 
+#include "itaoTopology.h"
 #include "itaoViewHistogram.h"
 #include "itaoTypes.h"
 
@@ -51,6 +52,7 @@ namespace itao
 
 /// Build's sink of the singles' entries (internal to itaoAreaEstimator.cxx).
 struct SingleSink;
+
 
 /// How an id image becomes the visible areas a(o,v) of a view.
 enum class AreaEstimator
@@ -66,7 +68,10 @@ public:
    * Prepares the samples. `reference` is any camera of the run (its
    * resolution, projection, half extent and distance set the samples' pixel
    * footprint); `solidAngle` as in PixelWeights; with `cullBackFaces`
-   * back-facing triangles have no area.
+   * back-facing triangles have no area. Without it they have none either in
+   * the perspective views of a closed, outward-oriented surface
+   * (ClosedOrientation) that lies beyond the near plane (CullsView): there a
+   * face turned away from the eye is never the first hit.
    */
   void Initialize(const Scene& scene, const std::vector<uint32_t>& triangleCell,
     std::size_t numberOfCells, const Camera& reference, bool solidAngle, bool cullBackFaces);
@@ -160,6 +165,39 @@ public:
   void MarkBlocks(const Camera& cam, int blockSize, std::vector<uint8_t>& blocks,
     std::vector<uint32_t>* pixels = nullptr) const;
 
+  /**
+   * Whether back-facing samples have no area in the view `cam`: with
+   * Initialize's `cullBackFaces`, or for a perspective view of a closed,
+   * outward-oriented surface that lies beyond its near plane
+   * (LiesBeyondNear).
+   */
+  bool CullsView(const Camera& cam) const
+  {
+    return this->CullBackFaces ||
+      (this->ClosedOutward && cam.Proj == Projection::Perspective &&
+        LiesBeyondNear(this->Bound, cam));
+  }
+
+  /// Whether the surface is closed and outward-oriented (AnalyseSurface).
+  bool IsClosedOutward() const { return this->ClosedOutward; }
+
+  /**
+   * In the views that CullsView, Build skips each block of 64 samples that
+   * a cone of its normals and bounds on its points prove to face away from
+   * the eye, where every sample would weigh nothing: the same areas to the
+   * bit (TestAreaEstimator), less work. On by default; off only to check
+   * that.
+   */
+  void SetChunkCulling(bool on) { this->ChunkCulling = on; }
+
+  /**
+   * The blocks of 64 samples that Build computes in the view `cam` (the
+   * others face away), out of GetNumberOfSampleBlocks(): all of them where
+   * the view does not cull or chunk culling is off.
+   */
+  std::size_t CountLiveBlocks(const Camera& cam) const;
+  std::size_t GetNumberOfSampleBlocks() const { return (this->SampleTriangle.size() + 63) / 64; }
+
   /// Number of sample points (>= number of non-degenerate triangles).
   std::size_t GetNumberOfSamples() const { return this->SampleTriangle.size(); }
 
@@ -169,7 +207,8 @@ public:
     return sizeof(float) *
       (this->Planes.size() + this->InverseNorm.size() + this->X.size() + this->Y.size() +
         this->Z.size() + this->NX.size() + this->NY.size() + this->NZ.size() + this->SN.size()) +
-      sizeof(uint32_t) * (this->SampleTriangle.size() + this->TriangleCell.size());
+      sizeof(uint32_t) * (this->SampleTriangle.size() + this->TriangleCell.size()) +
+      sizeof(float) * this->Cones.size();
   }
 
 private:
@@ -203,6 +242,14 @@ private:
   std::size_t NumberOfSingles = 0; ///< the first samples, of one-sample triangles
   std::size_t NumberOfMultiples = 0; ///< triangles of several samples (after the singles)
   std::vector<uint32_t> TriangleCell;
+  void BuildCones();
+  /// One cone per 64 samples from sample 0 (BuildCones), ConeFields arrays
+  /// of NumberOfCones floats one after the other.
+  std::vector<float> Cones;
+  std::size_t NumberOfCones = 0;
+  BoundingSphere Bound;         ///< holds every point of the scene
+  bool ClosedOutward = false;
+  bool ChunkCulling = true;
   std::size_t NumberOfCells = 0;
   bool IdentityCells = true; ///< triangle t is cell t
   bool SolidAngle = true;

@@ -573,7 +573,7 @@ bool GLBackend::ValidateScene(const Scene& scene, std::string& error)
 /**
  * With `cullBackFaces` every view culls the faces that are clockwise in the
  * window. Otherwise, on a closed, consistently oriented surface
- * (AnalyseSurface: Outward or Inward) the views whose rays all start outside
+ * (ClosedOrientation: Outward or Inward) the views whose rays all start outside
  * it cull the faces turned away from the eye (ApplyCulling): there the first
  * hit of every ray faces the eye, so the id image is the two-sided one.
  * Open, inconsistent, flat and mixed surfaces are rendered two-sided.
@@ -584,7 +584,7 @@ void GLBackend::ChooseSceneCulling(const Scene& scene, bool cullBackFaces)
   this->ClosedSide = 0;
   if (!cullBackFaces && this->CullClosed && scene.GetNumberOfTriangles() > 0)
   {
-    const SurfaceOrientation o = AnalyseSurface(scene).Orientation;
+    const SurfaceOrientation o = ClosedOrientation(scene);
     this->ClosedSide =
       o == SurfaceOrientation::Outward ? 1 : (o == SurfaceOrientation::Inward ? -1 : 0);
   }
