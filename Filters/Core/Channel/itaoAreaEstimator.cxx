@@ -371,6 +371,8 @@ struct BuildBuffers
   std::vector<uint32_t> Cells;
 };
 
+} // namespace
+
 /// The camera, as the floats the sample loop works in.
 struct ViewConstants
 {
@@ -379,6 +381,9 @@ struct ViewConstants
   int R;
   uint32_t nt; ///< number of triangles
 };
+
+namespace
+{
 
 /**
  * The pixel (i, j) that the point at r from the eye falls in, and 1 / its
@@ -824,16 +829,20 @@ struct MarkArrays
   int shift, perRow;
   uint8_t* blocks;
   uint32_t* pixels; ///< not null: each sample's pixel, i | j << 16
+  /// Not null: per block of ConeBlock samples, 0 where Build will not look
+  /// (LiveBlocks), 1 elsewhere
+  const uint8_t* live;
 };
 
 /*
- * The block of each sample's pixel, a chunk at a time: the projection
+ * The block of each sample's pixel, a block of ConeBlock samples at a time
+ * (those that LiveBlocks leaves out are not projected): the projection
  * vectorises into an index array, the stores (which would not) follow.
  */
 template <int Mode, bool Keep>
 ITAO_ALWAYS_INLINE inline void MarkLoop(const ViewConstants& c, const MarkArrays& a)
 {
-  constexpr std::size_t Chunk = 1024;
+  constexpr std::size_t Chunk = ConeBlock;
   alignas(64) int32_t index[Chunk];
   const ViewConstants projection = c; // a local copy: the byte stores below may alias `c`
   const float E0 = c.E[0], E1 = c.E[1], E2 = c.E[2];
@@ -845,8 +854,13 @@ ITAO_ALWAYS_INLINE inline void MarkLoop(const ViewConstants& c, const MarkArrays
   // A local copy: through `a`, every byte stored below could change the
   // pointer, which would then be loaded again for each store.
   uint8_t* __restrict blocks = a.blocks;
+  const uint8_t* __restrict live = a.live;
   for (std::size_t s0 = 0; s0 < a.ns; s0 += Chunk)
   {
+    if (live && !live[s0 / Chunk])
+    {
+      continue;
+    }
     const std::size_t m = std::min(Chunk, a.ns - s0);
     for (std::size_t k = 0; k < m; ++k)
     {
@@ -1090,6 +1104,8 @@ void AnalyticAreaEstimator::MarkBlocks(const Camera& cam, int blockSize,
   a.perRow = perRow;
   a.blocks = blocks.data();
   a.pixels = nullptr;
+  std::vector<uint8_t> live;
+  a.live = this->LiveBlocksOf(cam, c, live) ? live.data() : nullptr;
   if (pixels)
   {
     // (every element is written below: resizing to the same size, as from
@@ -1161,14 +1177,9 @@ void AnalyticAreaEstimator::RunSampleLoop(const Camera& cam, std::size_t first, 
   a.sink = sink;
   // The cones start at sample 0 (Build's loop); the loops from bits skip
   // the chunks without a visible sample anyway.
-  a.live = nullptr;
-  if (cull && this->ChunkCulling && first == 0 && !bitsIn && this->NumberOfCones > 0)
-  {
-    thread_local std::vector<uint8_t> live;
-    live.resize(this->NumberOfCones);
-    LiveBlocks(this->Cones.data(), this->NumberOfCones, c.E, live.data());
-    a.live = live.data();
-  }  if (cam.Proj != Projection::Perspective)
+  thread_local std::vector<uint8_t> live;
+  a.live = first == 0 && !bitsIn && this->LiveBlocksOf(cam, c, live) ? live.data() : nullptr;
+  if (cam.Proj != Projection::Perspective)
   {
     Samples<Orthographic>(c, a, identity);
   }
@@ -1182,16 +1193,27 @@ void AnalyticAreaEstimator::RunSampleLoop(const Camera& cam, std::size_t first, 
   }
 }
 
+bool AnalyticAreaEstimator::LiveBlocksOf(
+  const Camera& cam, const ViewConstants& c, std::vector<uint8_t>& live) const
+{
+  if (!this->ChunkCulling || this->NumberOfCones == 0 || !this->CullsView(cam))
+  {
+    return false;
+  }
+  live.resize(this->NumberOfCones);
+  LiveBlocks(this->Cones.data(), this->NumberOfCones, c.E, live.data());
+  return true;
+}
+
 std::size_t AnalyticAreaEstimator::CountLiveBlocks(const Camera& cam) const
 {
-  if (!this->CullsView(cam) || !this->ChunkCulling || this->NumberOfCones == 0)
+  const ViewConstants c = MakeViewConstants(
+    cam, static_cast<uint32_t>(this->TriangleCell.size()), this->SolidAngle, true);
+  std::vector<uint8_t> live;
+  if (!this->LiveBlocksOf(cam, c, live))
   {
     return this->GetNumberOfSampleBlocks();
   }
-  const ViewConstants c = MakeViewConstants(
-    cam, static_cast<uint32_t>(this->TriangleCell.size()), this->SolidAngle, true);
-  std::vector<uint8_t> live(this->NumberOfCones);
-  LiveBlocks(this->Cones.data(), this->NumberOfCones, c.E, live.data());
   return static_cast<std::size_t>(std::count(live.begin(), live.end(), uint8_t(1)));
 }
 

@@ -52,6 +52,8 @@ namespace itao
 
 /// Build's sink of the singles' entries (internal to itaoAreaEstimator.cxx).
 struct SingleSink;
+/// The camera as the sample loops' floats (internal to itaoAreaEstimator.cxx).
+struct ViewConstants;
 
 
 /// How an id image becomes the visible areas a(o,v) of a view.
@@ -243,6 +245,9 @@ private:
   std::size_t NumberOfMultiples = 0; ///< triangles of several samples (after the singles)
   std::vector<uint32_t> TriangleCell;
   void BuildCones();
+  /// LiveBlocks for this view into `live`, or false (`live` untouched) where
+  /// the view does not cull or there are no cones.
+  bool LiveBlocksOf(const Camera& cam, const ViewConstants& c, std::vector<uint8_t>& live) const;
   /// One cone per 64 samples from sample 0 (BuildCones), ConeFields arrays
   /// of NumberOfCones floats one after the other.
   std::vector<float> Cones;
