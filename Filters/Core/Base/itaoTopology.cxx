@@ -182,6 +182,47 @@ SurfaceOrientation Orient(
   return outward ? SurfaceOrientation::Outward : SurfaceOrientation::Inward;
 }
 
+/// The triangles of `scene` with three distinct point indices, as in
+/// WeldedTriangles but without welding.
+std::vector<uint32_t> IndexedTriangles(const Scene& scene, std::vector<uint32_t>& original)
+{
+  std::vector<uint32_t> kept;
+  kept.reserve(scene.Triangles.size());
+  for (std::size_t t = 0; t < scene.GetNumberOfTriangles(); ++t)
+  {
+    const uint32_t* tri = &scene.Triangles[3 * t];
+    if (tri[0] != tri[1] && tri[1] != tri[2] && tri[2] != tri[0])
+    {
+      kept.insert(kept.end(), tri, tri + 3);
+      original.push_back(static_cast<uint32_t>(t));
+    }
+  }
+  return kept;
+}
+
+/// AnalyseSurface over `triangles` (point triples, those of `original`'s triangles).
+SurfaceTopology AnalyseTriangles(const Scene& scene, const std::vector<uint32_t>& triangles,
+  const std::vector<uint32_t>& original)
+{
+  SurfaceTopology topo;
+  topo.Triangles = original.size();
+  DisjointSets sets(original.size());
+  std::vector<uint32_t> first;
+  const std::vector<EdgeUse> edges = SortedEdges(triangles, scene.GetNumberOfPoints(), first);
+  CountEdges(edges, first, topo, sets);
+  topo.Components = CountComponents(sets, original.size());
+  if (!topo.IsClosed())
+  {
+    topo.Orientation = SurfaceOrientation::Open;
+    return topo;
+  }
+  std::vector<double> volume, area;
+  ComponentMeasures(scene, original, sets, volume, area);
+  const SurfaceOrientation orientation = Orient(volume, area, sets);
+  topo.Orientation = topo.IsConsistentlyOriented() ? orientation : SurfaceOrientation::Inconsistent;
+  return topo;
+}
+
 /// A 64-bit mix of x (the finaliser of MurmurHash3).
 uint64_t Mix(uint64_t x)
 {
@@ -237,30 +278,25 @@ SurfaceOrientation ClosedOrientation(const Scene& scene)
   {
     return SurfaceOrientation::Open;
   }
-  return AnalyseSurface(scene).Orientation;
+  // Where the point indices already close the surface, welding (which can
+  // only join more sheets at a point) is not needed.
+  std::vector<uint32_t> original;
+  const std::vector<uint32_t> indexed = IndexedTriangles(scene, original);
+  const SurfaceTopology indexedTopology = AnalyseTriangles(scene, indexed, original);
+  if (indexedTopology.IsConsistentlyOriented())
+  {
+    return indexedTopology.Orientation;
+  }
+  const SurfaceTopology weldedTopology = AnalyseSurface(scene);
+  return weldedTopology.IsConsistentlyOriented() ? weldedTopology.Orientation
+                                                 : SurfaceOrientation::Open;
 }
 
 SurfaceTopology AnalyseSurface(const Scene& scene)
 {
-  SurfaceTopology topo;
   std::vector<uint32_t> original;
   const std::vector<uint32_t> welded = WeldedTriangles(scene, original);
-  topo.Triangles = original.size();
-  DisjointSets sets(original.size());
-  std::vector<uint32_t> first;
-  const std::vector<EdgeUse> edges = SortedEdges(welded, scene.GetNumberOfPoints(), first);
-  CountEdges(edges, first, topo, sets);
-  topo.Components = CountComponents(sets, original.size());
-  if (!topo.IsClosed())
-  {
-    topo.Orientation = SurfaceOrientation::Open;
-    return topo;
-  }
-  std::vector<double> volume, area;
-  ComponentMeasures(scene, original, sets, volume, area);
-  const SurfaceOrientation orientation = Orient(volume, area, sets);
-  topo.Orientation = topo.IsConsistentlyOriented() ? orientation : SurfaceOrientation::Inconsistent;
-  return topo;
+  return AnalyseTriangles(scene, welded, original);
 }
 
 BoundingSphere BoundScene(const Scene& scene)

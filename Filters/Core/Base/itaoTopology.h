@@ -81,14 +81,20 @@ struct SurfaceTopology
 SurfaceTopology AnalyseSurface(const Scene& scene);
 
 /**
- * AnalyseSurface's orientation where it may be Outward or Inward, and Open
- * without the analysis where a linear-time test of the directed edges
- * proves the surface not closed and consistently oriented: on such a surface
- * every directed edge between two welded points comes with its reverse, so
- * a sum of hashes of the edges (by their end points' coordinates) equals the
- * sum over the reversed edges. What the culling of closed surfaces needs:
- * on an open 2M-triangle mesh the test takes a few hundredths of a second,
- * the analysis several tenths.
+ * The orientation of a closed, consistently oriented surface (Outward,
+ * Inward, Flat or Mixed as AnalyseSurface defines them), or Open where the
+ * surface is not one; what the culling of closed surfaces needs, faster:
+ *  - a linear-time test of the directed edges rules most others out: on a
+ *    closed, consistently oriented surface every directed edge between two
+ *    welded points comes with its reverse, so a sum of hashes of the edges
+ *    (by their end points' coordinates) equals the sum over the reversed
+ *    edges (on an open 2M-triangle mesh 0.02 s, where AnalyseSurface takes
+ *    0.3 s);
+ *  - where the point indices themselves close the surface consistently,
+ *    its orientation from them, without welding (the argument of the
+ *    culling holds for any closed, consistently oriented set of triangles;
+ *    welding can only join more sheets at a point);
+ *  - otherwise AnalyseSurface's orientation (Inconsistent and Open as Open).
  */
 SurfaceOrientation ClosedOrientation(const Scene& scene);
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <future>
 
 #if ITAO_HAVE_AVX2_DISPATCH
 #include <immintrin.h>
@@ -195,6 +196,10 @@ void AnalyticAreaEstimator::Initialize(const Scene& scene,
   const std::vector<uint32_t>& triangleCell, std::size_t numberOfCells, const Camera& reference,
   bool solidAngle, bool cullBackFaces)
 {
+  // Whether the surface is closed, on a thread of its own while the samples
+  // are placed (the analysis takes about as long on a closed mesh).
+  std::future<SurfaceOrientation> closed =
+    std::async(std::launch::async, [&scene] { return ClosedOrientation(scene); });
   this->TriangleCell = triangleCell;
   this->IdentityCells = true;
   for (std::size_t t = 0; t < triangleCell.size() && this->IdentityCells; ++t)
@@ -244,8 +249,7 @@ void AnalyticAreaEstimator::Initialize(const Scene& scene,
     }
   }
   this->Bound = BoundScene(scene);
-  this->ClosedOutward =
-    nt > 0 && ClosedOrientation(scene) == SurfaceOrientation::Outward;
+  this->ClosedOutward = closed.get() == SurfaceOrientation::Outward;
   this->BuildCones();
 }
 
