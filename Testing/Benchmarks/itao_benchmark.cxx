@@ -240,10 +240,18 @@ int Stages(const itao::Scene& scene, itao::VisibilityBackend& be, const std::vec
       best[k] = std::min(best[k], sum[k]);
     }
   }
+  // The share of the blocks of 64 samples that Build computes (the others
+  // face away from the eye in views of a closed mesh).
+  double liveBlocks = 0.0;
+  for (int v = 0; v < views; ++v)
+  {
+    liveBlocks += static_cast<double>(estimator.CountLiveBlocks(camera(v)));
+  }
+  liveBlocks /= static_cast<double>(views) * std::max<std::size_t>(1, estimator.GetNumberOfSampleBlocks());
   double all = 0.0;
-  std::printf("%s cells=%zu views=%d res=%d samples=%zu entries=%zu",
+  std::printf("%s cells=%zu views=%d res=%d samples=%zu entries=%zu live_blocks=%.3f",
     live ? "stages-live" : "stages", nt, views, resolution,
-    estimator.GetNumberOfSamples(), areas.size());
+    estimator.GetNumberOfSamples(), areas.size(), liveBlocks);
   for (int k = 0; k < Stages; ++k)
   {
     std::printf(" %s=%.4f", names[k], best[k]);
