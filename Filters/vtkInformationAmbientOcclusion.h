@@ -247,7 +247,12 @@ public:
   ///@}
 
   ///@{
-  /** Back faces are invisible when on (default off: both sides count). */
+  /**
+   * Back faces are invisible when on (default off: both sides count where
+   * they can be seen). Closed meshes with consistently outward normals have
+   * their back faces culled either way: there a back face is never the first
+   * hit (in perspective views; Documentation/UserGuide.md).
+   */
   vtkSetMacro(CullBackFaces, bool);
   vtkGetMacro(CullBackFaces, bool);
   vtkBooleanMacro(CullBackFaces, bool);

@@ -216,9 +216,11 @@ are hit in a random subset of the views, which biases their PMI upwards.
                          default_values="0">
         <BooleanDomain name="bool" />
         <Documentation>
-When on, back faces are invisible. Default off: both sides of a polygon count.
-Turn it on for closed meshes with consistently outward normals, so that the
-inside of thin walls does not count.
+When on, back faces are invisible on any mesh. Default off: both sides of a
+polygon count where they can be seen. On a closed mesh with consistently
+outward normals the filter culls back faces by itself (a back face of a closed
+surface is never the first hit); turn this on for an open mesh whose normals
+face the viewer, so that the inside of thin walls does not count.
         </Documentation>
       </IntVectorProperty>
 

@@ -36,7 +36,7 @@ def hot_teapot(tmp):
         x, y, _ = mesh.GetPoint(i)
         t.InsertNextValue(95 - 22 * y + 3 * x)
     mesh.GetPointData().AddArray(t)
-    path = os.path.join(tmp, "teapot-temperature.vtp")
+    path = os.path.join(tmp, "teapot-temperature-input.vtp")  # not the output's name: itao refuses to overwrite its input
     w = vtkXMLPolyDataWriter()
     w.SetFileName(path)
     w.SetInputData(mesh)
