@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstring>
 #include <future>
+#include <system_error>
 
 #if ITAO_HAVE_AVX2_DISPATCH
 #include <immintrin.h>
@@ -197,9 +198,18 @@ void AnalyticAreaEstimator::Initialize(const Scene& scene,
   bool solidAngle, bool cullBackFaces)
 {
   // Whether the surface is closed, on a thread of its own while the samples
-  // are placed (the analysis takes about as long on a closed mesh).
-  std::future<SurfaceOrientation> closed =
-    std::async(std::launch::async, [&scene] { return ClosedOrientation(scene); });
+  // are placed (the analysis takes about as long on a closed mesh), or here
+  // afterwards where no thread can be started.
+  auto analyse = [&scene] { return ClosedOrientation(scene); };
+  std::future<SurfaceOrientation> closed;
+  try
+  {
+    closed = std::async(std::launch::async, analyse);
+  }
+  catch (const std::system_error&)
+  {
+    closed = std::async(std::launch::deferred, analyse);
+  }
   this->TriangleCell = triangleCell;
   this->IdentityCells = true;
   for (std::size_t t = 0; t < triangleCell.size() && this->IdentityCells; ++t)
