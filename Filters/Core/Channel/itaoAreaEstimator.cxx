@@ -41,7 +41,7 @@ constexpr double MarkingSamplesPerPixel = 8.0;
 constexpr std::size_t SampleChunk = 256;
 
 /// Samples per cone (BuildCones), a quarter of a chunk.
-constexpr std::size_t ConeBlock = 64;
+constexpr std::size_t ConeBlock = AnalyticAreaEstimator::SampleBlock;
 static_assert(SampleChunk % ConeBlock == 0 && SampleChunk / ConeBlock <= 32,
   "whole blocks per chunk, one bit each");
 
@@ -1119,7 +1119,7 @@ void AnalyticAreaEstimator::MarkBlocks(const Camera& cam, int blockSize,
   a.blocks = blocks.data();
   a.pixels = nullptr;
   std::vector<uint8_t> live;
-  a.live = this->LiveBlocksOf(cam, c, live) ? live.data() : nullptr;
+  a.live = this->LiveBlocksOf(c, live) ? live.data() : nullptr;
   if (pixels)
   {
     // (every element is written below: resizing to the same size, as from
@@ -1192,7 +1192,7 @@ void AnalyticAreaEstimator::RunSampleLoop(const Camera& cam, std::size_t first, 
   // The cones start at sample 0 (Build's loop); the loops from bits skip
   // the chunks without a visible sample anyway.
   thread_local std::vector<uint8_t> live;
-  a.live = first == 0 && !bitsIn && this->LiveBlocksOf(cam, c, live) ? live.data() : nullptr;
+  a.live = first == 0 && !bitsIn && this->LiveBlocksOf(c, live) ? live.data() : nullptr;
   if (cam.Proj != Projection::Perspective)
   {
     Samples<Orthographic>(c, a, identity);
@@ -1207,10 +1207,9 @@ void AnalyticAreaEstimator::RunSampleLoop(const Camera& cam, std::size_t first, 
   }
 }
 
-bool AnalyticAreaEstimator::LiveBlocksOf(
-  const Camera& cam, const ViewConstants& c, std::vector<uint8_t>& live) const
+bool AnalyticAreaEstimator::LiveBlocksOf(const ViewConstants& c, std::vector<uint8_t>& live) const
 {
-  if (!this->ChunkCulling || this->NumberOfCones == 0 || !this->CullsView(cam))
+  if (!this->ChunkCulling || this->NumberOfCones == 0 || !(c.cull > 0.0f))
   {
     return false;
   }
@@ -1222,9 +1221,9 @@ bool AnalyticAreaEstimator::LiveBlocksOf(
 std::size_t AnalyticAreaEstimator::CountLiveBlocks(const Camera& cam) const
 {
   const ViewConstants c = MakeViewConstants(
-    cam, static_cast<uint32_t>(this->TriangleCell.size()), this->SolidAngle, true);
+    cam, static_cast<uint32_t>(this->TriangleCell.size()), this->SolidAngle, this->CullsView(cam));
   std::vector<uint8_t> live;
-  if (!this->LiveBlocksOf(cam, c, live))
+  if (!this->LiveBlocksOf(c, live))
   {
     return this->GetNumberOfSampleBlocks();
   }

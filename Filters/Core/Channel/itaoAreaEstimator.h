@@ -55,7 +55,6 @@ struct SingleSink;
 /// The camera as the sample loops' floats (internal to itaoAreaEstimator.cxx).
 struct ViewConstants;
 
-
 /// How an id image becomes the visible areas a(o,v) of a view.
 enum class AreaEstimator
 {
@@ -180,11 +179,14 @@ public:
         LiesBeyondNear(this->Bound, cam));
   }
 
-  /// Whether the surface is closed and outward-oriented (AnalyseSurface).
+  /// Whether the surface is closed and outward-oriented (ClosedOrientation).
   bool IsClosedOutward() const { return this->ClosedOutward; }
 
+  /// Samples per block that Build skips or computes together (from sample 0).
+  static constexpr std::size_t SampleBlock = 64;
+
   /**
-   * In the views that CullsView, Build skips each block of 64 samples that
+   * In the views that CullsView, Build skips each block of SampleBlock samples that
    * a cone of its normals and bounds on its points prove to face away from
    * the eye, where every sample would weigh nothing: the same areas to the
    * bit (TestAreaEstimator), less work. On by default; off only to check
@@ -193,12 +195,15 @@ public:
   void SetChunkCulling(bool on) { this->ChunkCulling = on; }
 
   /**
-   * The blocks of 64 samples that Build computes in the view `cam` (the
-   * others face away), out of GetNumberOfSampleBlocks(): all of them where
-   * the view does not cull or chunk culling is off.
+   * The blocks of SampleBlock samples that Build computes in the view `cam`
+   * (the others face away), out of GetNumberOfSampleBlocks(): all of them
+   * where the view does not cull or chunk culling is off.
    */
   std::size_t CountLiveBlocks(const Camera& cam) const;
-  std::size_t GetNumberOfSampleBlocks() const { return (this->SampleTriangle.size() + 63) / 64; }
+  std::size_t GetNumberOfSampleBlocks() const
+  {
+    return (this->SampleTriangle.size() + SampleBlock - 1) / SampleBlock;
+  }
 
   /// Number of sample points (>= number of non-degenerate triangles).
   std::size_t GetNumberOfSamples() const { return this->SampleTriangle.size(); }
@@ -245,10 +250,10 @@ private:
   std::size_t NumberOfMultiples = 0; ///< triangles of several samples (after the singles)
   std::vector<uint32_t> TriangleCell;
   void BuildCones();
-  /// LiveBlocks for this view into `live`, or false (`live` untouched) where
-  /// the view does not cull or there are no cones.
-  bool LiveBlocksOf(const Camera& cam, const ViewConstants& c, std::vector<uint8_t>& live) const;
-  /// One cone per 64 samples from sample 0 (BuildCones), ConeFields arrays
+  /// LiveBlocks for the view of `c` into `live`, or false (`live` untouched)
+  /// where the view does not cull or there are no cones.
+  bool LiveBlocksOf(const ViewConstants& c, std::vector<uint8_t>& live) const;
+  /// One cone per SampleBlock samples from sample 0 (BuildCones), ConeFields arrays
   /// of NumberOfCones floats one after the other.
   std::vector<float> Cones;
   std::size_t NumberOfCones = 0;
