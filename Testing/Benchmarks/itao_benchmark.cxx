@@ -241,11 +241,12 @@ int Stages(const itao::Scene& scene, itao::VisibilityBackend& be, const std::vec
     }
   }
   // The share of the blocks of 64 samples that Build computes (the others
-  // face away from the eye in views of a closed mesh).
+  // face away from the eye in views of a closed mesh, or lie behind nearer
+  // surfaces of the view's image).
   double liveBlocks = 0.0;
   for (int v = 0; v < views; ++v)
   {
-    liveBlocks += static_cast<double>(estimator.CountLiveBlocks(camera(v)));
+    liveBlocks += static_cast<double>(estimator.CountLiveBlocks(camera(v), imageOf(v), depthOf(v)));
   }
   liveBlocks /= static_cast<double>(views) * std::max<std::size_t>(1, estimator.GetNumberOfSampleBlocks());
   double all = 0.0;

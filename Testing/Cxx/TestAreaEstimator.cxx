@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -1025,4 +1026,196 @@ TEST(AnalyticAreaEstimator, ClosedSurfacesCullBackFacesExactly)
   EXPECT_FALSE(holed.IsClosedOutward());
   EXPECT_FALSE(holed.CullsView(cam));
   EXPECT_EQ(holed.CountLiveBlocks(cam), holed.GetNumberOfSampleBlocks());
+}
+
+namespace
+{
+/// `scene` without the triangles whose centroid lies above z = `cut`: a hole.
+Scene Holed(const Scene& scene, double cut)
+{
+  Scene s;
+  s.Points = scene.Points;
+  for (std::size_t t = 0; t < scene.GetNumberOfTriangles(); ++t)
+  {
+    double z = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      z += scene.Points[3 * scene.Triangles[3 * t + k] + 2] / 3.0;
+    }
+    if (z <= cut)
+    {
+      s.Triangles.insert(s.Triangles.end(), &scene.Triangles[3 * t], &scene.Triangles[3 * t + 3]);
+    }
+  }
+  return s;
+}
+
+/// The triangles of `scene` in cells of a grid of side `side`, cell after
+/// cell: consecutive triangles lie together, as the engine orders them.
+Scene Gridded(const Scene& scene, double side)
+{
+  const std::size_t nt = scene.GetNumberOfTriangles();
+  std::vector<std::pair<long, uint32_t>> keys(nt);
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    long key = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      double c = 0.0;
+      for (int v = 0; v < 3; ++v)
+      {
+        c += scene.Points[3 * scene.Triangles[3 * t + v] + k] / 3.0;
+      }
+      key = 1000 * key + static_cast<long>(std::floor(c / side)) + 500;
+    }
+    keys[t] = { key, static_cast<uint32_t>(t) };
+  }
+  std::sort(keys.begin(), keys.end());
+  Scene s;
+  s.Points = scene.Points;
+  for (const auto& k : keys)
+  {
+    s.Triangles.insert(
+      s.Triangles.end(), &scene.Triangles[3 * k.second], &scene.Triangles[3 * k.second + 3]);
+  }
+  return s;
+}
+} // namespace
+
+// On an open surface (a sphere with a hole, a smaller sphere inside, seen
+// through the hole in some views) no view culls back faces, but Build skips
+// the blocks of samples that the view's image and depths prove hidden:
+// behind nearer surfaces, or facing away behind front faces. That changes no
+// area, bit or total against computing every sample, with the backend's
+// depths and with the depths of the planes (the GL backends'), and skips
+// more than a fifth of the blocks.
+TEST(AnalyticAreaEstimator, HiddenBlocksAreSkippedExactly)
+{
+  const Scene scene = Gridded(Joined(Holed(Sphere(6, 0.8), 0.55), Sphere(4, 0.35)), 0.05);
+  const std::size_t nt = scene.GetNumberOfTriangles();
+  const auto cells = Identity(nt);
+  auto backend = Embree(scene, false);
+  ASSERT_TRUE(backend);
+  std::vector<double> dirs;
+  std::vector<uint32_t> unused;
+  itao::MakeIcosphere(1, dirs, unused);
+  std::size_t backFacing = 0, inner = 0, liveBlocks = 0, allBlocks = 0;
+  for (std::size_t v = 0; v < dirs.size() / 3; v += 3)
+  {
+    const int resolution = v % 2 ? 64 : 384;
+    const Camera cam = itao::MakeCamera(&dirs[3 * v], 3.0, Projection::Perspective, resolution);
+    const std::size_t n = static_cast<std::size_t>(resolution) * resolution;
+    std::vector<uint32_t> image(n);
+    std::vector<float> depth(n);
+    std::string error;
+    ASSERT_TRUE(backend->RenderWithDepth(cam, image.data(), depth.data(), error)) << error;
+    AnalyticAreaEstimator skipping, computing;
+    skipping.Initialize(scene, cells, nt, cam, true, false);
+    computing.Initialize(scene, cells, nt, cam, true, false);
+    computing.SetChunkCulling(false);
+    ASSERT_FALSE(skipping.IsClosedOutward());
+    ASSERT_FALSE(skipping.CullsView(cam));
+    const std::size_t blocks = skipping.GetNumberOfSampleBlocks();
+    EXPECT_EQ(skipping.CountLiveBlocks(cam), blocks) << "no image, nothing hidden";
+    EXPECT_EQ(computing.CountLiveBlocks(cam, image.data(), depth.data()), blocks);
+    for (const float* depths : { static_cast<const float*>(depth.data()), (const float*)nullptr })
+    {
+      const std::size_t live = skipping.CountLiveBlocks(cam, image.data(), depths);
+      EXPECT_GT(live, blocks / 3) << v;
+      EXPECT_LE(live, blocks) << v;
+      liveBlocks += live;
+      allBlocks += blocks;
+      const std::size_t words = skipping.GetNumberOfVisibilityWords();
+      std::vector<uint64_t> bits(words, ~0ull), allBits(words, 0ull);
+      std::vector<double> scratch(nt, 0.0);
+      ViewHistogram skipped, computed;
+      skipping.Build(cam, image.data(), depths, scratch, skipped, bits.data());
+      computing.Build(cam, image.data(), depths, scratch, computed, allBits.data());
+      ASSERT_FALSE(skipped.Cells.empty());
+      EXPECT_EQ(skipped.Cells, computed.Cells) << v;
+      EXPECT_EQ(skipped.Areas, computed.Areas) << v;
+      EXPECT_EQ(skipped.Total, computed.Total) << v;
+      EXPECT_EQ(bits, allBits) << v;
+      for (uint32_t t : skipped.Cells)
+      {
+        double normal[3], facing = 0.0;
+        scene.TriangleCross(t, normal);
+        for (int k = 0; k < 3; ++k)
+        {
+          facing += normal[k] * (scene.Points[3 * scene.Triangles[3 * t] + k] - cam.Eye[k]);
+        }
+        backFacing += facing > 0.0;
+        inner += scene.Points[3 * scene.Triangles[3 * t]] * scene.Points[3 * scene.Triangles[3 * t]] +
+            scene.Points[3 * scene.Triangles[3 * t] + 1] * scene.Points[3 * scene.Triangles[3 * t] + 1] +
+            scene.Points[3 * scene.Triangles[3 * t] + 2] * scene.Points[3 * scene.Triangles[3 * t] + 2] <
+          0.25;
+      }
+    }
+  }
+  EXPECT_LT(liveBlocks, 4 * allBlocks / 5) << "a fifth of the blocks or more are hidden";
+  EXPECT_GT(backFacing, 100u) << "the inside is seen through the hole";
+  EXPECT_GT(inner, 100u) << "and so is the inner sphere";
+}
+
+// A speck smaller than a pixel beside the edge of a nearer wall, in the same
+// tile of pixels as the wall, falls on the background: visible (a front face
+// on the background is the rim), though it lies behind every surface that
+// its tile shows.
+TEST(AnalyticAreaEstimator, BlocksOnTheBackgroundAreNotHidden)
+{
+  Scene wall;
+  const int n = 40;
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      const double x0 = -1.0 + 1.1 * i / n, x1 = -1.0 + 1.1 * (i + 1) / n;
+      const double y0 = -1.0 + 2.0 * j / n, y1 = -1.0 + 2.0 * (j + 1) / n;
+      const double a[3] = { x0, y0, 0.0 }, b[3] = { x1, y0, 0.0 }, c[3] = { x1, y1, 0.0 },
+                   d[3] = { x0, y1, 0.0 };
+      AddQuad(wall, a, b, c, d);
+    }
+  }
+  Scene speck; // a flat square of 8 x 8 quads, 0.001 wide, facing the eye
+  for (int i = 0; i < 8; ++i)
+  {
+    for (int j = 0; j < 8; ++j)
+    {
+      const double x0 = 0.2 + 0.000125 * i, x1 = x0 + 0.000125, y0 = 0.000125 * j,
+                   y1 = y0 + 0.000125;
+      const double a[3] = { x0, y0, -0.5 }, b[3] = { x1, y0, -0.5 }, c[3] = { x1, y1, -0.5 },
+                   d[3] = { x0, y1, -0.5 };
+      AddQuad(speck, a, b, c, d);
+    }
+  }
+  const Scene scene = Gridded(Joined(wall, speck), 0.05);
+  const std::size_t nt = scene.GetNumberOfTriangles();
+  auto backend = Embree(scene, false);
+  ASSERT_TRUE(backend);
+  const double up[3] = { 0.0, 0.0, 1.0 };
+  const Camera cam = itao::MakeCamera(up, 3.0, Projection::Perspective, 64);
+  std::vector<uint32_t> image(64 * 64);
+  std::vector<float> depth(image.size());
+  std::string error;
+  ASSERT_TRUE(backend->RenderWithDepth(cam, image.data(), depth.data(), error)) << error;
+  const std::size_t onWall = 2 * n * n;
+  ASSERT_TRUE(std::all_of(image.begin(), image.end(), [&](uint32_t q) { return q <= onWall; }))
+    << "the speck covers no pixel's centre";
+  ASSERT_TRUE(std::any_of(image.begin(), image.end(), [&](uint32_t q) { return q > 0; }));
+  AnalyticAreaEstimator skipping, computing;
+  skipping.Initialize(scene, Identity(nt), nt, cam, true, false);
+  computing.Initialize(scene, Identity(nt), nt, cam, true, false);
+  computing.SetChunkCulling(false);
+  std::vector<double> scratch(nt, 0.0);
+  ViewHistogram skipped, computed;
+  skipping.Build(cam, image.data(), depth.data(), scratch, skipped);
+  computing.Build(cam, image.data(), depth.data(), scratch, computed);
+  EXPECT_EQ(skipped.Cells, computed.Cells);
+  EXPECT_EQ(skipped.Areas, computed.Areas);
+  std::size_t speckSeen = 0;
+  for (uint32_t t : computed.Cells)
+  {
+    speckSeen += scene.Points[3 * scene.Triangles[3 * t] + 2] < -0.25f;
+  }
+  EXPECT_EQ(speckSeen, 128u) << "the speck faces the eye, beside the wall";
 }

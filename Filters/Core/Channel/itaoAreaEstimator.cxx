@@ -264,7 +264,7 @@ void AnalyticAreaEstimator::Initialize(const Scene& scene,
 }
 
 /**
- * One cone per ConeBlock samples, where a view may cull: the sphere about
+ * One cone per ConeBlock samples (for LiveBlocks and HideBlocks): the sphere about
  * the middle of the points' bounding box, the normals' cone about their
  * mean direction (no cone, cosine 0, when it is not narrower than a half
  * space), and the least offset of the points along its axis; as floats
@@ -273,12 +273,6 @@ void AnalyticAreaEstimator::Initialize(const Scene& scene,
  */
 void AnalyticAreaEstimator::BuildCones()
 {
-  this->Cones.clear();
-  this->NumberOfCones = 0;
-  if (!this->ClosedOutward && !this->CullBackFaces)
-  {
-    return;
-  }
   const std::size_t ns = this->SampleTriangle.size(), nc = (ns + ConeBlock - 1) / ConeBlock;
   this->NumberOfCones = nc;
   this->Cones.assign(ConeFields * nc, 0.0f);
@@ -394,6 +388,7 @@ struct ViewConstants
   float halfExtent, invHalfExtent, toPixel, toCentre, maxPixel, pixelSide, perPixelArea, cull;
   int R;
   uint32_t nt; ///< number of triangles
+  bool perspective;
 };
 
 namespace
@@ -490,6 +485,208 @@ void LiveBlocks(const float* __restrict cones, std::size_t nc, const float E[3],
     const float ahead = offset[q] - (ax[q] * E0 + ay[q] * E1 + az[q] * E2);
     const bool slab = (ahead > 0.0f) & (cosA[q] * ahead - sinA[q] * (L + radius[q]) > margin);
     live[q] = !((cosA[q] > 0.0f) & (sphere | slab));
+  }
+}
+
+/**
+ * A view's image and depths in tiles of Side x Side pixels, for HideBlocks:
+ * per tile the farthest depth of the pixels that show a front face (depth >
+ * 0; 0 where none does), the farthest |depth| of the others (a back face; 0
+ * where none), and the farthest |depth| of all its pixels, infinite where
+ * one shows nothing. A depth that is not finite makes all three infinite.
+ */
+struct ViewTiles
+{
+  static constexpr int Side = 8;
+  int PerRow = 0;
+  std::vector<float> Front, Back, All;
+
+  void Fill(const uint32_t* image, const float* depths, int R, uint32_t nt)
+  {
+    this->PerRow = (R + Side - 1) / Side;
+    const std::size_t n = static_cast<std::size_t>(this->PerRow) * this->PerRow;
+    this->Front.assign(n, 0.0f);
+    this->Back.assign(n, 0.0f);
+    this->All.assign(n, 0.0f);
+    for (int j = 0; j < R; ++j)
+    {
+      const std::size_t row = static_cast<std::size_t>(j / Side) * this->PerRow;
+      const uint32_t* ids = image + static_cast<std::size_t>(j) * R;
+      const float* ds = depths + static_cast<std::size_t>(j) * R;
+      for (int i0 = 0; i0 < R; i0 += Side)
+      {
+        float front = 0.0f, back = 0.0f;
+        bool empty = false;
+        for (int i = i0; i < std::min(R, i0 + Side); ++i)
+        {
+          const bool hit = ids[i] - 1u < nt; // background (0) wraps
+          const float d = hit ? ds[i] : 0.0f;
+          empty |= !hit;
+          const float far = std::isfinite(d) ? std::fabs(d) : HUGE_VALF;
+          front = std::max(front, d > 0.0f || !std::isfinite(d) ? far : 0.0f);
+          back = std::max(back, d <= 0.0f || !std::isfinite(d) ? far : 0.0f);
+        }
+        const std::size_t k = row + i0 / Side;
+        this->Front[k] = std::max(this->Front[k], front);
+        this->Back[k] = std::max(this->Back[k], back);
+        this->All[k] = std::max(this->All[k], empty ? HUGE_VALF : std::max(front, back));
+      }
+    }
+  }
+};
+
+/// Blocks per chunk of HideBlocks, and what BoundBlocks finds for each.
+constexpr std::size_t BoundChunk = 256;
+struct BlockBounds
+{
+  /// The least depth at which a sample's plane can cross its pixel's
+  /// centre ray; 0 where no bound is proven
+  alignas(64) float Nearest[BoundChunk];
+  alignas(64) float Slack[BoundChunk];  ///< the largest sheet tolerance of a sample
+  alignas(64) float Away[BoundChunk];   ///< 1 where every sample faces away, else 0
+  alignas(64) int32_t I0[BoundChunk], I1[BoundChunk], J0[BoundChunk], J1[BoundChunk]; ///< pixels
+};
+
+/// The pixel index of the image-plane coordinate u (in [-1, 1] inside),
+/// moved by `margin` pixels, clamped to the image.
+ITAO_ALWAYS_INLINE inline int32_t ClampedPixel(float u, float margin, float toPixel, float last)
+{
+  return static_cast<int32_t>(std::min(last, std::max(0.0f, (u + 1.0f) * toPixel + margin)));
+}
+
+/**
+ * The bounds of HideBlocks for the cones [q0, q0 + m), branch-free so that
+ * it vectorises. A sample's plane crosses its pixel's centre ray at the
+ * depth t, its point lies at the depth z: t / z - 1 = N . (dp - dc) / N .
+ * dc, where dp and dc are the directions F + u X + v Y to the point and to
+ * the centre, at most half a pixel's diagonal (0.7072 pixelSide) apart.
+ * With cmin a bound on |cos| between the block's normals and the centres'
+ * rays (the cone's half angle, the sphere's and half a pixel's angular radii
+ * about the angle between the axis and the direction to the sphere), t >= zl
+ * (1 - 0.7072 pixelSide / cmin), zl the sphere's nearest depth (Nearest).
+ * The sheet tolerance is at most SheetTolerance / MinimumCosine pixelSide
+ * zh (Slack). The pixels: u = x / z over the sphere's box in (x, z), and v,
+ * clamped as the sample loop clamps. Away: LiveBlocks' bounds.
+ */
+ITAO_ALWAYS_INLINE inline void BoundBlocks(const ViewConstants& c, const float* __restrict cones,
+  std::size_t nc, std::size_t q0, std::size_t m, BlockBounds& b)
+{
+  const float E0 = c.E[0], E1 = c.E[1], E2 = c.E[2], F0 = c.F[0], F1 = c.F[1], F2 = c.F[2];
+  const float X0 = c.X[0], X1 = c.X[1], X2 = c.X[2], Y0 = c.Y[0], Y1 = c.Y[1], Y2 = c.Y[2];
+  const float lastPixel = static_cast<float>(c.R - 1);
+  const float toPixel = c.toPixel, invHalfExtent = c.invHalfExtent;
+  const float offset = 0.7072f * c.pixelSide; // |dp - dc|, and the sine of its angle
+  const float sinG = std::min(1.0f, offset), cosG = std::sqrt(1.0f - sinG * sinG);
+  const float tolerance = SheetTolerance / MinimumCosine * c.pixelSide;
+  const float* __restrict cx = cones + ConeCX * nc + q0;
+  const float* __restrict cy = cones + ConeCY * nc + q0;
+  const float* __restrict cz = cones + ConeCZ * nc + q0;
+  const float* __restrict radius = cones + ConeRadius * nc + q0;
+  const float* __restrict ax = cones + ConeAX * nc + q0;
+  const float* __restrict ay = cones + ConeAY * nc + q0;
+  const float* __restrict az = cones + ConeAZ * nc + q0;
+  const float* __restrict cosAs = cones + ConeCos * nc + q0;
+  const float* __restrict sinAs = cones + ConeSin * nc + q0;
+  const float* __restrict offsets = cones + ConeOffset * nc + q0;
+  for (std::size_t k = 0; k < m; ++k)
+  {
+    const float cosA = cosAs[k], sinA = sinAs[k], rho = radius[k];
+    const float w0 = cx[k] - E0, w1 = cy[k] - E1, w2 = cz[k] - E2;
+    const float L2 = w0 * w0 + w1 * w1 + w2 * w2;
+    const float zc = w0 * F0 + w1 * F1 + w2 * F2;
+    const float zl = zc - rho, zh = zc + rho;
+    const float L = std::sqrt(L2), invL = 1.0f / L;
+    const float D = ax[k] * w0 + ay[k] * w1 + az[k] * w2;
+    const float p0 = ay[k] * w2 - az[k] * w1, p1 = az[k] * w0 - ax[k] * w2,
+                p2 = ax[k] * w1 - ay[k] * w0;
+    const float P = std::sqrt(p0 * p0 + p1 * p1 + p2 * p2);
+    const float cosB = D * invL, sinB = P * invL;
+    const float sinS = std::min(1.0f, rho * invL), cosS = std::sqrt(1.0f - sinS * sinS);
+    const float cosAS = cosA * cosS - sinA * sinS, sinAS = sinA * cosS + cosA * sinS;
+    const float cosD = cosAS * cosG - sinAS * sinG, sinD = sinAS * cosG + cosAS * sinG;
+    const float cmin = std::max(cosB * cosD - sinB * sinD, -(cosB * cosD + sinB * sinD));
+    const float nearest = zl * (1.0f - 1.001f * offset / std::max(cmin, 0.02f));
+    const bool bounded = (cosA > 0.0f) & (zl > 1e-3f * zh) & (L2 > rho * rho) &
+      (cosD > 0.0f) & (cmin > 0.02f) & (nearest > 0.0f);
+    b.Nearest[k] = bounded ? nearest : 0.0f;
+    b.Slack[k] = tolerance * zh;
+    const float margin = 1e-3f * (L + rho);
+    const float ahead = offsets[k] - (ax[k] * E0 + ay[k] * E1 + az[k] * E2);
+    const bool away = (D * cosA - P * sinA - rho > margin) |
+      ((ahead > 0.0f) & (cosA * ahead - sinA * (L + rho) > margin));
+    b.Away[k] = away ? 1.0f : 0.0f;
+    const float izl = 1.0f / std::max(zl, 1e-30f), izh = 1.0f / zh;
+    const float xc = w0 * X0 + w1 * X1 + w2 * X2;
+    const float yc = w0 * Y0 + w1 * Y1 + w2 * Y2;
+    const float ul = std::min((xc - rho) * izl, (xc - rho) * izh) * invHalfExtent;
+    const float uh = std::max((xc + rho) * izl, (xc + rho) * izh) * invHalfExtent;
+    const float vl = std::min((yc - rho) * izl, (yc - rho) * izh) * invHalfExtent;
+    const float vh = std::max((yc + rho) * izl, (yc + rho) * izh) * invHalfExtent;
+    b.I0[k] = ClampedPixel(ul, -0.01f, toPixel, lastPixel);
+    b.I1[k] = ClampedPixel(uh, 0.01f, toPixel, lastPixel);
+    b.J0[k] = ClampedPixel(vl, -0.01f, toPixel, lastPixel);
+    b.J1[k] = ClampedPixel(vh, 0.01f, toPixel, lastPixel);
+  }
+}
+
+/// BoundBlocks as a kernel of RunVectorised.
+struct BoundKernel
+{
+  static ITAO_ALWAYS_INLINE inline void Run(const ViewConstants& c, const float* const& cones,
+    const std::size_t& nc, const std::size_t& q0, const std::size_t& m, BlockBounds* const& b)
+  {
+    BoundBlocks(c, cones, nc, q0, m, *b);
+  }
+};
+
+/**
+ * Whether the sample loop finds no sample of block k of `b` visible, by the
+ * tiles its pixels lie in: where its planes lie behind the farthest surface
+ * plus the tolerance and every pixel shows a surface (ViewTiles::All); or,
+ * where every sample faces away (such a sample is never visible on the
+ * background, and behind a front face only in front of it by the
+ * tolerance), behind the farthest front face and the farthest back face
+ * plus the tolerance. Margins of 1e-3, far beyond the float rounding of
+ * either loop.
+ */
+bool IsHidden(const BlockBounds& b, std::size_t k, const ViewTiles& tiles)
+{
+  float front = 0.0f, back = 0.0f, all = 0.0f;
+  for (int tj = b.J0[k] / ViewTiles::Side; tj <= b.J1[k] / ViewTiles::Side; ++tj)
+  {
+    const std::size_t row = static_cast<std::size_t>(tj) * tiles.PerRow;
+    for (int ti = b.I0[k] / ViewTiles::Side; ti <= b.I1[k] / ViewTiles::Side; ++ti)
+    {
+      front = std::max(front, tiles.Front[row + ti]);
+      back = std::max(back, tiles.Back[row + ti]);
+      all = std::max(all, tiles.All[row + ti]);
+    }
+  }
+  const float t = b.Nearest[k], slack = b.Slack[k], pad = 1e-3f * slack;
+  return b.Away[k] > 0.0f ? (t > 1.001f * front + pad) & (t > 1.001f * (back + slack) + pad)
+                          : t > 1.001f * (all + slack) + pad;
+}
+
+/**
+ * Clears live[q] for each block of ConeBlock samples that the view's image
+ * proves hidden (BoundBlocks, IsHidden), where the sample loop would find
+ * every sample not visible: one cell per triangle, a perspective view.
+ */
+void HideBlocks(const ViewConstants& c, const float* cones, std::size_t nc,
+  const ViewTiles& tiles, uint8_t* live)
+{
+  thread_local BlockBounds b;
+  for (std::size_t q0 = 0; q0 < nc; q0 += BoundChunk)
+  {
+    const std::size_t m = std::min(BoundChunk, nc - q0);
+    RunVectorised<BoundKernel>(c, cones, nc, q0, m, &b);
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      if (live[q0 + k] && b.Nearest[k] > 0.0f && IsHidden(b, k, tiles))
+      {
+        live[q0 + k] = 0;
+      }
+    }
   }
 }
 
@@ -832,6 +1029,7 @@ ViewConstants MakeViewConstants(const Camera& cam, uint32_t nt, bool solidAngle,
   c.pixelSide = float(2.0 * cam.HalfExtent / R);
   c.perPixelArea = solidAngle ? 1.0f : 1.0f / (c.pixelSide * c.pixelSide);
   c.cull = cull ? 1.0f : 0.0f;
+  c.perspective = cam.Proj == Projection::Perspective;
   return c;
 }
 
@@ -1119,7 +1317,7 @@ void AnalyticAreaEstimator::MarkBlocks(const Camera& cam, int blockSize,
   a.blocks = blocks.data();
   a.pixels = nullptr;
   std::vector<uint8_t> live;
-  a.live = this->LiveBlocksOf(c, live) ? live.data() : nullptr;
+  a.live = this->LiveBlocksOf(c, nullptr, nullptr, false, live) ? live.data() : nullptr;
   if (pixels)
   {
     // (every element is written below: resizing to the same size, as from
@@ -1192,7 +1390,9 @@ void AnalyticAreaEstimator::RunSampleLoop(const Camera& cam, std::size_t first, 
   // The cones start at sample 0 (Build's loop); the loops from bits skip
   // the chunks without a visible sample anyway.
   thread_local std::vector<uint8_t> live;
-  a.live = first == 0 && !bitsIn && this->LiveBlocksOf(c, live) ? live.data() : nullptr;
+  a.live = first == 0 && !bitsIn && this->LiveBlocksOf(c, image, depths, identity, live)
+    ? live.data()
+    : nullptr;
   if (cam.Proj != Projection::Perspective)
   {
     Samples<Orthographic>(c, a, identity);
@@ -1207,23 +1407,53 @@ void AnalyticAreaEstimator::RunSampleLoop(const Camera& cam, std::size_t first, 
   }
 }
 
-bool AnalyticAreaEstimator::LiveBlocksOf(const ViewConstants& c, std::vector<uint8_t>& live) const
+namespace
 {
-  if (!this->ChunkCulling || this->NumberOfCones == 0 || !(c.cull > 0.0f))
+void PlaneDepths(const ViewConstants& c, const float* planes, const uint32_t* image,
+  bool perspective, float* pd);
+} // namespace
+
+bool AnalyticAreaEstimator::LiveBlocksOf(const ViewConstants& c, const uint32_t* image,
+  const float* depths, bool identity, std::vector<uint8_t>& live) const
+{
+  if (!this->ChunkCulling || this->NumberOfCones == 0)
   {
     return false;
   }
-  live.resize(this->NumberOfCones);
-  LiveBlocks(this->Cones.data(), this->NumberOfCones, c.E, live.data());
+  const bool facing = c.cull > 0.0f;
+  const bool hiding = image && depths && identity && c.perspective;
+  if (!facing && !hiding)
+  {
+    return false;
+  }
+  live.assign(this->NumberOfCones, 1);
+  if (facing)
+  {
+    LiveBlocks(this->Cones.data(), this->NumberOfCones, c.E, live.data());
+  }
+  if (hiding)
+  {
+    thread_local ViewTiles tiles;
+    tiles.Fill(image, depths, c.R, c.nt);
+    HideBlocks(c, this->Cones.data(), this->NumberOfCones, tiles, live.data());
+  }
   return true;
 }
 
-std::size_t AnalyticAreaEstimator::CountLiveBlocks(const Camera& cam) const
+std::size_t AnalyticAreaEstimator::CountLiveBlocks(
+  const Camera& cam, const uint32_t* image, const float* depth) const
 {
-  const ViewConstants c = MakeViewConstants(
-    cam, static_cast<uint32_t>(this->TriangleCell.size()), this->SolidAngle, this->CullsView(cam));
+  const uint32_t nt = static_cast<uint32_t>(this->TriangleCell.size());
+  const ViewConstants c = MakeViewConstants(cam, nt, this->SolidAngle, this->CullsView(cam));
+  std::vector<float> planeDepths;
+  if (image && !depth)
+  {
+    planeDepths.resize(static_cast<std::size_t>(cam.Resolution) * cam.Resolution);
+    PlaneDepths(c, this->Planes.data(), image, c.perspective, planeDepths.data());
+    depth = planeDepths.data();
+  }
   std::vector<uint8_t> live;
-  if (!this->LiveBlocksOf(c, live))
+  if (!this->LiveBlocksOf(c, image, depth, this->IdentityCells, live))
   {
     return this->GetNumberOfSampleBlocks();
   }

@@ -186,20 +186,28 @@ public:
   static constexpr std::size_t SampleBlock = 64;
 
   /**
-   * In the views that CullsView, Build skips each block of SampleBlock samples that
-   * a cone of its normals and bounds on its points prove to face away from
-   * the eye, where every sample would weigh nothing: the same areas to the
-   * bit (TestAreaEstimator), less work. On by default; off only to check
+   * Build skips each block of SampleBlock samples in which no sample can
+   * weigh anything: in the views that CullsView, the blocks that a cone of
+   * their normals and bounds on their points prove to face away from the
+   * eye; in perspective views of a surface with one cell per triangle, also
+   * the blocks that the view's image and depths prove hidden, in tiles of
+   * 8 x 8 pixels (behind the farthest surface of every tile their samples
+   * can fall in, by more than the sheet tolerance; or, facing away, behind
+   * its front faces), on any mesh. The same areas and bits as testing every
+   * sample (TestAreaEstimator), less work. On by default; off only to check
    * that.
    */
   void SetChunkCulling(bool on) { this->ChunkCulling = on; }
 
   /**
    * The blocks of SampleBlock samples that Build computes in the view `cam`
-   * (the others face away), out of GetNumberOfSampleBlocks(): all of them
-   * where the view does not cull or chunk culling is off.
+   * (the others face away or, with the view's `image` and `depth`, are
+   * hidden; a null `depth` with an image: the depths of the planes, as for
+   * the GL backends), out of GetNumberOfSampleBlocks(): all of them where
+   * chunk culling is off.
    */
-  std::size_t CountLiveBlocks(const Camera& cam) const;
+  std::size_t CountLiveBlocks(
+    const Camera& cam, const uint32_t* image = nullptr, const float* depth = nullptr) const;
   std::size_t GetNumberOfSampleBlocks() const
   {
     return (this->SampleTriangle.size() + SampleBlock - 1) / SampleBlock;
@@ -250,9 +258,12 @@ private:
   std::size_t NumberOfMultiples = 0; ///< triangles of several samples (after the singles)
   std::vector<uint32_t> TriangleCell;
   void BuildCones();
-  /// LiveBlocks for the view of `c` into `live`, or false (`live` untouched)
-  /// where the view does not cull or there are no cones.
-  bool LiveBlocksOf(const ViewConstants& c, std::vector<uint8_t>& live) const;
+  /// The blocks that Build computes for the view of `c` (live 1, the
+  /// others 0; SetChunkCulling) into `live`, or false (`live` untouched)
+  /// where it skips none: no culling and no image (or no depths, several
+  /// cells per triangle, an orthographic view), or no cones.
+  bool LiveBlocksOf(const ViewConstants& c, const uint32_t* image, const float* depths,
+    bool identity, std::vector<uint8_t>& live) const;
   /// One cone per SampleBlock samples from sample 0 (BuildCones), ConeFields arrays
   /// of NumberOfCones floats one after the other.
   std::vector<float> Cones;
