@@ -36,7 +36,8 @@ run spot-texture "$data/spot.obj" --backend embree --subdivision 2 --texture "$t
 run teapot-uniform "$data/teapot.obj" --backend osmesa --subdivision 1 --importance uniform \
   --importance-floor 0.2 --classic-ao --classic-ao-max-distance 0.5
 
-ITAO_PLUGIN="$(find "$build" -name 'ITAO.so' | head -n 1)"
+# The build's own plugin, not a copy that an install test left under Testing/
+ITAO_PLUGIN="$(find "$build/lib" -name 'ITAO.so' | head -n 1)"
 export ITAO_PLUGIN ITAO_GOLDEN_OUT="$out" ITAO_DATA="$data"
 pvpython --force-offscreen-rendering "$here/Testing/Golden/record_filter.py" > "$out/filter.log" 2>&1 ||
   echo "exit $?" >> "$out/filter.log"

@@ -37,6 +37,12 @@ constexpr float MinimumCosine = 0.5f;
 /// background blocks that the marking leaves out (Testing/Benchmarks/RESULTS.md).
 constexpr double MarkingSamplesPerPixel = 8.0;
 
+/// HideBlocks runs where there are at least this many samples per pixel of
+/// a view: with fewer, summing the view's tiles takes about as long as the
+/// samples it saves (the bunny at 256², 1.06 per pixel: 17 % of the blocks
+/// hidden, Build 0.29 -> 0.36 CPU-s; Testing/Benchmarks/RESULTS.md).
+constexpr double HidingSamplesPerPixel = 2.0;
+
 /// Samples per chunk of the sample loop.
 constexpr std::size_t SampleChunk = 256;
 
@@ -1421,7 +1427,9 @@ bool AnalyticAreaEstimator::LiveBlocksOf(const ViewConstants& c, const uint32_t*
     return false;
   }
   const bool facing = c.cull > 0.0f;
-  const bool hiding = image && depths && identity && c.perspective;
+  const bool hiding = image && depths && identity && c.perspective &&
+    static_cast<double>(this->SampleTriangle.size()) >=
+      HidingSamplesPerPixel * static_cast<double>(c.R) * c.R;
   if (!facing && !hiding)
   {
     return false;
