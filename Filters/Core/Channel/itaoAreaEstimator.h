@@ -189,7 +189,8 @@ public:
    * Build skips each block of SampleBlock samples in which no sample can
    * weigh anything: in the views that CullsView, the blocks that a cone of
    * their normals and bounds on their points prove to face away from the
-   * eye; in perspective views of a surface with one cell per triangle, also
+   * eye; in perspective views of a surface with one cell per triangle and at
+   * least two samples per pixel, also
    * the blocks that the view's image and depths prove hidden, in tiles of
    * 8 x 8 pixels (behind the farthest surface of every tile their samples
    * can fall in, by more than the sheet tolerance; or, facing away, behind
