@@ -942,6 +942,78 @@ Scene Joined(const Scene& a, const Scene& b)
 }
 } // namespace
 
+namespace
+{
+/// A perspective view of a scene (its ids and depths from a backend) and
+/// two estimators of it: one that skips blocks of samples (the default) and
+/// one that computes every sample (SetChunkCulling(false)).
+struct SkippingCase
+{
+  Camera Cam;
+  std::vector<uint32_t> Image;
+  std::vector<float> Depth;
+  AnalyticAreaEstimator Skipping, Computing;
+
+  bool Make(itao::VisibilityBackend& backend, const Scene& scene, const double* dir,
+    int resolution)
+  {
+    this->Cam = itao::MakeCamera(dir, 3.0, Projection::Perspective, resolution);
+    const std::size_t n = static_cast<std::size_t>(resolution) * resolution;
+    this->Image.assign(n, 0u);
+    this->Depth.assign(n, 0.0f);
+    std::string error;
+    if (!backend.RenderWithDepth(this->Cam, this->Image.data(), this->Depth.data(), error))
+    {
+      ADD_FAILURE() << error;
+      return false;
+    }
+    const std::size_t nt = scene.GetNumberOfTriangles();
+    this->Skipping.Initialize(scene, Identity(nt), nt, this->Cam, true, false);
+    this->Computing.Initialize(scene, Identity(nt), nt, this->Cam, true, false);
+    this->Computing.SetChunkCulling(false);
+    return true;
+  }
+
+  /// Both estimators' Build with `depths` (null: the planes'), expected to
+  /// give the same cells, areas, total and bits; the skipping one's
+  /// histogram and bits.
+  ViewHistogram Compare(const float* depths, std::vector<uint64_t>& bits, std::size_t v)
+  {
+    const std::size_t words = this->Skipping.GetNumberOfVisibilityWords();
+    bits.assign(words, ~0ull);
+    std::vector<uint64_t> allBits(words, 0ull);
+    std::vector<double> scratch(this->Skipping.GetNumberOfSamples() + 1, 0.0);
+    ViewHistogram skipped, computed;
+    this->Skipping.Build(this->Cam, this->Image.data(), depths, scratch, skipped, bits.data());
+    this->Computing.Build(this->Cam, this->Image.data(), depths, scratch, computed, allBits.data());
+    EXPECT_EQ(skipped.Cells, computed.Cells) << v;
+    EXPECT_EQ(skipped.Areas, computed.Areas) << v;
+    EXPECT_EQ(skipped.Total, computed.Total) << v;
+    EXPECT_EQ(bits, allBits) << v;
+    return skipped;
+  }
+};
+
+/// N . (a - eye) of triangle t (> 0: it faces away from the eye).
+double Facing(const Scene& scene, uint32_t t, const double eye[3])
+{
+  double normal[3], facing = 0.0;
+  scene.TriangleCross(t, normal);
+  for (int k = 0; k < 3; ++k)
+  {
+    facing += normal[k] * (scene.Points[3 * scene.Triangles[3 * t] + k] - eye[k]);
+  }
+  return facing;
+}
+
+/// |a|^2 of the first corner a of triangle t.
+double CornerRadius2(const Scene& scene, uint32_t t)
+{
+  const float* a = &scene.Points[3 * scene.Triangles[3 * t]];
+  return double(a[0]) * a[0] + double(a[1]) * a[1] + double(a[2]) * a[2];
+}
+} // namespace
+
 // On a closed, outward-oriented surface (a sphere with a hidden sphere
 // inside) the perspective views beyond the near plane cull back faces: no
 // entry faces away from the eye. Skipping the blocks of samples that face
@@ -964,46 +1036,29 @@ TEST(AnalyticAreaEstimator, ClosedSurfacesCullBackFacesExactly)
     // 64 pixels: one sample per small triangle (singles); 384: several
     // per triangle of the inner sphere
     const int resolution = v % 2 ? 64 : 384;
-    const Camera cam = itao::MakeCamera(&dirs[3 * v], 3.0, Projection::Perspective, resolution);
-    const std::size_t n = static_cast<std::size_t>(resolution) * resolution;
-    std::vector<uint32_t> image(n);
-    std::vector<float> depth(n);
-    std::string error;
-    ASSERT_TRUE(backend->RenderWithDepth(cam, image.data(), depth.data(), error)) << error;
-    AnalyticAreaEstimator skipping, computing;
-    skipping.Initialize(scene, cells, nt, cam, true, false);
-    computing.Initialize(scene, cells, nt, cam, true, false);
-    computing.SetChunkCulling(false);
+    SkippingCase c;
+    ASSERT_TRUE(c.Make(*backend, scene, &dirs[3 * v], resolution));
+    const Camera& cam = c.Cam;
+    AnalyticAreaEstimator& skipping = c.Skipping;
     ASSERT_TRUE(skipping.IsClosedOutward());
     ASSERT_TRUE(skipping.CullsView(cam));
     const std::size_t blocks = skipping.GetNumberOfSampleBlocks();
     const std::size_t live = skipping.CountLiveBlocks(cam);
     EXPECT_GT(live, blocks / 4) << v;
     EXPECT_LT(live, 3 * blocks / 4) << v;
-    EXPECT_EQ(computing.CountLiveBlocks(cam), blocks);
+    EXPECT_EQ(c.Computing.CountLiveBlocks(cam), blocks);
 
-    const std::size_t words = skipping.GetNumberOfVisibilityWords();
-    std::vector<uint64_t> bits(words, ~0ull), allBits(words, 0ull);
+    std::vector<uint64_t> bits;
+    const ViewHistogram skipped = c.Compare(c.Depth.data(), bits, v);
     std::vector<double> scratch(nt, 0.0);
-    ViewHistogram skipped, computed, rebuilt;
-    skipping.Build(cam, image.data(), depth.data(), scratch, skipped, bits.data());
-    computing.Build(cam, image.data(), depth.data(), scratch, computed, allBits.data());
-    EXPECT_EQ(skipped.Cells, computed.Cells) << v;
-    EXPECT_EQ(skipped.Areas, computed.Areas) << v;
-    EXPECT_EQ(skipped.Total, computed.Total) << v;
+    ViewHistogram rebuilt;
     skipping.Rebuild(cam, bits.data(), scratch, rebuilt);
     EXPECT_EQ(rebuilt.Areas, skipped.Areas) << v;
     EXPECT_EQ(rebuilt.Total, skipped.Total) << v;
     ASSERT_FALSE(skipped.Cells.empty());
     for (uint32_t t : skipped.Cells)
     {
-      double normal[3], facing = 0.0;
-      scene.TriangleCross(t, normal);
-      for (int k = 0; k < 3; ++k)
-      {
-        facing += normal[k] * (scene.Points[3 * scene.Triangles[3 * t] + k] - cam.Eye[k]);
-      }
-      ASSERT_LT(facing, 0.0) << "triangle " << t << " faces away, view " << v;
+      ASSERT_LT(Facing(scene, t, cam.Eye), 0.0) << "triangle " << t << " faces away, view " << v;
       ASSERT_LT(t, outer.GetNumberOfTriangles()) << "the inner sphere is hidden";
     }
 
@@ -1093,7 +1148,6 @@ TEST(AnalyticAreaEstimator, HiddenBlocksAreSkippedExactly)
 {
   const Scene scene = Gridded(Joined(Holed(Sphere(6, 0.8), 0.55), Sphere(4, 0.35)), 0.05);
   const std::size_t nt = scene.GetNumberOfTriangles();
-  const auto cells = Identity(nt);
   auto backend = Embree(scene, false);
   ASSERT_TRUE(backend);
   std::vector<double> dirs;
@@ -1104,52 +1158,29 @@ TEST(AnalyticAreaEstimator, HiddenBlocksAreSkippedExactly)
   {
     // 4.6 and 18 samples per pixel (HideBlocks needs 2)
     const int resolution = v % 2 ? 64 : 128;
-    const Camera cam = itao::MakeCamera(&dirs[3 * v], 3.0, Projection::Perspective, resolution);
-    const std::size_t n = static_cast<std::size_t>(resolution) * resolution;
-    std::vector<uint32_t> image(n);
-    std::vector<float> depth(n);
-    std::string error;
-    ASSERT_TRUE(backend->RenderWithDepth(cam, image.data(), depth.data(), error)) << error;
-    AnalyticAreaEstimator skipping, computing;
-    skipping.Initialize(scene, cells, nt, cam, true, false);
-    computing.Initialize(scene, cells, nt, cam, true, false);
-    computing.SetChunkCulling(false);
+    SkippingCase c;
+    ASSERT_TRUE(c.Make(*backend, scene, &dirs[3 * v], resolution));
+    const Camera& cam = c.Cam;
+    AnalyticAreaEstimator& skipping = c.Skipping;
     ASSERT_FALSE(skipping.IsClosedOutward());
     ASSERT_FALSE(skipping.CullsView(cam));
     const std::size_t blocks = skipping.GetNumberOfSampleBlocks();
     EXPECT_EQ(skipping.CountLiveBlocks(cam), blocks) << "no image, nothing hidden";
-    EXPECT_EQ(computing.CountLiveBlocks(cam, image.data(), depth.data()), blocks);
-    for (const float* depths : { static_cast<const float*>(depth.data()), (const float*)nullptr })
+    EXPECT_EQ(c.Computing.CountLiveBlocks(cam, c.Image.data(), c.Depth.data()), blocks);
+    for (const float* depths : { static_cast<const float*>(c.Depth.data()), (const float*)nullptr })
     {
-      const std::size_t live = skipping.CountLiveBlocks(cam, image.data(), depths);
+      const std::size_t live = skipping.CountLiveBlocks(cam, c.Image.data(), depths);
       EXPECT_GT(live, blocks / 3) << v;
       EXPECT_LE(live, blocks) << v;
       liveBlocks += live;
       allBlocks += blocks;
-      const std::size_t words = skipping.GetNumberOfVisibilityWords();
-      std::vector<uint64_t> bits(words, ~0ull), allBits(words, 0ull);
-      std::vector<double> scratch(nt, 0.0);
-      ViewHistogram skipped, computed;
-      skipping.Build(cam, image.data(), depths, scratch, skipped, bits.data());
-      computing.Build(cam, image.data(), depths, scratch, computed, allBits.data());
+      std::vector<uint64_t> bits;
+      const ViewHistogram skipped = c.Compare(depths, bits, v);
       ASSERT_FALSE(skipped.Cells.empty());
-      EXPECT_EQ(skipped.Cells, computed.Cells) << v;
-      EXPECT_EQ(skipped.Areas, computed.Areas) << v;
-      EXPECT_EQ(skipped.Total, computed.Total) << v;
-      EXPECT_EQ(bits, allBits) << v;
       for (uint32_t t : skipped.Cells)
       {
-        double normal[3], facing = 0.0;
-        scene.TriangleCross(t, normal);
-        for (int k = 0; k < 3; ++k)
-        {
-          facing += normal[k] * (scene.Points[3 * scene.Triangles[3 * t] + k] - cam.Eye[k]);
-        }
-        backFacing += facing > 0.0;
-        inner += scene.Points[3 * scene.Triangles[3 * t]] * scene.Points[3 * scene.Triangles[3 * t]] +
-            scene.Points[3 * scene.Triangles[3 * t] + 1] * scene.Points[3 * scene.Triangles[3 * t] + 1] +
-            scene.Points[3 * scene.Triangles[3 * t] + 2] * scene.Points[3 * scene.Triangles[3 * t] + 2] <
-          0.25;
+        backFacing += Facing(scene, t, cam.Eye) > 0.0;
+        inner += CornerRadius2(scene, t) < 0.25;
       }
     }
   }
