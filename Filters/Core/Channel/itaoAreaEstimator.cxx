@@ -452,6 +452,21 @@ struct SampleArrays
 };
 
 /**
+ * Whether every point within `radius` of a cone's centre C, with a normal
+ * within its half angle (cosine cosA > 0, sine sinA) of its unit axis, faces
+ * away from the eye E, by LiveBlocks' two bounds: D = Axis . (C - E), P =
+ * |Axis x (C - E)|, L = |C - E|, ahead = Offset - Axis . E.
+ */
+ITAO_ALWAYS_INLINE inline bool FacesAway(
+  float D, float P, float L, float radius, float cosA, float sinA, float ahead)
+{
+  const float margin = 1e-3f * (L + radius);
+  const bool sphere = D * cosA - P * sinA - radius > margin;
+  const bool slab = (ahead > 0.0f) & (cosA * ahead - sinA * (L + radius) > margin);
+  return (cosA > 0.0f) & (sphere | slab);
+}
+
+/**
  * For each cone of BuildCones, 0 where every sample of its block faces
  * away from the eye E (N . (p - E) > 0: it weighs nothing where back faces
  * are culled), 1 where that is not proven. The margin of 1e-3 of the
@@ -486,11 +501,8 @@ void LiveBlocks(const float* __restrict cones, std::size_t nc, const float E[3],
     const float p0 = ay[q] * w2 - az[q] * w1, p1 = az[q] * w0 - ax[q] * w2,
                 p2 = ax[q] * w1 - ay[q] * w0;
     const float P = std::sqrt(p0 * p0 + p1 * p1 + p2 * p2);
-    const float margin = 1e-3f * (L + radius[q]);
-    const bool sphere = D * cosA[q] - P * sinA[q] - radius[q] > margin;
     const float ahead = offset[q] - (ax[q] * E0 + ay[q] * E1 + az[q] * E2);
-    const bool slab = (ahead > 0.0f) & (cosA[q] * ahead - sinA[q] * (L + radius[q]) > margin);
-    live[q] = !((cosA[q] > 0.0f) & (sphere | slab));
+    live[q] = !FacesAway(D, P, L, radius[q], cosA[q], sinA[q], ahead);
   }
 }
 
@@ -572,7 +584,7 @@ ITAO_ALWAYS_INLINE inline int32_t ClampedPixel(float u, float margin, float toPi
  * (1 - 0.7072 pixelSide / cmin), zl the sphere's nearest depth (Nearest).
  * The sheet tolerance is at most SheetTolerance / MinimumCosine pixelSide
  * zh (Slack). The pixels: u = x / z over the sphere's box in (x, z), and v,
- * clamped as the sample loop clamps. Away: LiveBlocks' bounds.
+ * clamped as the sample loop clamps. Away: FacesAway.
  */
 ITAO_ALWAYS_INLINE inline void BoundBlocks(const ViewConstants& c, const float* __restrict cones,
   std::size_t nc, std::size_t q0, std::size_t m, BlockBounds& b)
@@ -616,11 +628,8 @@ ITAO_ALWAYS_INLINE inline void BoundBlocks(const ViewConstants& c, const float* 
       (cosD > 0.0f) & (cmin > 0.02f) & (nearest > 0.0f);
     b.Nearest[k] = bounded ? nearest : 0.0f;
     b.Slack[k] = tolerance * zh;
-    const float margin = 1e-3f * (L + rho);
     const float ahead = offsets[k] - (ax[k] * E0 + ay[k] * E1 + az[k] * E2);
-    const bool away = (D * cosA - P * sinA - rho > margin) |
-      ((ahead > 0.0f) & (cosA * ahead - sinA * (L + rho) > margin));
-    b.Away[k] = away ? 1.0f : 0.0f;
+    b.Away[k] = FacesAway(D, P, L, rho, cosA, sinA, ahead) ? 1.0f : 0.0f;
     const float izl = 1.0f / std::max(zl, 1e-30f), izh = 1.0f / zh;
     const float xc = w0 * X0 + w1 * X1 + w2 * X2;
     const float yc = w0 * Y0 + w1 * Y1 + w2 * Y2;
@@ -1415,8 +1424,7 @@ void AnalyticAreaEstimator::RunSampleLoop(const Camera& cam, std::size_t first, 
 
 namespace
 {
-void PlaneDepths(const ViewConstants& c, const float* planes, const uint32_t* image,
-  bool perspective, float* pd);
+void PlaneDepths(const ViewConstants& c, const float* planes, const uint32_t* image, float* pd);
 } // namespace
 
 bool AnalyticAreaEstimator::LiveBlocksOf(const ViewConstants& c, const uint32_t* image,
@@ -1454,11 +1462,9 @@ std::size_t AnalyticAreaEstimator::CountLiveBlocks(
   const uint32_t nt = static_cast<uint32_t>(this->TriangleCell.size());
   const ViewConstants c = MakeViewConstants(cam, nt, this->SolidAngle, this->CullsView(cam));
   std::vector<float> planeDepths;
-  if (image && !depth)
+  if (image)
   {
-    planeDepths.resize(static_cast<std::size_t>(cam.Resolution) * cam.Resolution);
-    PlaneDepths(c, this->Planes.data(), image, c.perspective, planeDepths.data());
-    depth = planeDepths.data();
+    depth = this->DepthsOf(c, image, depth, planeDepths);
   }
   std::vector<uint8_t> live;
   if (!this->LiveBlocksOf(c, image, depth, this->IdentityCells, live))
@@ -1538,8 +1544,7 @@ namespace
 /// The depth of the visible surface at every covered pixel centre of `image`
 /// (R x R, c.R), from the plane of the triangle it shows; negative where that
 /// triangle faces away. Background pixels are not written.
-void PlaneDepths(const ViewConstants& c, const float* planes, const uint32_t* image,
-  bool perspective, float* pd)
+void PlaneDepths(const ViewConstants& c, const float* planes, const uint32_t* image, float* pd)
 {
   const int R = c.R;
   const uint32_t nt = c.nt;
@@ -1564,7 +1569,7 @@ void PlaneDepths(const ViewConstants& c, const float* planes, const uint32_t* im
       const float qF = Q[0] * F[0] + Q[1] * F[1] + Q[2] * F[2];
       const float qE = Q[3] - (Q[0] * E[0] + Q[1] * E[1] + Q[2] * E[2]);
       float d, nd;
-      if (perspective)
+      if (c.perspective)
       {
         nd = qF + cx * qX + cy * qY;
         d = qE / nd;
@@ -1678,27 +1683,33 @@ void AnalyticAreaEstimator::GatherSingles(
   }
 }
 
+const float* AnalyticAreaEstimator::DepthsOf(const ViewConstants& c, const uint32_t* image,
+  const float* depth, std::vector<float>& store) const
+{
+  if (depth)
+  {
+    return depth;
+  }
+  store.resize(static_cast<std::size_t>(c.R) * c.R);
+  PlaneDepths(c, this->Planes.data(), image, store.data());
+  return store.data();
+}
+
 void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, const float* depth,
   const uint64_t* bitsIn, uint64_t* bitsOut, const uint32_t* pixels, uint64_t* singlesOut,
   std::vector<double>& scratch, ViewHistogram& h) const
 {
   thread_local BuildBuffers buffers;
   const std::size_t ns = this->SampleTriangle.size();
-  const int R = cam.Resolution;
-  const std::size_t np = static_cast<std::size_t>(R) * R;
   buffers.Visible.resize(ns);
   buffers.Cells.resize(ns + 1);
   const uint32_t nt = static_cast<uint32_t>(this->TriangleCell.size());
-  const bool perspective = cam.Proj == Projection::Perspective;
-
   const ViewConstants c = MakeViewConstants(cam, nt, this->SolidAngle, this->CullsView(cam));
-
   // Unless the backend gave it: the depth of the visible surface at every
   // covered pixel centre (PlaneDepths).
-  if (!depth && !bitsIn)
+  if (!bitsIn)
   {
-    buffers.PixelDepths.resize(np);
-    PlaneDepths(c, this->Planes.data(), image, perspective, buffers.PixelDepths.data());
+    depth = this->DepthsOf(c, image, depth, buffers.PixelDepths);
   }
 
   // The samples: each one's visible share of its triangle's area. With one
@@ -1721,7 +1732,7 @@ void AnalyticAreaEstimator::BuildFrom(const Camera& cam, const uint32_t* image, 
       std::fill(singlesOut, singlesOut + (sink.Count + 63) / 64, uint64_t(0));
     }
   }
-  this->RunSampleLoop(cam, 0, ns, image, depth ? depth : buffers.PixelDepths.data(), bitsIn, bitsOut,
+  this->RunSampleLoop(cam, 0, ns, image, depth, bitsIn, bitsOut,
     buffers.Visible.data(), bitsIn ? nullptr : pixels, identity, identity ? &sink : nullptr);
   const float* __restrict visibleWeights = buffers.Visible.data();
   const uint32_t* __restrict sampleTriangle = this->SampleTriangle.data();

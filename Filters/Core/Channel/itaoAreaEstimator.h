@@ -265,6 +265,10 @@ private:
   /// cells per triangle, an orthographic view), or no cones.
   bool LiveBlocksOf(const ViewConstants& c, const uint32_t* image, const float* depths,
     bool identity, std::vector<uint8_t>& live) const;
+  /// The backend's `depth` where not null, else the depths of the planes
+  /// the pixels of `image` show (PlaneDepths, into `store`).
+  const float* DepthsOf(const ViewConstants& c, const uint32_t* image, const float* depth,
+    std::vector<float>& store) const;
   /// One cone per SampleBlock samples from sample 0 (BuildCones), ConeFields arrays
   /// of NumberOfCones floats one after the other.
   std::vector<float> Cones;
