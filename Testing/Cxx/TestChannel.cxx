@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <random>
+#include <utility>
 
 namespace
 {
@@ -356,6 +358,81 @@ TEST(Channel, AreaWeightedNormalisation)
   EXPECT_EQ(lo, 1.0);
   EXPECT_EQ(hi, 2.0);
   EXPECT_FALSE(itao::WeightedPercentileRange({ std::nan("") }, {}, 1.0, lo, hi));
+}
+
+namespace
+{
+/// The weighted percentiles as WeightedPercentileRange defines them, from one full sort.
+void SortedPercentiles(const std::vector<double>& values, const std::vector<double>& weights,
+  double clipPercent, double& lo, double& hi)
+{
+  std::vector<std::pair<double, double>> v;
+  double total = 0.0;
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    if (std::isfinite(values[i]))
+    {
+      v.emplace_back(values[i], weights[i]);
+      total += weights[i];
+    }
+  }
+  std::sort(v.begin(), v.end());
+  const double share = clipPercent / 100.0 * total;
+  std::size_t first = 0, last = v.size() - 1;
+  for (double below = v[0].second; below < share && first + 1 < v.size();)
+  {
+    below += v[++first].second;
+  }
+  for (double above = v[last].second; above < share && last > 0;)
+  {
+    above += v[--last].second;
+  }
+  lo = v[std::min(first, last)].first;
+  hi = v[std::max(first, last)].first;
+}
+} // namespace
+
+TEST(Channel, WeightedPercentilesOfManyCellsAsFromAFullSort)
+{
+  // Enough cells for WeightedPercentileRange to order only the two ends,
+  // with ties, NaNs, and weights that make its first guess of an end fall
+  // short (tiny cells at the low end, one huge cell at the top), so that
+  // it must fall back to the whole order: every answer as from one sort,
+  // to the bit.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int layout = 0; layout < 4; ++layout)
+  {
+    const std::size_t n = 50000;
+    std::vector<double> values(n), weights(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const double x = unit(random);
+      values[i] = layout == 1 ? std::floor(x * 40.0) : x; // layout 1: many ties
+      weights[i] = 0.5 + unit(random);
+      if (layout == 2 && x < 0.3)
+      {
+        weights[i] = 1e-6; // the low end weighs next to nothing
+      }
+      if (i % 97 == 0)
+      {
+        values[i] = std::nan("");
+      }
+    }
+    if (layout == 3)
+    {
+      weights[1] = 1e3 * n; // one cell holds nearly all the weight
+      values[1] = 0.5;
+    }
+    for (double clip : { 0.0, 1.0, 10.0, 49.0 })
+    {
+      double lo = -1, hi = -1, refLo = -2, refHi = -2;
+      ASSERT_TRUE(itao::WeightedPercentileRange(values, weights, clip, lo, hi));
+      SortedPercentiles(values, weights, clip, refLo, refHi);
+      EXPECT_EQ(lo, refLo) << "layout " << layout << ", clip " << clip;
+      EXPECT_EQ(hi, refHi) << "layout " << layout << ", clip " << clip;
+    }
+  }
 }
 
 TEST(Channel, CellAreas)

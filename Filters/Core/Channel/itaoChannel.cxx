@@ -399,10 +399,46 @@ ViewMeasures InformationChannel::ComputeViewMeasures(const ViewHistogram& h) con
   return m;
 }
 
+namespace
+{
+
+using WeightedValue = std::pair<double, double>; // (value, weight)
+
+/// Values beyond twice an end's share that WeightedPercentileRange puts in order first.
+constexpr std::size_t PercentileGuess = 1024;
+
+/**
+ * The index, counted along the `n` pairs from `begin` on, of the first pair
+ * at which their weights summed in that order reach `share`, or n - 1;
+ * false when that needs more than the first `k` pairs (the only ones known
+ * to be in order). Walked from the front of an ascending order it gives the
+ * lower percentile's index, from the back (reverse iterators) the upper
+ * one's counted from the back: the same additions in the same order as over
+ * the whole order, so the same index to the bit.
+ */
+template <class Iterator>
+bool ReachShare(Iterator begin, std::size_t n, std::size_t k, double share, std::size_t& index)
+{
+  std::size_t i = 0;
+  double sum = begin[0].second;
+  while (sum < share && i + 1 < n)
+  {
+    if (i + 1 >= k)
+    {
+      return false;
+    }
+    sum += begin[++i].second;
+  }
+  index = i;
+  return true;
+}
+
+} // namespace
+
 bool WeightedPercentileRange(const std::vector<double>& values, const std::vector<double>& weights,
   double clipPercent, double& lo, double& hi, std::size_t stride, std::size_t offset)
 {
-  std::vector<std::pair<double, double>> finite; // (value, weight)
+  std::vector<WeightedValue> finite;
   double total = 0.0;
   for (std::size_t i = 0; stride * i + offset < values.size(); ++i)
   {
@@ -426,17 +462,39 @@ bool WeightedPercentileRange(const std::vector<double>& values, const std::vecto
     }
     total = static_cast<double>(finite.size());
   }
-  std::sort(finite.begin(), finite.end());
   const double share = std::min(std::max(clipPercent, 0.0), 49.0) / 100.0 * total;
-  std::size_t first = 0, last = finite.size() - 1;
-  for (double below = finite[0].second; below < share && first + 1 < finite.size();)
+  // Only the ends of the order matter: each end is put in order alone, a
+  // guess of twice its share of the values (and PercentileGuess more) at a
+  // time, instead of sorting every value (a fifth of a second at 2M cells).
+  // The lower end first, then the upper one among the rest: the two ends do
+  // not overlap while they hold under half of the values; beyond that, or
+  // when a guess falls short, the whole order.
+  const std::size_t n = finite.size();
+  const double fraction = share / total;
+  const std::size_t guess = std::min(n,
+    static_cast<std::size_t>(2.0 * fraction * double(n)) + PercentileGuess);
+  std::size_t first = 0, fromBack = 0;
+  bool found = false;
+  if (2 * guess < n)
   {
-    below += finite[++first].second;
+    // The `guess` smallest pairs in order at the front, the `guess` largest
+    // in order at the back (from the others), the middle in any order.
+    const auto front = finite.begin() + static_cast<std::ptrdiff_t>(guess);
+    const auto back = finite.end() - static_cast<std::ptrdiff_t>(guess);
+    std::nth_element(finite.begin(), front, finite.end());
+    std::sort(finite.begin(), front);
+    std::nth_element(front, back, finite.end());
+    std::sort(back, finite.end());
+    found = ReachShare(finite.begin(), n, guess, share, first) &&
+      ReachShare(finite.rbegin(), n, guess, share, fromBack);
   }
-  for (double above = finite[last].second; above < share && last > 0;)
+  if (!found)
   {
-    above += finite[--last].second;
+    std::sort(finite.begin(), finite.end());
+    ReachShare(finite.begin(), n, n, share, first);
+    ReachShare(finite.rbegin(), n, n, share, fromBack);
   }
+  const std::size_t last = n - 1 - fromBack;
   lo = finite[std::min(first, last)].first;
   hi = finite[std::max(first, last)].first;
   return true;
