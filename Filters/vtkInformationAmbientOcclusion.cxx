@@ -53,9 +53,11 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <future>
 #include <limits>
 #include <memory>
 #include <string>
+#include <system_error>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -148,8 +150,9 @@ struct SurfaceBuilder
   std::vector<vtkIdType> Tris;      ///< point ids, 3 per triangle
   std::vector<uint32_t> TriCell;    ///< cell of each triangle
   std::vector<double> CellArea;     ///< geometric area per cell
-  /// Per point, the smallest id of the points at its position (itao::WeldPoints).
-  std::vector<uint32_t> PointWeld;
+  /// Per point, the smallest id of the points at its position
+  /// (itao::WeldPoints); only the point values read it, after the run (WeldLater).
+  std::shared_future<std::vector<uint32_t>> PointWeld;
   vtkIdType SkippedCells = 0;       ///< cells with a non-finite coordinate
   vtkIdType InvalidCells = 0;       ///< cells with a point id out of range
   vtkIdType SurfaceCells = 0;       ///< polygonal cells
@@ -373,15 +376,43 @@ void Triangulator::AddCell(vtkIdType cell, int type, vtkIdType n, const vtkIdTyp
   }
 }
 
+/// Points from which a single block's weld runs on a thread of its own (WeldLater).
+constexpr vtkIdType ConcurrentWeldPoints = vtkIdType(1) << 17;
+
+/**
+ * The weld of `points` (itao::WeldPoints): with `concurrent`, on a thread of
+ * its own from a copy of the points, while the scene is set up and the views
+ * are rendered (0.19 s at 1M points, beside single-threaded set-up steps);
+ * otherwise, or where no thread can be started, here and now.
+ */
+std::shared_future<std::vector<uint32_t>> WeldLater(
+  const std::vector<double>& points, bool concurrent)
+{
+  if (concurrent)
+  {
+    auto copy = std::make_shared<const std::vector<double>>(points);
+    try
+    {
+      return std::async(std::launch::async, [copy] { return itao::WeldPoints(*copy); }).share();
+    }
+    catch (const std::system_error&)
+    {
+    }
+  }
+  std::promise<std::vector<uint32_t>> now;
+  now.set_value(itao::WeldPoints(points));
+  return now.get_future().share();
+}
+
 /// The triangles of `pd` into `s` (Triangulator), with its points, their
-/// weld and the area of every cell.
-void Triangulate(vtkPolyData* pd, SurfaceBuilder& s)
+/// weld (WeldLater, `concurrentWeld`) and the area of every cell.
+void Triangulate(vtkPolyData* pd, SurfaceBuilder& s, bool concurrentWeld)
 {
   const vtkIdType nc = pd->GetNumberOfCells();
   s.CellArea.assign(nc, 0.0);
   vtkPoints* pts = pd->GetPoints();
   ReadPoints(pts, s.Points);
-  s.PointWeld = itao::WeldPoints(s.Points);
+  s.PointWeld = WeldLater(s.Points, concurrentWeld);
   if (!pts || nc == 0)
   {
     return;
@@ -791,8 +822,9 @@ std::vector<double> CellToPoint(
       f(static_cast<std::size_t>(cell), static_cast<std::size_t>(n), ids);
     });
   };
+  // Every block was triangulated (MakeScene) before any output is written.
   return itao::CellToPointValues(static_cast<std::size_t>(pd->GetNumberOfPoints()),
-    surface.PointWeld, surface.CellArea, cellValues, forEachCell);
+    surface.PointWeld.get(), surface.CellArea, cellValues, forEachCell);
 }
 
 //------------------------------------------------------------------------------
@@ -1149,7 +1181,11 @@ SceneCounts TriangulateBlocks(vtkAlgorithm* self, std::vector<Block>& blocks)
     b.PointOffset = n.Points;
     n.Cells += b.Input->GetNumberOfCells();
     n.Points += b.Input->GetNumberOfPoints();
-    Triangulate(b.Input, b.Surface);
+    // One large block (the usual large input) welds its points beside the
+    // run; each of several, or a small one, at once (a thread costs more
+    // than a small weld).
+    Triangulate(b.Input, b.Surface,
+      blocks.size() == 1 && b.Input->GetNumberOfPoints() >= ConcurrentWeldPoints);
     n.Skipped += b.Surface.SkippedCells;
     n.Invalid += b.Surface.InvalidCells;
     n.Surface += b.Surface.SurfaceCells;
