@@ -165,7 +165,7 @@ void ViewStore::MeasureFromHistograms(TrackStore& t, std::size_t first, std::siz
 {
   // The views whose measures come from a dot product, all dotted in one
   // sweep over the samples.
-  constexpr std::size_t Most = 8;
+  constexpr std::size_t Most = 32;
   std::size_t dotted[Most];
   double dots[Most];
   for (std::size_t begin = first; begin < last; begin += Most)
