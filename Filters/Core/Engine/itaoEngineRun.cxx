@@ -8,7 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <limits>
+#include <system_error>
 #include <utility>
 
 namespace itao
@@ -34,9 +36,13 @@ void RestoreCellOrder(
   a.swap(b);
 }
 
+/// Triangles from which the estimator's samples are placed on a thread of
+/// their own while the backends take the scene (StartEstimator).
+constexpr std::size_t ConcurrentEstimatorTriangles = std::size_t(1) << 17;
+
 /// The views of a run of the stored pass 2 go out in runs of this many, in
 /// order, to whichever thread is free.
-constexpr std::size_t RunOfViews = 8;
+constexpr std::size_t RunOfViews = 32;
 
 } // namespace
 
@@ -115,7 +121,13 @@ bool EngineRun::SetUp()
   this->Input = isReordered ? &this->Reordered : &this->Given;
   this->NumberOfCells = this->Input->NumberOfCells;
   this->MakeTracks();
-  if (!this->SetUpBackends())
+  this->Analytic = this->Opt.Estimator == AreaEstimator::Analytic;
+  // The estimator's samples are placed while the backends take the scene
+  // (Embree builds its BVH): neither reads what the other writes.
+  std::future<void> estimator = this->StartEstimator();
+  const bool uploaded = this->SetUpBackends();
+  estimator.get();
+  if (!uploaded)
   {
     return false;
   }
@@ -195,7 +207,6 @@ void EngineRun::MakeTracks()
 /// Gives the backends the scene and sizes their images (nothing to do in a replay).
 bool EngineRun::SetUpBackends()
 {
-  this->Analytic = this->Opt.Estimator == AreaEstimator::Analytic;
   for (Track& t : this->Tracks)
   {
     if (this->Reusing)
@@ -220,21 +231,49 @@ bool EngineRun::SetUpBackends()
   return true;
 }
 
-/// The area estimator (or the pixels' weights) and the ViewStore.
+/**
+ * The area estimator: the kept one when reusing, else a new one, whose
+ * samples (with the analytic estimator) are placed on a thread of its own
+ * from ConcurrentEstimatorTriangles triangles on, otherwise (or where no
+ * thread can be started) at the future's get.
+ */
+std::future<void> EngineRun::StartEstimator()
+{
+  this->Estimator = this->Reusing && this->Entry->Estimator
+    ? std::move(this->Entry->Estimator)
+    : std::make_unique<AnalyticAreaEstimator>();
+  if (!this->Analytic || this->Reusing)
+  {
+    std::promise<void> none;
+    none.set_value();
+    return none.get_future();
+  }
+  auto place = [this] {
+    const SurfaceInput& in = *this->Input;
+    this->Estimator->Initialize(in.Triangles, in.TriangleCell, this->NumberOfCells,
+      this->Cameras(0), this->Opt.SolidAngleWeighting, this->Opt.CullBackFaces);
+  };
+  // A thread costs more than placing the samples of a small surface.
+  if (this->Input->Triangles.GetNumberOfTriangles() >= ConcurrentEstimatorTriangles)
+  {
+    try
+    {
+      return std::async(std::launch::async, place);
+    }
+    catch (const std::system_error&)
+    {
+    }
+  }
+  return std::async(std::launch::deferred, place);
+}
+
+/// The pixels' weights (the pixel estimator) and the ViewStore.
 void EngineRun::SetUpEstimator()
 {
   const SurfaceInput& in = *this->Input;
   if (!this->Analytic)
   {
     this->PixelWeights = itao::PixelWeights(this->Cameras(0), this->Opt.SolidAngleWeighting);
-  }
-  this->Estimator = this->Reusing && this->Entry->Estimator
-    ? std::move(this->Entry->Estimator)
-    : std::make_unique<AnalyticAreaEstimator>();
-  if (this->Analytic && !this->Reusing)
-  {
-    this->Estimator->Initialize(in.Triangles, in.TriangleCell, this->NumberOfCells,
-      this->Cameras(0), this->Opt.SolidAngleWeighting, this->Opt.CullBackFaces);
   }
   this->Scratch.assign(this->NumberOfCells, 0.0);
   ViewStore::Layout layout;

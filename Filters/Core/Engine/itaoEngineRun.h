@@ -32,6 +32,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <future>
 #include <memory>
 #include <string>
 #include <vector>
@@ -86,6 +87,7 @@ private:
   void TakeVisibility();
   void MakeTracks();
   bool SetUpBackends();
+  std::future<void> StartEstimator();
   void SetUpEstimator();
   void SetUpViewSplit();
   void InitializeChannel(Track& t);
