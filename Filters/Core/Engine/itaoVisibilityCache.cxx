@@ -13,11 +13,25 @@ namespace itao
 namespace
 {
 
-/// FNV-1a over `n` bytes, continuing from `h`.
+/**
+ * A hash of `n` bytes, continuing from `h`: FNV-1a's step over eight bytes
+ * at a time, with a shift that folds the high bits back, then FNV-1a over
+ * the last bytes. The key of a 2M-triangle surface is 44 MB, which FNV-1a a
+ * byte at a time took 0.04 s to hash. Only a quick first comparison of two
+ * keys in memory: any mix of every byte would do.
+ */
 uint64_t HashBytes(uint64_t h, const void* data, std::size_t n)
 {
   const unsigned char* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i)
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8)
+  {
+    uint64_t word;
+    std::memcpy(&word, p + i, 8);
+    h = (h ^ word) * 0x100000001B3ull;
+    h ^= h >> 29;
+  }
+  for (; i < n; ++i)
   {
     h = (h ^ p[i]) * 0x100000001B3ull;
   }
