@@ -748,21 +748,301 @@ ITAO_ALWAYS_INLINE inline void EmitChunk(const float* chunkVisible, std::size_t 
   std::copy(chunkVisible + singles, chunkVisible + m, visible + s0 + singles);
 }
 
+/// A chunk's values per sample between the stages of SampleLoop, on its stack.
+struct ChunkBuffers
+{
+  alignas(64) uint32_t Pixel[SampleChunk];   ///< the pixel the sample falls in
+  alignas(64) uint32_t ShownId[SampleChunk]; ///< the id image at that pixel
+  alignas(64) float ShownDepth[SampleChunk]; ///< its depth (undefined on background, then unused)
+  alignas(64) float Weight[SampleChunk];     ///< the share of projected area (0 when culled)
+  alignas(64) float Numerator[SampleChunk];  ///< the plane's depth on the pixel's centre ray
+  alignas(64) float Denominator[SampleChunk]; ///< is Numerator / Denominator
+  alignas(64) float Sheet[SampleChunk];      ///< the sheet tolerance at that depth
+  alignas(64) float Facing[SampleChunk];     ///< 1: front-facing, -1: back-facing
+  alignas(64) uint8_t Seen[SampleChunk];     ///< 1: visible
+  alignas(64) float Visible[SampleChunk];    ///< the weight where visible, 0 elsewhere
+};
+static_assert(SampleChunk % 64 == 0, "whole words of visibility bits per chunk");
+
+/// Whether bit b of `liveMask` is set for the block of ConeBlock samples
+/// that starts at chunk sample b0 (bit b: block b).
+ITAO_ALWAYS_INLINE inline bool IsLive(unsigned liveMask, std::size_t b0)
+{
+  return (liveMask >> (b0 / ConeBlock)) & 1u;
+}
+
+/// The end of the block that starts at chunk sample b0, in a chunk of m.
+ITAO_ALWAYS_INLINE inline std::size_t BlockEnd(std::size_t b0, std::size_t m)
+{
+  return std::min(m, b0 + ConeBlock);
+}
+
+/// The mask of a chunk's `blocks` blocks from `firstBlock` on that may weigh
+/// something (LiveBlocks, HideBlocks).
+ITAO_ALWAYS_INLINE inline unsigned LiveMask(
+  const uint8_t* live, std::size_t firstBlock, std::size_t blocks)
+{
+  unsigned mask = 0;
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    mask |= static_cast<unsigned>(live[firstBlock + b]) << b;
+  }
+  return mask;
+}
+
+/// A chunk of which no sample weighs anything: nothing visible, no bit set.
+/// The sink, which would add only zeros, is skipped (a sum of non-negative
+/// weights plus zero is the same sum).
+ITAO_ALWAYS_INLINE inline void SkipChunk(std::size_t s0, std::size_t m, std::size_t singles,
+  float* visible, uint64_t* bitsOut)
+{
+  std::fill(visible + s0 + singles, visible + s0 + m, 0.0f);
+  if (bitsOut)
+  {
+    std::fill(bitsOut + (s0 >> 6), bitsOut + ((s0 + m + 63) >> 6), uint64_t(0));
+  }
+}
+
+/// The blocks left out of `liveMask`, as weightless and unseen.
+ITAO_ALWAYS_INLINE inline void ClearDeadBlocks(
+  unsigned liveMask, std::size_t m, ChunkBuffers& b)
+{
+  for (std::size_t b0 = 0; b0 < m; b0 += ConeBlock)
+  {
+    if (!IsLive(liveMask, b0))
+    {
+      std::fill(b.Visible + b0, b.Visible + BlockEnd(b0, m), 0.0f);
+      std::fill(b.Seen + b0, b.Seen + BlockEnd(b0, m), uint8_t(0));
+    }
+  }
+}
+
+/**
+ * The arithmetic of the chunk of m samples from s0 on, for the live ones:
+ * the pixel each falls in (MarkBlocks' `given` one where there is one),
+ * its share of the projected area, the depth at which its plane crosses
+ * that pixel's centre ray (as numerator and denominator), the sheet
+ * tolerance, and its facing.
+ */
+template <int Mode, bool Given>
+ITAO_ALWAYS_INLINE inline void ChunkGeometry(const ViewConstants& projection, std::size_t s0,
+  std::size_t m, unsigned liveMask, const float* __restrict px, const float* __restrict py,
+  const float* __restrict pz, const float* __restrict nx, const float* __restrict ny,
+  const float* __restrict nz, const float* __restrict sn, const uint32_t* __restrict given,
+  ChunkBuffers& b)
+{
+  const float E0 = projection.E[0], E1 = projection.E[1], E2 = projection.E[2];
+  const float F0 = projection.F[0], F1 = projection.F[1], F2 = projection.F[2];
+  const float X0 = projection.X[0], X1 = projection.X[1], X2 = projection.X[2];
+  const float Y0 = projection.Y[0], Y1 = projection.Y[1], Y2 = projection.Y[2];
+  const float halfExtent = projection.halfExtent;
+  const float toCentre = projection.toCentre;
+  const float tolerancePerDepth = SheetTolerance * projection.pixelSide;
+  const float perPixelArea = projection.perPixelArea, cull = projection.cull;
+  const int R = projection.R;
+  for (std::size_t b0 = 0; b0 < m; b0 += ConeBlock)
+  {
+    if (!IsLive(liveMask, b0))
+    {
+      continue;
+    }
+    for (std::size_t k = b0, b1 = BlockEnd(b0, m); k < b1; ++k)
+    {
+      const std::size_t s = s0 + k;
+      const float r0 = px[s] - E0, r1 = py[s] - E1, r2 = pz[s] - E2;
+      const float n0 = nx[s], n1 = ny[s], n2 = nz[s];
+      const float nr = n0 * r0 + n1 * r1 + n2 * r2; // < 0: front-facing
+      const float nX = n0 * X0 + n1 * X1 + n2 * X2;
+      const float nY = n0 * Y0 + n1 * Y1 + n2 * Y2;
+      const float nF = n0 * F0 + n1 * F1 + n2 * F2;
+      // The pixel the point falls in.
+      float iz;
+      int32_t i, j;
+      if (Given)
+      {
+        // MarkBlocks' pixel (ProjectToPixel's, to the bit), and 1 / depth
+        // as ProjectToPixel has it where the weight needs it
+        i = static_cast<int32_t>(given[s] & 0xFFFFu);
+        j = static_cast<int32_t>(given[s] >> 16);
+        iz = Mode == PerspectivePixels ? 1.0f / std::max(r0 * F0 + r1 * F1 + r2 * F2, 1e-6f)
+                                       : 1.0f;
+      }
+      else
+      {
+        ProjectToPixel<Mode>(projection, r0, r1, r2, iz, i, j);
+      }
+      const float anr = std::fabs(nr), norm = sn[s];
+      const bool front = nr < 0.0f;
+      b.Pixel[k] = static_cast<uint32_t>(j * R + i);
+      // The ray through that pixel's centre: from the eye along
+      // F + cx X + cy Y (perspective), or from E + cx X + cy Y along F. The
+      // plane crosses it at depth num / den.
+      const float cx = (static_cast<float>(i) + 0.5f) * toCentre - halfExtent;
+      const float cy = (static_cast<float>(j) + 0.5f) * toCentre - halfExtent;
+      float a, num, den, tolerance;
+      if (Mode == Orthographic)
+      {
+        // footprint: the pixel side; cosine |nF| / |N|
+        a = std::fabs(nF) * perPixelArea;
+        num = nr - cx * nX - cy * nY;
+        den = nF;
+        tolerance = tolerancePerDepth * norm / std::max(std::fabs(nF), MinimumCosine * norm);
+      }
+      else
+      {
+        // footprint z pixelSide, over the cosine max(|nr| / (|N| d), MinimumCosine)
+        // at the sample; the solid angle |nr| / d^3 shares the division.
+        const float z = r0 * F0 + r1 * F1 + r2 * F2;
+        const float d2 = r0 * r0 + r1 * r1 + r2 * r2;
+        const float d = std::sqrt(d2);
+        const float cosineD = std::max(anr, MinimumCosine * norm * d); // |N| d cos
+        const float inv = 1.0f / (d2 * d * cosineD);
+        if (Mode == PerspectiveSolidAngle)
+        {
+          a = anr * cosineD * inv;
+        }
+        else
+        {
+          a = anr * iz * iz * iz * perPixelArea;
+        }
+        num = nr;
+        den = nF + cx * nX + cy * nY;
+        tolerance = tolerancePerDepth * std::fabs(z) * norm * d * (d2 * d) * inv;
+      }
+      // Culling: back-facing samples weigh nothing.
+      b.Weight[k] = front ? a : a * (1.0f - cull);
+      b.Facing[k] = front ? 1.0f : -1.0f;
+      b.Numerator[k] = num;
+      b.Denominator[k] = den;
+      b.Sheet[k] = tolerance;
+    }
+  }
+}
+
+/// The id and depth at each live sample's pixel. On their own: vectorised
+/// together with the test, the emulated gathers ran out of registers and
+/// spilled most of the loop.
+ITAO_ALWAYS_INLINE inline void LookUpChunk(std::size_t m, unsigned liveMask,
+  const uint32_t* __restrict image, const float* __restrict pixelDepths, ChunkBuffers& b)
+{
+  for (std::size_t b0 = 0; b0 < m; b0 += ConeBlock)
+  {
+    if (!IsLive(liveMask, b0))
+    {
+      continue;
+    }
+    for (std::size_t k = b0, b1 = BlockEnd(b0, m); k < b1; ++k)
+    {
+      const uint32_t p = b.Pixel[k];
+      b.ShownId[k] = image[p];
+      b.ShownDepth[k] = pixelDepths[p];
+    }
+  }
+}
+
+/**
+ * Whether each live sample of the chunk from s0 on is visible (the sample
+ * loop's rule, SampleLoop), into Seen, and its weight if so into Visible.
+ * Without `Identity` a pixel showing another triangle of the sample's cell
+ * shows the sample too.
+ */
+template <bool Identity>
+ITAO_ALWAYS_INLINE inline void TestChunk(uint32_t nt, std::size_t s0, std::size_t m,
+  unsigned liveMask, const uint32_t* __restrict sampleTriangle,
+  const uint32_t* __restrict cellOf, ChunkBuffers& b)
+{
+  for (std::size_t b0 = 0; b0 < m; b0 += ConeBlock)
+  {
+    if (!IsLive(liveMask, b0))
+    {
+      continue;
+    }
+    for (std::size_t k = b0, b1 = BlockEnd(b0, m); k < b1; ++k)
+    {
+      const std::size_t s = s0 + k;
+      const bool front = b.Facing[k] > 0.0f;
+      const float tolerance = b.Sheet[k];
+      const uint32_t t = sampleTriangle[s];
+      const uint32_t q = b.ShownId[k] - 1u; // background (0) wraps to 2^32 - 1
+      const float dq = b.ShownDepth[k];
+      const bool hit = q < nt;
+      bool shown = (q == t) | (!hit & front);
+      if (!Identity)
+      {
+        // another triangle of the same cell (the index clamped: an
+        // unconditional load keeps the loop vectorisable)
+        const uint32_t qc = cellOf[std::min(q, nt - 1u)], tc = cellOf[t];
+        shown = shown | (hit & (qc == tc));
+      }
+      const bool farSide = !front & (dq > 0.0f);
+      // plane depth num / den <= bound, multiplied out (no division)
+      const float den = b.Denominator[k];
+      const float bound = (std::fabs(dq) + (farSide ? -tolerance : tolerance)) * den;
+      const bool negative = den < 0.0f;
+      const bool notInFront =
+        (negative & (b.Numerator[k] >= bound)) | (!negative & (b.Numerator[k] <= bound));
+      const bool isVisible = shown | (hit & notInFront);
+      b.Seen[k] = isVisible;
+      b.Visible[k] = isVisible ? b.Weight[k] : 0.0f;
+    }
+  }
+}
+
+/**
+ * Visibility from a previous Build (the chunk's `words`): only the weights
+ * count, the same bits. The words are spread to one byte per sample first,
+ * eight at a time: testing each sample's bit in its word would vectorise
+ * into emulated gathers.
+ */
+ITAO_ALWAYS_INLINE inline void WeightsFromBits(
+  const uint64_t* words, std::size_t m, ChunkBuffers& b)
+{
+  const uint8_t* bytes = reinterpret_cast<const uint8_t*>(words);
+  for (std::size_t w = 0; w * 8 < m; ++w)
+  {
+    std::memcpy(b.Seen + 8 * w, &ByteToLanes.Lanes[bytes[w]], 8);
+  }
+  for (std::size_t k = 0; k < m; ++k)
+  {
+    b.Visible[k] = b.Seen[k] ? b.Weight[k] : 0.0f;
+  }
+}
+
+/// The chunk's m visibility bytes as bits, into `words`.
+ITAO_ALWAYS_INLINE inline void PackBits(const uint8_t* seen, std::size_t m, uint64_t* words)
+{
+  for (std::size_t w = 0; w * 64 < m; ++w)
+  {
+    uint64_t word = 0;
+    const std::size_t n = std::min<std::size_t>(64, m - w * 64);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      word |= static_cast<uint64_t>(seen[w * 64 + k]) << k;
+    }
+    words[w] = word;
+  }
+}
+
 /*
  * The sample loop, branch-free so that it vectorises (with gathers where the
  * CPU has them). Per sample: its share of the projected area (0 when
  * culled); the pixel it falls in; the depth at which its triangle's plane
- * crosses that pixel's centre ray, and the sheet tolerance. It is visible
- * when the pixel shows its own triangle or cell, or nothing (front-facing
- * samples only: a back-facing one there is the far side of a rim), or a
- * surface whose depth there is not in front of the sample's plane: within the
- * tolerance behind is one sheet, except for a back-facing sample behind a
- * front-facing surface (the far side of a closed surface), which must be in
- * front of it by the tolerance. Bitwise & and | throughout: short-circuits
- * would be branches. The arrays are passed as restrict parameters, which is
- * what lets the compiler drop its aliasing checks. A hand-vectorised
- * kernel, kept in one piece: its loops share the chunk's stack buffers and
- * their order is what the compiler vectorises.
+ * crosses that pixel's centre ray, and the sheet tolerance (ChunkGeometry).
+ * It is visible (TestChunk) when the pixel shows its own triangle or cell,
+ * or nothing (front-facing samples only: a back-facing one there is the far
+ * side of a rim), or a surface whose depth there is not in front of the
+ * sample's plane: within the tolerance behind is one sheet, except for a
+ * back-facing sample behind a front-facing surface (the far side of a
+ * closed surface), which must be in front of it by the tolerance. Bitwise &
+ * and | throughout: short-circuits would be branches. The arrays are passed
+ * as restrict parameters, which is what lets the compiler drop its aliasing
+ * checks; each stage writes its loops out (a lambda's captures lose restrict,
+ * and Build took three times as long). The stages run in turn over a chunk of SampleChunk samples kept
+ * in ChunkBuffers: in one loop every vector of samples would be one long
+ * chain (projection, pixel, emulated gather, test) that the out-of-order
+ * window cannot overlap with the next one's. Blocks that LiveBlocks or
+ * HideBlocks ruled out (`live`) are not computed; from bits (FromBits),
+ * chunks with no visible sample are skipped.
  */
 template <int Mode, bool Identity, bool FromBits, bool Given>
 ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns,
@@ -775,238 +1055,46 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
   SingleSink* sink, const uint8_t* __restrict live)
 {
   const ViewConstants projection = c; // a local copy: nothing the loop stores can alias it
-  const float E0 = c.E[0], E1 = c.E[1], E2 = c.E[2], F0 = c.F[0], F1 = c.F[1], F2 = c.F[2];
-  const float X0 = c.X[0], X1 = c.X[1], X2 = c.X[2], Y0 = c.Y[0], Y1 = c.Y[1], Y2 = c.Y[2];
-  const float halfExtent = c.halfExtent;
-  const float toCentre = c.toCentre;
-  const float tolerancePerDepth = SheetTolerance * c.pixelSide;
-  const float perPixelArea = c.perPixelArea, cull = c.cull;
-  const int R = c.R;
-  const uint32_t nt = c.nt;
-  // Two loops per chunk of samples: the arithmetic, then the look-ups. In
-  // one loop every vector of samples would be one long chain (projection,
-  // pixel, emulated gather, test) that the out-of-order window cannot
-  // overlap with the next one's.
-  constexpr std::size_t Chunk = SampleChunk;
-  alignas(64) uint32_t pixel[Chunk], shownId[Chunk];
-  alignas(64) float shownDepth[Chunk];
-  static_assert(Chunk % 64 == 0, "whole words of visibility bits per chunk");
-  alignas(64) float weight[Chunk], numerator[Chunk], denominator[Chunk], sheet[Chunk],
-    facing[Chunk];
-  alignas(64) uint8_t seen[Chunk];
-  // The chunk's weights, before they go to the sink (singles) or `visible`.
-  alignas(64) float chunkVisible[Chunk];
+  ChunkBuffers b;
   const std::size_t sinkCount = sink ? sink->Count : 0;
-  for (std::size_t s0 = 0; s0 < ns; s0 += Chunk)
+  for (std::size_t s0 = 0; s0 < ns; s0 += SampleChunk)
   {
-    const std::size_t m = std::min(Chunk, ns - s0);
+    const std::size_t m = std::min(SampleChunk, ns - s0);
     // the chunk's first `singles` samples go to the sink
     const std::size_t singles = s0 < sinkCount ? std::min(m, sinkCount - s0) : 0;
-    if (FromBits)
-    {
-      // A chunk with no visible sample weighs nothing: its arithmetic is
-      // skipped (the weights are the same bits either way), and so is the
-      // sink, which would add nothing (a sum of non-negative weights plus
-      // zero is the same sum).
-      if (!AnyBitSet(bitsIn + (s0 >> 6), m))
-      {
-        std::fill(visible + s0 + singles, visible + s0 + m, 0.0f);
-        continue;
-      }
-    }
-    // The chunk's blocks of ConeBlock samples that may weigh something
-    // (bit b: block b); the others are not computed.
     const std::size_t blocks = (m + ConeBlock - 1) / ConeBlock;
     unsigned liveMask = (1u << blocks) - 1u;
-    if (!FromBits && live)
+    if (FromBits && !AnyBitSet(bitsIn + (s0 >> 6), m))
     {
-      liveMask = 0;
-      for (std::size_t b = 0; b < blocks; ++b)
-      {
-        liveMask |= static_cast<unsigned>(live[s0 / ConeBlock + b]) << b;
-      }
-      if (liveMask == 0)
-      {
-        // No sample weighs anything: none is visible, and the sink, which
-        // would add only zeros, is skipped too.
-        std::fill(visible + s0 + singles, visible + s0 + m, 0.0f);
-        if (bitsOut)
-        {
-          std::fill(bitsOut + (s0 >> 6), bitsOut + ((s0 + m + 63) >> 6), uint64_t(0));
-        }
-        continue;
-      }
-      for (std::size_t b = 0; b < blocks; ++b)
-      {
-        if (!((liveMask >> b) & 1u))
-        {
-          const std::size_t k0 = b * ConeBlock, k1 = std::min(m, k0 + ConeBlock);
-          std::fill(chunkVisible + k0, chunkVisible + k1, 0.0f);
-          std::fill(seen + k0, seen + k1, uint8_t(0));
-        }
-      }
-    }
-    for (std::size_t b0 = 0; b0 < m; b0 += ConeBlock)
-    {
-      if (!((liveMask >> (b0 / ConeBlock)) & 1u))
-      {
-        continue;
-      }
-      for (std::size_t k = b0; k < std::min(m, b0 + ConeBlock); ++k)
-      {
-        const std::size_t s = s0 + k;
-        const float r0 = px[s] - E0, r1 = py[s] - E1, r2 = pz[s] - E2;
-        const float n0 = nx[s], n1 = ny[s], n2 = nz[s];
-        const float nr = n0 * r0 + n1 * r1 + n2 * r2; // < 0: front-facing
-        const float nX = n0 * X0 + n1 * X1 + n2 * X2;
-        const float nY = n0 * Y0 + n1 * Y1 + n2 * Y2;
-        const float nF = n0 * F0 + n1 * F1 + n2 * F2;
-        // The pixel the point falls in.
-        float iz;
-        int32_t i, j;
-        if (Given)
-        {
-          // MarkBlocks' pixel (ProjectToPixel's, to the bit), and 1 / depth
-          // as ProjectToPixel has it where the weight needs it
-          i = static_cast<int32_t>(given[s] & 0xFFFFu);
-          j = static_cast<int32_t>(given[s] >> 16);
-          iz = Mode == PerspectivePixels
-            ? 1.0f / std::max(r0 * F0 + r1 * F1 + r2 * F2, 1e-6f)
-            : 1.0f;
-        }
-        else
-        {
-          ProjectToPixel<Mode>(projection, r0, r1, r2, iz, i, j);
-        }
-        const float anr = std::fabs(nr), norm = sn[s];
-        const bool front = nr < 0.0f;
-        pixel[k] = static_cast<uint32_t>(j * R + i);
-        // The ray through that pixel's centre: from the eye along
-        // F + cx X + cy Y (perspective), or from E + cx X + cy Y along F. The
-        // plane crosses it at depth num / den.
-        const float cx = (static_cast<float>(i) + 0.5f) * toCentre - halfExtent;
-        const float cy = (static_cast<float>(j) + 0.5f) * toCentre - halfExtent;
-        float a, num, den, tolerance;
-        if (Mode == Orthographic)
-        {
-          // footprint: the pixel side; cosine |nF| / |N|
-          a = std::fabs(nF) * perPixelArea;
-          num = nr - cx * nX - cy * nY;
-          den = nF;
-          tolerance = tolerancePerDepth * norm / std::max(std::fabs(nF), MinimumCosine * norm);
-        }
-        else
-        {
-          // footprint z pixelSide, over the cosine max(|nr| / (|N| d), MinimumCosine)
-          // at the sample; the solid angle |nr| / d^3 shares the division.
-          const float z = r0 * F0 + r1 * F1 + r2 * F2;
-          const float d2 = r0 * r0 + r1 * r1 + r2 * r2;
-          const float d = std::sqrt(d2);
-          const float cosineD = std::max(anr, MinimumCosine * norm * d); // |N| d cos
-          const float inv = 1.0f / (d2 * d * cosineD);
-          if (Mode == PerspectiveSolidAngle)
-          {
-            a = anr * cosineD * inv;
-          }
-          else
-          {
-            a = anr * iz * iz * iz * perPixelArea;
-          }
-          num = nr;
-          den = nF + cx * nX + cy * nY;
-          tolerance = tolerancePerDepth * std::fabs(z) * norm * d * (d2 * d) * inv;
-        }
-        // Culling: back-facing samples weigh nothing.
-        weight[k] = front ? a : a * (1.0f - cull);
-        facing[k] = front ? 1.0f : -1.0f;
-        numerator[k] = num;
-        denominator[k] = den;
-        sheet[k] = tolerance;
-      }
-    }
-    if (FromBits)
-    {
-      // Visibility from a previous Build: only the weights are computed
-      // (the rest of the loop above is dead code here), the same bits. The
-      // chunk's words are spread to one byte per sample first, eight at a
-      // time: testing each sample's bit in its word would vectorise into
-      // emulated gathers.
-      const uint8_t* bytes = reinterpret_cast<const uint8_t*>(bitsIn + (s0 >> 6));
-      for (std::size_t b = 0; b * 8 < m; ++b)
-      {
-        std::memcpy(seen + 8 * b, &ByteToLanes.Lanes[bytes[b]], 8);
-      }
-      for (std::size_t k = 0; k < m; ++k)
-      {
-        chunkVisible[k] = seen[k] ? weight[k] : 0.0f;
-      }
-      EmitChunk(chunkVisible, s0, m, singles, sampleTriangle, visible, sink);
+      SkipChunk(s0, m, singles, visible, bitsOut);
       continue;
     }
-    // The look-ups on their own: vectorised together with the test below,
-    // the emulated gathers ran out of registers and spilled most of the loop.
-    for (std::size_t b0 = 0; b0 < m; b0 += ConeBlock)
+    if (!FromBits && live)
     {
-      if (!((liveMask >> (b0 / ConeBlock)) & 1u))
+      liveMask = LiveMask(live, s0 / ConeBlock, blocks);
+      if (liveMask == 0)
       {
+        SkipChunk(s0, m, singles, visible, bitsOut);
         continue;
       }
-      for (std::size_t k = b0; k < std::min(m, b0 + ConeBlock); ++k)
-      {
-        const uint32_t p = pixel[k];
-        shownId[k] = image[p];
-        shownDepth[k] = pixelDepths[p]; // undefined on background, then unused
-      }
+      ClearDeadBlocks(liveMask, m, b);
     }
-    for (std::size_t b0 = 0; b0 < m; b0 += ConeBlock)
+    ChunkGeometry<Mode, Given>(
+      projection, s0, m, liveMask, px, py, pz, nx, ny, nz, sn, given, b);
+    if (FromBits)
     {
-      if (!((liveMask >> (b0 / ConeBlock)) & 1u))
-      {
-        continue;
-      }
-      for (std::size_t k = b0; k < std::min(m, b0 + ConeBlock); ++k)
-      {
-        const std::size_t s = s0 + k;
-        const bool front = facing[k] > 0.0f;
-        const float tolerance = sheet[k];
-        const uint32_t t = sampleTriangle[s];
-        const uint32_t q = shownId[k] - 1u; // background (0) wraps to 2^32 - 1
-        const float dq = shownDepth[k];
-        const bool hit = q < nt;
-        bool shown = (q == t) | (!hit & front);
-        if (!Identity)
-        {
-          // another triangle of the same cell (the index clamped: an
-          // unconditional load keeps the loop vectorisable)
-          const uint32_t qc = cellOf[std::min(q, nt - 1u)], tc = cellOf[t];
-          shown = shown | (hit & (qc == tc));
-        }
-        const bool farSide = !front & (dq > 0.0f);
-        // plane depth num / den <= bound, multiplied out (no division)
-        const float den = denominator[k];
-        const float bound = (std::fabs(dq) + (farSide ? -tolerance : tolerance)) * den;
-        const bool negative = den < 0.0f;
-        const bool notInFront =
-          (negative & (numerator[k] >= bound)) | (!negative & (numerator[k] <= bound));
-        const bool isVisible = shown | (hit & notInFront);
-        seen[k] = isVisible;
-        chunkVisible[k] = isVisible ? weight[k] : 0.0f;
-      }
+      WeightsFromBits(bitsIn + (s0 >> 6), m, b);
     }
-    if (bitsOut)
+    else
     {
-      for (std::size_t w = 0; w * 64 < m; ++w)
+      LookUpChunk(m, liveMask, image, pixelDepths, b);
+      TestChunk<Identity>(projection.nt, s0, m, liveMask, sampleTriangle, cellOf, b);
+      if (bitsOut)
       {
-        uint64_t word = 0;
-        const std::size_t n = std::min<std::size_t>(64, m - w * 64);
-        for (std::size_t b = 0; b < n; ++b)
-        {
-          word |= static_cast<uint64_t>(seen[w * 64 + b]) << b;
-        }
-        bitsOut[(s0 >> 6) + w] = word;
+        PackBits(b.Seen, m, bitsOut + (s0 >> 6));
       }
     }
-    EmitChunk(chunkVisible, s0, m, singles, sampleTriangle, visible, sink);
+    EmitChunk(b.Visible, s0, m, singles, sampleTriangle, visible, sink);
   }
 }
 
