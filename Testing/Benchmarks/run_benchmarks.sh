@@ -48,9 +48,9 @@ for w in $what; do
       for be in embree osmesa egl; do ratio "$bunny" --backend $be; done ;;
     stages) # the per-view work on one thread, stage by stage
       "$bench" "$bunny" --backend embree --mode stages ;;
-    isa) # the vector paths (ITAO_VECTOR_ISA caps them), interleaved: stages, then the filter
+    isa) # the vector paths (ITAO_VECTOR_ISA chooses them), interleaved: stages, then the filter
       for i in $(seq "${REPEAT:-5}"); do
-        for isa in avx512 avx2 sse2; do
+        for isa in avx512-wide avx512 avx2 sse2; do
           for m in stages filter; do
             echo "ITAO_VECTOR_ISA=$isa $(ITAO_VECTOR_ISA=$isa "$bench" "$bunny" --backend embree --mode $m)"
           done

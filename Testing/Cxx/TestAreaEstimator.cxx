@@ -91,27 +91,34 @@ std::vector<uint32_t> Pairs(std::size_t n)
 }
 
 /// Allows the vector paths up to `widest` (0: SSE2 only, 1: AVX2, 2:
-/// AVX-512) while it lives, and restores the previous settings when it goes
-/// out of scope (also when an assertion returns early).
+/// AVX-512 with 256-bit vectors, 3: AVX-512 with 512-bit vectors) while it
+/// lives, and restores the previous settings when it goes out of scope (also
+/// when an assertion returns early).
 class VectorSetting
 {
 public:
   explicit VectorSetting(int widest)
     : PreviousAVX2(itao::SetAVX2Allowed(widest >= 1))
     , PreviousAVX512(itao::SetAVX512Allowed(widest >= 2))
+    , PreviousWide(itao::SetWideVectors(widest >= 3 ? 1 : 0))
   {
   }
   ~VectorSetting()
   {
     itao::SetAVX2Allowed(this->PreviousAVX2);
     itao::SetAVX512Allowed(this->PreviousAVX512);
+    itao::SetWideVectors(this->PreviousWide);
   }
   VectorSetting(const VectorSetting&) = delete;
   VectorSetting& operator=(const VectorSetting&) = delete;
 
 private:
   bool PreviousAVX2, PreviousAVX512;
+  int PreviousWide;
 };
+
+/// The widest VectorSetting.
+constexpr int WidestPath = 3;
 
 /// Calls body(cells, numberOfCells) with one cell per triangle and with two
 /// triangles per cell (Pairs), each on every vector path (AVX-512, AVX2, SSE2).
@@ -121,7 +128,7 @@ void ForEachMappingAndPath(std::size_t nt, Body body)
   const std::vector<uint32_t> identity = Identity(nt), pairs = Pairs(nt);
   for (const bool one : { true, false })
   {
-    for (const int widest : { 2, 1, 0 })
+    for (const int widest : { 3, 2, 1, 0 })
     {
       VectorSetting setting(widest);
       body(one ? identity : pairs, one ? nt : (nt + 1) / 2);
@@ -435,9 +442,9 @@ TEST(EmbreeDepth, SignedDepthOfAPlane)
   }
 }
 
-// The AVX-512, AVX2 and SSE2 code paths give the same bits, for every
-// projection, unit and cell mapping (on a CPU without AVX-512 or AVX2 some
-// runs take the same path).
+// The AVX-512 (512- and 256-bit vectors), AVX2 and SSE2 code paths give the
+// same bits, for every projection, unit and cell mapping (on a CPU without
+// AVX-512 or AVX2 some runs take the same path).
 TEST(AnalyticAreaEstimator, VectorPathsAgreeBitForBit)
 {
   const Scene scene = SphereOverFloor(0.7);
@@ -445,8 +452,9 @@ TEST(AnalyticAreaEstimator, VectorPathsAgreeBitForBit)
   const std::vector<uint32_t> pairs = Pairs(nt);
   auto backend = Embree(scene, false);
   ASSERT_TRUE(backend);
-  std::printf("AVX2 %s, AVX-512 %s\n", itao::UseAVX2() ? "available" : "not available",
-    itao::UseAVX512() ? "available" : "not available");
+  std::printf("AVX2 %s, AVX-512 %s, 512-bit vectors %s by default\n",
+    itao::UseAVX2() ? "available" : "not available",
+    itao::UseAVX512() ? "available" : "not available", itao::UseWideVectors() ? "on" : "off");
   for (Projection proj : { Projection::Perspective, Projection::Orthographic })
   {
     for (bool solidAngle : { true, false })
@@ -457,14 +465,14 @@ TEST(AnalyticAreaEstimator, VectorPathsAgreeBitForBit)
         const std::size_t nc = identity ? nt : (nt + 1) / 2;
         const double dir[3] = { 0.2, -0.4, 0.9 };
         const Camera cam = itao::MakeCamera(dir, 3.0, proj, 80);
-        std::vector<double> runs[3];
-        double totals[3];
-        for (int k = 0; k < 3; ++k)
+        std::vector<double> runs[WidestPath + 1];
+        double totals[WidestPath + 1];
+        for (int k = 0; k <= WidestPath; ++k)
         {
           VectorSetting setting(k);
           runs[k] = Analytic(*backend, scene, cells, nc, cam, solidAngle, false, true, &totals[k]);
         }
-        for (int k = 1; k < 3; ++k)
+        for (int k = 1; k <= WidestPath; ++k)
         {
           EXPECT_EQ(runs[k], runs[0]) << "path " << k << " projection " << int(proj)
                                       << " solid angle " << solidAngle << " identity " << identity;
@@ -674,7 +682,7 @@ TEST(AnalyticAreaEstimator, AppendedSinglesMatchTheSummedCells)
     std::vector<uint32_t> image;
     std::vector<float> depth;
     ASSERT_TRUE(RenderView64(*backend, dirs, v, cam, image, depth));
-    for (const int widest : { 2, 1, 0 })
+    for (const int widest : { 3, 2, 1, 0 })
     {
       VectorSetting setting(widest);
       AnalyticAreaEstimator identity, summed;

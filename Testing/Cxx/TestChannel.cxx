@@ -505,7 +505,17 @@ TEST(Log2, MatchesTheLibrary)
   itao::Log2(z.data(), z.data(), z.size());
   EXPECT_EQ(z, y);
 
-  // The AVX-512, AVX2 and SSE2 paths: the same bits (y came from the widest).
+  // The AVX-512 (512- and 256-bit vectors), AVX2 and SSE2 paths: the same
+  // bits (y came from the CPU's default).
+  const int previousWide = itao::SetWideVectors(1);
+  std::vector<double> wide(x.size());
+  itao::Log2(x.data(), wide.data(), x.size());
+  itao::SetWideVectors(0);
+  std::vector<double> narrow(x.size());
+  itao::Log2(x.data(), narrow.data(), x.size());
+  itao::SetWideVectors(previousWide);
+  EXPECT_EQ(wide, y);
+  EXPECT_EQ(narrow, y);
   const bool previous512 = itao::SetAVX512Allowed(false);
   std::vector<double> avx2(x.size());
   itao::Log2(x.data(), avx2.data(), x.size());

@@ -10,6 +10,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#if ITAO_HAVE_AVX2_DISPATCH
+#include <cpuid.h>
+#endif
 
 
 namespace itao
@@ -78,17 +81,54 @@ ITAO_ALWAYS_INLINE inline void Log2Kernel::Run(
 
 std::atomic<bool> AVX2Allowed{ true };
 std::atomic<bool> AVX512Allowed{ true };
+std::atomic<int> WideVectors{ -1 };
 
-/// The widest instruction set that ITAO_VECTOR_ISA (sse2, avx2 or avx512;
-/// unset or anything else: no limit) allows: 0, 1 or 2.
+/// ITAO_VECTOR_ISA, read once (UseAVX512).
+const std::string& EnvironmentISA()
+{
+  static const std::string isa = [] {
+    const char* v = std::getenv("ITAO_VECTOR_ISA");
+    return std::string(v ? v : "");
+  }();
+  return isa;
+}
+
+/// The widest instruction set that ITAO_VECTOR_ISA allows: 0 (sse2), 1
+/// (avx2) or 2 (avx512, avx512-wide, unset or anything else).
 int EnvironmentISALimit()
 {
-  static const int limit = [] {
-    const char* v = std::getenv("ITAO_VECTOR_ISA");
-    const std::string isa = v ? v : "";
-    return isa == "sse2" ? 0 : isa == "avx2" ? 1 : 2;
-  }();
-  return limit;
+  const std::string& isa = EnvironmentISA();
+  return isa == "sse2" ? 0 : isa == "avx2" ? 1 : 2;
+}
+
+/// The vector width that ITAO_VECTOR_ISA sets: 0 (avx512: 256 bits), 1
+/// (avx512-wide: 512 bits) or -1 (the CPU's default).
+int EnvironmentWidth()
+{
+  const std::string& isa = EnvironmentISA();
+  return isa == "avx512" ? 0 : isa == "avx512-wide" ? 1 : -1;
+}
+
+/// Whether the CPU runs 512-bit vectors at full width: AMD family 1Ah (Zen
+/// 5) or later, from CPUID leaf 1 (base family 0Fh plus the extended one).
+bool FullWidthAVX512()
+{
+#if ITAO_HAVE_AVX2_DISPATCH
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  if (!__get_cpuid(0, &a, &b, &c, &d))
+  {
+    return false;
+  }
+  const bool amd = b == 0x68747541u && d == 0x69746e65u && c == 0x444d4163u; // "AuthenticAMD"
+  if (!amd || !__get_cpuid(1, &a, &b, &c, &d))
+  {
+    return false;
+  }
+  const unsigned base = (a >> 8) & 0xFu, extended = (a >> 20) & 0xFFu;
+  return base == 0xFu && base + extended >= 0x1Au;
+#else
+  return false;
+#endif
 }
 } // namespace
 
@@ -121,6 +161,19 @@ bool UseAVX512()
 bool SetAVX512Allowed(bool allowed)
 {
   return AVX512Allowed.exchange(allowed);
+}
+
+bool UseWideVectors()
+{
+  static const bool byDefault =
+    EnvironmentWidth() >= 0 ? EnvironmentWidth() == 1 : FullWidthAVX512();
+  const int mode = WideVectors.load(std::memory_order_relaxed);
+  return UseAVX512() && (mode >= 0 ? mode == 1 : byDefault);
+}
+
+int SetWideVectors(int mode)
+{
+  return WideVectors.exchange(mode < 0 ? -1 : (mode > 0 ? 1 : 0));
 }
 
 void Log2(const double* x, double* y, std::size_t n)
