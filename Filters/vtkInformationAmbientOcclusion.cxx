@@ -6,6 +6,7 @@
 #include "itaoBackendFactory.h"
 #include "itaoCompute.h"
 #include "itaoEngine.h"
+#include "itaoParallel.h"
 #include "itaoImportance.h"
 #include "itaoPointValues.h"
 #include "itaoSceneNormalization.h"
@@ -57,7 +58,6 @@
 #include <limits>
 #include <memory>
 #include <string>
-#include <system_error>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -380,10 +380,10 @@ void Triangulator::AddCell(vtkIdType cell, int type, vtkIdType n, const vtkIdTyp
 constexpr vtkIdType ConcurrentWeldPoints = vtkIdType(1) << 17;
 
 /**
- * The weld of `points` (itao::WeldPoints): with `concurrent`, on a thread of
- * its own from a copy of the points, while the scene is set up and the views
- * are rendered (0.19 s at 1M points, beside single-threaded set-up steps);
- * otherwise, or where no thread can be started, here and now.
+ * The weld of `points` (itao::WeldPoints): with `concurrent`, from a copy of
+ * the points, beside the scene's set-up and the views' rendering (RunBeside;
+ * 0.19 s at 1M points, beside single-threaded set-up steps); otherwise here
+ * and now.
  */
 std::shared_future<std::vector<uint32_t>> WeldLater(
   const std::vector<double>& points, bool concurrent)
@@ -391,13 +391,7 @@ std::shared_future<std::vector<uint32_t>> WeldLater(
   if (concurrent)
   {
     auto copy = std::make_shared<const std::vector<double>>(points);
-    try
-    {
-      return std::async(std::launch::async, [copy] { return itao::WeldPoints(*copy); }).share();
-    }
-    catch (const std::system_error&)
-    {
-    }
+    return itao::RunBeside([copy] { return itao::WeldPoints(*copy); }).share();
   }
   std::promise<std::vector<uint32_t>> now;
   now.set_value(itao::WeldPoints(points));

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace
@@ -114,6 +115,37 @@ TEST(ThreadPool, ParallelInvokeRunsBothWithOrWithoutAWorker)
   }
   EXPECT_GE(itao::ResolveThreadCount(0), 1);
   EXPECT_EQ(itao::ResolveThreadCount(3), 3);
+}
+
+TEST(ThreadPool, RunBesideRunsOnAThreadOfItsOwnOrAtTheGet)
+{
+  const std::thread::id caller = std::this_thread::get_id();
+  // Concurrent: another thread, already under way before the get.
+  std::atomic<bool> started{ false };
+  auto beside = itao::RunBeside([&] {
+    started = true;
+    return std::this_thread::get_id();
+  });
+  const std::thread::id ran = beside.get();
+  EXPECT_TRUE(started);
+  EXPECT_NE(ran, caller);
+  // Not concurrent: nothing runs until the get, which runs it on its thread.
+  bool run = false;
+  auto later = itao::RunBeside(
+    [&] {
+      run = true;
+      return std::this_thread::get_id();
+    },
+    false);
+  EXPECT_FALSE(run);
+  EXPECT_EQ(later.get(), caller);
+  EXPECT_TRUE(run);
+  // What the task throws comes back at the get, either way.
+  for (bool concurrent : { true, false })
+  {
+    auto failing = itao::RunBeside([]() -> int { throw std::runtime_error("task"); }, concurrent);
+    EXPECT_THROW(failing.get(), std::runtime_error) << "concurrent " << concurrent;
+  }
 }
 
 /// The cup of Data/cup.obj in a sphere of radius 1/3 at the origin (fewer

@@ -3,7 +3,8 @@
  * @file itaoParallel.h
  * @brief ITAO's one threading mechanism: a persistent pool of threads that
  *        run one job at a time together with the calling thread, and the
- *        loops built on it (ParallelFor, ParallelInvoke).
+ *        loops built on it (ParallelFor, ParallelInvoke), and one task
+ *        beside them (RunBeside).
  *
  * The calling thread is always participant 0, so work that must stay on it
  * (an OpenGL context's rendering, progress reports) runs there. Nothing
@@ -16,7 +17,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <exception>
+#include <future>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <type_traits>
 #include <utility>
@@ -148,6 +151,28 @@ void ParallelInvoke(ThreadPool& pool, A&& caller, B&& other)
     }
   };
   pool.Run(job, 2);
+}
+
+/**
+ * `task` on a thread of its own when `concurrent`, for work that runs beside
+ * a pool's jobs or other set-up steps; otherwise, or where no thread can be
+ * started, on the thread that calls the future's get, then. Either way the
+ * future's get gives its result (or rethrows what it threw).
+ */
+template <typename F>
+std::future<std::invoke_result_t<std::decay_t<F>>> RunBeside(F&& task, bool concurrent = true)
+{
+  if (concurrent)
+  {
+    try
+    {
+      return std::async(std::launch::async, task);
+    }
+    catch (const std::system_error&)
+    {
+    }
+  }
+  return std::async(std::launch::deferred, std::forward<F>(task));
 }
 
 } // namespace itao

@@ -2,13 +2,13 @@
 #include "itaoAreaEstimator.h"
 
 #include "itaoMath.h"
+#include "itaoParallel.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <future>
-#include <system_error>
 
 #if ITAO_HAVE_AVX2_DISPATCH
 #include <immintrin.h>
@@ -206,16 +206,8 @@ void AnalyticAreaEstimator::Initialize(const Scene& scene,
   // Whether the surface is closed, on a thread of its own while the samples
   // are placed (the analysis takes about as long on a closed mesh), or here
   // afterwards where no thread can be started.
-  auto analyse = [&scene] { return ClosedOrientation(scene); };
-  std::future<SurfaceOrientation> closed;
-  try
-  {
-    closed = std::async(std::launch::async, analyse);
-  }
-  catch (const std::system_error&)
-  {
-    closed = std::async(std::launch::deferred, analyse);
-  }
+  std::future<SurfaceOrientation> closed =
+    RunBeside([&scene] { return ClosedOrientation(scene); });
   this->TriangleCell = triangleCell;
   this->IdentityCells = true;
   for (std::size_t t = 0; t < triangleCell.size() && this->IdentityCells; ++t)

@@ -10,7 +10,6 @@
 #include <cmath>
 #include <future>
 #include <limits>
-#include <system_error>
 #include <utility>
 
 namespace itao
@@ -254,17 +253,8 @@ std::future<void> EngineRun::StartEstimator()
       this->Cameras(0), this->Opt.SolidAngleWeighting, this->Opt.CullBackFaces);
   };
   // A thread costs more than placing the samples of a small surface.
-  if (this->Input->Triangles.GetNumberOfTriangles() >= ConcurrentEstimatorTriangles)
-  {
-    try
-    {
-      return std::async(std::launch::async, place);
-    }
-    catch (const std::system_error&)
-    {
-    }
-  }
-  return std::async(std::launch::deferred, place);
+  return RunBeside(
+    place, this->Input->Triangles.GetNumberOfTriangles() >= ConcurrentEstimatorTriangles);
 }
 
 /// The pixels' weights (the pixel estimator) and the ViewStore.
