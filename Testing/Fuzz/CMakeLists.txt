@@ -17,6 +17,10 @@ else ()
   # A short seeded run in the suite (also under the sanitizers in CI).
   add_test(NAME FuzzFilterSmoke COMMAND itao_fuzz --seed 1 --runs 150)
   set_tests_properties(FuzzFilterSmoke PROPERTIES LABELS "fast;fuzz")
+  # A case found by a longer run: a hostile DistanceFactor clamped by its
+  # setter, then the run repeated; the repeat must have the same setting.
+  add_test(NAME FuzzFilterRepeatClamped COMMAND itao_fuzz --seed 20261225 --skip 4675 --runs 1)
+  set_tests_properties(FuzzFilterRepeatClamped PROPERTIES LABELS "fast;fuzz")
 endif ()
 
 # The input side of itao (issue 24): a generator of truncated, bit-flipped and

@@ -43,6 +43,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <random>
 #include <string>
@@ -85,9 +86,18 @@ bool EmbreeAvailable()
   return available;
 }
 
+/// The standalone driver's seed and run, for the replay line of a violation (-1: libFuzzer).
+unsigned long long ReplaySeed = 0;
+long long ReplayRun = -1;
+
 [[noreturn]] void Violation(const std::string& what)
 {
   std::fprintf(stderr, "itao_fuzz: invariant violated: %s\n", what.c_str());
+  if (ReplayRun >= 0)
+  {
+    std::fprintf(stderr, "itao_fuzz: replay with --seed %llu --skip %lld --runs 1\n", ReplaySeed,
+      ReplayRun);
+  }
   std::fflush(stderr);
   std::abort();
 }
@@ -407,24 +417,30 @@ void BreakOffsets(vtkPolyData* mesh, Bytes& in)
   mesh->SetPolys(broken);
 }
 
-/// Hostile case: one double property set to NaN, an infinity or an extreme value.
-void HostileProperty(vtkInformationAmbientOcclusion* f, Bytes& in, std::string& what)
+/// A property setting that the second run of the same input repeats.
+using PropertySetter = std::function<void(vtkInformationAmbientOcclusion*)>;
+
+/// Hostile case: one double property set to NaN, an infinity or an extreme
+/// value; `what` names it. Returns the setting, for the second run.
+PropertySetter HostileProperty(Bytes& in, std::string& what)
 {
   const double values[] = { std::numeric_limits<double>::quiet_NaN(),
     std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), 1e308,
     -1e308, std::numeric_limits<double>::denorm_min() };
   const double v = values[in.U8() % 6];
+  PropertySetter set;
   switch (in.U8() % 7)
   {
-    case 0: f->SetDistanceFactor(v); what = "DistanceFactor"; break;
-    case 1: f->SetImportanceFloor(v); what = "ImportanceFloor"; break;
-    case 2: f->SetNormalizationClip(v); what = "NormalizationClip"; break;
-    case 3: f->SetEntropicIndex(v); what = "EntropicIndex"; break;
-    case 4: f->SetViewSelectionThreshold(v); what = "ViewSelectionThreshold"; break;
-    case 5: f->SetClassicAOMaxDistance(v); f->ComputeClassicAOOn(); what = "ClassicAOMaxDistance"; break;
-    default: f->SetViewUp(v, 0, 1); what = "ViewUp"; break;
+    case 0: set = [v](vtkInformationAmbientOcclusion* f) { f->SetDistanceFactor(v); }; what = "DistanceFactor"; break;
+    case 1: set = [v](vtkInformationAmbientOcclusion* f) { f->SetImportanceFloor(v); }; what = "ImportanceFloor"; break;
+    case 2: set = [v](vtkInformationAmbientOcclusion* f) { f->SetNormalizationClip(v); }; what = "NormalizationClip"; break;
+    case 3: set = [v](vtkInformationAmbientOcclusion* f) { f->SetEntropicIndex(v); }; what = "EntropicIndex"; break;
+    case 4: set = [v](vtkInformationAmbientOcclusion* f) { f->SetViewSelectionThreshold(v); }; what = "ViewSelectionThreshold"; break;
+    case 5: set = [v](vtkInformationAmbientOcclusion* f) { f->SetClassicAOMaxDistance(v); f->ComputeClassicAOOn(); }; what = "ClassicAOMaxDistance"; break;
+    default: set = [v](vtkInformationAmbientOcclusion* f) { f->SetViewUp(v, 0, 1); }; what = "ViewUp"; break;
   }
   what += "=" + std::to_string(v);
+  return set;
 }
 
 /// Whether every double property of `f` is finite (a setter refused the hostile value).
@@ -499,10 +515,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)
       "broken offsets not refused: " + trap.First);
     return 0;
   }
+  PropertySetter hostileSetting;
   if (hostile == 1)
   {
     std::string what;
-    HostileProperty(f, in, what);
+    hostileSetting = HostileProperty(in, what);
+    hostileSetting(f);
     if (Verbose)
     {
       std::fprintf(stderr, "  hostile property %s\n", what.c_str());
@@ -567,6 +585,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)
     // The same input gives the same arrays (bitwise) on a second run.
     ErrorTrap trap2;
     auto g = MakeFilter(s, trap2, cb);
+    if (hostileSetting)
+    {
+      hostileSetting(g); // as clamped for the first run
+      trap2 = ErrorTrap(); // and its refusal, as there
+    }
     g->SetInputData(f->GetInputDataObject(0, 0));
     g->Update();
     cb->SetClientData(&trap);
@@ -654,6 +677,8 @@ int main(int argc, char** argv)
         std::fprintf(stderr, "\rrun %lld", i);
       }
     }
+    ReplaySeed = static_cast<unsigned long long>(seed);
+    ReplayRun = i;
     LLVMFuzzerTestOneInput(buf.data(), buf.size());
     ++done;
   }
