@@ -46,6 +46,11 @@ constexpr double HidingSamplesPerPixel = 2.0;
 /// Samples per chunk of the sample loop.
 constexpr std::size_t SampleChunk = 256;
 
+/// The sample loop starts loading the live blocks of the chunk this many
+/// chunks ahead (PrefetchAhead). On the Zen 5 EPYC of RESULTS.md, Build of the
+/// 1.1M bunny took 8 % less with 2, 13 % with 4 and 12 % with 8.
+constexpr std::size_t PrefetchChunks = 4;
+
 /// Samples per cone (BuildCones), a quarter of a chunk.
 constexpr std::size_t ConeBlock = AnalyticAreaEstimator::SampleBlock;
 static_assert(SampleChunk % ConeBlock == 0 && SampleChunk / ConeBlock <= 32,
@@ -1015,6 +1020,43 @@ ITAO_ALWAYS_INLINE inline void PackBits(const uint8_t* seen, std::size_t m, uint
   }
 }
 
+/// Starts loading the live blocks of the chunk of m samples from s0 on of
+/// each of the `n` arrays of 4-byte values into the cache. The dead blocks
+/// leave gaps in the streams, at each of which the hardware's prefetcher
+/// starts again: Build waited for memory (Testing/Benchmarks/RESULTS.md).
+ITAO_ALWAYS_INLINE inline void PrefetchChunk(
+  std::size_t s0, std::size_t m, unsigned liveMask, const void* const* arrays, std::size_t n)
+{
+  constexpr std::size_t PerLine = 64 / 4;
+  for (std::size_t b0 = 0; b0 < m; b0 += ConeBlock)
+  {
+    if (!IsLive(liveMask, b0))
+    {
+      continue;
+    }
+    for (std::size_t k = s0 + b0, k1 = s0 + BlockEnd(b0, m); k < k1; k += PerLine)
+    {
+      for (std::size_t a = 0; a < n; ++a)
+      {
+        __builtin_prefetch(static_cast<const uint32_t*>(arrays[a]) + k);
+      }
+    }
+  }
+}
+
+/// The live blocks of the chunk `PrefetchChunks` chunks after the one from
+/// s0 on, into the cache (PrefetchChunk).
+ITAO_ALWAYS_INLINE inline void PrefetchAhead(std::size_t s0, std::size_t ns,
+  const uint8_t* live, const void* const* arrays, std::size_t n)
+{
+  const std::size_t p0 = s0 + PrefetchChunks * SampleChunk;
+  if (p0 < ns)
+  {
+    const std::size_t m = std::min(SampleChunk, ns - p0);
+    PrefetchChunk(p0, m, LiveMask(live, p0 / ConeBlock, (m + ConeBlock - 1) / ConeBlock), arrays, n);
+  }
+}
+
 /*
  * The sample loop, branch-free so that it vectorises (with gathers where the
  * CPU has them). Per sample: its share of the projected area (0 when
@@ -1049,9 +1091,16 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
   const ViewConstants projection = c; // a local copy: nothing the loop stores can alias it
   ChunkBuffers b;
   const std::size_t sinkCount = sink ? sink->Count : 0;
+  // the arrays that the live samples read, for PrefetchAhead
+  const void* const streams[] = { px, py, pz, nx, ny, nz, sn, sampleTriangle, given };
+  const std::size_t numberOfStreams = Given ? 9 : 8;
   for (std::size_t s0 = 0; s0 < ns; s0 += SampleChunk)
   {
     const std::size_t m = std::min(SampleChunk, ns - s0);
+    if (!FromBits && live)
+    {
+      PrefetchAhead(s0, ns, live, streams, numberOfStreams);
+    }
     // the chunk's first `singles` samples go to the sink
     const std::size_t singles = s0 < sinkCount ? std::min(m, sinkCount - s0) : 0;
     const std::size_t blocks = (m + ConeBlock - 1) / ConeBlock;
