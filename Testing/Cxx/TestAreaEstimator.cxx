@@ -733,6 +733,94 @@ TEST(AnalyticAreaEstimator, AppendedSinglesMatchTheSummedCells)
   EXPECT_GT(lastSeen, 0u);
 }
 
+// Where the one-sample triangles are 0, 1, 2, ... the sample loop does not
+// read their triangle indices (SequentialSamples). Two triangles of several
+// samples moved to the front, or into the second chunk, end that run there:
+// every triangle still gets the area it gets with them last, to the bit, on
+// every vector path, with and without the marking's pixels.
+TEST(AnalyticAreaEstimator, TrianglesInAnyOrderGetTheSameAreas)
+{
+  Scene last = Sphere(5, 0.6);
+  const double a[3] = { -0.9, -0.9, -0.75 }, b[3] = { 0.9, -0.9, -0.75 }, c[3] = { 0.9, 0.9, -0.75 },
+               d[3] = { -0.9, 0.9, -0.75 };
+  AddQuad(last, a, b, c, d); // two triangles of several samples, last
+  const std::size_t nt = last.GetNumberOfTriangles();
+  auto backend = Embree(last, false);
+  ASSERT_TRUE(backend);
+  std::vector<double> dirs;
+  std::vector<uint32_t> unused;
+  itao::MakeIcosphere(1, dirs, unused);
+  for (const std::size_t at : { std::size_t(0), std::size_t(300) })
+  {
+    // the same triangles with the quad's two at `at`: triangle k of `moved`
+    // is triangle original[k] of `last`
+    Scene moved = last;
+    std::vector<uint32_t> original(nt);
+    for (std::size_t k = 0, from = 0; k < nt; ++k)
+    {
+      original[k] = static_cast<uint32_t>(
+        k >= at && k < at + 2 ? nt - 2 + (k - at) : from++);
+      std::copy_n(&last.Triangles[3 * original[k]], 3, &moved.Triangles[3 * k]);
+    }
+    for (std::size_t v = 0; v < dirs.size() / 3; v += 7)
+    {
+      Camera cam;
+      std::vector<uint32_t> image, imageMoved;
+      std::vector<float> depth;
+      ASSERT_TRUE(RenderView64(*backend, dirs, v, cam, image, depth));
+      // the ids of `moved`'s triangles in the same image
+      std::vector<uint32_t> idOf(nt);
+      for (std::size_t k = 0; k < nt; ++k)
+      {
+        idOf[original[k]] = static_cast<uint32_t>(k);
+      }
+      imageMoved = image;
+      for (uint32_t& id : imageMoved)
+      {
+        id = id == 0 ? 0 : idOf[id - 1] + 1;
+      }
+      for (const int widest : { 3, 2, 1, 0 })
+      {
+        VectorSetting setting(widest);
+        AnalyticAreaEstimator inOrder, reordered;
+        inOrder.Initialize(last, Identity(nt), nt, cam, true, false);
+        reordered.Initialize(moved, Identity(nt), nt, cam, true, false);
+        ASSERT_EQ(inOrder.GetNumberOfSingles(), nt - 2);
+        ASSERT_EQ(reordered.GetNumberOfSingles(), nt - 2);
+        std::vector<uint8_t> blocks, blocksMoved;
+        std::vector<uint32_t> pixels, pixelsMoved;
+        inOrder.MarkBlocks(cam, backend->GetBlockSize(), blocks, &pixels);
+        reordered.MarkBlocks(cam, backend->GetBlockSize(), blocksMoved, &pixelsMoved);
+        for (const bool given : { false, true })
+        {
+          std::vector<double> scratch(nt, 0.0);
+          ViewHistogram h1, h2;
+          inOrder.Build(cam, image.data(), depth.data(), scratch, h1, nullptr,
+            given ? pixels.data() : nullptr);
+          reordered.Build(cam, imageMoved.data(), depth.data(), scratch, h2, nullptr,
+            given ? pixelsMoved.data() : nullptr);
+          std::vector<double> dense1(nt, 0.0), dense2(nt, 0.0);
+          for (std::size_t k = 0; k < h1.Cells.size(); ++k)
+          {
+            ASSERT_LT(h1.Cells[k], nt);
+            dense1[h1.Cells[k]] = h1.Areas[k];
+          }
+          for (std::size_t k = 0; k < h2.Cells.size(); ++k)
+          {
+            ASSERT_LT(h2.Cells[k], nt);
+            dense2[original[h2.Cells[k]]] = h2.Areas[k];
+          }
+          ASSERT_EQ(h1.Cells.size(), h2.Cells.size()) << v;
+          EXPECT_GT(h1.Cells.size(), 100u) << v;
+          EXPECT_EQ(dense1, dense2) << "at " << at << " view " << v << " path " << widest
+                                    << " given " << given;
+          EXPECT_NEAR(h1.Total, h2.Total, 1e-12 * h1.Total) << v;
+        }
+      }
+    }
+  }
+}
+
 // The singles' bits (Build's `singles`) give back the histogram's first
 // entries to the bit (ExpandSingles), and their sum of area x weight
 // (DotSingles) to rounding, in every weighting, projection and culling, on

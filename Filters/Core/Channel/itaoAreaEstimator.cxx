@@ -261,6 +261,12 @@ void AnalyticAreaEstimator::Initialize(const Scene& scene,
         &this->Planes[4 * t], area[t], writer);
     }
   }
+  this->SequentialSamples = 0;
+  while (this->SequentialSamples < this->NumberOfSingles &&
+    this->SampleTriangle[this->SequentialSamples] == this->SequentialSamples)
+  {
+    ++this->SequentialSamples;
+  }
   this->Bound = BoundScene(scene);
   this->ClosedOutward = closed.get() == SurfaceOrientation::Outward;
   this->BuildCones();
@@ -362,8 +368,10 @@ struct SingleSink
   uint64_t* BitWords = nullptr; ///< zeroed by the caller
   bool Vector = false;          ///< AppendSinglesAVX2 may run
   /// Appends samples [first, first + n) of the loop (`first` a multiple of
-  /// eight): their weights `w` and triangles `triangle`.
-  void Append(const float* w, const uint32_t* triangle, std::size_t first, std::size_t n);
+  /// eight): their weights `w` and triangles `triangle`, or where that is
+  /// null the triangles firstTriangle, firstTriangle + 1, ...
+  void Append(const float* w, const uint32_t* triangle, uint32_t firstTriangle,
+    std::size_t first, std::size_t n);
 };
 
 namespace
@@ -433,6 +441,10 @@ struct SampleArrays
   std::size_t ns;
   const float *px, *py, *pz, *nx, *ny, *nz, *sn;
   const uint32_t* sampleTriangle;
+  /// Samples [0, sequential) are of triangles firstTriangle + s: their
+  /// sampleTriangle need not be read
+  std::size_t sequential;
+  uint32_t firstTriangle;
   const uint32_t* cellOf;
   const uint32_t* image;
   const float* pixelDepths;
@@ -734,13 +746,16 @@ struct ByteLanesTable
 const ByteLanesTable ByteToLanes;
 
 /// The weights of a chunk of m samples from s0 on: the first `singles` of
-/// them to the sink, the others to `visible`.
+/// them to the sink, the others to `visible`. The chunk's triangles are
+/// `sampleTriangle`, or where that is null firstTriangle + s.
 ITAO_ALWAYS_INLINE inline void EmitChunk(const float* chunkVisible, std::size_t s0, std::size_t m,
-  std::size_t singles, const uint32_t* sampleTriangle, float* visible, SingleSink* sink)
+  std::size_t singles, const uint32_t* sampleTriangle, uint32_t firstTriangle, float* visible,
+  SingleSink* sink)
 {
   if (singles > 0)
   {
-    sink->Append(chunkVisible, sampleTriangle + s0, s0, singles);
+    sink->Append(chunkVisible, sampleTriangle ? sampleTriangle + s0 : nullptr,
+      firstTriangle + static_cast<uint32_t>(s0), s0, singles);
   }
   std::copy(chunkVisible + singles, chunkVisible + m, visible + s0 + singles);
 }
@@ -941,11 +956,11 @@ ITAO_ALWAYS_INLINE inline void LookUpChunk(std::size_t m, unsigned liveMask,
  * Whether each live sample of the chunk from s0 on is visible (the sample
  * loop's rule, SampleLoop), into Seen, and its weight if so into Visible.
  * Without `Identity` a pixel showing another triangle of the sample's cell
- * shows the sample too.
+ * shows the sample too. `Sequential`: sample s is of triangle firstTriangle + s.
  */
-template <bool Identity>
+template <bool Identity, bool Sequential>
 ITAO_ALWAYS_INLINE inline void TestChunk(uint32_t nt, std::size_t s0, std::size_t m,
-  unsigned liveMask, const uint32_t* __restrict sampleTriangle,
+  unsigned liveMask, const uint32_t* __restrict sampleTriangle, uint32_t firstTriangle,
   const uint32_t* __restrict cellOf, ChunkBuffers& b)
 {
   for (std::size_t b0 = 0; b0 < m; b0 += ConeBlock)
@@ -959,7 +974,8 @@ ITAO_ALWAYS_INLINE inline void TestChunk(uint32_t nt, std::size_t s0, std::size_
       const std::size_t s = s0 + k;
       const bool front = b.Facing[k] > 0.0f;
       const float tolerance = b.Sheet[k];
-      const uint32_t t = sampleTriangle[s];
+      const uint32_t t =
+        Sequential ? firstTriangle + static_cast<uint32_t>(s) : sampleTriangle[s];
       const uint32_t q = b.ShownId[k] - 1u; // background (0) wraps to 2^32 - 1
       const float dq = b.ShownDepth[k];
       const bool hit = q < nt;
@@ -1045,15 +1061,17 @@ ITAO_ALWAYS_INLINE inline void PrefetchChunk(
 }
 
 /// The live blocks of the chunk `PrefetchChunks` chunks after the one from
-/// s0 on, into the cache (PrefetchChunk).
+/// s0 on, into the cache (PrefetchChunk): the n arrays, and the last one,
+/// the triangles, where that chunk reaches past the `sequential` samples.
 ITAO_ALWAYS_INLINE inline void PrefetchAhead(std::size_t s0, std::size_t ns,
-  const uint8_t* live, const void* const* arrays, std::size_t n)
+  std::size_t sequential, const uint8_t* live, const void* const* arrays, std::size_t n)
 {
   const std::size_t p0 = s0 + PrefetchChunks * SampleChunk;
   if (p0 < ns)
   {
     const std::size_t m = std::min(SampleChunk, ns - p0);
-    PrefetchChunk(p0, m, LiveMask(live, p0 / ConeBlock, (m + ConeBlock - 1) / ConeBlock), arrays, n);
+    PrefetchChunk(p0, m, LiveMask(live, p0 / ConeBlock, (m + ConeBlock - 1) / ConeBlock), arrays,
+      p0 + m <= sequential ? n - 1 : n);
   }
 }
 
@@ -1082,8 +1100,8 @@ template <int Mode, bool Identity, bool FromBits, bool Given>
 ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns,
   const float* __restrict px, const float* __restrict py, const float* __restrict pz,
   const float* __restrict nx, const float* __restrict ny, const float* __restrict nz,
-  const float* __restrict sn, const uint32_t* __restrict sampleTriangle,
-  const uint32_t* __restrict cellOf, const uint32_t* __restrict image,
+  const float* __restrict sn, const uint32_t* __restrict sampleTriangle, std::size_t sequential,
+  uint32_t firstTriangle, const uint32_t* __restrict cellOf, const uint32_t* __restrict image,
   const float* __restrict pixelDepths, const uint64_t* __restrict bitsIn,
   uint64_t* __restrict bitsOut, float* __restrict visible, const uint32_t* __restrict given,
   SingleSink* sink, const uint8_t* __restrict live)
@@ -1091,15 +1109,15 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
   const ViewConstants projection = c; // a local copy: nothing the loop stores can alias it
   ChunkBuffers b;
   const std::size_t sinkCount = sink ? sink->Count : 0;
-  // the arrays that the live samples read, for PrefetchAhead
-  const void* const streams[] = { px, py, pz, nx, ny, nz, sn, sampleTriangle, given };
-  const std::size_t numberOfStreams = Given ? 9 : 8;
+  // the arrays that the live samples read, for PrefetchAhead (the triangles last)
+  const void* const streams[] = { px, py, pz, nx, ny, nz, sn, given, sampleTriangle };
+  const void* const noGiven[] = { px, py, pz, nx, ny, nz, sn, sampleTriangle };
   for (std::size_t s0 = 0; s0 < ns; s0 += SampleChunk)
   {
     const std::size_t m = std::min(SampleChunk, ns - s0);
     if (!FromBits && live)
     {
-      PrefetchAhead(s0, ns, live, streams, numberOfStreams);
+      PrefetchAhead(s0, ns, sequential, live, Given ? streams : noGiven, Given ? 9 : 8);
     }
     // the chunk's first `singles` samples go to the sink
     const std::size_t singles = s0 < sinkCount ? std::min(m, sinkCount - s0) : 0;
@@ -1129,13 +1147,23 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
     else
     {
       LookUpChunk(m, liveMask, image, pixelDepths, b);
-      TestChunk<Identity>(projection.nt, s0, m, liveMask, sampleTriangle, cellOf, b);
+      if (s0 + m <= sequential)
+      {
+        TestChunk<Identity, true>(
+          projection.nt, s0, m, liveMask, sampleTriangle, firstTriangle, cellOf, b);
+      }
+      else
+      {
+        TestChunk<Identity, false>(
+          projection.nt, s0, m, liveMask, sampleTriangle, firstTriangle, cellOf, b);
+      }
       if (bitsOut)
       {
         PackBits(b.Seen, m, bitsOut + (s0 >> 6));
       }
     }
-    EmitChunk(b.Visible, s0, m, singles, sampleTriangle, visible, sink);
+    EmitChunk(b.Visible, s0, m, singles, s0 + m <= sequential ? nullptr : sampleTriangle,
+      firstTriangle, visible, sink);
   }
 }
 
@@ -1146,7 +1174,7 @@ struct SampleKernel
   static ITAO_ALWAYS_INLINE inline void Run(const ViewConstants& c, const SampleArrays& a)
   {
     SampleLoop<Mode, Identity, FromBits, Given>(c, a.ns, a.px, a.py, a.pz, a.nx, a.ny, a.nz, a.sn,
-      a.sampleTriangle, a.cellOf, a.image, a.pixelDepths, a.bitsIn, a.bitsOut, a.visible, a.given,
+      a.sampleTriangle, a.sequential, a.firstTriangle, a.cellOf, a.image, a.pixelDepths, a.bitsIn, a.bitsOut, a.visible, a.given,
       a.sink, a.live);
   }
 };
@@ -1293,18 +1321,22 @@ struct CompressTable
  * little-endian bitmap. Returns the samples done, a multiple of eight.
  */
 __attribute__((target("avx2"))) std::size_t AppendSinglesAVX2(const float* visible,
-  const uint32_t* triangle, std::size_t count, uint32_t* cells, double* areas, std::size_t& out,
-  double partial[4], uint8_t* bitBytes)
+  const uint32_t* triangle, uint32_t firstTriangle, std::size_t count, uint32_t* cells,
+  double* areas, std::size_t& out, double partial[4], uint8_t* bitBytes)
 {
   static const CompressTable table;
   __m256d sum = _mm256_loadu_pd(partial);
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   std::size_t s = 0;
   for (; s + 8 <= count; s += 8)
   {
     const __m256 w = _mm256_loadu_ps(visible + s);
     const int mask = _mm256_movemask_ps(_mm256_cmp_ps(w, _mm256_setzero_ps(), _CMP_GT_OQ));
     const __m256i lanes = _mm256_load_si256(reinterpret_cast<const __m256i*>(table.Lanes[mask]));
-    const __m256i t = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(triangle + s));
+    const __m256i t = triangle
+      ? _mm256_loadu_si256(reinterpret_cast<const __m256i*>(triangle + s))
+      : _mm256_add_epi32(
+          _mm256_set1_epi32(static_cast<int>(firstTriangle + static_cast<uint32_t>(s))), lane);
     _mm256_storeu_si256(
       reinterpret_cast<__m256i*>(cells + out), _mm256_permutevar8x32_epi32(t, lanes));
     const __m256 packed = _mm256_permutevar8x32_ps(w, lanes);
@@ -1383,8 +1415,8 @@ void Samples(const ViewConstants& c, const SampleArrays& a, bool identity)
 }
 } // namespace
 
-void SingleSink::Append(
-  const float* w, const uint32_t* triangle, std::size_t first, std::size_t n)
+void SingleSink::Append(const float* w, const uint32_t* triangle, uint32_t firstTriangle,
+  std::size_t first, std::size_t n)
 {
   // Room for n more entries, plus the eight that AppendSinglesAVX2 may store
   // past the last one. The histogram only grows to what it needs: growing a
@@ -1401,7 +1433,7 @@ void SingleSink::Append(
 #if ITAO_HAVE_AVX2_DISPATCH
   if (this->Vector)
   {
-    s = AppendSinglesAVX2(w, triangle, n, cells, areas, this->Out, this->Partial,
+    s = AppendSinglesAVX2(w, triangle, firstTriangle, n, cells, areas, this->Out, this->Partial,
       this->BitWords ? reinterpret_cast<uint8_t*>(this->BitWords) + (first >> 3) : nullptr);
   }
 #endif
@@ -1412,7 +1444,7 @@ void SingleSink::Append(
   {
     const double a = w[s];
     const std::size_t sample = first + s;
-    cells[out] = triangle[s];
+    cells[out] = triangle ? triangle[s] : firstTriangle + static_cast<uint32_t>(s);
     areas[out] = a;
     out += (a > 0.0);
     this->Partial[sample & 3] += a;
@@ -1523,6 +1555,8 @@ void AnalyticAreaEstimator::RunSampleLoop(const Camera& cam, std::size_t first, 
   a.nz = this->NZ.data() + first;
   a.sn = this->SN.data() + first;
   a.sampleTriangle = this->SampleTriangle.data() + first;
+  a.sequential = first < this->SequentialSamples ? this->SequentialSamples - first : 0;
+  a.firstTriangle = static_cast<uint32_t>(first);
   a.cellOf = this->TriangleCell.data();
   a.image = image;
   a.pixelDepths = depths;

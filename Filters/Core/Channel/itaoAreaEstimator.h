@@ -256,6 +256,9 @@ private:
   std::vector<float> X, Y, Z, NX, NY, NZ, SN;
   std::vector<uint32_t> SampleTriangle;
   std::size_t NumberOfSingles = 0; ///< the first samples, of one-sample triangles
+  /// Samples [0, SequentialSamples) are of triangles 0, 1, ... (the sample
+  /// loop then does not read their SampleTriangle)
+  std::size_t SequentialSamples = 0;
   std::size_t NumberOfMultiples = 0; ///< triangles of several samples (after the singles)
   std::vector<uint32_t> TriangleCell;
   void BuildCones();
