@@ -1061,8 +1061,9 @@ ITAO_ALWAYS_INLINE inline void PrefetchChunk(
 }
 
 /// The live blocks of the chunk `PrefetchChunks` chunks after the one from
-/// s0 on, into the cache (PrefetchChunk): the n arrays, and the last one,
-/// the triangles, where that chunk reaches past the `sequential` samples.
+/// s0 on, into the cache (PrefetchChunk): the n arrays, but for the last one
+/// (the triangles) where that chunk lies in the first `sequential` samples,
+/// which do not read it.
 ITAO_ALWAYS_INLINE inline void PrefetchAhead(std::size_t s0, std::size_t ns,
   std::size_t sequential, const uint8_t* live, const void* const* arrays, std::size_t n)
 {
@@ -1110,14 +1111,21 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
   ChunkBuffers b;
   const std::size_t sinkCount = sink ? sink->Count : 0;
   // the arrays that the live samples read, for PrefetchAhead (the triangles last)
-  const void* const streams[] = { px, py, pz, nx, ny, nz, sn, given, sampleTriangle };
-  const void* const noGiven[] = { px, py, pz, nx, ny, nz, sn, sampleTriangle };
+  const void* streams[9] = { px, py, pz, nx, ny, nz, sn };
+  std::size_t numberOfStreams = 7;
+  if (Given)
+  {
+    streams[numberOfStreams++] = given;
+  }
+  streams[numberOfStreams++] = sampleTriangle;
   for (std::size_t s0 = 0; s0 < ns; s0 += SampleChunk)
   {
     const std::size_t m = std::min(SampleChunk, ns - s0);
+    // the chunk's triangles are firstTriangle + s: not read
+    const bool sequentialChunk = s0 + m <= sequential;
     if (!FromBits && live)
     {
-      PrefetchAhead(s0, ns, sequential, live, Given ? streams : noGiven, Given ? 9 : 8);
+      PrefetchAhead(s0, ns, sequential, live, streams, numberOfStreams);
     }
     // the chunk's first `singles` samples go to the sink
     const std::size_t singles = s0 < sinkCount ? std::min(m, sinkCount - s0) : 0;
@@ -1147,7 +1155,7 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
     else
     {
       LookUpChunk(m, liveMask, image, pixelDepths, b);
-      if (s0 + m <= sequential)
+      if (sequentialChunk)
       {
         TestChunk<Identity, true>(
           projection.nt, s0, m, liveMask, sampleTriangle, firstTriangle, cellOf, b);
@@ -1162,8 +1170,8 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
         PackBits(b.Seen, m, bitsOut + (s0 >> 6));
       }
     }
-    EmitChunk(b.Visible, s0, m, singles, s0 + m <= sequential ? nullptr : sampleTriangle,
-      firstTriangle, visible, sink);
+    EmitChunk(b.Visible, s0, m, singles, sequentialChunk ? nullptr : sampleTriangle, firstTriangle,
+      visible, sink);
   }
 }
 
@@ -1174,8 +1182,8 @@ struct SampleKernel
   static ITAO_ALWAYS_INLINE inline void Run(const ViewConstants& c, const SampleArrays& a)
   {
     SampleLoop<Mode, Identity, FromBits, Given>(c, a.ns, a.px, a.py, a.pz, a.nx, a.ny, a.nz, a.sn,
-      a.sampleTriangle, a.sequential, a.firstTriangle, a.cellOf, a.image, a.pixelDepths, a.bitsIn, a.bitsOut, a.visible, a.given,
-      a.sink, a.live);
+      a.sampleTriangle, a.sequential, a.firstTriangle, a.cellOf, a.image, a.pixelDepths, a.bitsIn,
+      a.bitsOut, a.visible, a.given, a.sink, a.live);
   }
 };
 
