@@ -427,20 +427,23 @@ PropertySetter HostileProperty(Bytes& in, std::string& what)
   const double values[] = { std::numeric_limits<double>::quiet_NaN(),
     std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), 1e308,
     -1e308, std::numeric_limits<double>::denorm_min() };
+  const char* const names[] = { "DistanceFactor", "ImportanceFloor", "NormalizationClip",
+    "EntropicIndex", "ViewSelectionThreshold", "ClassicAOMaxDistance", "ViewUp" };
   const double v = values[in.U8() % 6];
-  PropertySetter set;
-  switch (in.U8() % 7)
-  {
-    case 0: set = [v](vtkInformationAmbientOcclusion* f) { f->SetDistanceFactor(v); }; what = "DistanceFactor"; break;
-    case 1: set = [v](vtkInformationAmbientOcclusion* f) { f->SetImportanceFloor(v); }; what = "ImportanceFloor"; break;
-    case 2: set = [v](vtkInformationAmbientOcclusion* f) { f->SetNormalizationClip(v); }; what = "NormalizationClip"; break;
-    case 3: set = [v](vtkInformationAmbientOcclusion* f) { f->SetEntropicIndex(v); }; what = "EntropicIndex"; break;
-    case 4: set = [v](vtkInformationAmbientOcclusion* f) { f->SetViewSelectionThreshold(v); }; what = "ViewSelectionThreshold"; break;
-    case 5: set = [v](vtkInformationAmbientOcclusion* f) { f->SetClassicAOMaxDistance(v); f->ComputeClassicAOOn(); }; what = "ClassicAOMaxDistance"; break;
-    default: set = [v](vtkInformationAmbientOcclusion* f) { f->SetViewUp(v, 0, 1); }; what = "ViewUp"; break;
-  }
-  what += "=" + std::to_string(v);
-  return set;
+  const int which = in.U8() % 7;
+  what = std::string(names[which]) + "=" + std::to_string(v);
+  return [v, which](vtkInformationAmbientOcclusion* f) {
+    switch (which)
+    {
+      case 0: f->SetDistanceFactor(v); break;
+      case 1: f->SetImportanceFloor(v); break;
+      case 2: f->SetNormalizationClip(v); break;
+      case 3: f->SetEntropicIndex(v); break;
+      case 4: f->SetViewSelectionThreshold(v); break;
+      case 5: f->SetClassicAOMaxDistance(v); f->ComputeClassicAOOn(); break;
+      default: f->SetViewUp(v, 0, 1); break;
+    }
+  };
 }
 
 /// Whether every double property of `f` is finite (a setter refused the hostile value).
