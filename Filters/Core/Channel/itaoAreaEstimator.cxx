@@ -405,6 +405,39 @@ struct ViewConstants
 namespace
 {
 
+/// 1 / the depth along F of the point at r from the eye (perspective), at
+/// least 1e-6: the one definition for ProjectToPixel, MarkBlocks' pixels and
+/// the weights from bits.
+ITAO_ALWAYS_INLINE inline float InverseDepth(const float F[3], float r0, float r1, float r2)
+{
+  return 1.0f / std::max(r0 * F[0] + r1 * F[1] + r2 * F[2], 1e-6f);
+}
+
+/**
+ * A sample's share of the projected area before culling: from its area
+ * vector's component along F, nF, and its norm (orthographic), or from
+ * |N . r|, the norm, |r|^2, |r| and 1 / depth, iz (perspective). `inv`
+ * is 1 / (|r|^3 cosineD), which the sheet tolerance shares (perspective).
+ * The one definition for Build and for the weights from bits, so that both
+ * give the same bits.
+ */
+template <int Mode>
+ITAO_ALWAYS_INLINE inline float AreaShare(float anr, float nF, float norm, float d2, float d,
+  float iz, float perPixelArea, float& inv)
+{
+  if (Mode == Orthographic)
+  {
+    // footprint: the pixel side; cosine |nF| / |N|
+    inv = 1.0f;
+    return std::fabs(nF) * perPixelArea;
+  }
+  // footprint z pixelSide, over the cosine max(|nr| / (|N| d), MinimumCosine)
+  // at the sample; the solid angle |nr| / d^3 shares the division.
+  const float cosineD = std::max(anr, MinimumCosine * norm * d); // |N| d cos
+  inv = 1.0f / (d2 * d * cosineD);
+  return Mode == PerspectiveSolidAngle ? anr * cosineD * inv : anr * iz * iz * iz * perPixelArea;
+}
+
 /**
  * The pixel (i, j) that the point at r from the eye falls in, and 1 / its
  * depth (perspective; 1 orthographic). The one definition for the sample
@@ -425,8 +458,7 @@ ITAO_ALWAYS_INLINE inline void ProjectToPixel(const ViewConstants& c, float r0, 
   }
   else
   {
-    const float z = std::max(r0 * c.F[0] + r1 * c.F[1] + r2 * c.F[2], 1e-6f);
-    iz = 1.0f / z;
+    iz = InverseDepth(c.F, r0, r1, r2);
     u = x * iz * c.invHalfExtent;
     v = y * iz * c.invHalfExtent;
   }
@@ -876,8 +908,7 @@ ITAO_ALWAYS_INLINE inline void ChunkGeometry(const ViewConstants& projection, st
         // as ProjectToPixel has it where the weight needs it
         i = static_cast<int32_t>(given[s] & 0xFFFFu);
         j = static_cast<int32_t>(given[s] >> 16);
-        iz = Mode == PerspectivePixels ? 1.0f / std::max(r0 * F0 + r1 * F1 + r2 * F2, 1e-6f)
-                                       : 1.0f;
+        iz = Mode == PerspectivePixels ? InverseDepth(projection.F, r0, r1, r2) : 1.0f;
       }
       else
       {
@@ -894,29 +925,19 @@ ITAO_ALWAYS_INLINE inline void ChunkGeometry(const ViewConstants& projection, st
       float a, num, den, tolerance;
       if (Mode == Orthographic)
       {
-        // footprint: the pixel side; cosine |nF| / |N|
-        a = std::fabs(nF) * perPixelArea;
+        float unused;
+        a = AreaShare<Mode>(anr, nF, norm, 0.0f, 0.0f, iz, perPixelArea, unused);
         num = nr - cx * nX - cy * nY;
         den = nF;
         tolerance = tolerancePerDepth * norm / std::max(std::fabs(nF), MinimumCosine * norm);
       }
       else
       {
-        // footprint z pixelSide, over the cosine max(|nr| / (|N| d), MinimumCosine)
-        // at the sample; the solid angle |nr| / d^3 shares the division.
         const float z = r0 * F0 + r1 * F1 + r2 * F2;
         const float d2 = r0 * r0 + r1 * r1 + r2 * r2;
         const float d = std::sqrt(d2);
-        const float cosineD = std::max(anr, MinimumCosine * norm * d); // |N| d cos
-        const float inv = 1.0f / (d2 * d * cosineD);
-        if (Mode == PerspectiveSolidAngle)
-        {
-          a = anr * cosineD * inv;
-        }
-        else
-        {
-          a = anr * iz * iz * iz * perPixelArea;
-        }
+        float inv;
+        a = AreaShare<Mode>(anr, nF, norm, d2, d, iz, perPixelArea, inv);
         num = nr;
         den = nF + cx * nX + cy * nY;
         tolerance = tolerancePerDepth * std::fabs(z) * norm * d * (d2 * d) * inv;
@@ -928,6 +949,37 @@ ITAO_ALWAYS_INLINE inline void ChunkGeometry(const ViewConstants& projection, st
       b.Denominator[k] = den;
       b.Sheet[k] = tolerance;
     }
+  }
+}
+
+/**
+ * The share of the projected area of each of the chunk's m samples from s0
+ * on (0 where culled), into Weight, as ChunkGeometry computes it: the loop
+ * from bits needs no pixel, plane or tolerance, which cost more than the
+ * weight itself.
+ */
+template <int Mode>
+ITAO_ALWAYS_INLINE inline void WeightChunk(const ViewConstants& projection, std::size_t s0,
+  std::size_t m, const float* __restrict px, const float* __restrict py,
+  const float* __restrict pz, const float* __restrict nx, const float* __restrict ny,
+  const float* __restrict nz, const float* __restrict sn, ChunkBuffers& b)
+{
+  const float E0 = projection.E[0], E1 = projection.E[1], E2 = projection.E[2];
+  const float F0 = projection.F[0], F1 = projection.F[1], F2 = projection.F[2];
+  const float perPixelArea = projection.perPixelArea, cull = projection.cull;
+  for (std::size_t k = 0; k < m; ++k)
+  {
+    const std::size_t s = s0 + k;
+    const float r0 = px[s] - E0, r1 = py[s] - E1, r2 = pz[s] - E2;
+    const float n0 = nx[s], n1 = ny[s], n2 = nz[s];
+    const float nr = n0 * r0 + n1 * r1 + n2 * r2; // < 0: front-facing
+    const float nF = n0 * F0 + n1 * F1 + n2 * F2;
+    const float iz = Mode == PerspectivePixels ? InverseDepth(projection.F, r0, r1, r2) : 1.0f;
+    const float d2 = r0 * r0 + r1 * r1 + r2 * r2;
+    float inv;
+    const float a =
+      AreaShare<Mode>(std::fabs(nr), nF, sn[s], d2, std::sqrt(d2), iz, perPixelArea, inv);
+    b.Weight[k] = nr < 0.0f ? a : a * (1.0f - cull);
   }
 }
 
@@ -1146,14 +1198,15 @@ ITAO_ALWAYS_INLINE inline void SampleLoop(const ViewConstants& c, std::size_t ns
       }
       ClearDeadBlocks(liveMask, m, b);
     }
-    ChunkGeometry<Mode, Given>(
-      projection, s0, m, liveMask, px, py, pz, nx, ny, nz, sn, given, b);
     if (FromBits)
     {
+      WeightChunk<Mode>(projection, s0, m, px, py, pz, nx, ny, nz, sn, b);
       WeightsFromBits(bitsIn + (s0 >> 6), m, b);
     }
     else
     {
+      ChunkGeometry<Mode, Given>(
+        projection, s0, m, liveMask, px, py, pz, nx, ny, nz, sn, given, b);
       LookUpChunk(m, liveMask, image, pixelDepths, b);
       if (sequentialChunk)
       {
@@ -1360,6 +1413,51 @@ __attribute__((target("avx2"))) std::size_t AppendSinglesAVX2(const float* visib
   }
   _mm256_storeu_pd(partial, sum);
   return s;
+}
+
+/**
+ * ExpandSingles' entries of the samples [0, n) in the words of `bits` that
+ * are not zero, sixteen at a time: those that weigh something, in order,
+ * their triangles into `cells` and weights into `areas`, from entry `out`
+ * on (updated). Compressed in registers and written with masked stores,
+ * which write nothing past the last entry. Returns the samples done (a
+ * multiple of 64); the rest are the caller's.
+ */
+__attribute__((target("avx512f,avx512vl,avx512bw,avx512dq"))) std::size_t ExpandSinglesAVX512(
+  const float* weights, const uint64_t* bits, const uint32_t* triangle, std::size_t n,
+  uint32_t* cells, double* areas, std::size_t& out)
+{
+  std::size_t s0 = 0;
+  for (; s0 + 64 <= n; s0 += 64)
+  {
+    if (bits[s0 >> 6] == 0)
+    {
+      continue;
+    }
+    for (std::size_t s = s0; s < s0 + 64; s += 16)
+    {
+      const __m512 w = _mm512_loadu_ps(weights + s);
+      const __mmask16 mask = _mm512_cmp_ps_mask(w, _mm512_setzero_ps(), _CMP_GT_OQ);
+      if (mask == 0)
+      {
+        continue;
+      }
+      const unsigned count = static_cast<unsigned>(__builtin_popcount(mask));
+      const __m512i t = _mm512_maskz_compress_epi32(mask, _mm512_loadu_si512(triangle + s));
+      _mm512_mask_storeu_epi32(cells + out, static_cast<__mmask16>((1u << count) - 1u), t);
+      const __m512 packed = _mm512_maskz_compress_ps(mask, w);
+      const unsigned low = std::min(count, 8u);
+      _mm512_mask_storeu_pd(areas + out, static_cast<__mmask8>((1u << low) - 1u),
+        _mm512_cvtps_pd(_mm512_castps512_ps256(packed)));
+      if (count > 8)
+      {
+        _mm512_mask_storeu_pd(areas + out + 8, static_cast<__mmask8>((1u << (count - 8)) - 1u),
+          _mm512_cvtps_pd(_mm512_extractf32x8_ps(packed, 1)));
+      }
+      out += count;
+    }
+  }
+  return s0;
 }
 #endif
 
@@ -1650,14 +1748,28 @@ std::size_t AnalyticAreaEstimator::ExpandSingles(
 {
   thread_local std::vector<float> weights;
   this->SingleWeights(cam, singles, weights);
-  std::size_t out = 0;
-  for (std::size_t s = 0; s < weights.size(); ++s)
+  // Only a sample whose bit is set weighs something: the set bits in
+  // order, instead of a test of every sample's weight.
+  const std::size_t n = weights.size();
+  const uint32_t* triangle = this->SampleTriangle.data();
+  std::size_t out = 0, first = 0;
+#if ITAO_HAVE_AVX2_DISPATCH
+  if (UseAVX512())
   {
-    if (weights[s] > 0.0f)
+    first = ExpandSinglesAVX512(weights.data(), singles, triangle, n, cells, areas, out);
+  }
+#endif
+  for (std::size_t w = first / 64; w * 64 < n; ++w)
+  {
+    for (uint64_t word = singles[w]; word != 0; word &= word - 1)
     {
-      cells[out] = this->SampleTriangle[s];
-      areas[out] = weights[s];
-      ++out;
+      const std::size_t s = w * 64 + static_cast<std::size_t>(__builtin_ctzll(word));
+      if (s < n && weights[s] > 0.0f)
+      {
+        cells[out] = triangle[s];
+        areas[out] = weights[s];
+        ++out;
+      }
     }
   }
   return out;
