@@ -303,13 +303,14 @@ button stays disabled), so a short run is the way to keep Apply responsive.
         <IntRangeDomain name="range" min="0" max="65536" />
         <Documentation>
 MiB (0 to 65536, default 256) the filter may keep of the visibility its last
-run measured (13 MiB on the bunny). While the geometry and the visibility
+run measured, and its results (15.5 MiB on the bunny). While the geometry and the visibility
 settings (viewpoints, distance, projection, resolution, pixel weighting, area
 estimator, culling, backend, visibility cache size, preview) stay the same,
 Apply renders nothing: a change of the normalisation, the importance, the
 entropic index, the colour texture, saliency, view up or the shading, and a
 time step that changes only attributes, recompute every array from it,
-identical to a fresh run. The field data's VisibilityReused, ExecutionSeconds
+identical to a fresh run (the normalisation, view up and the shading alone
+without reading the views again). The field data's VisibilityReused, ExecutionSeconds
 and VisibilityCacheBytes say what happened. 0 keeps nothing; CrossCheck keeps
 nothing.
         </Documentation>

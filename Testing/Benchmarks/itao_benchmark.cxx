@@ -315,6 +315,7 @@ int Reuse(vtkSmartPointer<vtkInformationAmbientOcclusion> f, const std::string& 
     std::printf("  %s: %.3f s (engine %.3f s), reused=%d, ratio=%.4f\n", change.Name, again,
       f->GetChannelTime(), f->GetVisibilityReused() ? 1 : 0, again / full);
     change.Undo();
+    f->Update(); // untimed: the next change is one from a run at the defaults
   }
   std::printf("reuse worst ratio at entropic index 1=%.4f (target <= 0.10)\n", worst);
   return 0;

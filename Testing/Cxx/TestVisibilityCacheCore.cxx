@@ -2,7 +2,8 @@
 // kept renders nothing and gives every result of a fresh run bit for bit,
 // whichever form the visibility was kept in (the histograms, or the analytic
 // estimator's visibility bits when the histograms do not fit the pass-2
-// budget, or plain histograms with the pixel estimator); a key differs with
+// budget, or plain histograms with the pixel estimator), and reads no view
+// when only NormalizationClip changed (the kept channel); a key differs with
 // the geometry and the visibility settings; nothing is kept past a budget
 // or an aborted run.
 #include "itaoAreaEstimator.h"
@@ -201,6 +202,9 @@ TEST_P(Kept, RunsOnKeptVisibilityGiveTheFreshResults)
     // no backend at all: nothing can be rendered
     const itao::Result reused = RunCached(in, changed, nullptr, cache);
     EXPECT_TRUE(reused.VisibilityReused) << change.first;
+    // the previous run's channel stands for the same options but the clip
+    const std::string name = change.first;
+    EXPECT_EQ(reused.ChannelReused, name == "base" || name == "NormalizationClip") << name;
     EXPECT_EQ(reused.VisibilitySeconds, 0.0) << change.first;
     ExpectSameResults(reused, RunFresh(in, changed), std::string(form.Name) + ", " + change.first);
   }
@@ -211,6 +215,71 @@ INSTANTIATE_TEST_SUITE_P(Forms, Kept,
     Form{ "VisibilityBits", itao::AreaEstimator::Analytic, true, false },
     Form{ "PixelHistograms", itao::AreaEstimator::Pixels, false, true }),
   [](const ::testing::TestParamInfo<Form>& info) { return std::string(info.param.Name); });
+
+// The kept channel stands for a run only when no option but
+// NormalizationClip differs: each other option of Options, changed alone,
+// makes the run read the views again, and every run gives a fresh run's
+// results to the bit.
+TEST(VisibilityCache, ChannelReusedOnlyWhenOnlyTheClipDiffers)
+{
+  const itao::SurfaceInput in = Spheres(3);
+  itao::Options opt;
+  opt.ViewpointSubdivision = 1; // 42 views
+  opt.Resolution = 64;
+  const std::size_t nv = 42;
+  using Edit = std::pair<const char*, std::function<void(itao::Options&)>>;
+  const std::vector<Edit> others = {
+    { "Importance", [](itao::Options& o) { o.Importance = itao::ImportanceMode::Uniform; } },
+    { "CustomWeights", [nv](itao::Options& o) { o.CustomWeights.assign(nv, 1.0); } },
+    { "NumberOfBestViews", [](itao::Options& o) { o.NumberOfBestViews += 1; } },
+    { "ImportanceFloor", [](itao::Options& o) { o.ImportanceFloor *= 0.5; } },
+    { "ViewSelectionThreshold", [](itao::Options& o) { o.ViewSelectionThreshold += 0.1; } },
+    { "ComputeSaliency", [](itao::Options& o) { o.ComputeSaliency = !o.ComputeSaliency; } },
+    { "EntropicIndex", [](itao::Options& o) { o.EntropicIndex = 2.0; } },
+    { "ViewColors", [nv](itao::Options& o) { o.ViewColors.assign(3 * nv, 0.25); } },
+    { "ProcessIndex", [](itao::Options& o) { o.ProcessIndex = 1; } },
+    { "NumberOfProcesses", [](itao::Options& o) { o.NumberOfProcesses = 2; } },
+  };
+  itao::Options clipped = opt;
+  clipped.NormalizationClip = 4.0;
+  EXPECT_TRUE(itao::SameChannelOptions(opt, clipped));
+  EXPECT_TRUE(itao::SameChannelOptions(opt, opt));
+  itao::VisibilityCache cache;
+  auto backend = Embree();
+  const itao::Result first = RunCached(in, opt, backend.get(), cache);
+  EXPECT_FALSE(first.ChannelReused);
+  const itao::Result onKept = RunCached(in, clipped, nullptr, cache);
+  EXPECT_TRUE(onKept.ChannelReused);
+  ExpectSameResults(onKept, RunFresh(in, clipped), "NormalizationClip");
+  for (const Edit& edit : others)
+  {
+    itao::Options changed = opt;
+    edit.second(changed);
+    EXPECT_FALSE(itao::SameChannelOptions(opt, changed)) << edit.first;
+    RunCached(in, opt, nullptr, cache); // the kept channel: opt's
+    const itao::Result r = RunCached(in, changed, nullptr, cache);
+    EXPECT_TRUE(r.VisibilityReused) << edit.first;
+    EXPECT_FALSE(r.ChannelReused) << edit.first;
+    ExpectSameResults(r, RunFresh(in, changed), edit.first);
+  }
+  // the visibility settings are the key's: SameChannelOptions tells them apart too
+  const std::vector<Edit> visibility = {
+    { "ViewpointSubdivision", [](itao::Options& o) { o.ViewpointSubdivision = 2; } },
+    { "DistanceFactor", [](itao::Options& o) { o.DistanceFactor *= 2.0; } },
+    { "Proj", [](itao::Options& o) { o.Proj = itao::Projection::Orthographic; } },
+    { "Resolution", [](itao::Options& o) { o.Resolution = 32; } },
+    { "SolidAngleWeighting", [](itao::Options& o) { o.SolidAngleWeighting = !o.SolidAngleWeighting; } },
+    { "Estimator", [](itao::Options& o) { o.Estimator = itao::AreaEstimator::Pixels; } },
+    { "CullBackFaces", [](itao::Options& o) { o.CullBackFaces = !o.CullBackFaces; } },
+    { "CacheLimitBytes", [](itao::Options& o) { o.CacheLimitBytes /= 2; } },
+  };
+  for (const Edit& edit : visibility)
+  {
+    itao::Options changed = opt;
+    edit.second(changed);
+    EXPECT_FALSE(itao::SameChannelOptions(opt, changed)) << edit.first;
+  }
+}
 
 // The key changes with every visibility setting and with the geometry.
 TEST(VisibilityKey, DiffersWithGeometryAndVisibilitySettings)
@@ -248,7 +317,8 @@ TEST(VisibilityKey, DiffersWithGeometryAndVisibilitySettings)
 }
 
 // Nothing kept: without the budget, when the pass-2 budget holds nothing,
-// after an abort; a run without a backend and without kept visibility fails.
+// after an abort (of a fresh run, of a replay of the views, of a run on the
+// kept channel); a run without a backend and without kept visibility fails.
 TEST(VisibilityCache, KeepsNothingPastTheBudgetOrAnAbort)
 {
   const itao::SurfaceInput in = Spheres(3);
@@ -275,6 +345,8 @@ TEST(VisibilityCache, KeepsNothingPastTheBudgetOrAnAbort)
   ASSERT_NE(cache.GetEntry(), nullptr);
   for (const bool reusing : { false, true })
   {
+    // Uniform importance: a replay reads the views again (not the kept channel)
+    itao::Options run = opt;
     if (!reusing)
     {
       cache.Release();
@@ -283,6 +355,7 @@ TEST(VisibilityCache, KeepsNothingPastTheBudgetOrAnAbort)
     {
       RunCached(in, opt, backend.get(), cache);
       ASSERT_TRUE(cache.Holds(in, opt, "Embree"));
+      run.Importance = itao::ImportanceMode::Uniform;
     }
     int calls = 0;
     itao::Result r;
@@ -294,10 +367,26 @@ TEST(VisibilityCache, KeepsNothingPastTheBudgetOrAnAbort)
     services.Progress = [&calls](double) { return ++calls < 10; };
     services.Aborted = &aborted;
     std::string error;
-    EXPECT_FALSE(itao::RunEngine(in, opt, services, r, error));
+    EXPECT_FALSE(itao::RunEngine(in, run, services, r, error));
     EXPECT_TRUE(aborted);
     EXPECT_EQ(calls, 10) << "stopped at the first refusal";
     EXPECT_EQ(cache.GetEntry(), nullptr) << (reusing ? "aborted reuse" : "aborted fresh run");
+  }
+  {
+    RunCached(in, opt, backend.get(), cache);
+    ASSERT_NE(cache.GetEntry(), nullptr);
+    ASSERT_NE(cache.GetEntry()->Channel, nullptr);
+    itao::Result r;
+    bool aborted = false;
+    itao::EngineServices services;
+    services.Cache = &cache;
+    services.BackendName = "Embree";
+    services.Progress = [](double) { return false; };
+    services.Aborted = &aborted;
+    std::string error;
+    EXPECT_FALSE(itao::RunEngine(in, opt, services, r, error));
+    EXPECT_TRUE(aborted);
+    EXPECT_EQ(cache.GetEntry(), nullptr) << "aborted run on the kept channel";
   }
   itao::Result r;
   itao::EngineServices services;

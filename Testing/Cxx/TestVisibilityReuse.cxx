@@ -265,10 +265,20 @@ TEST_P(Reuse, ReleaseAndBudget)
   EXPECT_EQ(f->GetVisibilityReuseBytes(), 0.0);
   EXPECT_EQ(Field(f, "VisibilityCacheBytes"), 0.0);
 
-  // A budget of whole MiB just below the entry keeps nothing; just above, it.
+  // A budget of whole MiB just below the entry keeps the visibility without
+  // the channel (VisibilityCache), one below that nothing; just above, all.
   const int below = static_cast<int>(bytes / (1 << 20));
   ASSERT_LT(below * double(1 << 20), bytes);
   f->SetVisibilityReuseMemory(below);
+  f->Update();
+  EXPECT_EQ(Field(f, "VisibilityReused"), 0.0);
+  const double visibility = f->GetVisibilityReuseBytes();
+  EXPECT_GT(visibility, 0.0) << "the visibility fits without the channel";
+  EXPECT_LT(visibility, bytes);
+  EXPECT_LE(visibility, below * double(1 << 20)) << "kept past the budget";
+  f->SetVisibilityReuseMemory(static_cast<int>(visibility / (1 << 20)));
+  EXPECT_EQ(f->GetVisibilityReuseBytes(), 0.0) << "kept past the budget";
+  f->Modified();
   f->Update();
   EXPECT_EQ(Field(f, "VisibilityReused"), 0.0);
   EXPECT_EQ(f->GetVisibilityReuseBytes(), 0.0) << "kept past the budget";
@@ -325,6 +335,9 @@ TEST_P(Reuse, AbortLeavesNothingKept)
     abort.At = 0.25;
     abort.Values.clear();
     f->SetNormalizationClip(f->GetNormalizationClip() + 0.5);
+    // and a change that the kept channel cannot stand for: the views are read again
+    f->SetImportanceMode(f->GetImportanceMode() == Filter::UNIFORM ? Filter::PROJECTED_AREA
+                                                                  : Filter::UNIFORM);
     f->Update();
     EXPECT_EQ(f->GetOutput(0)->GetNumberOfCells(), 0) << what;
     EXPECT_EQ(f->GetOutput(0)->GetCellData()->GetNumberOfArrays(), 0) << what;

@@ -54,6 +54,13 @@ struct Result
   bool HistogramsCached = true; ///< false when pass 2 re-rendered
   /// True when the run rendered nothing: it read a VisibilityCache's histograms.
   bool VisibilityReused = false;
+  /**
+   * True when the run did not read the views either: the VisibilityCache
+   * held the channel of a run whose options differed at most in
+   * NormalizationClip (SameChannelOptions), and only the AO was normalised
+   * again.
+   */
+  bool ChannelReused = false;
   // Wall-clock split of RunEngine (seconds).
   double SetupSeconds = 0.0;      ///< backends' SetScene
   /// Backends' Render calls, wall time. A backend that shares its threads

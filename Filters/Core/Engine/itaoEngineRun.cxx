@@ -66,7 +66,20 @@ double EngineRun::Since(Clock::time_point t0)
 
 bool EngineRun::Execute()
 {
-  if (!this->SetUp() || !this->AccumulateViews())
+  if (!this->SetUp() || !(this->CanReuseChannel() ? this->ReuseChannel() : this->ComputeChannel()))
+  {
+    return false;
+  }
+  this->RestoreOrder();
+  this->CrossCheck();
+  this->KeepVisibility();
+  return true;
+}
+
+/// The passes over the views, into each track's result (in the engine's cell order).
+bool EngineRun::ComputeChannel()
+{
+  if (!this->AccumulateViews())
   {
     return false;
   }
@@ -76,10 +89,52 @@ bool EngineRun::Execute()
     return false;
   }
   this->CollectResults();
-  this->RestoreOrder();
-  this->CrossCheck();
-  this->KeepVisibility();
+  this->KeepChannel();
   return true;
+}
+
+/// Whether the channel of the cache's entry can stand for this run's (VisibilityCache).
+bool EngineRun::CanReuseChannel() const
+{
+  return this->Reusing && this->Entry && this->Entry->Channel && !this->Split &&
+    this->Tracks.size() == 1 && SameChannelOptions(this->Entry->ChannelOptions, this->Opt);
+}
+
+/**
+ * The result from the kept channel (CanReuseChannel), with the AO normalised
+ * again (this run's NormalizationClip); false when the progress callback
+ * asks to stop.
+ */
+bool EngineRun::ReuseChannel()
+{
+  Result& r = *this->Tracks[0].Out;
+  r = *this->Entry->Channel;
+  r.VisibilityReused = true;
+  r.ChannelReused = true;
+  // the same options: colours where the kept run had them (CheckOptions)
+  this->NormalizeResult(r,
+    CellAreas(this->Input->Triangles, this->Input->TriangleCell, this->NumberOfCells),
+    !this->Opt.ViewColors.empty());
+  r.SetupSeconds = this->SetupSeconds;
+  r.VisibilitySeconds = this->VisibilitySeconds;
+  r.ChannelSeconds = Since(this->Start) - this->SetupSeconds - this->VisibilitySeconds;
+  return this->Report(1.0);
+}
+
+/// A copy of the first track's result, without its AO, into the cache's entry (ReuseChannel).
+void EngineRun::KeepChannel()
+{
+  if (!this->Entry || this->Split || this->Tracks.size() != 1)
+  {
+    return;
+  }
+  auto kept = std::make_unique<Result>(*this->Tracks[0].Out);
+  kept->AmbientOcclusion = std::vector<float>();
+  kept->ColorAmbientOcclusion = std::vector<float>();
+  kept->ChannelReused = false;
+  this->Entry->Channel = std::move(kept);
+  this->Entry->ChannelOptions = this->Opt;
+  this->Entry->ChannelOptions.SumAcrossProcesses = nullptr;
 }
 
 // ---------------------------------------------------------------- set-up
@@ -314,8 +369,13 @@ void EngineRun::InitializeChannel(Track& t)
 bool EngineRun::Step()
 {
   this->DoneUnits += 1;
+  return this->Report(std::min(1.0, this->DoneUnits / this->TotalUnits));
+}
+
+bool EngineRun::Report(double fraction)
+{
   const ProgressCallback& progress = this->Services.Progress;
-  if (progress && !progress(std::min(1.0, this->DoneUnits / this->TotalUnits)))
+  if (progress && !progress(fraction))
   {
     this->Aborted = true;
     this->Error = "aborted";
@@ -874,8 +934,6 @@ void EngineRun::CollectResult(Track& t, const std::vector<double>& cellArea)
   r.GeneralizedPMI = c.GetGeneralizedPMI();
   r.VisibleArea = c.GetVisibleArea();
   r.CellProbability = c.GetCellProbabilities();
-  r.AmbientOcclusion = NormalizeToAmbientOcclusion(
-    this->Opt.EntropicIndex == 1.0 ? r.PMI : r.GeneralizedPMI, this->Opt.NormalizationClip, cellArea);
   r.ViewDirections = this->Cameras.GetDirections();
   r.ViewTriangles = this->SphereTriangles;
   r.ViewProbability = c.GetViewProbabilities();
@@ -889,10 +947,9 @@ void EngineRun::CollectResult(Track& t, const std::vector<double>& cellArea)
   if (c.HasViewColors())
   {
     r.ColorInformation = c.GetColorInformation();
-    r.ColorAmbientOcclusion =
-      NormalizeColorToAmbientOcclusion(r.ColorInformation, this->Opt.NormalizationClip, cellArea);
     r.ViewColors = this->Opt.ViewColors;
   }
+  this->NormalizeResult(r, cellArea, c.HasViewColors());
   r.BestViewpoint = -1;
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t v = 0; v < this->NumberOfViews; ++v)
@@ -902,6 +959,21 @@ void EngineRun::CollectResult(Track& t, const std::vector<double>& cellArea)
       best = r.VMI[v];
       r.BestViewpoint = static_cast<int>(v);
     }
+  }
+}
+
+/**
+ * The AO of `r` from its PMI (and with `colors` its colour AO from its colour
+ * information), cells weighed by `cellArea`.
+ */
+void EngineRun::NormalizeResult(Result& r, const std::vector<double>& cellArea, bool colors) const
+{
+  r.AmbientOcclusion = NormalizeToAmbientOcclusion(
+    this->Opt.EntropicIndex == 1.0 ? r.PMI : r.GeneralizedPMI, this->Opt.NormalizationClip, cellArea);
+  if (colors)
+  {
+    r.ColorAmbientOcclusion =
+      NormalizeColorToAmbientOcclusion(r.ColorInformation, this->Opt.NormalizationClip, cellArea);
   }
 }
 

@@ -92,6 +92,12 @@ private:
   void SetUpViewSplit();
   void InitializeChannel(Track& t);
 
+  // the channel, computed or reused
+  bool ComputeChannel();
+  bool CanReuseChannel() const;
+  bool ReuseChannel();
+  void KeepChannel();
+
   // pass 1
   bool AccumulateViews();
   void AccumulateView(std::size_t v);
@@ -111,6 +117,7 @@ private:
   bool SelectViews(Track& t);
   void CollectResults();
   void CollectResult(Track& t, const std::vector<double>& cellArea);
+  void NormalizeResult(Result& r, const std::vector<double>& cellArea, bool colors) const;
   void RestoreOrder();
   void CrossCheck();
   void KeepVisibility();
@@ -129,7 +136,10 @@ private:
   HistogramSource SourceOf(Track& t);
 
   // small helpers
+  /// One unit of the run done (progress); false when the callback asks to stop.
   bool Step();
+  /// Reports `fraction` of the run done; false (aborted) when the callback asks to stop.
+  bool Report(double fraction);
   double BaseWeight(std::size_t v, const ViewHistogram& h) const;
   bool Owns(std::size_t v) const { return this->Owned[v] != 0; }
   /// The first view this process renders, or NumberOfViews.

@@ -132,13 +132,44 @@ VisibilityKey MakeVisibilityKey(
   return k;
 }
 
+bool SameChannelOptions(const Options& a, const Options& b)
+{
+  return a.ViewpointSubdivision == b.ViewpointSubdivision &&
+    a.DistanceFactor == b.DistanceFactor && a.Proj == b.Proj && a.Resolution == b.Resolution &&
+    a.SolidAngleWeighting == b.SolidAngleWeighting && a.Estimator == b.Estimator &&
+    a.CullBackFaces == b.CullBackFaces && a.Importance == b.Importance &&
+    a.CustomWeights == b.CustomWeights && a.NumberOfBestViews == b.NumberOfBestViews &&
+    a.ImportanceFloor == b.ImportanceFloor &&
+    a.ViewSelectionThreshold == b.ViewSelectionThreshold &&
+    a.ComputeSaliency == b.ComputeSaliency && a.EntropicIndex == b.EntropicIndex &&
+    a.CacheLimitBytes == b.CacheLimitBytes && a.ViewColors == b.ViewColors &&
+    a.ProcessIndex == b.ProcessIndex && a.NumberOfProcesses == b.NumberOfProcesses;
+}
+
+namespace
+{
+/// The bytes of a Result's arrays.
+std::size_t ResultBytes(const Result& r)
+{
+  return sizeof(Result) + 8 * (r.PMI.size() + r.GeneralizedPMI.size() + r.VisibleArea.size() +
+    r.CellProbability.size() + r.Saliency.size() + r.ViewDirections.size() + r.VMI.size() +
+    r.ViewProbability.size() + r.ViewEntropy.size() + r.ProjectedArea.size() +
+    r.GeneralizedVMI.size() + r.ColorInformation.size() + r.ViewColors.size()) +
+    4 * (r.AmbientOcclusion.size() + r.ViewTriangles.size() + r.BestViewRank.size() +
+      r.ColorAmbientOcclusion.size());
+}
+} // namespace
+
 VisibilityCache::Entry::Entry() = default;
 VisibilityCache::Entry::~Entry() = default;
 
 std::size_t VisibilityCache::Entry::GetMemoryBytes() const
 {
   return this->Key.GetMemoryBytes() + (this->Estimator ? this->Estimator->GetMemoryBytes() : 0) +
-    (this->Histograms ? this->Histograms->GetMemoryBytes() : 0) + (this->Bits ? this->BitsBytes : 0);
+    (this->Histograms ? this->Histograms->GetMemoryBytes() : 0) + (this->Bits ? this->BitsBytes : 0) +
+    (this->Channel ? ResultBytes(*this->Channel) + 8 * this->ChannelOptions.CustomWeights.size() +
+          8 * this->ChannelOptions.ViewColors.size()
+                   : 0);
 }
 
 VisibilityCache::VisibilityCache() = default;
@@ -186,6 +217,10 @@ std::unique_ptr<VisibilityCache::Entry> VisibilityCache::Take(const VisibilityKe
 void VisibilityCache::Keep(std::unique_ptr<Entry> entry)
 {
   this->Stored.reset();
+  if (entry && entry->Channel && entry->GetMemoryBytes() > this->MemoryLimit)
+  {
+    entry->Channel.reset(); // the visibility is worth more than the channel
+  }
   if (entry && (entry->HistogramsKept || entry->BitsKept) &&
     entry->GetMemoryBytes() <= this->MemoryLimit)
   {

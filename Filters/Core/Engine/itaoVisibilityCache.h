@@ -16,6 +16,13 @@
  * same passes). Anything else (normalisation, importance, entropic index,
  * view colours) may change between the runs.
  *
+ * The entry also keeps the run's channel (every Result but the AO, in the
+ * engine's cell order) with the options that gave it: a run whose options
+ * differ from those at most in NormalizationClip (SameChannelOptions) does
+ * not read the views again, only normalises the AO (what a user changes
+ * most while tuning, and what every option of a front-end that the engine
+ * does not read costs: ViewUp, the shading).
+ *
  * One entry, the last run's. It is kept only when it fits the budget
  * (SetMemoryLimit), emptied when a run fails or is aborted (never half
  * filled), and not kept by cross-checking runs (two backends).
@@ -71,6 +78,15 @@ VisibilityKey MakeVisibilityKey(
 /// True when a run with `options` renders only some views on this process (Options).
 bool SplitsViews(const Options& options);
 
+/**
+ * True when runs with `a` and `b` on the same visibility give the same
+ * channel: every field of Options is the same but NormalizationClip, which
+ * only the AO's normalisation reads, and SumAcrossProcesses, which cannot be
+ * compared (distributed runs do not reuse a channel). A field added to
+ * Options must be compared here.
+ */
+bool SameChannelOptions(const Options& a, const Options& b);
+
 class VisibilityCache
 {
 public:
@@ -89,6 +105,9 @@ public:
     std::size_t BitsBytes = 0;
     bool HistogramsKept = false;
     bool BitsKept = false;
+    /// The run's channel, in the engine's cell order, without its AO (null: none kept).
+    std::unique_ptr<Result> Channel;
+    Options ChannelOptions; ///< what Channel was computed with
     Entry();
     ~Entry();
     std::size_t GetMemoryBytes() const;
@@ -114,7 +133,10 @@ public:
 
   /// The engine's side: takes the entry out when it has `key` (else null).
   std::unique_ptr<Entry> Take(const VisibilityKey& key);
-  /// The engine's side: keeps `entry` when it fits the budget (else frees it).
+  /**
+   * The engine's side: keeps `entry` when it fits the budget, without its
+   * channel where only that does not fit (else frees it).
+   */
   void Keep(std::unique_ptr<Entry> entry);
 
 private:
