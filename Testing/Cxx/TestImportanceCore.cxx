@@ -7,6 +7,7 @@
 #include "itaoChannel.h"
 #include "itaoEngine.h"
 #include "itaoImportance.h"
+#include "itaoParallel.h"
 #include "itaoSaliency.h"
 #include "itaoVisibility.h"
 
@@ -14,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <utility>
 #include <limits>
@@ -268,6 +270,47 @@ TEST(Saliency, DisjointViewsGiveOneBitIdenticalGiveZero)
   ASSERT_TRUE(ComputeSaliency(Channel(hs, 2), src, adj, sal, error));
   EXPECT_NEAR(sal[0], 0.0, 1e-12);
   EXPECT_NEAR(sal[1], 0.0, 1e-12);
+}
+
+// On a pool's threads (each view's entries shared out) the saliency is the
+// single-threaded one to the bit, also with a view that has an entry of zero
+// area (added on one thread) and on a grid large enough for several ranges
+// of entries per view.
+TEST(Saliency, ThreadsGiveTheSameBits)
+{
+  const Scene s = Grid(120, 100, false);
+  const std::size_t nc = 2 * 120 * 100, nv = 12;
+  std::vector<uint32_t> triCell(nc);
+  for (uint32_t t = 0; t < nc; ++t)
+  {
+    triCell[t] = t;
+  }
+  CellAdjacency adj;
+  BuildCellAdjacency(s, triCell, nc, adj);
+  auto hs = RandomHistograms(nc, nv, 5, 0.6);
+  ASSERT_GT(hs[0].Cells.size(), 3 * 4096u) << "several ranges of entries in a view";
+  hs[4].Total -= hs[4].Areas[17];
+  hs[4].Areas[17] = 0.0;
+  const InformationChannel c = Channel(hs, nc);
+  auto src = [&](std::size_t v) { return &hs[v]; };
+  std::vector<double> alone;
+  std::string error;
+  ASSERT_TRUE(ComputeSaliency(c, src, adj, alone, error)) << error;
+  double maxSal = 0.0;
+  for (double x : alone)
+  {
+    maxSal = std::max(maxSal, x);
+  }
+  EXPECT_GT(maxSal, 0.05);
+  for (const int threads : { 2, 3 })
+  {
+    itao::ThreadPool pool(threads);
+    std::vector<double> shared;
+    ASSERT_TRUE(ComputeSaliency(c, src, adj, shared, error, &pool)) << error;
+    ASSERT_EQ(shared.size(), alone.size());
+    EXPECT_EQ(std::memcmp(shared.data(), alone.data(), alone.size() * sizeof(double)), 0)
+      << threads << " threads";
+  }
 }
 
 // The floor is a share of p(V): "almost all importance on the best view" at

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "itaoSaliency.h"
 
+#include "itaoParallel.h"
 #include "itaoWeld.h"
 
 #include <algorithm>
@@ -123,21 +124,20 @@ inline double PlogP(double x)
   return x > 0.0 ? x * std::log2(x) : 0.0;
 }
 
+/// Entries of a view per range that a thread of the pool takes at a time.
+constexpr std::size_t EntriesPerRange = 4096;
+
 /**
- * View v's terms (p(v) = pv, histogram h): subtracted from H(V|o) of each
- * cell it sees and from H of each adjacent pair's mixture (once per pair).
- * `pov` is zero on entry and on return.
+ * The terms of view v's entries [k0, k1) (p(v) = pv, histogram h, `pov` its
+ * dense p(o|v)): subtracted from H(V|o) of each cell they are and from H of
+ * each adjacent pair's mixture, each pair once in the view: from the one
+ * cell of it that the view sees, or from the lower one where it sees both.
  */
-void AddViewEntropies(double pv, const ViewHistogram& h, const std::vector<double>& po,
-  const CellAdjacency& adj, std::vector<double>& pov, std::vector<double>& hCell,
-  std::vector<double>& hEdge)
+void SubtractTerms(double pv, const ViewHistogram& h, std::size_t k0, std::size_t k1,
+  const std::vector<double>& po, const CellAdjacency& adj, const std::vector<double>& pov,
+  std::vector<double>& hCell, std::vector<double>& hEdge)
 {
-  const double inv = 1.0 / h.Total;
-  for (std::size_t k = 0; k < h.Cells.size(); ++k)
-  {
-    pov[h.Cells[k]] = h.Areas[k] * inv;
-  }
-  for (std::size_t k = 0; k < h.Cells.size(); ++k)
+  for (std::size_t k = k0; k < k1; ++k)
   {
     const uint32_t i = h.Cells[k];
     const double pi = pov[i];
@@ -152,6 +152,39 @@ void AddViewEntropies(double pv, const ViewHistogram& h, const std::vector<doubl
       }
       hEdge[adj.Edges[n]] -= PlogP(pv * (pi + pj) / (po[i] + po[j]));
     }
+  }
+}
+
+/**
+ * View v's terms (SubtractTerms) of all its entries, in ranges shared out
+ * among the threads of `pool` (if any): no two entries of a view touch the
+ * same sum where each cell has one entry, of a positive area (else the
+ * view's terms are added on the calling thread, in order). `pov` is zero on
+ * entry and on return.
+ */
+void AddViewEntropies(double pv, const ViewHistogram& h, const std::vector<double>& po,
+  const CellAdjacency& adj, std::vector<double>& pov, std::vector<double>& hCell,
+  std::vector<double>& hEdge, ThreadPool* pool)
+{
+  const double inv = 1.0 / h.Total;
+  const std::size_t n = h.Cells.size();
+  bool disjoint = true;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    double& p = pov[h.Cells[k]];
+    disjoint = disjoint && p == 0.0;
+    p = h.Areas[k] * inv;
+    disjoint = disjoint && p > 0.0;
+  }
+  if (pool && disjoint && n > EntriesPerRange)
+  {
+    ParallelFor(*pool, n, EntriesPerRange, [&](std::size_t k0, std::size_t k1, int) {
+      SubtractTerms(pv, h, k0, k1, po, adj, pov, hCell, hEdge);
+    });
+  }
+  else
+  {
+    SubtractTerms(pv, h, 0, n, po, adj, pov, hCell, hEdge);
   }
   for (uint32_t c : h.Cells)
   {
@@ -183,7 +216,7 @@ double MeanNeighbourDivergence(std::size_t i, const std::vector<double>& po,
 } // namespace
 
 bool ComputeSaliency(const InformationChannel& channel, const SaliencyHistogramSource& source,
-  const CellAdjacency& adj, std::vector<double>& saliency, std::string& error)
+  const CellAdjacency& adj, std::vector<double>& saliency, std::string& error, ThreadPool* pool)
 {
   const std::size_t nc = channel.GetNumberOfCells();
   const std::size_t nv = channel.GetNumberOfViews();
@@ -215,15 +248,25 @@ bool ComputeSaliency(const InformationChannel& channel, const SaliencyHistogramS
     }
     if (h->Total > 0.0)
     {
-      AddViewEntropies(pv[v], *h, po, adj, pov, hCell, hEdge);
+      AddViewEntropies(pv[v], *h, po, adj, pov, hCell, hEdge, pool);
     }
   }
-  for (std::size_t i = 0; i < nc; ++i)
-  {
-    if (po[i] > 0.0)
+  auto divergences = [&](std::size_t first, std::size_t last, int) {
+    for (std::size_t i = first; i < last; ++i)
     {
-      saliency[i] = MeanNeighbourDivergence(i, po, adj, hCell, hEdge);
+      if (po[i] > 0.0)
+      {
+        saliency[i] = MeanNeighbourDivergence(i, po, adj, hCell, hEdge);
+      }
     }
+  };
+  if (pool)
+  {
+    ParallelFor(*pool, nc, EntriesPerRange, divergences);
+  }
+  else
+  {
+    divergences(0, nc, 0);
   }
   return true;
 }

@@ -11,7 +11,10 @@
  * The mixture is pi_i p(v|o_i) + pi_j p(v|o_j) = p(v) (p(o_i|v) + p(o_j|v)) / (p(o_i) + p(o_j)),
  * so H of every mixture and H(V|o) of every cell are sums over the views of
  * terms that need only that view's histogram: one pass over the views, each
- * costing O(visible cells x neighbours).
+ * costing O(visible cells x neighbours). Given a ThreadPool, each view's
+ * entries are shared out among its threads: a view adds to each cell's and
+ * each pair's sum at most once, and the views are added in order, so the
+ * sums and the saliency are the same to the bit on any number of threads.
  *
  * Memory (per million triangle cells of a closed mesh, 1.5 million edges):
  * the adjacency, 8 bytes per cell (offsets) + 2 x 4 bytes per neighbour entry
@@ -33,6 +36,8 @@
 
 namespace itao
 {
+
+class ThreadPool;
 
 /**
  * Cells that share an edge. Points at the same position are welded first
@@ -60,10 +65,12 @@ using SaliencyHistogramSource = std::function<const ViewHistogram*(std::size_t)>
  * Polygonal saliency of every cell (bits, in [0, 1]) for the channel
  * `channel` (after FinishCells): NaN for never-seen cells, 0 for a seen cell
  * without seen neighbours. Returns false with `error` when a histogram cannot
- * be obtained.
+ * be obtained. `pool` (optional) shares each view's terms out among its
+ * threads; `source` is called on the calling thread only.
  */
 bool ComputeSaliency(const InformationChannel& channel, const SaliencyHistogramSource& source,
-  const CellAdjacency& adjacency, std::vector<double>& saliency, std::string& error);
+  const CellAdjacency& adjacency, std::vector<double>& saliency, std::string& error,
+  ThreadPool* pool = nullptr);
 
 } // namespace itao
 

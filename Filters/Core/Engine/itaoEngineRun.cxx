@@ -860,7 +860,8 @@ bool EngineRun::ComputeSaliency()
     this->Input->Triangles, this->Input->TriangleCell, this->NumberOfCells, adjacency);
   for (Track& t : this->Tracks)
   {
-    if (!itao::ComputeSaliency(t.Channel, this->SourceOf(t), adjacency, t.Out->Saliency, this->Error))
+    if (!itao::ComputeSaliency(
+          t.Channel, this->SourceOf(t), adjacency, t.Out->Saliency, this->Error, &this->Pool))
     {
       return false;
     }
