@@ -10,3 +10,9 @@ target_link_libraries(itao_benchmark PRIVATE
 # Ids above 2^24 stay exact on both backends (issue 6): too big for CI.
 add_executable(itao_large_ids LargeCellIds.cxx)
 target_link_libraries(itao_large_ids PRIVATE ITAOCore)
+
+# A plain streaming read of the estimator's sample bytes (RESULTS.md: what Build is bound by).
+add_executable(itao_stream_read StreamRead.cxx)
+find_package(Threads REQUIRED)
+target_link_libraries(itao_stream_read PRIVATE Threads::Threads)
+target_compile_options(itao_stream_read PRIVATE -O3 -march=native -mprefer-vector-width=512 -funroll-loops)
