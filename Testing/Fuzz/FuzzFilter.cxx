@@ -613,6 +613,31 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)
           "second run: PMI differs at cell " + std::to_string(k));
       }
     }
+    // A new NormalizationClip on the first filter (a run on its kept
+    // channel) gives the AO of a fresh run with it, to the bit.
+    const double clip = f->GetNormalizationClip() == 4.0 ? 1.0 : 4.0;
+    f->SetNormalizationClip(clip);
+    f->Update();
+    g->ReleaseVisibility();
+    g->SetNormalizationClip(clip);
+    g->Update();
+    FUZZ_CHECK(trap.Errors == 0 && trap2.Errors == 0, "error after the new clip");
+    for (std::size_t b = 0; b < inputs.size(); ++b)
+    {
+      auto block = [&](vtkInformationAmbientOcclusion* h) {
+        return multiblock
+          ? vtkPolyData::SafeDownCast(vtkMultiBlockDataSet::SafeDownCast(h->GetOutputDataObject(0))->GetBlock(static_cast<unsigned>(b)))
+          : vtkPolyData::SafeDownCast(h->GetOutputDataObject(0));
+      };
+      const auto a1 = Values(block(f)->GetCellData()->GetArray("InformationAO"));
+      const auto a2 = Values(block(g)->GetCellData()->GetArray("InformationAO"));
+      FUZZ_CHECK(a1.size() == a2.size(), "new clip: InformationAO size differs");
+      for (std::size_t k = 0; k < a1.size(); ++k)
+      {
+        FUZZ_CHECK((std::isnan(a1[k]) && std::isnan(a2[k])) || a1[k] == a2[k],
+          "new clip: InformationAO differs from a fresh run at cell " + std::to_string(k));
+      }
+    }
   }
   return 0;
 }
