@@ -84,6 +84,20 @@ std::vector<ViewHistogram> RandomHistograms(
   return hs;
 }
 
+/// The adjacency of the scene's triangles, each one a cell of its own.
+CellAdjacency TriangleAdjacency(const Scene& s)
+{
+  const std::size_t nc = s.GetNumberOfTriangles();
+  std::vector<uint32_t> triCell(nc);
+  for (uint32_t t = 0; t < nc; ++t)
+  {
+    triCell[t] = t;
+  }
+  CellAdjacency adj;
+  BuildCellAdjacency(s, triCell, nc, adj);
+  return adj;
+}
+
 InformationChannel Channel(const std::vector<ViewHistogram>& hs, std::size_t nc)
 {
   InformationChannel c;
@@ -163,13 +177,7 @@ TEST(Saliency, MatchesDenseJensenShannon)
 {
   const Scene s = Grid(4, 3, false);
   const std::size_t nc = 24, nv = 9;
-  std::vector<uint32_t> triCell(nc);
-  for (uint32_t t = 0; t < nc; ++t)
-  {
-    triCell[t] = t;
-  }
-  CellAdjacency adj;
-  BuildCellAdjacency(s, triCell, nc, adj);
+  const CellAdjacency adj = TriangleAdjacency(s);
   auto hs = RandomHistograms(nc, nv, 7, 0.6);
   hs[3].Cells.clear(); // one cell (3) never seen: it must get NaN and drop out of the means
   for (auto& h : hs)
@@ -280,13 +288,7 @@ TEST(Saliency, ThreadsGiveTheSameBits)
 {
   const Scene s = Grid(120, 100, false);
   const std::size_t nc = 2 * 120 * 100, nv = 12;
-  std::vector<uint32_t> triCell(nc);
-  for (uint32_t t = 0; t < nc; ++t)
-  {
-    triCell[t] = t;
-  }
-  CellAdjacency adj;
-  BuildCellAdjacency(s, triCell, nc, adj);
+  const CellAdjacency adj = TriangleAdjacency(s);
   auto hs = RandomHistograms(nc, nv, 5, 0.6);
   ASSERT_GT(hs[0].Cells.size(), 3 * 4096u) << "several ranges of entries in a view";
   hs[4].Total -= hs[4].Areas[17];

@@ -294,6 +294,32 @@ std::vector<double> Values(vtkDataArray* a)
   return v;
 }
 
+/// Output block b of `f` (of `blocks` when `multiblock`).
+vtkPolyData* OutputBlock(vtkInformationAmbientOcclusion* f, bool multiblock, std::size_t b)
+{
+  return multiblock ? vtkPolyData::SafeDownCast(
+                        vtkMultiBlockDataSet::SafeDownCast(f->GetOutputDataObject(0))
+                          ->GetBlock(static_cast<unsigned>(b)))
+                    : vtkPolyData::SafeDownCast(f->GetOutputDataObject(0));
+}
+
+/// The cell array `name` of every output block of `f` and `g` is the same to the bit (NaN = NaN).
+void SameCellArrays(vtkInformationAmbientOcclusion* f, vtkInformationAmbientOcclusion* g,
+  std::size_t blocks, bool multiblock, const char* name, const std::string& what)
+{
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    const auto a1 = Values(OutputBlock(f, multiblock, b)->GetCellData()->GetArray(name));
+    const auto a2 = Values(OutputBlock(g, multiblock, b)->GetCellData()->GetArray(name));
+    FUZZ_CHECK(a1.size() == a2.size(), what + ": " + name + " size differs");
+    for (std::size_t k = 0; k < a1.size(); ++k)
+    {
+      FUZZ_CHECK((std::isnan(a1[k]) && std::isnan(a2[k])) || a1[k] == a2[k],
+        what + ": " + name + " differs at cell " + std::to_string(k));
+    }
+  }
+}
+
 /// The invariants of one output block; `surface`/`valid` are its cells' flags.
 void CheckBlock(vtkPolyData* in, vtkPolyData* out, const char* surface, bool errored,
   const Settings& s)
@@ -535,9 +561,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)
       f->Update();
       for (std::size_t b = 0; b < inputs.size(); ++b)
       {
-        vtkPolyData* out = multiblock
-          ? vtkPolyData::SafeDownCast(vtkMultiBlockDataSet::SafeDownCast(f->GetOutputDataObject(0))->GetBlock(static_cast<unsigned>(b)))
-          : vtkPolyData::SafeDownCast(f->GetOutputDataObject(0));
+        vtkPolyData* out = OutputBlock(f, multiblock, b);
         FUZZ_CHECK(out && out->GetNumberOfCells() == inputs[b]->GetNumberOfCells(),
           "cells not passed through with " + what);
       }
@@ -569,9 +593,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)
   bool computed = false;
   for (std::size_t b = 0; b < inputs.size(); ++b)
   {
-    vtkPolyData* out = multiblock
-      ? vtkPolyData::SafeDownCast(vtkMultiBlockDataSet::SafeDownCast(f->GetOutputDataObject(0))->GetBlock(static_cast<unsigned>(b)))
-      : vtkPolyData::SafeDownCast(f->GetOutputDataObject(0));
+    vtkPolyData* out = OutputBlock(f, multiblock, b);
     // A cell that is not in range in the block's own numbering is still
     // the same cell of the mesh: the flags are the mesh's.
     CheckBlock(inputs[b], out, c.Surface.data() + firstCell[b], errored, s);
@@ -597,22 +619,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)
     g->Update();
     cb->SetClientData(&trap);
     FUZZ_CHECK(trap2.Errors == 0, "error on the second run: " + trap2.First);
-    for (std::size_t b = 0; b < inputs.size(); ++b)
-    {
-      auto block = [&](vtkInformationAmbientOcclusion* h) {
-        return multiblock
-          ? vtkPolyData::SafeDownCast(vtkMultiBlockDataSet::SafeDownCast(h->GetOutputDataObject(0))->GetBlock(static_cast<unsigned>(b)))
-          : vtkPolyData::SafeDownCast(h->GetOutputDataObject(0));
-      };
-      const auto a1 = Values(block(f)->GetCellData()->GetArray("PMI"));
-      const auto a2 = Values(block(g)->GetCellData()->GetArray("PMI"));
-      FUZZ_CHECK(a1.size() == a2.size(), "second run: PMI size differs");
-      for (std::size_t k = 0; k < a1.size(); ++k)
-      {
-        FUZZ_CHECK((std::isnan(a1[k]) && std::isnan(a2[k])) || a1[k] == a2[k],
-          "second run: PMI differs at cell " + std::to_string(k));
-      }
-    }
+    SameCellArrays(f, g, inputs.size(), multiblock, "PMI", "second run");
     // A new NormalizationClip on the first filter (a run on its kept
     // channel) gives the AO of a fresh run with it, to the bit.
     const double clip = f->GetNormalizationClip() == 4.0 ? 1.0 : 4.0;
@@ -622,22 +629,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)
     g->SetNormalizationClip(clip);
     g->Update();
     FUZZ_CHECK(trap.Errors == 0 && trap2.Errors == 0, "error after the new clip");
-    for (std::size_t b = 0; b < inputs.size(); ++b)
-    {
-      auto block = [&](vtkInformationAmbientOcclusion* h) {
-        return multiblock
-          ? vtkPolyData::SafeDownCast(vtkMultiBlockDataSet::SafeDownCast(h->GetOutputDataObject(0))->GetBlock(static_cast<unsigned>(b)))
-          : vtkPolyData::SafeDownCast(h->GetOutputDataObject(0));
-      };
-      const auto a1 = Values(block(f)->GetCellData()->GetArray("InformationAO"));
-      const auto a2 = Values(block(g)->GetCellData()->GetArray("InformationAO"));
-      FUZZ_CHECK(a1.size() == a2.size(), "new clip: InformationAO size differs");
-      for (std::size_t k = 0; k < a1.size(); ++k)
-      {
-        FUZZ_CHECK((std::isnan(a1[k]) && std::isnan(a2[k])) || a1[k] == a2[k],
-          "new clip: InformationAO differs from a fresh run at cell " + std::to_string(k));
-      }
-    }
+    SameCellArrays(f, g, inputs.size(), multiblock, "InformationAO", "new clip against a fresh run");
   }
   return 0;
 }
