@@ -13,6 +13,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -147,6 +148,24 @@ Scene SphereOverFloor(double r)
   return scene;
 }
 
+/// `h` as a dense vector over `nc` cells: entry k's area at slot[h.Cells[k]],
+/// or at h.Cells[k] itself where `slot` is empty.
+std::vector<double> Dense(
+  const ViewHistogram& h, std::size_t nc, const std::vector<uint32_t>& slot = {})
+{
+  std::vector<double> dense(nc, 0.0);
+  for (std::size_t k = 0; k < h.Cells.size(); ++k)
+  {
+    const uint32_t c = h.Cells[k];
+    EXPECT_LT(c, nc);
+    if (c < nc)
+    {
+      dense[slot.empty() ? c : slot[c]] = h.Areas[k];
+    }
+  }
+  return dense;
+}
+
 /// a(o,v) of one view by the analytic estimator, as a dense vector over cells.
 std::vector<double> Analytic(itao::VisibilityBackend& backend, const Scene& scene,
   const std::vector<uint32_t>& cells, std::size_t nc, const Camera& cam, bool solidAngle,
@@ -195,12 +214,7 @@ std::vector<double> Pixels(itao::VisibilityBackend& backend, const std::vector<u
   std::vector<double> scratch(nc, 0.0);
   ViewHistogram h;
   itao::BuildHistogram(image.data(), pixels, itao::PixelWeights(cam, solidAngle), cells, scratch, h);
-  std::vector<double> dense(nc, 0.0);
-  for (std::size_t k = 0; k < h.Cells.size(); ++k)
-  {
-    dense[h.Cells[k]] = h.Areas[k];
-  }
-  return dense;
+  return Dense(h, nc);
 }
 
 double Sum(const std::vector<double>& v)
@@ -704,19 +718,8 @@ TEST(AnalyticAreaEstimator, AppendedSinglesMatchTheSummedCells)
           given ? pixels.data() : nullptr);
         summed.Build(cam, image.data(), depth.data(), scratch, h2, nullptr,
           given ? pixels.data() : nullptr);
-        std::vector<double> dense1(nt, 0.0), dense2(nt, 0.0);
-        double sum1 = 0.0;
-        for (std::size_t k = 0; k < h1.Cells.size(); ++k)
-        {
-          ASSERT_LT(h1.Cells[k], nt);
-          dense1[h1.Cells[k]] = h1.Areas[k];
-          sum1 += h1.Areas[k];
-        }
-        for (std::size_t k = 0; k < h2.Cells.size(); ++k)
-        {
-          ASSERT_LT(h2.Cells[k], nt);
-          dense2[nt - 1 - h2.Cells[k]] = h2.Areas[k];
-        }
+        const std::vector<double> dense1 = Dense(h1, nt), dense2 = Dense(h2, nt, reversed);
+        const double sum1 = std::accumulate(h1.Areas.begin(), h1.Areas.end(), 0.0);
         ASSERT_EQ(h1.Cells.size(), h2.Cells.size()) << v;
         EXPECT_EQ(dense1, dense2) << "view " << v << " path " << widest << " given " << given;
         EXPECT_NEAR(h1.Total, sum1, 1e-12 * sum1) << v;
@@ -799,17 +802,7 @@ TEST(AnalyticAreaEstimator, TrianglesInAnyOrderGetTheSameAreas)
             given ? pixels.data() : nullptr);
           reordered.Build(cam, imageMoved.data(), depth.data(), scratch, h2, nullptr,
             given ? pixelsMoved.data() : nullptr);
-          std::vector<double> dense1(nt, 0.0), dense2(nt, 0.0);
-          for (std::size_t k = 0; k < h1.Cells.size(); ++k)
-          {
-            ASSERT_LT(h1.Cells[k], nt);
-            dense1[h1.Cells[k]] = h1.Areas[k];
-          }
-          for (std::size_t k = 0; k < h2.Cells.size(); ++k)
-          {
-            ASSERT_LT(h2.Cells[k], nt);
-            dense2[original[h2.Cells[k]]] = h2.Areas[k];
-          }
+          const std::vector<double> dense1 = Dense(h1, nt), dense2 = Dense(h2, nt, original);
           ASSERT_EQ(h1.Cells.size(), h2.Cells.size()) << v;
           EXPECT_GT(h1.Cells.size(), 100u) << v;
           EXPECT_EQ(dense1, dense2) << "at " << at << " view " << v << " path " << widest
