@@ -126,6 +126,8 @@ inline double PlogP(double x)
 
 /// Entries of a view per range that a thread of the pool takes at a time.
 constexpr std::size_t EntriesPerRange = 4096;
+/// Cells per range of the final means that a thread of the pool takes at a time.
+constexpr std::size_t CellsPerRange = 4096;
 
 /**
  * The terms of view v's entries [k0, k1) (p(v) = pv, histogram h, `pov` its
@@ -262,7 +264,7 @@ bool ComputeSaliency(const InformationChannel& channel, const SaliencyHistogramS
   };
   if (pool)
   {
-    ParallelFor(*pool, nc, EntriesPerRange, divergences);
+    ParallelFor(*pool, nc, CellsPerRange, divergences);
   }
   else
   {
