@@ -294,7 +294,7 @@ std::vector<double> Values(vtkDataArray* a)
   return v;
 }
 
-/// Output block b of `f` (of `blocks` when `multiblock`).
+/// Output block b of `f` when `multiblock`, else its one output.
 vtkPolyData* OutputBlock(vtkInformationAmbientOcclusion* f, bool multiblock, std::size_t b)
 {
   return multiblock ? vtkPolyData::SafeDownCast(
