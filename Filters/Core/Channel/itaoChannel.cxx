@@ -438,9 +438,13 @@ bool ReachShare(Iterator begin, std::size_t n, std::size_t k, double share, std:
 bool WeightedPercentileRange(const std::vector<double>& values, const std::vector<double>& weights,
   double clipPercent, double& lo, double& hi, std::size_t stride, std::size_t offset)
 {
+  const std::size_t count = values.size() > offset ? (values.size() - offset - 1) / stride + 1 : 0;
+  // reserved: growing by doubling would touch about twice the memory, and
+  // fresh pages cost more than the values (Testing/Benchmarks/RESULTS.md)
   std::vector<WeightedValue> finite;
+  finite.reserve(count);
   double total = 0.0;
-  for (std::size_t i = 0; stride * i + offset < values.size(); ++i)
+  for (std::size_t i = 0; i < count; ++i)
   {
     const double x = values[stride * i + offset];
     if (std::isfinite(x))
@@ -503,11 +507,10 @@ bool WeightedPercentileRange(const std::vector<double>& values, const std::vecto
 std::vector<float> NormalizeToAmbientOcclusion(const std::vector<double>& pmi, double clipPercent,
   const std::vector<double>& cellArea, double minimumRange)
 {
-  std::vector<float> ao(pmi.size(), 0.0f);
   double lo = 0.0, hi = 0.0;
   if (!WeightedPercentileRange(pmi, cellArea, clipPercent, lo, hi))
   {
-    return ao;
+    return std::vector<float>(pmi.size(), 0.0f);
   }
   return AmbientOcclusionInRange(pmi, lo, hi, minimumRange);
 }
