@@ -411,6 +411,12 @@ void Triangulate(vtkPolyData* pd, SurfaceBuilder& s, bool concurrentWeld)
   {
     return;
   }
+  // a triangle per polygon or strip at least, exactly as many on a triangle
+  // mesh: growing by doubling would touch about twice the memory
+  const std::size_t surfaceCells =
+    static_cast<std::size_t>(pd->GetNumberOfPolys() + pd->GetNumberOfStrips());
+  s.Tris.reserve(3 * surfaceCells);
+  s.TriCell.reserve(surfaceCells);
   Triangulator triangulator(pts, s);
   ForEachSurfaceCell(pd, [&triangulator](vtkIdType cell, int type, vtkIdType n,
                            const vtkIdType* ids) { triangulator.AddCell(cell, type, n, ids); });
