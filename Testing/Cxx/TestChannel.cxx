@@ -292,6 +292,42 @@ TEST(Channel, GeneralizedTendsToShannonAndMatchesJoint)
   }
 }
 
+TEST(Channel, TakeCellResultsMovesWhatTheGettersHeld)
+{
+  itao::InformationChannel c;
+  c.Initialize(4, 3, 2.0);
+  ASSERT_TRUE(c.SetViewColors({ 0.1, 0.2, 0.3, 0.9, 0.8, 0.7, 0.5, 0.5, 0.5 }));
+  for (std::size_t v = 0; v < Views.size(); ++v)
+  {
+    c.AddView(v, 1.0, Views[v]);
+  }
+  c.FinishCells();
+  const std::vector<double> pmi = c.GetPMI(), iq = c.GetGeneralizedPMI(),
+                            area = c.GetVisibleArea(), po = c.GetCellProbabilities(),
+                            color = c.GetColorInformation();
+  ASSERT_EQ(pmi.size(), 4u);
+  ASSERT_EQ(color.size(), 12u);
+  EXPECT_NE(iq[1], pmi[1]); // q = 2: two different arrays
+  itao::InformationChannel::CellResults r = c.TakeCellResults();
+  const auto same = [](const std::vector<double>& a, const std::vector<double>& b) {
+    return a.size() == b.size() &&
+      std::equal(a.begin(), a.end(), b.begin(),
+        [](double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); });
+  };
+  EXPECT_TRUE(same(r.PMI, pmi));
+  EXPECT_TRUE(same(r.GeneralizedPMI, iq));
+  EXPECT_TRUE(same(r.VisibleArea, area));
+  EXPECT_TRUE(same(r.CellProbability, po));
+  EXPECT_TRUE(same(r.ColorInformation, color));
+  EXPECT_EQ(r.VisibleArea[3], 0.0); // cell 3 is never seen
+  EXPECT_EQ(r.CellProbability[1], 3.0 / 8.0);
+  EXPECT_TRUE(c.GetPMI().empty());
+  EXPECT_TRUE(c.GetGeneralizedPMI().empty());
+  EXPECT_TRUE(c.GetVisibleArea().empty());
+  EXPECT_TRUE(c.GetCellProbabilities().empty());
+  EXPECT_TRUE(c.GetColorInformation().empty());
+}
+
 TEST(Channel, NormalisationToAmbientOcclusion)
 {
   const double nan = std::nan("");

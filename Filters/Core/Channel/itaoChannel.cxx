@@ -62,6 +62,22 @@ void InformationChannel::Initialize(std::size_t numberOfCells, std::size_t numbe
   this->ColorInfo.clear();
 }
 
+InformationChannel::CellResults InformationChannel::TakeCellResults()
+{
+  CellResults r;
+  r.PMI = std::move(this->PMI);
+  r.GeneralizedPMI = std::move(this->IQ);
+  r.VisibleArea = std::move(this->VisibleArea);
+  r.CellProbability = std::move(this->PO);
+  r.ColorInformation = std::move(this->ColorInfo);
+  this->PMI.clear();
+  this->IQ.clear();
+  this->VisibleArea.clear();
+  this->PO.clear();
+  this->ColorInfo.clear();
+  return r;
+}
+
 bool InformationChannel::SetViewColors(const std::vector<double>& rgb)
 {
   if (rgb.size() != 3 * this->Weights.size())

@@ -116,6 +116,19 @@ public:
   const std::vector<double>& GetPMI() const { return this->PMI; }
   /// Iq(o); equals PMI when q == 1; NaN for never-seen cells.
   const std::vector<double>& GetGeneralizedPMI() const { return this->IQ; }
+  /// The per-cell arrays of the getters above and GetColorInformation's (TakeCellResults).
+  struct CellResults
+  {
+    std::vector<double> PMI, GeneralizedPMI, VisibleArea, CellProbability, ColorInformation;
+  };
+  /**
+   * Moves PMI, Iq, the visible area, p(o) and the colour information out
+   * instead of copying them (at a million cells the copies took a fifth of
+   * a second, mostly the first touch of their pages): their getters return
+   * empty arrays until the next Initialize and FinishCells. Valid after
+   * FinishCells.
+   */
+  CellResults TakeCellResults();
   /// I(V,O) = sum_o p(o) PMI(o). Valid after FinishCells.
   double GetMutualInformation() const { return this->MI; }
   /// sum_o p(o) Iq(o).

@@ -931,10 +931,11 @@ void EngineRun::CollectResult(Track& t, const std::vector<double>& cellArea)
 {
   Result& r = *t.Out;
   const InformationChannel& c = t.Channel;
-  r.PMI = c.GetPMI();
-  r.GeneralizedPMI = c.GetGeneralizedPMI();
-  r.VisibleArea = c.GetVisibleArea();
-  r.CellProbability = c.GetCellProbabilities();
+  InformationChannel::CellResults cells = t.Channel.TakeCellResults();
+  r.PMI = std::move(cells.PMI);
+  r.GeneralizedPMI = std::move(cells.GeneralizedPMI);
+  r.VisibleArea = std::move(cells.VisibleArea);
+  r.CellProbability = std::move(cells.CellProbability);
   r.ViewDirections = this->Cameras.GetDirections();
   r.ViewTriangles = this->SphereTriangles;
   r.ViewProbability = c.GetViewProbabilities();
@@ -947,7 +948,7 @@ void EngineRun::CollectResult(Track& t, const std::vector<double>& cellArea)
   r.ChannelSeconds = Since(this->Start) - this->SetupSeconds - this->VisibilitySeconds;
   if (c.HasViewColors())
   {
-    r.ColorInformation = c.GetColorInformation();
+    r.ColorInformation = std::move(cells.ColorInformation);
     r.ViewColors = this->Opt.ViewColors;
   }
   this->NormalizeResult(r, cellArea, c.HasViewColors());
