@@ -16,3 +16,7 @@ add_executable(itao_stream_read StreamRead.cxx)
 find_package(Threads REQUIRED)
 target_link_libraries(itao_stream_read PRIVATE Threads::Threads)
 target_compile_options(itao_stream_read PRIVATE -O3 -march=native -mprefer-vector-width=512 -funroll-loops)
+
+# The first touch of fresh memory against writing it again (RESULTS.md: the filter's page faults).
+add_executable(itao_page_faults PageFaults.cxx)
+target_compile_options(itao_page_faults PRIVATE -O2)
