@@ -614,20 +614,16 @@ public:
   // ---- Interactive tuning: visibility kept across executions, preview ----
   ///@{
   /**
-   * MiB the filter may keep of the visibility its last execution measured
-   * (every view's histogram a(o,v) and the run's results,
-   * itaoVisibilityCache.h; 15.5 MiB on the bunny at the default settings).
-   * While the surface (points, triangles,
-   * cells) and the visibility settings (ViewpointSubdivision, Resolution,
-   * DistanceFactor, Projection, PixelWeighting, AreaEstimator, CullBackFaces,
-   * Backend, VisibilityCacheSize, Preview) stay the same, an execution renders
-   * nothing and recomputes every output from it, identical to a fresh run:
-   * after a change of NormalizationClip, the importance settings,
-   * EntropicIndex, the colour texture and mapping, ComputeSaliency, ViewUp,
-   * the shading settings, or at a new time step that changes only
-   * attributes; after a change of NormalizationClip, ViewUp or the shading
-   * alone, without reading the views again. The CrossCheck backend keeps
-   * nothing. 0 keeps nothing;
+   * MiB the filter may keep of the visibility its last execution measured (every view's histogram
+   * a(o,v) and the run's results, itaoVisibilityCache.h; 15.5 MiB on the bunny at the default
+   * settings). While the surface (points, triangles, cells) and the visibility settings
+   * (ViewpointSubdivision, Resolution, DistanceFactor, Projection, PixelWeighting, AreaEstimator,
+   * CullBackFaces, Backend, VisibilityCacheSize, Preview) stay the same, an execution renders
+   * nothing and recomputes every output from it, identical to a fresh run: after a change of
+   * NormalizationClip, the importance settings, EntropicIndex, the colour texture and mapping,
+   * ComputeSaliency, ViewUp, the shading settings, or at a new time step that changes only
+   * attributes; after a change of NormalizationClip, ViewUp or the shading alone, without reading
+   * the views again. The CrossCheck backend keeps nothing. 0 keeps nothing;
    * 0..65536, default 256.
    */
   void SetVisibilityReuseMemory(int mib);

@@ -123,10 +123,9 @@ public:
   };
   /**
    * Moves PMI, Iq, the visible area, p(o) and the colour information out
-   * instead of copying them (at a million cells the copies took a fifth of
-   * a second, mostly the first touch of their pages): their getters return
-   * empty arrays until the next Initialize and FinishCells. Valid after
-   * FinishCells.
+   * instead of copying them (32 or more bytes per cell that a copy would
+   * touch afresh): their getters return empty arrays until the next
+   * Initialize and FinishCells. Valid after FinishCells.
    */
   CellResults TakeCellResults();
   /// I(V,O) = sum_o p(o) PMI(o). Valid after FinishCells.
